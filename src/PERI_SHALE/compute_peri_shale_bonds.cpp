@@ -1,0 +1,75 @@
+/* ----------------------------------------------------------------------
+   PERI_SHALE: bond-based peridynamics for layered rock, a LAMMPS package.
+------------------------------------------------------------------------- */
+
+#include "compute_peri_shale_bonds.h"
+
+#include "atom.h"
+#include "error.h"
+#include "fix_peri_shale_bonds.h"
+#include "modify.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+
+static constexpr int NVALUES = 5;
+
+/* ---------------------------------------------------------------------- */
+
+ComputePeriShaleBonds::ComputePeriShaleBonds(LAMMPS *lmp, int narg, char **arg) :
+    Compute(lmp, narg, arg), bonds(nullptr)
+{
+  if (narg != 3) error->all(FLERR, "Compute {} takes no arguments after the group", style);
+  vector_flag = 1;
+  size_vector = NVALUES;
+  extvector = 0;
+  vector = new double[NVALUES];
+}
+
+/* ---------------------------------------------------------------------- */
+
+ComputePeriShaleBonds::~ComputePeriShaleBonds()
+{
+  delete[] vector;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputePeriShaleBonds::init()
+{
+  auto fixes = modify->get_fix_by_style(FixPeriShaleBonds::ID);
+  if (fixes.empty())
+    error->all(FLERR, "Compute {} requires pair style peri/shale (its bond fix is missing)", style);
+  bonds = dynamic_cast<FixPeriShaleBonds *>(fixes.front());
+}
+
+/* ----------------------------------------------------------------------
+   every bond is stored at both ends: count ends of group atoms, halve
+------------------------------------------------------------------------- */
+
+void ComputePeriShaleBonds::compute_vector()
+{
+  invoked_vector = update->ntimestep;
+  const int nlocal = atom->nlocal;
+  const int *mask = atom->mask;
+  const int *npartner = bonds->npartner_of();
+  tagint *const *partner = bonds->partner_tags();
+
+  bigint ends[2] = {0, 0}, all[2] = {0, 0};
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    for (int k = 0; k < npartner[i]; k++) {
+      if (partner[i][k] > 0)
+        ends[0]++;
+      else
+        ends[1]++;
+    }
+  }
+  MPI_Allreduce(ends, all, 2, MPI_LMP_BIGINT, MPI_SUM, world);
+  const double intact = 0.5 * all[0], broken = 0.5 * all[1];
+  vector[0] = intact;
+  vector[1] = broken;
+  vector[2] = intact + broken;
+  vector[3] = (intact + broken > 0.0) ? broken / (intact + broken) : 0.0;
+  vector[4] = static_cast<double>(bonds->lost_bonds());
+}

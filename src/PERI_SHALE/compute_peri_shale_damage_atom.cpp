@@ -1,0 +1,86 @@
+/* ----------------------------------------------------------------------
+   PERI_SHALE: bond-based peridynamics for layered rock, a LAMMPS package.
+------------------------------------------------------------------------- */
+
+#include "compute_peri_shale_damage_atom.h"
+
+#include "atom.h"
+#include "error.h"
+#include "fix_peri_shale_bonds.h"
+#include "memory.h"
+#include "modify.h"
+#include "peri_shale_physics.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+
+/* ---------------------------------------------------------------------- */
+
+ComputePeriShaleDamageAtom::ComputePeriShaleDamageAtom(LAMMPS *lmp, int narg, char **arg) :
+    Compute(lmp, narg, arg), nmax(0), values(nullptr), bonds(nullptr)
+{
+  if (narg != 3) error->all(FLERR, "Compute {} takes no arguments after the group", style);
+  peratom_flag = 1;
+  size_peratom_cols = 2;
+}
+
+/* ---------------------------------------------------------------------- */
+
+ComputePeriShaleDamageAtom::~ComputePeriShaleDamageAtom()
+{
+  memory->destroy(values);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputePeriShaleDamageAtom::init()
+{
+  auto fixes = modify->get_fix_by_style(FixPeriShaleBonds::ID);
+  if (fixes.empty())
+    error->all(FLERR, "Compute {} requires pair style peri/shale (its bond fix is missing)", style);
+  bonds = dynamic_cast<FixPeriShaleBonds *>(fixes.front());
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputePeriShaleDamageAtom::compute_peratom()
+{
+  invoked_peratom = update->ntimestep;
+  if (atom->nmax > nmax) {
+    memory->destroy(values);
+    nmax = atom->nmax;
+    memory->create(values, nmax, 2, "peri/shale/damage/atom:values");
+    array_atom = values;
+  }
+
+  const int nlocal = atom->nlocal;
+  const int *mask = atom->mask;
+  const double *vfrac = atom->vfrac;
+  const int *npartner = bonds->npartner_of();
+  tagint *const *partner = bonds->partner_tags();
+  int *const *jlocal = bonds->partner_index();
+  const double *vfamily = bonds->family_volume();
+
+  for (int i = 0; i < nlocal; i++) {
+    values[i][0] = values[i][1] = 0.0;
+    if (!(mask[i] & groupbit) || !bonds->built()) continue;
+    double vintact = 0.0;
+    int nintact = 0;
+    for (int k = 0; k < npartner[i]; k++) {
+      const int j = jlocal[i][k];
+      if (partner[i][k] > 0 && j >= 0) {
+        vintact += vfrac[j];
+        nintact++;
+      }
+    }
+    values[i][0] = (vfamily[i] > 0.0) ? 1.0 - vintact / vfamily[i] : 0.0;
+    values[i][1] = nintact;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double ComputePeriShaleDamageAtom::memory_usage()
+{
+  return 2.0 * nmax * sizeof(double);
+}

@@ -1,0 +1,131 @@
+/* ----------------------------------------------------------------------
+   PERI_SHALE: bond-based peridynamics for layered rock, a LAMMPS package.
+------------------------------------------------------------------------- */
+
+#include "compute_peri_shale_energy.h"
+
+#include "atom.h"
+#include "error.h"
+#include "fix.h"
+#include "fix_peri_shale_bonds.h"
+#include "force.h"
+#include "modify.h"
+#include "pair_peri_shale.h"
+#include "update.h"
+
+#include <cmath>
+
+using namespace LAMMPS_NS;
+
+static constexpr int NVALUES = 5;
+
+/* ----------------------------------------------------------------------
+   compute ID group peri/shale/energy [work fix-ID ...]
+------------------------------------------------------------------------- */
+
+ComputePeriShaleEnergy::ComputePeriShaleEnergy(LAMMPS *lmp, int narg, char **arg) :
+    Compute(lmp, narg, arg), bonds(nullptr), pair(nullptr)
+{
+  int iarg = 3;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "work") == 0) {
+      if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, "compute peri/shale/energy work", error);
+      iarg++;
+      while (iarg < narg && strcmp(arg[iarg], "work") != 0) work_fix_ids.emplace_back(arg[iarg++]);
+    } else {
+      error->all(FLERR, "Unknown compute {} keyword {} (expected work)", style, arg[iarg]);
+    }
+  }
+  scalar_flag = vector_flag = 1;
+  size_vector = NVALUES;
+  extscalar = 0;
+  extvector = 0;
+  vector = new double[NVALUES];
+}
+
+/* ---------------------------------------------------------------------- */
+
+ComputePeriShaleEnergy::~ComputePeriShaleEnergy()
+{
+  delete[] vector;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputePeriShaleEnergy::init()
+{
+  pair = dynamic_cast<PairPeriShale *>(force->pair);
+  if (!pair) error->all(FLERR, "Compute {} requires pair style peri/shale", style);
+  auto fixes = modify->get_fix_by_style(FixPeriShaleBonds::ID);
+  if (fixes.empty())
+    error->all(FLERR, "Compute {} requires pair style peri/shale (its bond fix is missing)", style);
+  bonds = dynamic_cast<FixPeriShaleBonds *>(fixes.front());
+  for (const auto &id : work_fix_ids) {
+    Fix *f = modify->get_fix_by_id(id);
+    if (!f) error->all(FLERR, "Compute {}: work fix {} does not exist", style, id);
+    if (!f->vector_flag || f->size_vector < 4 || !utils::strmatch(f->style, "^peri/shale/load"))
+      error->all(FLERR, "Compute {}: fix {} does not report work (needs a peri/shale load fix)",
+                 style, id);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double ComputePeriShaleEnergy::compute_scalar()
+{
+  invoked_scalar = update->ntimestep;
+  compute_vector();
+  scalar = vector[4];
+  return scalar;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void ComputePeriShaleEnergy::compute_vector()
+{
+  invoked_vector = update->ntimestep;
+  const int nlocal = atom->nlocal;
+  const int *mask = atom->mask;
+  const int *type = atom->type;
+  const tagint *tag = atom->tag;
+  const double *vfrac = atom->vfrac;
+  const double *rmass = atom->rmass;
+  double **x = atom->x;
+  double **v = atom->v;
+  const int *npartner = bonds->npartner_of();
+  tagint *const *partner = bonds->partner_tags();
+  double *const *r0 = bonds->reference_length();
+  int *const *jlocal = bonds->partner_index();
+  const double inv_h = pair->inv_thickness();
+
+  double local[2] = {0.0, 0.0}, all[2] = {0.0, 0.0};
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double ai = vfrac[i] * inv_h;
+    local[0] += 0.5 * rmass[i] * ai * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+    if (!bonds->built()) continue;
+    for (int k = 0; k < npartner[i]; k++) {
+      const tagint jtag = partner[i][k];
+      const int j = jlocal[i][k];
+      if (jtag <= 0 || j < 0) continue;
+      // each bond is shared by its two ends: half of its energy to each
+      const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
+      const double r = sqrt(dx * dx + dy * dy + dz * dz);
+      local[1] += 0.5 * pair->bond_energy(type[i], type[j], r, r0[i][k]) * ai * vfrac[j] * inv_h;
+    }
+  }
+  (void) tag;
+  MPI_Allreduce(local, all, 2, MPI_DOUBLE, MPI_SUM, world);
+
+  double work = 0.0;
+  for (const auto &id : work_fix_ids) {
+    Fix *f = modify->get_fix_by_id(id);
+    if (f) work += f->compute_vector(3);
+  }
+
+  vector[0] = all[0];
+  vector[1] = all[1];
+  vector[2] = bonds->dissipated_energy();
+  vector[3] = work;
+  vector[4] = vector[0] + vector[1] + vector[2] - vector[3];
+}

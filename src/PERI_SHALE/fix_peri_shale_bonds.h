@@ -1,0 +1,117 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   PERI_SHALE: bond-based peridynamics for layered rock, a LAMMPS package.
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(PERI_SHALE_BONDS,FixPeriShaleBonds);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_PERI_SHALE_BONDS_H
+#define LMP_FIX_PERI_SHALE_BONDS_H
+
+#include "fix.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+// Internal fix that owns the peridynamic bond families of pair peri/shale.
+//
+// Each particle stores every partner of its reference family (both ends of a
+// bond store it): the partner's tag (negative once the bond is broken), the
+// reference length, and a local index refreshed whenever LAMMPS re-neighbors.
+// Families are built once, before the first force call of the first run,
+// from an occasional full neighbor list; they travel with atoms between
+// ranks and are written to and read from restart files.
+//
+// Only pair peri/shale's kernel breaks bonds; everything else reads.
+class FixPeriShaleBonds : public Fix {
+ public:
+  FixPeriShaleBonds(class LAMMPS *, int, char **);
+  ~FixPeriShaleBonds() override;
+  int setmask() override;
+  void init() override;
+  void init_list(int, class NeighList *) override;
+  void setup_post_neighbor() override;
+  void post_neighbor() override;
+  void min_post_neighbor() override { post_neighbor(); }
+
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+  double memory_usage() override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+
+  // ---- read-only interface for the pair, computes and tests ----
+  bool built() const { return built_flag != 0; }
+  int max_partner() const { return maxpartner; }
+  const int *npartner_of() const { return npartner; }
+  tagint *const *partner_tags() const { return partner; }
+  double *const *reference_length() const { return r0; }
+  int *const *partner_index() const { return jlocal; }
+  const double *family_volume() const { return vfamily; }
+  // total energy dissipated by broken bonds (J; J/m in 2D), all ranks
+  double dissipated_energy() const;
+  // number of bonds lost because a partner was no longer a ghost
+  bigint lost_bonds() const;
+  // per-atom no-fail flag (ghosts included while a no-fail zone exists)
+  const int *nofail_flags() const { return nofail; }
+  // stable time step of the current intact bonds (all ranks), s
+  double stable_timestep() const;
+  // the value computed at the last setup
+  double last_stable_timestep() const { return last_dtcrit; }
+
+  // ---- used by load fixes to define no-fail zones, at setup ----
+  void mark_nofail(int i);
+  void activate_nofail();
+
+  // ---- used by the pair kernel only ----
+  void add_dissipated(double e) { dissipated_local += e; }
+  void add_lost(bigint n) { lost_local += n; }
+  // mark the copy of bond (i -> tag) held by local atom j as broken
+  void break_reverse_copy(int j, tagint itag);
+  // the pair style this fix serves
+  void set_pair(class PairPeriShale *p) { pair = p; }
+
+  static constexpr const char *ID = "PERI_SHALE_BONDS";
+
+ private:
+  int built_flag;
+  int maxpartner;
+  int *npartner;
+  tagint **partner;    // > 0 intact, < 0 broken (|tag| = partner)
+  double **r0;         // reference bond length
+  int **jlocal;        // local index of partner (closest image), -1 if absent
+  double *vfamily;     // sum of partner volumes of the reference family
+  int *nofail;         // 1: bonds of this particle never break
+  int nofail_active;
+  double last_dtcrit = 0.0;
+  double dissipated_local, dissipated_restart;
+  bigint lost_local, lost_restart;
+  class NeighList *list;
+  class PairPeriShale *pair;
+
+  enum { BOND, CUT_COUNTED, CUT_IGNORED };
+  int bond_state(const double *xi, const double *d,
+                 const std::vector<class FixPeriShaleCrack *> &cracks) const;
+  void check_timestep();
+  void build_families();
+  void refresh_local_indices();
+  void reallocate_partners(int newmax);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,44 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   PERI_SHALE: bond-based peridynamics for layered rock, a LAMMPS package.
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(peri/shale/crack,FixPeriShaleCrack);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_PERI_SHALE_CRACK_H
+#define LMP_FIX_PERI_SHALE_CRACK_H
+
+#include "fix.h"
+#include "peri_shale_geometry.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+// Pre-existing cracks of a peri/shale body: segments (2D) or planar
+// polygons (3D) across which no bond is created when the families are
+// built at the first run.
+class FixPeriShaleCrack : public Fix {
+ public:
+  FixPeriShaleCrack(class LAMMPS *, int, char **);
+  int setmask() override { return 0; }
+  void init() override;
+
+  // does any crack of this fix cut the bond from p to q (reference positions)?
+  bool cuts(const double *p, const double *q) const;
+  // do bonds it cuts count as broken in the damage?
+  bool counts_in_damage() const { return damage_flag != 0; }
+
+ private:
+  int damage_flag;
+  std::vector<Eigen::Vector2d> seg_a, seg_b;
+  std::vector<PeriShale::CrackPolygon> polygons;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,376 @@
+/* ----------------------------------------------------------------------
+   PERI_SHALE: bond-based peridynamics for layered rock, a LAMMPS package.
+
+   fix ID group peri/shale/load traction Tx Ty Tz keyword value ...
+   fix ID group peri/shale/load pressure P face keyword value ...
+     Tx, Ty, Tz, P = number (Pa) or v_name (equal-style variable, Pa)
+     face = xlo, xhi, ylo, yhi, zlo or zhi (pressure pushes into the body)
+     keywords: start t0 | ramp tr | layer L | nofail yes/no
+------------------------------------------------------------------------- */
+
+#include "fix_peri_shale_load.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_peri_shale_bonds.h"
+#include "force.h"
+#include "group.h"
+#include "input.h"
+#include "modify.h"
+#include "pair_peri_shale.h"
+#include "update.h"
+#include "variable.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+static const char *FACES[6] = {"xlo", "xhi", "ylo", "yhi", "zlo", "zhi"};
+
+/* ---------------------------------------------------------------------- */
+
+FixPeriShaleLoad::FixPeriShaleLoad(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), pressure_flag(0), face(-1), t0(0.0), tramp(0.0), layer(0.0),
+    layer_used(0.0), nofail_flag(0), have_prev(0), work(0.0), force_flag(0), pair(nullptr)
+{
+  if (narg < 4) utils::missing_cmd_args(FLERR, "fix peri/shale/load", error);
+  for (int d = 0; d < 3; d++) {
+    tvalue[d] = 0.0;
+    tvar[d] = -1;
+    bnow[d] = bprev[d] = 0.0;
+  }
+  for (double &v : ftotal) v = 0.0;
+
+  auto read_value = [&](int d, const char *word) {
+    if (utils::strmatch(word, "^v_")) {
+      tstr[d] = word + 2;
+    } else {
+      tvalue[d] = utils::numeric(FLERR, word, false, lmp);
+    }
+  };
+
+  int iarg;
+  if (strcmp(arg[3], "traction") == 0) {
+    if (narg < 7) utils::missing_cmd_args(FLERR, "fix peri/shale/load traction", error);
+    for (int d = 0; d < 3; d++) read_value(d, arg[4 + d]);
+    if (domain->dimension == 2 && (tvalue[2] != 0.0 || !tstr[2].empty()))
+      error->all(FLERR, "Fix {} traction: the z component must be 0 in 2d, got {}", style, arg[6]);
+    iarg = 7;
+  } else if (strcmp(arg[3], "pressure") == 0) {
+    if (narg < 6) utils::missing_cmd_args(FLERR, "fix peri/shale/load pressure", error);
+    pressure_flag = 1;
+    read_value(0, arg[4]);
+    for (int k = 0; k < 6; k++)
+      if (strcmp(arg[5], FACES[k]) == 0) face = k;
+    if (face < 0)
+      error->all(FLERR, "Fix {} pressure face must be xlo, xhi, ylo, yhi, zlo or zhi, got {}",
+                 style, arg[5]);
+    if (domain->dimension == 2 && face >= 4)
+      error->all(FLERR, "Fix {} pressure face {} does not exist in 2d", style, arg[5]);
+    iarg = 6;
+  } else {
+    error->all(FLERR, "Fix {} needs 'traction Tx Ty Tz' or 'pressure P face', got {}", style,
+               arg[3]);
+  }
+
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, "fix peri/shale/load " + key, error);
+    if (key == "start") {
+      t0 = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    } else if (key == "ramp") {
+      tramp = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (tramp < 0.0)
+        error->all(FLERR, "Fix {} ramp must be >= 0 (s), got {}", style, arg[iarg + 1]);
+    } else if (key == "layer") {
+      layer = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(layer > 0.0))
+        error->all(FLERR, "Fix {} layer must be > 0 (m), got {}", style, arg[iarg + 1]);
+    } else if (key == "nofail") {
+      nofail_flag = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+    } else {
+      error->all(FLERR, "Unknown fix {} keyword {} (expected start, ramp, layer, nofail)", style,
+                 key);
+    }
+    iarg += 2;
+  }
+
+  scalar_flag = 1;
+  vector_flag = 1;
+  size_vector = 4;
+  global_freq = 1;
+  extscalar = 0;
+  extvector = 0;
+  energy_global_flag = 1;
+  virial_global_flag = virial_peratom_flag = 1;
+  restart_global = 1;
+  dynamic_group_allow = 0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixPeriShaleLoad::~FixPeriShaleLoad() = default;
+
+/* ---------------------------------------------------------------------- */
+
+int FixPeriShaleLoad::setmask()
+{
+  return POST_FORCE | MIN_POST_FORCE;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixPeriShaleLoad::init()
+{
+  pair = dynamic_cast<PairPeriShale *>(force->pair);
+  if (!pair) error->all(FLERR, "Fix {} requires pair style peri/shale", style);
+  for (int d = 0; d < 3; d++) {
+    if (tstr[d].empty()) continue;
+    tvar[d] = input->variable->find(tstr[d].c_str());
+    if (tvar[d] < 0) error->all(FLERR, "Fix {}: variable {} does not exist", style, tstr[d]);
+    if (!input->variable->equalstyle(tvar[d]))
+      error->all(FLERR, "Fix {}: variable {} is not equal-style", style, tstr[d]);
+  }
+  layer_used = (layer > 0.0) ? layer : pair->grid_spacing();
+  if (!(layer_used > 0.0))
+    error->all(FLERR, "Fix {}: cannot tell the layer thickness; give 'layer L'", style);
+  if (utils::strmatch(update->integrate_style, "^respa"))
+    error->all(FLERR, "Fix {} does not support run_style respa", style);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixPeriShaleLoad::setup_pre_force(int /*vflag*/)
+{
+  // no-fail zone: the loaded particles and every partner of theirs, i.e.
+  // all particles within one horizon of the loaded layer
+  if (!nofail_flag) return;
+  auto fixes = modify->get_fix_by_style(FixPeriShaleBonds::ID);
+  auto *bonds = fixes.empty() ? nullptr : dynamic_cast<FixPeriShaleBonds *>(fixes.front());
+  if (!bonds) return;
+  const int *mask = atom->mask;
+  const int *npartner = bonds->npartner_of();
+  int *const *jlocal = bonds->partner_index();
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; i++) {
+    bool mark = (mask[i] & groupbit) != 0;
+    for (int k = 0; k < npartner[i] && !mark; k++) {
+      const int j = jlocal[i][k];
+      if (j >= 0 && (mask[j] & groupbit)) mark = true;
+    }
+    if (mark) bonds->mark_nofail(i);
+  }
+  bonds->activate_nofail();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixPeriShaleLoad::setup(int vflag)
+{
+  have_prev = 0;
+  apply(vflag, false);
+  check_boundary_layer();
+}
+
+void FixPeriShaleLoad::min_setup(int vflag)
+{
+  apply(vflag, false);
+}
+
+void FixPeriShaleLoad::post_force(int vflag)
+{
+  apply(vflag, true);
+}
+
+void FixPeriShaleLoad::min_post_force(int vflag)
+{
+  apply(vflag, false);
+}
+
+/* ----------------------------------------------------------------------
+   0 before t0, linear over the ramp, then 1
+------------------------------------------------------------------------- */
+
+double FixPeriShaleLoad::time_factor(double t) const
+{
+  if (t < t0) return 0.0;
+  if (tramp > 0.0 && t < t0 + tramp) return (t - t0) / tramp;
+  return 1.0;
+}
+
+void FixPeriShaleLoad::current_traction(double *t)
+{
+  if (tvar[0] >= 0 || tvar[1] >= 0 || tvar[2] >= 0) modify->clearstep_compute();
+  double v[3];
+  for (int d = 0; d < 3; d++)
+    v[d] = (tvar[d] >= 0) ? input->variable->compute_equal(tvar[d]) : tvalue[d];
+  if (tvar[0] >= 0 || tvar[1] >= 0 || tvar[2] >= 0) modify->addstep_compute(update->ntimestep + 1);
+  if (pressure_flag) {
+    // pressure pushes into the body: traction = -P n_out
+    t[0] = t[1] = t[2] = 0.0;
+    const int dir = face / 2;
+    const double sign = (face % 2 == 0) ? 1.0 : -1.0;    // lo face: n_out = -e
+    t[dir] = sign * v[0];
+  } else {
+    for (int d = 0; d < 3; d++) t[d] = v[d];
+  }
+}
+
+/* ----------------------------------------------------------------------
+   add the body force density; tally total force, energy, virial, work
+------------------------------------------------------------------------- */
+
+void FixPeriShaleLoad::apply(int vflag, bool accumulate_work)
+{
+  const double time = update->atime + (update->ntimestep - update->atimestep) * update->dt;
+  double t[3];
+  current_traction(t);
+  const double g = time_factor(time);
+  for (int d = 0; d < 3; d++) bnow[d] = g * t[d] / layer_used;
+
+  v_init(vflag);
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  const int *mask = atom->mask;
+  const imageint *image = atom->image;
+  const double *vfrac = atom->vfrac;
+  const int nlocal = atom->nlocal;
+  const double inv_h = pair->inv_thickness();
+  const double dt = update->dt;
+
+  double local[5] = {0.0, 0.0, 0.0, 0.0, 0.0};    // Fx Fy Fz energy work
+  double unwrap[3];
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double a = vfrac[i] * inv_h;    // physical measure (per thickness in 2d)
+    f[i][0] += bnow[0];
+    f[i][1] += bnow[1];
+    f[i][2] += bnow[2];
+    local[0] += bnow[0] * a;
+    local[1] += bnow[1] * a;
+    local[2] += bnow[2] * a;
+    domain->unmap(x[i], image[i], unwrap);
+    // energy in the density convention of pe (see pair peri/shale)
+    local[3] -= bnow[0] * unwrap[0] + bnow[1] * unwrap[1] + bnow[2] * unwrap[2];
+    if (accumulate_work && have_prev) {
+      // v is the half-step velocity here: the step's displacement is dt v;
+      // the force over the step is the mean of its two ends
+      local[4] += 0.5 * a * dt *
+          ((bprev[0] + bnow[0]) * v[i][0] + (bprev[1] + bnow[1]) * v[i][1] +
+           (bprev[2] + bnow[2]) * v[i][2]);
+    }
+    if (evflag) {
+      double vv[6];
+      vv[0] = bnow[0] * a * unwrap[0];
+      vv[1] = bnow[1] * a * unwrap[1];
+      vv[2] = bnow[2] * a * unwrap[2];
+      vv[3] = bnow[0] * a * unwrap[1];
+      vv[4] = bnow[0] * a * unwrap[2];
+      vv[5] = bnow[1] * a * unwrap[2];
+      v_tally(i, vv);
+    }
+  }
+  double all[5];
+  MPI_Allreduce(local, all, 5, MPI_DOUBLE, MPI_SUM, world);
+  for (int d = 0; d < 4; d++) ftotal[d] = all[d];
+  work += all[4];
+  for (int d = 0; d < 3; d++) bprev[d] = bnow[d];
+  have_prev = 1;
+}
+
+/* ----------------------------------------------------------------------
+   the group should be a boundary layer: within `layer` of a box face
+------------------------------------------------------------------------- */
+
+void FixPeriShaleLoad::check_boundary_layer()
+{
+  double **x0 = atom->x0;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const double tol = layer_used * (1.0 + 1e-6);
+  const double *lo = domain->boxlo, *hi = domain->boxhi;
+  int far = 0, count = 0;
+  // the extent of all atoms: shrink-wrapped boxes are this plus a margin
+  double ext[6] = {HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL}, all[6];
+  for (int i = 0; i < nlocal; i++)
+    for (int d = 0; d < 3; d++) {
+      ext[2 * d] = MIN(ext[2 * d], x0[i][d]);
+      ext[2 * d + 1] = MAX(ext[2 * d + 1], x0[i][d]);
+    }
+  for (int d = 0; d < 3; d++) { ext[2 * d] = -ext[2 * d]; }
+  MPI_Allreduce(ext, all, 6, MPI_DOUBLE, MPI_MAX, world);
+  for (int d = 0; d < 3; d++) all[2 * d] = -all[2 * d];
+  const int dim = domain->dimension;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    count++;
+    bool near = false;
+    for (int d = 0; d < dim; d++) {
+      const double dlo = MIN(x0[i][d] - lo[d], x0[i][d] - all[2 * d]);
+      const double dhi = MIN(hi[d] - x0[i][d], all[2 * d + 1] - x0[i][d]);
+      if (face >= 0 && face / 2 != d) continue;
+      if (face < 0 || face % 2 == 0) near = near || fabs(dlo) <= tol;
+      if (face < 0 || face % 2 == 1) near = near || fabs(dhi) <= tol;
+    }
+    if (!near) far++;
+  }
+  int allfar = 0, allcount = 0;
+  MPI_Allreduce(&far, &allfar, 1, MPI_INT, MPI_SUM, world);
+  MPI_Allreduce(&count, &allcount, 1, MPI_INT, MPI_SUM, world);
+  if (comm->me == 0) {
+    if (allcount == 0)
+      error->warning(FLERR, "Fix {} {}: group {} is empty", style, id, group->names[igroup]);
+    else if (allfar)
+      error->warning(FLERR,
+                     "Fix {} {}: {} of {} particles of group {} are farther than the layer "
+                     "thickness {:.6g} m from {}; the load is meant for a boundary layer",
+                     style, id, allfar, allcount, group->names[igroup], layer_used,
+                     face >= 0 ? FACES[face] : "any face of the body");
+    utils::logmesg(lmp,
+                   "PERI_SHALE load {}: {} particles, layer {:.6g} m, total force now "
+                   "{:.6g} {:.6g} {:.6g} N{}{}\n",
+                   id, allcount, layer_used, ftotal[0], ftotal[1], ftotal[2],
+                   domain->dimension == 2 ? "/m" : "",
+                   nofail_flag ? ", no-fail zone within one horizon" : "");
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixPeriShaleLoad::compute_scalar()
+{
+  return ftotal[3];
+}
+
+/* ----------------------------------------------------------------------
+   1-3: total applied force (N; N/m in 2d), 4: work done (J; J/m in 2d)
+------------------------------------------------------------------------- */
+
+double FixPeriShaleLoad::compute_vector(int n)
+{
+  if (n < 3) return ftotal[n];
+  return work;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixPeriShaleLoad::write_restart(FILE *fp)
+{
+  if (comm->me == 0) {
+    double list[5] = {work, bprev[0], bprev[1], bprev[2], static_cast<double>(have_prev)};
+    int size = 5 * sizeof(double);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(list, sizeof(double), 5, fp);
+  }
+}
+
+void FixPeriShaleLoad::restart(char *buf)
+{
+  auto *list = (double *) buf;
+  work = list[0];
+}

@@ -1,0 +1,67 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   PERI_SHALE: bond-based peridynamics for layered rock, a LAMMPS package.
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(peri/shale/load,FixPeriShaleLoad);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_PERI_SHALE_LOAD_H
+#define LMP_FIX_PERI_SHALE_LOAD_H
+
+#include "fix.h"
+
+#include <string>
+
+namespace LAMMPS_NS {
+
+// Boundary traction on a layer of particles, applied as a body force density
+// T/L (L the layer thickness); a step in time (the paper's Fig. 6), with an
+// optional start time, linear ramp, or equal-style variables.
+class FixPeriShaleLoad : public Fix {
+ public:
+  FixPeriShaleLoad(class LAMMPS *, int, char **);
+  ~FixPeriShaleLoad() override;
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void setup_pre_force(int) override;
+  void min_setup(int) override;
+  void post_force(int) override;
+  void min_post_force(int) override;
+  double compute_scalar() override;
+  double compute_vector(int) override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+
+ private:
+  double tvalue[3];       // traction (Pa), constant components
+  std::string tstr[3];    // or equal-style variable names
+  int tvar[3];
+  int pressure_flag;    // traction = -P n_face
+  int face;             // 0..5 = xlo xhi ylo yhi zlo zhi, -1 none
+  double t0, tramp;     // start time, ramp duration (s)
+  double layer;         // loaded layer thickness (m); 0 = grid spacing
+  double layer_used;
+  int nofail_flag;
+
+  double bnow[3], bprev[3];    // body force density at this and the previous step
+  int have_prev;
+  double work;         // J (J/m in 2d)
+  double ftotal[4];    // Fx Fy Fz, energy; summed on all ranks
+  double flocal[4];
+  int force_flag;
+  class PairPeriShale *pair;
+
+  double time_factor(double t) const;
+  void current_traction(double *t);
+  void apply(int vflag, bool accumulate_work);
+  void check_boundary_layer();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

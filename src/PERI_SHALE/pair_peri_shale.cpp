@@ -1,0 +1,831 @@
+/* ----------------------------------------------------------------------
+   PERI_SHALE: bond-based peridynamics for layered rock, a LAMMPS package.
+
+   pair_style peri/shale: conical micro-modulus bond-based peridynamics of
+   Cheng, Wang and Luo, "Dynamic Fracture Analysis for Shale Material by
+   Peridynamic Modelling". Physics constants come from peri_shale_physics;
+   this file is the LAMMPS glue and the bond kernel.
+------------------------------------------------------------------------- */
+
+#include "pair_peri_shale.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_peri_shale_bonds.h"
+#include "force.h"
+#include "lattice.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "potential_file_reader.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+using namespace LAMMPS_NS;
+using PeriShale::Material;
+using PeriShale::Model;
+
+/* ---------------------------------------------------------------------- */
+
+PairPeriShale::PairPeriShale(LAMMPS *lmp) :
+    Pair(lmp), delta(0.0), dim_model(Model::PLANE_STRESS), model_set(0),
+    rule(PeriShale::InterlayerRule::MIN), thickness_box(1), thick_user(0.0), thick(1.0),
+    cpeak(nullptr), scrit(nullptr), s0half_i(nullptr), s0half_j(nullptr), reported(0),
+    dt_check(TIMESTEP_WARN), dt_safety(1.0), contact_flag(0), contact_scale(15.0), contact_dx(0.0),
+    bonds(nullptr)
+{
+  single_enable = 0;
+  restartinfo = 1;
+  one_coeff = 0;
+  manybody_flag = 0;
+  no_virial_fdotr_compute = 1;
+  centroidstressflag = CENTROID_SAME;
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairPeriShale::~PairPeriShale()
+{
+  if (copymode) return;
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->destroy(cpeak);
+    memory->destroy(scrit);
+    memory->destroy(s0half_i);
+    memory->destroy(s0half_j);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   bond kernel
+
+   Every bond is stored at both of its particles. A bond whose two particles
+   are both local is computed once (by the particle with the smaller tag) and
+   acts on both; a bond to a ghost is computed on each rank that owns one end,
+   for its own particle only. Both computations use the same arithmetic
+   (x_j - x_i is the exact negative of x_i - x_j), so both ends of a bond
+   always agree on whether it breaks, in serial and in parallel, with newton
+   on or off, and no reverse communication is needed.
+------------------------------------------------------------------------- */
+
+void PairPeriShale::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+
+  double **x = atom->x;
+  double **f = atom->f;
+  const int *type = atom->type;
+  const tagint *tag = atom->tag;
+  const double *vfrac = atom->vfrac;
+  const int nlocal = atom->nlocal;
+
+  const int *npartner = bonds->npartner_of();
+  tagint *const *partner = bonds->partner_tags();
+  double *const *r0 = bonds->reference_length();
+  int *const *jlocal = bonds->partner_index();
+  const double inv_h = inv_thickness();
+  const double inv_delta = 1.0 / delta;
+
+  double dissipated = 0.0;
+  bigint lost = 0;
+
+  for (int i = 0; i < nlocal; i++) {
+    const int itype = type[i];
+    const double ai = vfrac[i] * inv_h;
+    const tagint itag = tag[i];
+    tagint *ipartner = partner[i];
+    int *ij = jlocal[i];
+    const double *ir0 = r0[i];
+    const int jnum = npartner[i];
+
+    for (int k = 0; k < jnum; k++) {
+      const tagint jtag = ipartner[k];
+      if (jtag <= 0) continue;    // broken
+      const int j = ij[k];
+      if (j < 0) {
+        // partner no longer within reach of this rank: the bond is lost
+        ipartner[k] = -jtag;
+        lost++;
+        continue;
+      }
+      const bool jlocal_atom = j < nlocal;
+      if (jlocal_atom && jtag < itag) continue;    // done by j
+
+      const double delx = x[j][0] - x[i][0];
+      const double dely = x[j][1] - x[i][1];
+      const double delz = x[j][2] - x[i][2];
+      const double r = sqrt(delx * delx + dely * dely + delz * delz);
+      const double xi = ir0[k];
+      const double s = PeriShale::bond_stretch(r, xi);
+      const int jtype = type[j];
+      const double aj = vfrac[j] * inv_h;
+      const double c = cpeak[itype][jtype] * (1.0 - xi * inv_delta);
+
+      if (s > scrit[itype][jtype]) {
+        // both parallel halves of the bond break together, at both ends
+        const double w = PeriShale::bond_energy(c, s, xi);
+        dissipated += (jlocal_atom ? 1.0 : 0.5) * w * ai * aj;
+        ipartner[k] = -jtag;
+        ij[k] = -1;
+        if (jlocal_atom) bonds->break_reverse_copy(j, itag);
+        continue;
+      }
+
+      const double fbond = (r > 0.0) ? c * s / r : 0.0;    // force density per partner area
+      f[i][0] += fbond * delx * aj;
+      f[i][1] += fbond * dely * aj;
+      f[i][2] += fbond * delz * aj;
+      if (jlocal_atom) {
+        f[j][0] -= fbond * delx * ai;
+        f[j][1] -= fbond * dely * ai;
+        f[j][2] -= fbond * delz * ai;
+      }
+
+      if (evflag) {
+        // energy as density (like the kinetic energy under atom_style peri);
+        // virial from the physical pair force (per unit thickness in 2D)
+        const double evdwl = eflag ? 0.5 * PeriShale::bond_energy(c, s, xi) * (ai + aj) : 0.0;
+        ev_tally(i, j, nlocal, 0, evdwl, 0.0, -fbond * ai * aj, -delx, -dely, -delz);
+      }
+    }
+  }
+
+  bonds->add_dissipated(dissipated);
+  if (lost) bonds->add_lost(lost);
+
+  if (contact_flag) compute_contact();
+}
+
+/* ----------------------------------------------------------------------
+   short-range contact (only with "contact yes"): a repulsion between any
+   two particles closer than d = min(0.9 |x0_i - x0_j|, 1.35 dx), as in the
+   PERI package, so crack faces closing under compression do not pass
+   through each other. Stiffness: contact_scale x the pair's peak modulus.
+------------------------------------------------------------------------- */
+
+void PairPeriShale::compute_contact()
+{
+  double **x = atom->x;
+  double **x0 = atom->x0;
+  double **f = atom->f;
+  const int *type = atom->type;
+  const double *vfrac = atom->vfrac;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const double inv_h = inv_thickness();
+  const double dmax = 1.35 * contact_dx;
+
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int itype = type[i];
+    const int *jlist = list->firstneigh[i];
+    const int jnum = list->numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const int jtype = type[j];
+      if (cpeak[itype][jtype] <= 0.0) continue;
+      const double delx = x[i][0] - x[j][0];
+      const double dely = x[i][1] - x[j][1];
+      const double delz = x[i][2] - x[j][2];
+      const double rsq = delx * delx + dely * dely + delz * delz;
+      if (rsq >= dmax * dmax) continue;
+      double d0[3] = {x0[i][0] - x0[j][0], x0[i][1] - x0[j][1], x0[i][2] - x0[j][2]};
+      minimum_image(d0);
+      const double r0ref = sqrt(d0[0] * d0[0] + d0[1] * d0[1] + d0[2] * d0[2]);
+      const double dij = MIN(0.9 * r0ref, dmax);
+      const double r = sqrt(rsq);
+      if (r >= dij || r <= 0.0) continue;
+      const double k = contact_scale * cpeak[itype][jtype] / delta;
+      const double fpair = k * (dij - r) / r;    // repulsive, per partner area
+      const double ai = vfrac[i] * inv_h, aj = vfrac[j] * inv_h;
+      f[i][0] += delx * fpair * aj;
+      f[i][1] += dely * fpair * aj;
+      f[i][2] += delz * fpair * aj;
+      if (newton_pair || j < nlocal) {
+        f[j][0] -= delx * fpair * ai;
+        f[j][1] -= dely * fpair * ai;
+        f[j][2] -= delz * fpair * ai;
+      }
+      if (evflag) {
+        const double evdwl = eflag_either ? 0.25 * k * (dij - r) * (dij - r) * (ai + aj) : 0.0;
+        ev_tally(i, j, nlocal, newton_pair, evdwl, 0.0, fpair * ai * aj, delx, dely, delz);
+      }
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pair_style peri/shale delta keyword value ...
+------------------------------------------------------------------------- */
+
+void PairPeriShale::settings(int narg, char **arg)
+{
+  if (narg < 1) utils::missing_cmd_args(FLERR, "pair_style peri/shale", error);
+  delta = utils::numeric(FLERR, arg[0], false, lmp);
+  if (!(delta > 0.0))
+    error->all(FLERR, "Pair style peri/shale horizon must be > 0, got {}", arg[0]);
+
+  model_set = 0;
+  rule = PeriShale::InterlayerRule::MIN;
+  thickness_box = 1;
+  thick_user = 0.0;
+  dt_check = TIMESTEP_WARN;
+  dt_safety = 1.0;
+  contact_flag = 0;
+  contact_scale = 15.0;
+
+  int iarg = 1;
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (iarg + 1 >= narg) utils::missing_cmd_args(FLERR, "pair_style peri/shale " + key, error);
+    const std::string val = arg[iarg + 1];
+    if (key == "model") {
+      if (!PeriShale::parse_model(val, dim_model))
+        error->all(FLERR,
+                   "Pair style peri/shale model must be plane_stress, plane_strain or 3d, got {}",
+                   val);
+      model_set = 1;
+    } else if (key == "interlayer") {
+      if (!PeriShale::parse_interlayer_rule(val, rule))
+        error->all(FLERR, "Pair style peri/shale interlayer must be min, energy or max, got {}",
+                   val);
+    } else if (key == "thickness") {
+      if (val == "box") {
+        thickness_box = 1;
+      } else {
+        thickness_box = 0;
+        thick_user = utils::numeric(FLERR, val, false, lmp);
+        if (!(thick_user > 0.0))
+          error->all(FLERR, "Pair style peri/shale thickness must be > 0 or 'box', got {}", val);
+      }
+    } else if (key == "timestep_check") {
+      if (val == "no")
+        dt_check = TIMESTEP_NO;
+      else if (val == "warn")
+        dt_check = TIMESTEP_WARN;
+      else if (val == "error")
+        dt_check = TIMESTEP_ERROR;
+      else
+        error->all(FLERR, "Pair style peri/shale timestep_check must be no, warn or error, got {}",
+                   val);
+    } else if (key == "timestep_safety") {
+      dt_safety = utils::numeric(FLERR, val, false, lmp);
+      if (!(dt_safety > 0.0))
+        error->all(FLERR, "Pair style peri/shale timestep_safety must be > 0, got {}", val);
+    } else if (key == "contact") {
+      contact_flag = utils::logical(FLERR, val, false, lmp);
+    } else if (key == "contact_scale") {
+      contact_scale = utils::numeric(FLERR, val, false, lmp);
+      if (!(contact_scale > 0.0))
+        error->all(FLERR, "Pair style peri/shale contact_scale must be > 0, got {}", val);
+    } else {
+      error->all(FLERR,
+                 "Unknown pair style peri/shale keyword {} (expected model, interlayer, "
+                 "thickness, timestep_check, timestep_safety, contact, contact_scale)",
+                 key);
+    }
+    iarg += 2;
+  }
+  if (!model_set) dim_model = (domain->dimension == 3) ? Model::THREE_D : Model::PLANE_STRESS;
+  if (PeriShale::model_dimension(dim_model) != domain->dimension)
+    error->all(FLERR, "Pair style peri/shale model {} needs a {}d box, but dimension is {}",
+               PeriShale::model_name(dim_model), PeriShale::model_dimension(dim_model),
+               domain->dimension);
+  if (domain->dimension == 3 && !thickness_box)
+    error->all(FLERR, "Pair style peri/shale thickness applies to 2d only");
+  reported = 0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairPeriShale::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes + 1;
+  memory->create(setflag, n, n, "pair:setflag");
+  memory->create(cutsq, n, n, "pair:cutsq");
+  memory->create(cpeak, n, n, "pair:cpeak");
+  memory->create(scrit, n, n, "pair:scrit");
+  memory->create(s0half_i, n, n, "pair:s0half_i");
+  memory->create(s0half_j, n, n, "pair:s0half_j");
+  for (int i = 0; i < n; i++)
+    for (int j = 0; j < n; j++) {
+      setflag[i][j] = 0;
+      cpeak[i][j] = scrit[i][j] = s0half_i[i][j] = s0half_j[i][j] = 0.0;
+    }
+  type2mat.assign(n, -1);
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff * * file M1 M2 ... (NULL for a type without bonds)
+   pair_coeff I J E value G0|KIC value [density value]   (I == J)
+------------------------------------------------------------------------- */
+
+void PairPeriShale::coeff(int narg, char **arg)
+{
+  if (narg < 3) utils::missing_cmd_args(FLERR, "pair_coeff peri/shale", error);
+  if (!allocated) allocate();
+  const int ntypes = atom->ntypes;
+
+  if (strcmp(arg[2], "E") == 0) {
+    int ilo, ihi, jlo, jhi;
+    utils::bounds(FLERR, arg[0], 1, ntypes, ilo, ihi, error);
+    utils::bounds(FLERR, arg[1], 1, ntypes, jlo, jhi, error);
+    if (ilo != jlo || ihi != jhi)
+      error->all(FLERR,
+                 "pair_coeff peri/shale: give materials per type (I I or * *), got {} {}; "
+                 "bonds between types follow from the two-parallel-bond rule",
+                 arg[0], arg[1]);
+    std::vector<std::string> words(arg + 2, arg + narg);
+    Material m;
+    try {
+      m = PeriShale::parse_material_keywords(words);
+    } catch (std::exception &e) {
+      error->all(FLERR, "pair_coeff peri/shale for type {}: {}", arg[0], e.what());
+    }
+    m.name = fmt::format("type{}", arg[0]);
+    set_type_material(ilo, ihi, m);
+  } else {
+    if (strcmp(arg[0], "*") != 0 || strcmp(arg[1], "*") != 0)
+      error->all(FLERR, "pair_coeff peri/shale with a material file needs '* *', got {} {}", arg[0],
+                 arg[1]);
+    if (narg != 3 + ntypes)
+      error->all(FLERR,
+                 "pair_coeff peri/shale: {} material names for {} atom types (file {}); "
+                 "give one name or NULL per type",
+                 narg - 3, ntypes, arg[2]);
+    read_file(arg[2], narg - 3, arg + 3);
+  }
+  reported = 0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairPeriShale::set_type_material(int ilo, int ihi, const Material &m)
+{
+  int index = -1;
+  for (std::size_t k = 0; k < materials.size(); k++)
+    if (materials[k].name == m.name) index = static_cast<int>(k);
+  if (index < 0) {
+    materials.push_back(m);
+    index = static_cast<int>(materials.size()) - 1;
+  } else {
+    materials[index] = m;
+  }
+  for (int i = ilo; i <= ihi; i++) type2mat[i] = index;
+  const int ntypes = atom->ntypes;
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = 1; j <= ntypes; j++)
+      if (type2mat[i] >= 0 && type2mat[j] >= 0) setflag[i][j] = 1;
+}
+
+/* ----------------------------------------------------------------------
+   read the material file on rank 0, broadcast the materials named
+------------------------------------------------------------------------- */
+
+void PairPeriShale::read_file(const std::string &file, int nnames, char **names)
+{
+  std::vector<Material> found;
+  std::string errmsg;
+
+  if (comm->me == 0) {
+    const std::string path = utils::get_potential_file_path(file);
+    if (path.empty())
+      error->one(FLERR,
+                 "pair_coeff peri/shale: cannot open material file {} (looked in the "
+                 "current folder and LAMMPS_POTENTIALS)",
+                 file);
+    const std::string units = utils::get_potential_units(path, "peri/shale");
+    if (units.empty())
+      error->one(FLERR, "pair_coeff peri/shale: material file {} has no 'UNITS: si' tag", file);
+    if (!units.empty() && units != "si")
+      error->one(FLERR,
+                 "pair_coeff peri/shale: material file {} is in {} units; peri/shale "
+                 "needs units si",
+                 file, units);
+    PotentialFileReader reader(lmp, file, "peri/shale material");
+    char *line;
+    int lineno = 0;
+    try {
+      while ((line = reader.next_line())) {
+        lineno++;
+        Material m = PeriShale::parse_material_line(line);
+        for (const auto &other : found)
+          if (other.name == m.name)
+            throw std::invalid_argument("material " + m.name + " is defined twice");
+        found.push_back(m);
+      }
+    } catch (std::exception &e) {
+      error->one(FLERR, "pair_coeff peri/shale: material file {}, entry {}: {}", file, lineno,
+                 e.what());
+    }
+  }
+
+  // broadcast: count, then each record
+  int n = found.size();
+  MPI_Bcast(&n, 1, MPI_INT, 0, world);
+  if (comm->me != 0) found.resize(n);
+  for (auto &m : found) {
+    int len = m.name.size();
+    MPI_Bcast(&len, 1, MPI_INT, 0, world);
+    std::vector<char> buf(m.name.begin(), m.name.end());
+    buf.resize(len);
+    MPI_Bcast(buf.data(), len, MPI_CHAR, 0, world);
+    m.name.assign(buf.begin(), buf.end());
+    double v[4] = {m.youngs_modulus, m.fracture_value, m.density,
+                   m.fracture == PeriShale::FractureInput::KIC ? 1.0 : 0.0};
+    MPI_Bcast(v, 4, MPI_DOUBLE, 0, world);
+    m.youngs_modulus = v[0];
+    m.fracture_value = v[1];
+    m.density = v[2];
+    m.fracture = (v[3] > 0.5) ? PeriShale::FractureInput::KIC : PeriShale::FractureInput::G0;
+  }
+
+  for (int i = 0; i < nnames; i++) {
+    const int itype = i + 1;
+    if (strcmp(names[i], "NULL") == 0) {
+      type2mat[itype] = -1;
+      continue;
+    }
+    const Material *hit = nullptr;
+    for (const auto &m : found)
+      if (m.name == names[i]) hit = &m;
+    if (!hit) {
+      std::string known;
+      for (const auto &m : found) known += " " + m.name;
+      error->all(FLERR,
+                 "pair_coeff peri/shale: material {} for type {} is not in file {} "
+                 "(it has:{})",
+                 names[i], itype, file, known);
+    }
+    set_type_material(itype, itype, *hit);
+  }
+  // every type is accounted for (NULL types simply have no bonds)
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = 1; j <= atom->ntypes; j++) setflag[i][j] = 1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairPeriShale::init_style()
+{
+  if (!atom->peri_flag || !atom->vfrac_flag || !atom->rmass_flag)
+    error->all(FLERR, "Pair style peri/shale requires atom style peri, but atom style is {}",
+               atom->get_style());
+  if (atom->map_style == Atom::MAP_NONE)
+    error->all(FLERR,
+               "Pair style peri/shale requires an atom map: use 'atom_modify map array' "
+               "before the box is created");
+  if (domain->triclinic)
+    error->all(FLERR, "Pair style peri/shale requires an orthogonal simulation box");
+  const double *prd = domain->prd;
+  for (int d = 0; d < domain->dimension; d++)
+    if (domain->periodicity[d] && prd[d] <= 2.0 * delta)
+      error->all(FLERR,
+                 "Pair style peri/shale: the periodic box length {} in {} must exceed "
+                 "twice the horizon {}",
+                 prd[d], "xyz"[d], delta);
+  if (PeriShale::model_dimension(dim_model) != domain->dimension)
+    error->all(FLERR, "Pair style peri/shale model {} contradicts the {}d box",
+               PeriShale::model_name(dim_model), domain->dimension);
+
+  bool any = false;
+  for (int i = 1; i <= atom->ntypes; i++) any = any || has_material(i);
+  if (!any) error->all(FLERR, "Pair style peri/shale: no atom type has a material (pair_coeff)");
+
+  if (domain->dimension == 2) {
+    thick = thickness_box ? domain->zprd : thick_user;
+    if (!(thick > 0.0)) error->all(FLERR, "Pair style peri/shale: 2d thickness is {}", thick);
+  } else {
+    thick = 1.0;
+  }
+
+  // the internal fix that holds the bond families
+
+  auto fixes = modify->get_fix_by_style(FixPeriShaleBonds::ID);
+  if (fixes.empty()) {
+    bonds = dynamic_cast<FixPeriShaleBonds *>(
+        modify->add_fix(fmt::format("{} all {}", FixPeriShaleBonds::ID, FixPeriShaleBonds::ID)));
+  } else {
+    bonds = dynamic_cast<FixPeriShaleBonds *>(fixes.front());
+  }
+  if (!bonds) error->all(FLERR, "Pair style peri/shale could not create its bond fix");
+  bonds->set_pair(this);
+
+  if (contact_flag) {
+    neighbor->add_request(this);
+    contact_dx = grid_spacing();
+    if (!(contact_dx > 0.0))
+      error->all(FLERR,
+                 "Pair style peri/shale contact needs the particle spacing: define a "
+                 "lattice or give the particles a volume");
+  }
+
+  setup_tables();
+  if (!reported) report();
+  check_densities();
+  reported = 1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairPeriShale::setup_tables()
+{
+  const int ntypes = atom->ntypes;
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = 1; j <= ntypes; j++) {
+      if (!has_material(i) || !has_material(j)) {
+        cpeak[i][j] = scrit[i][j] = s0half_i[i][j] = s0half_j[i][j] = 0.0;
+        continue;
+      }
+      const Material &mi = materials[type2mat[i]];
+      const Material &mj = materials[type2mat[j]];
+      const PeriShale::BondMaterial bi{mi.youngs_modulus, mi.g0(dim_model)};
+      const PeriShale::BondMaterial bj{mj.youngs_modulus, mj.g0(dim_model)};
+      const auto b = PeriShale::bond_constants(dim_model, bi, bj, delta, rule);
+      cpeak[i][j] = b.c0;
+      scrit[i][j] = b.sc;
+      s0half_i[i][j] = b.s0_i;
+      s0half_j[i][j] = b.s0_j;
+    }
+}
+
+/* ----------------------------------------------------------------------
+   log the constants in use: per material and per pair of materials
+------------------------------------------------------------------------- */
+
+void PairPeriShale::report()
+{
+  const double dx = grid_spacing();    // collective: before the rank test
+  if (comm->me != 0) return;
+
+  const std::string dxsource = (domain->lattice && domain->lattice->style != Lattice::NONE)
+      ? "lattice"
+      : "mean particle volume";
+
+  std::string mesg = fmt::format(
+      "PERI_SHALE pair peri/shale: horizon {:.6g} m, model {} (nu = {:.4g}), interlayer rule {}",
+      delta, PeriShale::model_name(dim_model), PeriShale::poisson_ratio(dim_model),
+      PeriShale::interlayer_rule_name(rule));
+  if (domain->dimension == 2)
+    mesg += fmt::format(", thickness {:.6g} m ({})", thick, thickness_box ? "z box length" : "set");
+  mesg += fmt::format(", contact {}", contact_flag ? "on" : "off");
+  mesg += "\n";
+  if (dx > 0.0)
+    mesg +=
+        fmt::format("  m = delta/dx = {:.4g} (dx = {:.6g} m from {})\n", delta / dx, dx, dxsource);
+
+  const int ntypes = atom->ntypes;
+  for (int i = 1; i <= ntypes; i++) {
+    if (!has_material(i)) {
+      mesg += fmt::format("  type {}: NULL (no bonds)\n", i);
+      continue;
+    }
+    const Material &m = materials[type2mat[i]];
+    mesg += fmt::format("  type {} material {}: E = {:.6g} Pa, G0 = {:.6g} J/m^2{}, c0 = {:.6g}, "
+                        "s0 = {:.6g}\n",
+                        i, m.name, m.youngs_modulus, m.g0(dim_model),
+                        m.fracture == PeriShale::FractureInput::KIC
+                            ? fmt::format(" (from KIC = {:.6g} Pa m^0.5)", m.fracture_value)
+                            : "",
+                        cpeak[i][i], scrit[i][i]);
+  }
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = i + 1; j <= ntypes; j++) {
+      if (!has_material(i) || !has_material(j)) continue;
+      if (type2mat[i] == type2mat[j]) continue;
+      mesg += fmt::format(
+          "  types {}-{} inter-layer: c0 = {:.6g} (halves {:.6g} + {:.6g}), "
+          "s0 halves {:.6g} / {:.6g}, breaks together at s = {:.6g} ({})\n",
+          i, j, cpeak[i][j],
+          0.5 * PeriShale::conical_c0(dim_model, materials[type2mat[i]].youngs_modulus, delta),
+          0.5 * PeriShale::conical_c0(dim_model, materials[type2mat[j]].youngs_modulus, delta),
+          s0half_i[i][j], s0half_j[i][j], scrit[i][j], PeriShale::interlayer_rule_name(rule));
+    }
+  utils::logmesg(lmp, mesg);
+}
+
+/* ----------------------------------------------------------------------
+   warn if particle densities differ from the materials' densities
+------------------------------------------------------------------------- */
+
+void PairPeriShale::check_densities()
+{
+  const int nlocal = atom->nlocal;
+  const int *type = atom->type;
+  const double *rmass = atom->rmass;
+  int bad = 0, badtype = 0;
+  double badval = 0.0;
+  for (int i = 0; i < nlocal; i++) {
+    if (!has_material(type[i])) continue;
+    const double rho = materials[type2mat[type[i]]].density;
+    if (rho > 0.0 && fabs(rmass[i] - rho) > 1.0e-6 * rho) {
+      if (!bad) {
+        badtype = type[i];
+        badval = rmass[i];
+      }
+      bad++;
+    }
+  }
+  int allbad = 0;
+  MPI_Allreduce(&bad, &allbad, 1, MPI_INT, MPI_SUM, world);
+  if (allbad && comm->me == 0) {
+    if (bad)
+      error->warning(
+          FLERR,
+          "Pair peri/shale: {} particles have a density that differs from their "
+          "material's (e.g. type {}: {} vs {} kg/m^3); set it with 'set type {} density'",
+          allbad, badtype, badval, materials[type2mat[badtype]].density, badtype);
+    else
+      error->warning(FLERR,
+                     "Pair peri/shale: {} particles have a density that differs from their "
+                     "material's",
+                     allbad);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairPeriShale::init_one(int /*i*/, int /*j*/)
+{
+  // bonds live in the family fix; the cutoff only sizes ghosts and lists
+  return delta;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairPeriShale::minimum_image(double *d) const
+{
+  if (domain->xperiodic) d[0] -= domain->xprd * std::round(d[0] / domain->xprd);
+  if (domain->yperiodic) d[1] -= domain->yprd * std::round(d[1] / domain->yprd);
+  if (domain->zperiodic) d[2] -= domain->zprd * std::round(d[2] / domain->zprd);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairPeriShale::grid_spacing() const
+{
+  if (domain->lattice && domain->lattice->style != Lattice::NONE) return domain->lattice->xlattice;
+  // mean particle volume (area in 2d) of all atoms
+  double vsum = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) vsum += atom->vfrac[i];
+  double all = 0.0;
+  MPI_Allreduce(&vsum, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  if (atom->natoms == 0 || all <= 0.0) return 0.0;
+  const double v = all / static_cast<double>(atom->natoms);
+  return (domain->dimension == 2) ? sqrt(v / thick) : cbrt(v);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairPeriShale::bond_energy(int itype, int jtype, double r, double r0) const
+{
+  const double c = cpeak[itype][jtype] * (1.0 - r0 / delta);
+  return PeriShale::bond_energy(c, PeriShale::bond_stretch(r, r0), r0);
+}
+
+/* ----------------------------------------------------------------------
+   restart: settings, then materials and the type map
+------------------------------------------------------------------------- */
+
+void PairPeriShale::write_restart_settings(FILE *fp)
+{
+  int imodel = static_cast<int>(dim_model), irule = static_cast<int>(rule);
+  fwrite(&delta, sizeof(double), 1, fp);
+  fwrite(&imodel, sizeof(int), 1, fp);
+  fwrite(&model_set, sizeof(int), 1, fp);
+  fwrite(&irule, sizeof(int), 1, fp);
+  fwrite(&thickness_box, sizeof(int), 1, fp);
+  fwrite(&thick_user, sizeof(double), 1, fp);
+  fwrite(&dt_check, sizeof(int), 1, fp);
+  fwrite(&dt_safety, sizeof(double), 1, fp);
+  fwrite(&contact_flag, sizeof(int), 1, fp);
+  fwrite(&contact_scale, sizeof(double), 1, fp);
+}
+
+void PairPeriShale::read_restart_settings(FILE *fp)
+{
+  int imodel = 0, irule = 0;
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &delta, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &imodel, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &model_set, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &irule, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &thickness_box, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &thick_user, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &dt_check, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &dt_safety, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &contact_flag, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &contact_scale, sizeof(double), 1, fp, nullptr, error);
+  }
+  MPI_Bcast(&delta, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&imodel, 1, MPI_INT, 0, world);
+  MPI_Bcast(&model_set, 1, MPI_INT, 0, world);
+  MPI_Bcast(&irule, 1, MPI_INT, 0, world);
+  MPI_Bcast(&thickness_box, 1, MPI_INT, 0, world);
+  MPI_Bcast(&thick_user, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&dt_check, 1, MPI_INT, 0, world);
+  MPI_Bcast(&dt_safety, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&contact_flag, 1, MPI_INT, 0, world);
+  MPI_Bcast(&contact_scale, 1, MPI_DOUBLE, 0, world);
+  if (imodel < 0 || imodel > 2 || irule < 0 || irule > 2 || !(delta > 0.0))
+    error->all(FLERR, "Pair style peri/shale: corrupt restart settings");
+  dim_model = static_cast<Model>(imodel);
+  rule = static_cast<PeriShale::InterlayerRule>(irule);
+}
+
+void PairPeriShale::write_restart(FILE *fp)
+{
+  write_restart_settings(fp);
+  int n = materials.size();
+  fwrite(&n, sizeof(int), 1, fp);
+  for (const auto &m : materials) {
+    int len = m.name.size();
+    fwrite(&len, sizeof(int), 1, fp);
+    fwrite(m.name.data(), sizeof(char), len, fp);
+    double v[4] = {m.youngs_modulus, m.fracture_value, m.density,
+                   m.fracture == PeriShale::FractureInput::KIC ? 1.0 : 0.0};
+    fwrite(v, sizeof(double), 4, fp);
+  }
+  for (int i = 1; i <= atom->ntypes; i++) fwrite(&type2mat[i], sizeof(int), 1, fp);
+}
+
+void PairPeriShale::read_restart(FILE *fp)
+{
+  read_restart_settings(fp);
+  allocate();
+  const int me = comm->me;
+  int n = 0;
+  if (me == 0) utils::sfread(FLERR, &n, sizeof(int), 1, fp, nullptr, error);
+  MPI_Bcast(&n, 1, MPI_INT, 0, world);
+  if (n < 0 || n > 100000) error->all(FLERR, "Pair style peri/shale: corrupt restart materials");
+  materials.assign(n, Material());
+  for (auto &m : materials) {
+    int len = 0;
+    if (me == 0) utils::sfread(FLERR, &len, sizeof(int), 1, fp, nullptr, error);
+    MPI_Bcast(&len, 1, MPI_INT, 0, world);
+    if (len < 0 || len > 4096)
+      error->all(FLERR, "Pair style peri/shale: corrupt restart materials");
+    std::vector<char> buf(len);
+    if (me == 0 && len) utils::sfread(FLERR, buf.data(), sizeof(char), len, fp, nullptr, error);
+    MPI_Bcast(buf.data(), len, MPI_CHAR, 0, world);
+    m.name.assign(buf.begin(), buf.end());
+    double v[4];
+    if (me == 0) utils::sfread(FLERR, v, sizeof(double), 4, fp, nullptr, error);
+    MPI_Bcast(v, 4, MPI_DOUBLE, 0, world);
+    m.youngs_modulus = v[0];
+    m.fracture_value = v[1];
+    m.density = v[2];
+    m.fracture = (v[3] > 0.5) ? PeriShale::FractureInput::KIC : PeriShale::FractureInput::G0;
+    try {
+      PeriShale::validate_material(m);
+    } catch (std::exception &e) {
+      error->all(FLERR, "Pair style peri/shale: restart material {}: {}", m.name, e.what());
+    }
+  }
+  for (int i = 1; i <= atom->ntypes; i++) {
+    if (me == 0) utils::sfread(FLERR, &type2mat[i], sizeof(int), 1, fp, nullptr, error);
+  }
+  MPI_Bcast(&type2mat[1], atom->ntypes, MPI_INT, 0, world);
+  for (int i = 1; i <= atom->ntypes; i++) {
+    if (type2mat[i] >= n || type2mat[i] < -1)
+      error->all(FLERR, "Pair style peri/shale: corrupt restart type map");
+  }
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = 1; j <= atom->ntypes; j++)
+      setflag[i][j] = (type2mat[i] >= 0 && type2mat[j] >= 0) ? 1 : 0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void *PairPeriShale::extract(const char *str, int &dim)
+{
+  dim = 0;
+  if (strcmp(str, "horizon") == 0) return (void *) &delta;
+  if (strcmp(str, "thickness") == 0) return (void *) &thick;
+  if (strcmp(str, "dt_crit") == 0 && bonds) {
+    dt_crit_cache = bonds->last_stable_timestep();
+    return (void *) &dt_crit_cache;
+  }
+  dim = 2;
+  if (strcmp(str, "c0") == 0) return (void *) cpeak;
+  if (strcmp(str, "sc") == 0) return (void *) scrit;
+  if (strcmp(str, "s0_i") == 0) return (void *) s0half_i;
+  if (strcmp(str, "s0_j") == 0) return (void *) s0half_j;
+  return nullptr;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairPeriShale::memory_usage()
+{
+  const double n = atom->ntypes + 1;
+  return 6.0 * n * n * sizeof(double);
+}

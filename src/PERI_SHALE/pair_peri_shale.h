@@ -1,0 +1,95 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   PERI_SHALE: bond-based peridynamics for layered rock, a LAMMPS package.
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(peri/shale,PairPeriShale);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_PERI_SHALE_H
+#define LMP_PAIR_PERI_SHALE_H
+
+#include "pair.h"
+#include "peri_shale_material.h"
+#include "peri_shale_physics.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+// Bond-based peridynamics with the conical micro-modulus of Cheng, Wang and
+// Luo: per-type rock materials, critical stretch from the fracture energy,
+// and inter-layer bonds made of two parallel bonds that break together.
+class PairPeriShale : public Pair {
+ public:
+  PairPeriShale(class LAMMPS *);
+  ~PairPeriShale() override;
+  void compute(int, int) override;
+  void compute_contact();
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+  void *extract(const char *, int &) override;
+  double memory_usage() override;
+
+  // ---- read-only interface for the family fix and the computes ----
+  double horizon() const { return delta; }
+  PeriShale::Model model() const { return dim_model; }
+  // 2D thickness h (1 in 3D): a particle's area (2D) is vfrac / h
+  double thickness() const { return thick; }
+  double inv_thickness() const { return 1.0 / thick; }
+  bool has_material(int itype) const { return type2mat[itype] >= 0; }
+  void minimum_image(double *d) const;
+  // lattice spacing: from the lattice if one is defined, else from particle volumes
+  double grid_spacing() const;
+  enum { TIMESTEP_NO, TIMESTEP_WARN, TIMESTEP_ERROR };
+  int timestep_check() const { return dt_check; }
+  double timestep_safety() const { return dt_safety; }
+  bool contact_enabled() const { return contact_flag != 0; }
+  // bond energy density w (J/m^6, J/m^4 in 2D) of a bond of types it-jt
+  double bond_energy(int itype, int jtype, double r, double r0) const;
+  double critical_stretch(int itype, int jtype) const { return scrit[itype][jtype]; }
+  double peak_modulus(int itype, int jtype) const { return cpeak[itype][jtype]; }
+
+ protected:
+  double delta;
+  PeriShale::Model dim_model;
+  int model_set;
+  PeriShale::InterlayerRule rule;
+  int thickness_box;    // 1: h = z box length (2D)
+  double thick_user, thick;
+
+  std::vector<PeriShale::Material> materials;
+  std::vector<int> type2mat;    // -1 = NULL (no bonds)
+  double **cpeak;               // c0 of a bond between two types
+  double **scrit;               // breaking stretch of that bond
+  double **s0half_i, **s0half_j;
+  int reported;
+  int dt_check;
+  double dt_safety;
+  int contact_flag;
+  double contact_scale;
+  double contact_dx;
+  double dt_crit_cache = 0.0;
+
+  class FixPeriShaleBonds *bonds;
+
+  void allocate();
+  void read_file(const std::string &file, int narg, char **arg);
+  void set_type_material(int ilo, int ihi, const PeriShale::Material &m);
+  void setup_tables();
+  void report();
+  void check_densities();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

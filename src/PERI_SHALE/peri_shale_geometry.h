@@ -1,0 +1,46 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   PERI_SHALE: bond-based peridynamics for layered rock, a LAMMPS package.
+
+   Pre-crack geometry as pure functions (Eigen, no LAMMPS): does a bond
+   cross a crack segment (2D) or a planar crack polygon (3D)?
+------------------------------------------------------------------------- */
+
+#ifndef LMP_PERI_SHALE_GEOMETRY_H
+#define LMP_PERI_SHALE_GEOMETRY_H
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace PeriShale {
+
+// A bond from p to q is cut by the crack segment a-b when p and q lie
+// strictly on opposite sides of the line through a and b, and a and b do
+// not lie strictly on the same side of the line through p and q. So a bond
+// whose end lies exactly on the crack line is not cut, a crack tip lying
+// exactly on a bond cuts it, and a bond collinear with the crack is not cut.
+bool segment_cuts_bond(const Eigen::Vector2d &a, const Eigen::Vector2d &b, const Eigen::Vector2d &p,
+                       const Eigen::Vector2d &q);
+
+// A planar crack polygon in 3D (vertices in order, at least 3, coplanar).
+class CrackPolygon {
+ public:
+  // throws std::invalid_argument for fewer than 3 vertices, a degenerate
+  // (zero-area) polygon or vertices that are not coplanar (relative 1e-9)
+  explicit CrackPolygon(const std::vector<Eigen::Vector3d> &vertices);
+  // p and q strictly on opposite sides of the plane and the crossing point
+  // inside the polygon or on its boundary
+  bool cuts_bond(const Eigen::Vector3d &p, const Eigen::Vector3d &q) const;
+  const Eigen::Vector3d &normal() const { return n; }
+
+ private:
+  std::vector<Eigen::Vector2d> poly2d;    // vertices in the plane's basis
+  Eigen::Vector3d origin, n, e1, e2;
+};
+
+// Point in polygon (crossing-number rule, boundary counts as inside within tol).
+bool point_in_polygon(const std::vector<Eigen::Vector2d> &poly, const Eigen::Vector2d &pt,
+                      double tol);
+
+}    // namespace PeriShale
+
+#endif

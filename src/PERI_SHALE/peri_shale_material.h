@@ -1,0 +1,54 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   PERI_SHALE: bond-based peridynamics for layered rock, a LAMMPS package.
+
+   A rock material record and the parsing of one line of a PERI_SHALE
+   material file. Pure C++: errors are thrown as std::invalid_argument with
+   a message that names the offending word; the LAMMPS glue adds the file
+   name and line number.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_PERI_SHALE_MATERIAL_H
+#define LMP_PERI_SHALE_MATERIAL_H
+
+#include "peri_shale_physics.h"
+
+#include <string>
+#include <vector>
+
+namespace PeriShale {
+
+// How the fracture property of a material was given.
+enum class FractureInput { G0, KIC };
+
+struct Material {
+  std::string name;
+  double youngs_modulus = 0.0;    // E (Pa)
+  FractureInput fracture = FractureInput::G0;
+  double fracture_value = 0.0;    // G0 (J/m^2) or K_IC (Pa m^0.5)
+  double density = 0.0;           // kg/m^3; 0 = not given
+
+  // G0 (J/m^2) for a dimension model (K_IC is converted, G0 used as given)
+  double g0(Model model) const;
+};
+
+// Parse a double that must use the whole word and be finite.
+// Throws std::invalid_argument naming `what` and the word.
+double parse_number(const std::string &word, const std::string &what);
+
+// Split on whitespace.
+std::vector<std::string> split_words(const std::string &line);
+
+// One material line: "name E G0|KIC value [density]".
+// E, the fracture value and the density must be > 0.
+Material parse_material_line(const std::string &line);
+
+// Explicit per-type form of pair_coeff after the two type arguments:
+// "E value G0|KIC value [density value]".
+Material parse_material_keywords(const std::vector<std::string> &words);
+
+// Check a material's numbers (positive, finite); throws with a message.
+void validate_material(const Material &m);
+
+}    // namespace PeriShale
+
+#endif

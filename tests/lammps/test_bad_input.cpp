@@ -1,0 +1,145 @@
+// Bad input to the PERI_SHALE commands: each case must stop with a LAMMPS
+// error that names the command and the offending value, never crash or hang.
+
+#include "lammps_test_env.h"
+
+#include "gtest/gtest.h"
+
+#include <cstdio>
+#include <fstream>
+
+using namespace PeriShaleTest;
+
+namespace {
+constexpr double DX = 5.0e-4;
+
+std::vector<std::string> plate(int ntypes = 1, const std::string &extra = "")
+{
+  return plate_2d(10, 10, DX, 4 * DX, "s s p", ntypes, extra);
+}
+
+std::string write_file(const std::string &name, const std::string &text)
+{
+  const std::string path = scratch_dir() + "/" + name;
+  std::ofstream out(path);
+  out << text;
+  return path;
+}
+
+const char *HEADER = "# DATE: 2026-12-12 UNITS: si CONTRIBUTOR: test CITATION: none\n";
+}    // namespace
+
+TEST(BadInput, WrongAtomStyle)
+{
+  expect_error({"units si", "dimension 2", "boundary s s p", "atom_style atomic",
+                "atom_modify map array", "lattice sq 0.0005", "region box block 0 5 0 5 -0.5 0.5",
+                "create_box 1 box", "create_atoms 1 box", "mass 1 1.0",
+                "pair_style peri/shale 0.002", "pair_coeff * * " + potential_file() + " longmaxi"},
+               "run 0", {"peri/shale", "atom style peri", "atomic"});
+}
+
+TEST(BadInput, MissingAtomMap)
+{
+  expect_error({"units si", "dimension 2", "boundary s s p", "atom_style peri", "lattice sq 0.0005",
+                "region box block 0 5 0 5 -0.5 0.5", "create_box 1 box", "create_atoms 1 box",
+                "set group all density 2550", "set group all volume 1.25e-10",
+                "pair_style peri/shale 0.002", "pair_coeff * * " + potential_file() + " longmaxi"},
+               "run 0", {"peri/shale", "atom_modify map array"});
+}
+
+TEST(BadInput, Horizon)
+{
+  auto c = plate();
+  c.pop_back();
+  expect_error(c, "pair_style peri/shale -0.002", {"peri/shale", "horizon", "-0.002"});
+  expect_error(c, "pair_style peri/shale 0", {"peri/shale", "horizon", "0"});
+  expect_error(c, "pair_style peri/shale", {"peri/shale"});
+  expect_error(c, "pair_style peri/shale abc", {"abc"});
+}
+
+TEST(BadInput, Keywords)
+{
+  auto c = plate();
+  c.pop_back();
+  expect_error(c, "pair_style peri/shale 0.002 model 2d", {"peri/shale", "model", "2d"});
+  expect_error(c, "pair_style peri/shale 0.002 model 3d", {"peri/shale", "3d", "dimension is 2"});
+  expect_error(c, "pair_style peri/shale 0.002 interlayer mean",
+               {"peri/shale", "interlayer", "mean"});
+  expect_error(c, "pair_style peri/shale 0.002 thickness -1", {"peri/shale", "thickness", "-1"});
+  expect_error(c, "pair_style peri/shale 0.002 colour red", {"peri/shale", "colour"});
+  expect_error(c, "pair_style peri/shale 0.002 model", {"peri/shale"});
+}
+
+TEST(BadInput, ExplicitCoefficients)
+{
+  auto c = plate(2);
+  expect_error(c, "pair_coeff 1 1 E -8.58e9 KIC 0.99e6", {"pair_coeff peri/shale", "E", "-8"});
+  expect_error(c, "pair_coeff 1 1 E 0 G0 30", {"pair_coeff peri/shale", "E must be > 0"});
+  expect_error(c, "pair_coeff 1 1 E 8.58e9 G0 -30", {"pair_coeff peri/shale", "G0", "-30"});
+  expect_error(c, "pair_coeff 1 1 E 8.58e9 KIC 0", {"pair_coeff peri/shale", "KIC"});
+  expect_error(c, "pair_coeff 1 1 E 8.58e9", {"pair_coeff peri/shale", "G0", "KIC"});
+  expect_error(c, "pair_coeff 1 1 E 8.58e9 G0 30 nu 0.3", {"pair_coeff peri/shale", "nu"});
+  expect_error(c, "pair_coeff 1 2 E 8.58e9 G0 30", {"pair_coeff peri/shale", "per type", "1 2"});
+  expect_error(c, "pair_coeff 3 3 E 8.58e9 G0 30", {"3"});
+  // a type left without material
+  c.emplace_back("pair_coeff 1 1 E 8.58e9 G0 30");
+  expect_error(c, "run 0", {"pair coeffs are not set"});
+}
+
+TEST(BadInput, MaterialFile)
+{
+  auto c = plate(2);
+  const std::string pot = potential_file();
+  expect_error(c, "pair_coeff * * " + pot + " longmaxi",
+               {"pair_coeff peri/shale", "1 material names for 2 atom types"});
+  expect_error(c, "pair_coeff * * " + pot + " longmaxi granite",
+               {"pair_coeff peri/shale", "granite", "type 2", "longmaxi"});
+  expect_error(c, "pair_coeff 1 1 " + pot + " longmaxi", {"pair_coeff peri/shale", "* *"});
+  expect_error(c, "pair_coeff * * /no/such/file.peri_shale longmaxi longmaxi",
+               {"/no/such/file.peri_shale"});
+
+  const std::string metal = write_file(
+      "metal.peri_shale", "# DATE: 2026-12-12 UNITS: metal CONTRIBUTOR: test\nrock 1e9 G0 1\n");
+  expect_error(c, "pair_coeff * * " + metal + " rock rock", {"metal", "units si"});
+  const std::string nounits = write_file("nounits.peri_shale", "# just a comment\nrock 1e9 G0 1\n");
+  expect_error(c, "pair_coeff * * " + nounits + " rock rock", {"UNITS: si"});
+
+  struct Case {
+    const char *line;
+    const char *needle;
+  } cases[] = {
+      {"rock 1e9 G0", "expected 'name E G0|KIC value [density]'"},
+      {"rock 1e9x G0 1", "1e9x"},
+      {"rock -1e9 G0 1", "E must be > 0"},
+      {"rock 1e9 G1 1", "G1"},
+      {"rock 1e9 G0 0", "G0 must be > 0"},
+      {"rock 1e9 KIC -1e6", "KIC must be > 0"},
+      {"rock 1e9 G0 1 -2500", "density"},
+      {"rock 1e9 G0 1 2500 extra", "6 words"},
+  };
+  int n = 0;
+  for (const auto &k : cases) {
+    const std::string f = write_file("bad" + std::to_string(n++) + ".peri_shale",
+                                     std::string(HEADER) + "good 1e9 G0 1\n" + k.line + "\n");
+    expect_error(c, "pair_coeff * * " + f + " good good",
+                 {"pair_coeff peri/shale", "entry 2", k.needle});
+  }
+  const std::string dup =
+      write_file("dup.peri_shale", std::string(HEADER) + "rock 1e9 G0 1\nrock 2e9 G0 1\n");
+  expect_error(c, "pair_coeff * * " + dup + " rock rock", {"rock", "defined twice"});
+}
+
+TEST(BadInput, ComputesNeedThePair)
+{
+  auto c = plate();
+  c.pop_back();
+  c.emplace_back("pair_style peri/pmb");
+  c.emplace_back("pair_coeff * * 1e20 0.002 0.001 0.25");
+  c.emplace_back("compute d all peri/shale/damage/atom");
+  c.emplace_back("compute e all peri/shale/energy");
+  c.emplace_back("thermo_style custom step c_e");
+  expect_error(c, "run 0", {"peri/shale"});
+  auto d = plate();
+  expect_error(d, "compute e all peri/shale/energy bogus", {"peri/shale/energy", "bogus"});
+  expect_error(d, "compute b all peri/shale/bonds extra", {"peri/shale/bonds"});
+}

@@ -1,0 +1,166 @@
+// Serial against 2 MPI ranks, in one program started by mpirun -np 2: the
+// same cracking run on both ranks and on rank 0 alone must give the same set
+// of broken bonds and positions that agree to round-off; the two ends of
+// every bond must hold it in the same state; newton on and off agree.
+
+#include "lammps_test_env.h"
+
+#include "atom.h"
+#include "fix_peri_shale_bonds.h"
+#include "modify.h"
+
+#include "gtest/gtest.h"
+
+#include <array>
+#include <cmath>
+#include <map>
+#include <set>
+
+using namespace PeriShaleTest;
+using LAMMPS_NS::tagint;
+
+namespace {
+constexpr double DX = 5.0e-4;
+int me = 0, nprocs = 1;
+
+// Atom IDs from create_atoms depend on the decomposition, so particles are
+// named by their lattice indices (reference position / dx) instead.
+using Site = std::pair<long, long>;
+struct State {
+  std::map<Site, std::array<double, 3>> x;
+  std::set<std::pair<Site, Site>> broken;
+  long nintact_ends = 0;
+};
+
+// gather positions and bond states of all ranks of `comm` to its rank 0
+State gather(Lammps &l, MPI_Comm comm)
+{
+  auto *atom = l.lmp->atom;
+  auto *fix = dynamic_cast<LAMMPS_NS::FixPeriShaleBonds *>(
+      l.lmp->modify->get_fix_by_id(LAMMPS_NS::FixPeriShaleBonds::ID));
+  std::vector<double> xs;
+  std::vector<long> bonds;
+  long nintact = 0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    xs.insert(xs.end(),
+              {(double) atom->tag[i], atom->x[i][0], atom->x[i][1], atom->x[i][2], atom->x0[i][0],
+               atom->x0[i][1]});
+    for (int k = 0; k < fix->npartner_of()[i]; k++) {
+      const tagint t = fix->partner_tags()[i][k];
+      if (t < 0)
+        bonds.insert(bonds.end(), {(long) atom->tag[i], (long) -t});
+      else
+        nintact++;
+    }
+  }
+  int rank, size;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &size);
+  auto gather_vec = [&](auto &local, MPI_Datatype type) {
+    int n = local.size();
+    std::vector<int> counts(size), displs(size);
+    MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
+    int total = 0;
+    for (int r = 0; r < size; r++) {
+      displs[r] = total;
+      total += counts[r];
+    }
+    std::remove_reference_t<decltype(local)> all(rank == 0 ? total : 0);
+    MPI_Gatherv(local.data(), n, type, all.data(), counts.data(), displs.data(), type, 0, comm);
+    return all;
+  };
+  auto allx = gather_vec(xs, MPI_DOUBLE);
+  auto allb = gather_vec(bonds, MPI_LONG);
+  long sum = 0;
+  MPI_Reduce(&nintact, &sum, 1, MPI_LONG, MPI_SUM, 0, comm);
+  State s;
+  std::map<tagint, Site> site;
+  for (std::size_t k = 0; k < allx.size(); k += 6) {
+    const Site here{std::lround(allx[k + 4] / DX), std::lround(allx[k + 5] / DX)};
+    site[(tagint) allx[k]] = here;
+    s.x[here] = {allx[k + 1], allx[k + 2], allx[k + 3]};
+  }
+  for (std::size_t k = 0; k < allb.size(); k += 2)
+    s.broken.insert({site.at(allb[k]), site.at(allb[k + 1])});
+  s.nintact_ends = sum;
+  return s;
+}
+
+State run_plate(MPI_Comm comm, const std::string &newton)
+{
+  Lammps l(comm);
+  l.cmd("newton " + newton);
+  auto c = plate_2d(40, 16, DX, 4 * DX, "s s p");
+  l.cmds(c);
+  l.cmds({"pair_coeff * * " + potential_file() + " longmaxi",
+          "region upper block INF 12 8 INF INF INF", "group upper region upper",
+          "region lower block INF 12 INF 8 INF INF", "group lower region lower",
+          "velocity upper set 0 7 0 units box", "velocity lower set 0 -7 0 units box",
+          "timestep 2.0e-8", "fix 1 all nve", "thermo 100", "run 1000"});
+  return gather(l, comm);
+}
+
+double max_position_difference(const State &a, const State &b)
+{
+  double m = 0.0;
+  for (const auto &kv : a.x)
+    for (int d = 0; d < 3; d++) m = std::max(m, std::fabs(kv.second[d] - b.x.at(kv.first)[d]));
+  return m;
+}
+
+double max_crack_x(const State &s)
+{
+  double m = 0.0;
+  for (const auto &b : s.broken) m = std::max(m, s.x.at(b.first)[0]);
+  return m;
+}
+}    // namespace
+
+TEST(Mpi, SerialAgainstTwoRanks)
+{
+  ASSERT_EQ(nprocs, 2) << "run this test under mpirun -np 2";
+  const State par_on = run_plate(MPI_COMM_WORLD, "on");
+  const State par_off = run_plate(MPI_COMM_WORLD, "off");
+  if (me != 0) return;
+  const State ser = run_plate(MPI_COMM_SELF, "on");
+
+  // 41 x 17 lattice points (shrink-wrapped box includes both edges)
+  ASSERT_EQ(ser.x.size(), 697u);
+  ASSERT_EQ(par_on.x.size(), 697u);
+  ASSERT_EQ(par_off.x.size(), 697u);
+  // the crack crossed the boundary between the two ranks' subdomains (x = 10 mm)
+  EXPECT_GT(max_crack_x(ser), 0.0105) << max_crack_x(ser);
+  EXPECT_GT(ser.broken.size(), 200u);
+
+  // identical bond states
+  EXPECT_EQ(ser.broken, par_on.broken);
+  EXPECT_EQ(ser.broken, par_off.broken);
+  EXPECT_EQ(ser.nintact_ends, par_on.nintact_ends);
+  // both ends of every broken bond agree (each bond is stored at both ends)
+  for (const auto *s : {&ser, &par_on, &par_off})
+    for (const auto &b : s->broken) EXPECT_TRUE(s->broken.count({b.second, b.first}));
+
+  // positions: the force on an atom is summed in another order on 2 ranks,
+  // so they differ by round-off that grows slowly over 1000 steps; bound it
+  // far below the lattice spacing (5e-4 m) and the crack opening (~1e-5 m)
+  EXPECT_LT(max_position_difference(ser, par_on), 1e-13);
+  EXPECT_LT(max_position_difference(ser, par_off), 1e-13);
+  // newton on/off: the kernel is the same, and so are the results
+  EXPECT_EQ(max_position_difference(par_on, par_off), 0.0);
+}
+
+int main(int argc, char **argv)
+{
+  MPI_Init(&argc, &argv);
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
+  ::testing::InitGoogleTest(&argc, argv);
+  if (me != 0) {
+    auto &listeners = ::testing::UnitTest::GetInstance()->listeners();
+    delete listeners.Release(listeners.default_result_printer());
+  }
+  int rc = RUN_ALL_TESTS();
+  MPI_Allreduce(MPI_IN_PLACE, &rc, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  MPI_Finalize();
+  return rc;
+}

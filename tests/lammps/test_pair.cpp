@@ -1,0 +1,364 @@
+// pair_style peri/shale driven through the LAMMPS library interface:
+// constants, homogeneous stretch, fracture-energy calibration, inter-layer
+// bonds, thickness independence, energy conservation.
+
+#include "lammps_test_env.h"
+
+#include "atom.h"
+#include "fix_peri_shale_bonds.h"
+#include "force.h"
+#include "modify.h"
+#include "pair_peri_shale.h"
+#include "peri_shale_physics.h"
+
+#include "gtest/gtest.h"
+
+#include <cmath>
+#include <map>
+
+using namespace PeriShaleTest;
+using PeriShale::Model;
+
+namespace {
+constexpr double PI = 3.14159265358979323846;
+constexpr double DX = 5.0e-4;
+constexpr double DELTA = 2.0e-3;    // m = 4, the paper's default
+constexpr double E_LM = 8.58e9;
+constexpr double KIC = 0.99e6;
+
+LAMMPS_NS::PairPeriShale *pair_of(Lammps &l)
+{
+  return dynamic_cast<LAMMPS_NS::PairPeriShale *>(l.lmp->force->pair);
+}
+LAMMPS_NS::FixPeriShaleBonds *bonds_of(Lammps &l)
+{
+  return dynamic_cast<LAMMPS_NS::FixPeriShaleBonds *>(
+      l.lmp->modify->get_fix_by_id(LAMMPS_NS::FixPeriShaleBonds::ID));
+}
+
+std::vector<std::string> box_3d(int n, double dx, double delta, const std::string &extra = "")
+{
+  char buf[256];
+  std::vector<std::string> c = {"units si", "dimension 3", "boundary p p p", "atom_style peri",
+                                "atom_modify map array"};
+  snprintf(buf, sizeof(buf), "lattice sc %.17g", dx);
+  c.emplace_back(buf);
+  snprintf(buf, sizeof(buf), "region box block 0 %d 0 %d 0 %d", n, n, n);
+  c.emplace_back(buf);
+  c.emplace_back("create_box 1 box");
+  c.emplace_back("create_atoms 1 box");
+  c.emplace_back("set group all density 2550");
+  snprintf(buf, sizeof(buf), "set group all volume %.17g", dx * dx * dx);
+  c.emplace_back(buf);
+  snprintf(buf, sizeof(buf), "pair_style peri/shale %.17g %s", delta, extra.c_str());
+  c.emplace_back(buf);
+  return c;
+}
+
+// lattice sum over one particle's family of f(xi_vec) for the square/cubic lattice
+template <class F> double family_sum(int dim, double dx, double delta, F f)
+{
+  const int R = static_cast<int>(delta / dx) + 1;
+  double s = 0.0;
+  for (int i = -R; i <= R; i++)
+    for (int j = -R; j <= R; j++)
+      for (int k = (dim == 3 ? -R : 0); k <= (dim == 3 ? R : 0); k++) {
+        const double x = i * dx, y = j * dx, z = k * dx;
+        const double xi = std::sqrt(x * x + y * y + z * z);
+        if (xi == 0.0 || xi > delta * (1 + 1e-10)) continue;
+        s += f(x, y, z, xi);
+      }
+  return s;
+}
+
+struct ModelCase {
+  const char *word;
+  Model model;
+};
+const ModelCase MODELS[] = {{"plane_stress", Model::PLANE_STRESS},
+                            {"plane_strain", Model::PLANE_STRAIN},
+                            {"3d", Model::THREE_D}};
+
+std::vector<std::string> body_for(const ModelCase &mc)
+{
+  const std::string kw = std::string("model ") + mc.word;
+  if (mc.model == Model::THREE_D) return box_3d(12, DX, DELTA, kw);
+  return plate_2d(20, 20, DX, DELTA, "p p p", 1, kw);
+}
+}    // namespace
+
+// c0 and s0 as the running style computed them, against the spec's closed forms
+TEST(PairPeriShale, ConstantsMatchClosedForms)
+{
+  for (const auto &mc : MODELS) {
+    Lammps l;
+    l.cmds(body_for(mc));
+    l.cmd("pair_coeff * * " + potential_file() + " longmaxi");
+    l.cmd("run 0");
+    int dim = 0;
+    auto c0 = static_cast<double **>(pair_of(l)->extract("c0", dim));
+    auto sc = static_cast<double **>(pair_of(l)->extract("sc", dim));
+    ASSERT_EQ(dim, 2);
+    const double d3 = DELTA * DELTA * DELTA;
+    double c_exp, s_exp;
+    if (mc.model == Model::PLANE_STRESS) {
+      const double g0 = KIC * KIC / E_LM;
+      c_exp = 36.0 * E_LM / (PI * d3);
+      s_exp = std::sqrt(5.0 * PI * g0 / (9.0 * E_LM * DELTA));
+    } else if (mc.model == Model::PLANE_STRAIN) {
+      const double g0 = KIC * KIC * (1 - 1.0 / 16) / E_LM;
+      c_exp = 192.0 * E_LM / (5.0 * PI * d3);
+      s_exp = std::sqrt(25.0 * PI * g0 / (48.0 * E_LM * DELTA));
+    } else {
+      const double g0 = KIC * KIC * (1 - 1.0 / 16) / E_LM;
+      c_exp = 60.0 * E_LM / (PI * d3 * DELTA);
+      s_exp = std::sqrt(g0 / (E_LM * DELTA));
+    }
+    // same formulas, other grouping of the operations: a few ulp
+    EXPECT_NEAR(c0[1][1] / c_exp, 1.0, 1e-14) << mc.word;
+    EXPECT_NEAR(sc[1][1] / s_exp, 1.0, 1e-14) << mc.word;
+  }
+}
+
+// Step 0 already has the bond families (built before the first force call).
+TEST(PairPeriShale, FamiliesExistAtStepZero)
+{
+  Lammps l;
+  l.cmds(plate_2d(20, 20, DX, DELTA, "p p p"));
+  l.cmd("pair_coeff * * " + potential_file() + " longmaxi");
+  l.cmd("compute nb all peri/shale/bonds");
+  // stretch the current positions; the reference positions x0 stay
+  l.cmd("displace_atoms all ramp x 0.0 1.0e-6 x 0.0 0.01 units box");
+  l.cmd("thermo_style custom step pe c_nb[1]");
+  l.cmd("run 0");
+  EXPECT_EQ(l.eval("c_nb[1]"), 400.0 * 48 / 2);
+  EXPECT_GT(l.eval("pe"), 0.0);    // forces and energy at step 0 came from bonds
+}
+
+// Homogeneous isotropic stretch of a periodic body: energy density and stress
+// against the classical values. Tolerance: the m = 4 lattice quadrature error
+// of the horizon integral (computed here: 1.5% in 2D, 0.4% in 3D), plus O(s).
+TEST(PairPeriShale, HomogeneousStretch)
+{
+  const double s = 1.0e-4;
+  for (const auto &mc : MODELS) {
+    Lammps l;
+    l.cmds(body_for(mc));
+    l.cmd("pair_coeff * * " + potential_file() + " longmaxi");
+    l.cmd("compute p all pressure NULL virial");
+    l.cmd("thermo_style custom step pe c_p[1] c_p[2]");
+    l.cmd("run 0");    // families in the reference box; then stretch box and body
+    char buf[128];
+    snprintf(buf, sizeof(buf), "change_box all x scale %.17g y scale %.17g %s remap", 1 + s, 1 + s,
+             mc.model == Model::THREE_D ? "z scale 1.0001" : "");
+    l.cmd(buf);
+    l.cmd("run 0");
+    const int dim = PeriShale::model_dimension(mc.model);
+    const double natoms = static_cast<double>(l.lmp->atom->natoms);
+    const double c0 = PeriShale::conical_c0(mc.model, E_LM, DELTA);
+    const double vol = (dim == 3) ? DX * DX * DX : DX * DX;    // partner measure
+    // the discrete value this lattice must give exactly
+    const double w_lattice =
+        0.5 * family_sum(dim, DX, DELTA, [&](double, double, double, double xi) {
+          return 0.5 * c0 * (1 - xi / DELTA) * s * s * xi * vol;
+        });
+    const double sxx_lattice = 0.5 *
+        family_sum(dim, DX, DELTA,
+                   [&](double x, double, double, double xi) {
+                     return c0 * (1 - xi / DELTA) * s * (1 + s) * x * x / xi * vol;
+                   }) /
+        std::pow(1 + s, dim);
+    const double w_pd = l.eval("pe") / natoms;
+    const double sxx_pd = -l.eval("c_p[1]");
+    EXPECT_NEAR(w_pd / w_lattice, 1.0, 1e-9) << mc.word;
+    EXPECT_NEAR(sxx_pd / sxx_lattice, 1.0, 1e-9) << mc.word;
+
+    const double w_classical = PeriShale::classical_isotropic_energy_density(mc.model, E_LM, s);
+    const double nu = PeriShale::poisson_ratio(mc.model);
+    double sxx_classical = 0.0;
+    if (mc.model == Model::PLANE_STRESS) sxx_classical = E_LM * s / (1 - nu);
+    if (mc.model == Model::PLANE_STRAIN) sxx_classical = E_LM * s / ((1 + nu) * (1 - 2 * nu));
+    if (mc.model == Model::THREE_D) sxx_classical = E_LM * s / (1 - 2 * nu);
+    const double quad_err = std::fabs(w_lattice / w_classical - 1.0);
+    EXPECT_LT(quad_err, dim == 3 ? 0.005 : 0.016) << mc.word;
+    EXPECT_NEAR(w_pd / w_classical, 1.0, quad_err + 1e-6) << mc.word;
+    EXPECT_NEAR(sxx_pd / sxx_classical, 1.0, quad_err + 3 * s) << mc.word;
+  }
+}
+
+// The G0 calibration: the energy of all bonds crossing a straight line, each
+// at the critical stretch, per unit line length, equals G0 within the m = 4
+// lattice quadrature error of the crossing integral (2.7%, computed here).
+TEST(PairPeriShale, FractureEnergyOfACut)
+{
+  Lammps l;
+  l.cmds(plate_2d(20, 20, DX, DELTA, "p p p"));
+  l.cmd("pair_coeff * * " + potential_file() + " longmaxi");
+  l.cmd("run 0");
+  auto *pair = pair_of(l);
+  auto *fix = bonds_of(l);
+  auto *atom = l.lmp->atom;
+  const double ycut = 10.5 * DX;
+  const double s0 = pair->critical_stretch(1, 1);
+  std::map<LAMMPS_NS::tagint, int> index;
+  for (int i = 0; i < atom->nlocal; i++) index[atom->tag[i]] = i;
+  double energy = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (atom->x0[i][1] > ycut) continue;
+    for (int k = 0; k < fix->npartner_of()[i]; k++) {
+      const int j = index.at(fix->partner_tags()[i][k]);
+      double d[3] = {atom->x0[j][0] - atom->x0[i][0], atom->x0[j][1] - atom->x0[i][1], 0.0};
+      pair->minimum_image(d);
+      // crosses the cut (and not its periodic image at y = 0)
+      if (atom->x0[i][1] + d[1] <= ycut || d[1] <= 0.0) continue;
+      const double xi = fix->reference_length()[i][k];
+      const double a = atom->vfrac[i] / pair->thickness();
+      energy += pair->bond_energy(1, 1, xi * (1 + s0), xi) * a * a;
+    }
+  }
+  const double g0_per_length = energy / (20 * DX);
+  const double g0 = KIC * KIC / E_LM;
+  const double c0 = PeriShale::conical_c0(Model::PLANE_STRESS, E_LM, DELTA);
+  // the same sum over an ideal lattice, independent of the style's families
+  double lattice = 0.0;
+  for (int yi = -5; yi <= 0; yi++)
+    for (int xj = -5; xj <= 5; xj++)
+      for (int yj = 1; yj <= 6; yj++) {
+        const double xi = DX * std::hypot(xj, yj - yi);
+        if (xi > DELTA * (1 + 1e-10)) continue;
+        lattice += 0.5 * c0 * (1 - xi / DELTA) * s0 * s0 * xi * DX * DX * DX * DX / DX;
+      }
+  EXPECT_NEAR(g0_per_length / lattice, 1.0, 1e-9);
+  const double quad_err = std::fabs(lattice / g0 - 1.0);
+  EXPECT_LT(quad_err, 0.03);
+  EXPECT_NEAR(g0_per_length / g0, 1.0, quad_err + 1e-9);
+}
+
+// Inter-layer bonds: a single bond between two particles of different plies.
+TEST(PairPeriShale, InterlayerBondBreaksTogetherAtTheRuleStretch)
+{
+  const PeriShale::BondMaterial p1{40.84e9, KIC * KIC / 40.84e9}, p2{17.12e9, KIC * KIC / 17.12e9};
+  for (const char *rule : {"min", "energy", "max"}) {
+    PeriShale::InterlayerRule r;
+    PeriShale::parse_interlayer_rule(rule, r);
+    const auto expect = PeriShale::bond_constants(Model::PLANE_STRESS, p1, p2, DELTA, r);
+    for (double factor : {0.999, 1.001}) {
+      Lammps l;
+      l.cmds(
+          {"units si", "dimension 2", "boundary f f p", "atom_style peri", "atom_modify map array",
+           "region box block 0 0.01 0 0.01 -0.00025 0.00025", "create_box 2 box",
+           "create_atoms 1 single 0.004 0.005 0", "create_atoms 2 single 0.0045 0.005 0",
+           "set type 1 density 2486", "set type 2 density 2507", "set group all volume 1.25e-10",
+           std::string("pair_style peri/shale 0.002 interlayer ") + rule,
+           "pair_coeff * * " + potential_file() + " shale_ply1 shale_ply2",
+           "compute nb all peri/shale/bonds", "thermo_style custom step c_nb[1] c_nb[2]", "run 0"});
+      int dim;
+      auto c0 = static_cast<double **>(pair_of(l)->extract("c0", dim));
+      auto sc = static_cast<double **>(pair_of(l)->extract("sc", dim));
+      const double c1 = PeriShale::conical_c0(Model::PLANE_STRESS, 40.84e9, DELTA);
+      const double c2 = PeriShale::conical_c0(Model::PLANE_STRESS, 17.12e9, DELTA);
+      EXPECT_NEAR(c0[1][2] / (0.5 * (c1 + c2)), 1.0, 1e-14);
+      EXPECT_EQ(c0[1][2], c0[2][1]);
+      EXPECT_EQ(sc[1][2], expect.sc);
+      EXPECT_EQ(l.eval("c_nb[1]"), 1.0);
+      // stretch the bond to factor * sc and compute forces once
+      char buf[128];
+      snprintf(buf, sizeof(buf), "displace_atoms all move 0 0 0 units box");
+      l.cmd(buf);
+      snprintf(buf, sizeof(buf), "group right id 2");
+      l.cmd(buf);
+      snprintf(buf, sizeof(buf), "displace_atoms right move %.17g 0 0 units box",
+               0.0005 * factor * expect.sc);
+      l.cmd(buf);
+      l.cmd("run 0");
+      const bool broken = factor > 1.0;
+      EXPECT_EQ(l.eval("c_nb[1]"), broken ? 0.0 : 1.0) << rule << " " << factor;
+      EXPECT_EQ(l.eval("c_nb[2]"), broken ? 1.0 : 0.0) << rule << " " << factor;
+      // both ends hold the bond in the same state
+      auto *fix = bonds_of(l);
+      ASSERT_EQ(fix->npartner_of()[0], 1);
+      ASSERT_EQ(fix->npartner_of()[1], 1);
+      EXPECT_EQ(fix->partner_tags()[0][0] > 0, fix->partner_tags()[1][0] > 0);
+    }
+  }
+}
+
+// Equal materials on two types give exactly the inner-layer bond.
+TEST(PairPeriShale, EqualMaterialsGiveInnerLayerBond)
+{
+  Lammps l;
+  l.cmds(plate_2d(10, 10, DX, DELTA, "p p p", 2));
+  l.cmd("pair_coeff * * " + potential_file() + " longmaxi longmaxi");
+  l.cmd("run 0");
+  int dim;
+  auto c0 = static_cast<double **>(pair_of(l)->extract("c0", dim));
+  auto sc = static_cast<double **>(pair_of(l)->extract("sc", dim));
+  EXPECT_EQ(c0[1][2], c0[1][1]);
+  EXPECT_EQ(sc[1][2], sc[1][1]);
+}
+
+// Displacements and damage do not depend on the 2D thickness h: the same plate
+// with h = dx (volume dx^3, thickness from the box) and with h = 7 dx
+// (volume 7 dx^3, thickness keyword) under the same opening velocity field.
+TEST(PairPeriShale, ThicknessIndependence)
+{
+  auto run = [](double h, bool keyword) {
+    Lammps l;
+    char buf[128];
+    snprintf(buf, sizeof(buf), "thickness %.17g", h);
+    auto c = plate_2d(30, 16, DX, DELTA, "s s p", 1, keyword ? buf : "");
+    if (keyword) {
+      snprintf(buf, sizeof(buf), "set group all volume %.17g", DX * DX * h);
+      c.emplace_back(buf);
+    }
+    l.cmds(c);
+    l.cmds({"pair_coeff * * " + potential_file() + " longmaxi",
+            "region upper block INF 12 8 INF INF INF", "group upper region upper",
+            "region lower block INF 12 INF 8 INF INF", "group lower region lower",
+            "velocity upper set 0 8 0 units box", "velocity lower set 0 -8 0 units box",
+            "compute d all peri/shale/damage/atom", "compute nb all peri/shale/bonds",
+            "thermo_style custom step c_nb[2]", "timestep 2.0e-8", "fix 1 all nve", "run 300"});
+    std::vector<double> out;
+    auto *atom = l.lmp->atom;
+    std::map<LAMMPS_NS::tagint, int> index;
+    for (int i = 0; i < atom->nlocal; i++) index[atom->tag[i]] = i;
+    for (auto &kv : index) {
+      out.push_back(atom->x[kv.second][0]);
+      out.push_back(atom->x[kv.second][1]);
+    }
+    out.push_back(l.eval("c_nb[2]"));
+    return out;
+  };
+  const auto a = run(DX, false);
+  const auto b = run(7 * DX, true);
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_GT(a.back(), 100.0);       // bonds did break
+  EXPECT_EQ(a.back(), b.back());    // same number of broken bonds
+  double maxdiff = 0.0;
+  for (std::size_t k = 0; k + 1 < a.size(); k++)
+    maxdiff = std::max(maxdiff, std::fabs(a[k] - b[k]));
+  // areas V/h agree to 1 ulp; after 300 steps positions agree to round-off
+  EXPECT_LT(maxdiff, 1e-12 * DX * 1e3);
+}
+
+// An intact body conserves etotal (density convention) and the physical
+// energy balance; drift over 2000 steps at dt = 0.3 dt_crit.
+TEST(PairPeriShale, EnergyConservationIntactBody)
+{
+  Lammps l;
+  l.cmds(plate_2d(20, 20, DX, DELTA, "p p p"));
+  l.cmds({"pair_coeff * * " + potential_file() + " longmaxi",
+          "velocity all create 2.0e24 4928459 dist gaussian", "compute en all peri/shale/energy",
+          "thermo_style custom step ke pe etotal c_en[1] c_en[2] c_en[5]", "timestep 2.0e-8",
+          "fix 1 all nve", "run 0"});
+  const double e0 = l.eval("etotal"), b0 = l.eval("c_en[5]");
+  const double k0 = l.eval("c_en[1]");
+  l.cmd("run 2000");
+  const double e1 = l.eval("etotal"), b1 = l.eval("c_en[5]");
+  EXPECT_GT(l.eval("c_en[2]"), 0.1 * k0);    // energy moved into the bonds
+  // velocity Verlet: O(dt^2) energy error, bounded, no drift
+  EXPECT_NEAR(e1 / e0, 1.0, 2e-3);
+  EXPECT_NEAR(b1 / b0, 1.0, 2e-3);
+  // physical = density convention x particle area (uniform lattice)
+  EXPECT_NEAR(l.eval("c_en[1]") / (l.eval("ke") * DX * DX), 1.0, 1e-12);
+}

@@ -1,0 +1,97 @@
+// PERI_SHALE tests: a small harness around a LAMMPS instance.
+#include "lammps_test_env.h"
+
+#include "exceptions.h"
+#include "input.h"
+#include "variable.h"
+
+#include "gtest/gtest.h"
+
+#include <cstdlib>
+
+namespace PeriShaleTest {
+
+std::string potential_file()
+{
+  return std::string(PERI_SHALE_POTENTIALS) + "/shale.peri_shale";
+}
+
+std::string scratch_dir()
+{
+  return PERI_SHALE_TEST_TMP;
+}
+
+Lammps::Lammps(MPI_Comm comm)
+{
+  const bool verbose = std::getenv("PERI_SHALE_TEST_VERBOSE") != nullptr;
+  std::vector<const char *> args = {"peri_shale_test", "-log", "none", "-nocite"};
+  if (!verbose) {
+    args.push_back("-screen");
+    args.push_back("none");
+  }
+  lmp =
+      new LAMMPS_NS::LAMMPS(static_cast<int>(args.size()), const_cast<char **>(args.data()), comm);
+}
+
+Lammps::~Lammps()
+{
+  delete lmp;
+}
+
+void Lammps::cmd(const std::string &line)
+{
+  lmp->input->one(line);
+}
+
+void Lammps::cmds(const std::vector<std::string> &lines)
+{
+  for (const auto &l : lines) cmd(l);
+}
+
+double Lammps::eval(const std::string &expr)
+{
+  cmd("variable peri_shale_eval equal " + expr);
+  char name[] = "peri_shale_eval";
+  return lmp->input->variable->compute_equal(lmp->input->variable->find(name));
+}
+
+std::vector<std::string> plate_2d(int nx, int ny, double dx, double delta,
+                                  const std::string &boundary, int ntypes,
+                                  const std::string &pair_extra)
+{
+  char buf[256];
+  std::vector<std::string> c = {"units si", "dimension 2", "boundary " + boundary,
+                                "atom_style peri", "atom_modify map array"};
+  snprintf(buf, sizeof(buf), "lattice sq %.17g", dx);
+  c.emplace_back(buf);
+  snprintf(buf, sizeof(buf), "region box block 0 %d 0 %d -0.5 0.5", nx, ny);
+  c.emplace_back(buf);
+  c.emplace_back("create_box " + std::to_string(ntypes) + " box");
+  c.emplace_back("create_atoms 1 box");
+  c.emplace_back("set group all density 2550");
+  snprintf(buf, sizeof(buf), "set group all volume %.17g", dx * dx * dx);
+  c.emplace_back(buf);
+  snprintf(buf, sizeof(buf), "pair_style peri/shale %.17g %s", delta, pair_extra.c_str());
+  c.emplace_back(buf);
+  return c;
+}
+
+std::string expect_error(const std::vector<std::string> &setup, const std::string &bad,
+                         const std::vector<std::string> &needles)
+{
+  Lammps l;
+  l.cmds(setup);
+  std::string msg;
+  try {
+    l.cmd(bad);
+  } catch (LAMMPS_NS::LAMMPSException &e) {
+    msg = e.what();
+  }
+  EXPECT_FALSE(msg.empty()) << "no error for: " << bad;
+  for (const auto &n : needles)
+    EXPECT_NE(msg.find(n), std::string::npos)
+        << "error for '" << bad << "' lacks '" << n << "': " << msg;
+  return msg;
+}
+
+}    // namespace PeriShaleTest

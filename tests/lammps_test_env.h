@@ -1,0 +1,47 @@
+// PERI_SHALE tests: a small harness around a LAMMPS instance.
+#ifndef PERI_SHALE_LAMMPS_TEST_ENV_H
+#define PERI_SHALE_LAMMPS_TEST_ENV_H
+
+#include "lammps.h"
+
+#include <mpi.h>
+#include <string>
+#include <vector>
+
+namespace PeriShaleTest {
+
+// path of the package's material file
+std::string potential_file();
+// a writable scratch directory for the tests
+std::string scratch_dir();
+
+// One LAMMPS instance on a communicator, quiet unless PERI_SHALE_TEST_VERBOSE is set.
+class Lammps {
+ public:
+  explicit Lammps(MPI_Comm comm = MPI_COMM_WORLD);
+  ~Lammps();
+  Lammps(const Lammps &) = delete;
+  Lammps &operator=(const Lammps &) = delete;
+
+  void cmd(const std::string &line);
+  void cmds(const std::vector<std::string> &lines);
+  // value of an equal-style expression, e.g. "c_nb[1]" or "pe"
+  double eval(const std::string &expr);
+  LAMMPS_NS::LAMMPS *lmp;
+};
+
+// The commands of a 2D square-lattice plate of nx x ny particles with
+// spacing dx (m), horizon delta, thickness h = z box length in lattice units
+// times dx; boundary "p p p" or "s s p".
+std::vector<std::string> plate_2d(int nx, int ny, double dx, double delta,
+                                  const std::string &boundary, int ntypes = 1,
+                                  const std::string &pair_extra = "");
+
+// Run `setup`, then expect `bad` to fail with a LAMMPS error whose message
+// contains every one of `needles`. Returns the message.
+std::string expect_error(const std::vector<std::string> &setup, const std::string &bad,
+                         const std::vector<std::string> &needles);
+
+}    // namespace PeriShaleTest
+
+#endif

@@ -1,0 +1,13 @@
+// main() of the PERI_SHALE LAMMPS test programs: MPI around GoogleTest.
+#include "gtest/gtest.h"
+
+#include <mpi.h>
+
+int main(int argc, char **argv)
+{
+  MPI_Init(&argc, &argv);
+  ::testing::InitGoogleTest(&argc, argv);
+  const int rc = RUN_ALL_TESTS();
+  MPI_Finalize();
+  return rc;
+}

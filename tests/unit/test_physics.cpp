@@ -1,0 +1,259 @@
+// Unit tests of the pure physics of PERI_SHALE (no LAMMPS involved).
+//
+// Each expected value is a closed form of the calibration (physics spec,
+// section 2), re-derived here independently of the implementation: the
+// strain-energy match under isotropic stretch fixes c0, the work to cut a
+// body along a line or plane fixes s0.
+
+#include "peri_shale_material.h"
+#include "peri_shale_physics.h"
+
+#include "gtest/gtest.h"
+
+#include <cmath>
+#include <stdexcept>
+
+using namespace PeriShale;
+
+namespace {
+constexpr double PI = 3.14159265358979323846;
+constexpr double E = 8.58e9;    // Longmaxi shale
+constexpr double KIC = 0.99e6;
+constexpr double DELTA = 2.0e-3;
+constexpr double REL = 1.0e-13;    // a few ulp: same formula, different grouping
+
+// numerical integral of f over [0, delta] (composite Simpson, 2000 panels)
+template <class F> double integrate(F f, double a, double b)
+{
+  const int n = 2000;
+  const double h = (b - a) / n;
+  double s = f(a) + f(b);
+  for (int k = 1; k < n; k++) s += f(a + k * h) * ((k % 2) ? 4.0 : 2.0);
+  return s * h / 3.0;
+}
+}    // namespace
+
+TEST(Physics, PoissonRatios)
+{
+  EXPECT_DOUBLE_EQ(poisson_ratio(Model::PLANE_STRESS), 1.0 / 3.0);
+  EXPECT_DOUBLE_EQ(poisson_ratio(Model::PLANE_STRAIN), 0.25);
+  EXPECT_DOUBLE_EQ(poisson_ratio(Model::THREE_D), 0.25);
+}
+
+TEST(Physics, ConicalC0ClosedForms)
+{
+  const double d3 = DELTA * DELTA * DELTA;
+  EXPECT_NEAR(conical_c0(Model::PLANE_STRESS, E, DELTA), 36.0 * E / (PI * d3),
+              REL * 36.0 * E / (PI * d3));
+  EXPECT_NEAR(conical_c0(Model::PLANE_STRAIN, E, DELTA), 192.0 * E / (5.0 * PI * d3),
+              REL * 192.0 * E / (5.0 * PI * d3));
+  EXPECT_NEAR(conical_c0(Model::THREE_D, E, DELTA), 60.0 * E / (PI * d3 * DELTA),
+              REL * 60.0 * E / (PI * d3 * DELTA));
+}
+
+TEST(Physics, CriticalStretchClosedForms)
+{
+  const double g0 = KIC * KIC / E;
+  EXPECT_NEAR(critical_stretch(Model::PLANE_STRESS, E, g0, DELTA),
+              std::sqrt(5.0 * PI * g0 / (9.0 * E * DELTA)), 1e-12);
+  EXPECT_NEAR(critical_stretch(Model::PLANE_STRAIN, E, g0, DELTA),
+              std::sqrt(25.0 * PI * g0 / (48.0 * E * DELTA)), 1e-12);
+  EXPECT_NEAR(critical_stretch(Model::THREE_D, E, g0, DELTA), std::sqrt(g0 / (E * DELTA)), 1e-12);
+}
+
+// Strain energy density under isotropic stretch, by numerical integration of
+// the micro-potential over the horizon, equals the classical value.
+TEST(Physics, EnergyCalibrationByQuadrature)
+{
+  const double s = 1.0e-3;
+  for (Model m : {Model::PLANE_STRESS, Model::PLANE_STRAIN, Model::THREE_D}) {
+    const double c0 = conical_c0(m, E, DELTA);
+    double w;
+    if (m == Model::THREE_D)
+      w = 0.5 *
+          integrate(
+              [&](double xi) {
+                return 0.5 * c0 * (1 - xi / DELTA) * s * s * xi * 4 * PI * xi * xi;
+              },
+              0.0, DELTA);
+    else
+      w = 0.5 *
+          integrate(
+              [&](double xi) {
+                return 0.5 * c0 * (1 - xi / DELTA) * s * s * xi * 2 * PI * xi;
+              },
+              0.0, DELTA);
+    const double classical = classical_isotropic_energy_density(m, E, s);
+    EXPECT_NEAR(w / classical, 1.0, 1e-10) << model_name(m);
+    EXPECT_NEAR(pd_isotropic_energy_density(m, c0, DELTA, s) / classical, 1.0, 1e-13);
+  }
+  // classical values written out: E s^2/(1-nu), E s^2/((1+nu)(1-2nu)), 9 kappa s^2 / 2
+  EXPECT_NEAR(classical_isotropic_energy_density(Model::PLANE_STRESS, E, s), 1.5 * E * s * s, 1e-3);
+  EXPECT_NEAR(classical_isotropic_energy_density(Model::PLANE_STRAIN, E, s), 1.6 * E * s * s, 1e-3);
+  EXPECT_NEAR(classical_isotropic_energy_density(Model::THREE_D, E, s), 3.0 * E * s * s, 1e-3);
+}
+
+// Work to break every bond crossing a line (2D) or plane (3D), by numerical
+// integration over the bonds that cross it, equals G0.
+TEST(Physics, FractureEnergyCalibrationByQuadrature)
+{
+  const double g0 = 114.2;
+  for (Model m : {Model::PLANE_STRESS, Model::PLANE_STRAIN, Model::THREE_D}) {
+    const double c0 = conical_c0(m, E, DELTA);
+    const double s0 = critical_stretch(m, E, g0, DELTA);
+    // bonds of length xi from a point at distance z below the cut: the set
+    // crossing it has measure 2 xi acos(z/xi) (2D) per unit xi; integrated
+    // over z in [0, xi] this is 2 xi^2 (2D) and pi xi^3 (3D).
+    double g;
+    if (m == Model::THREE_D)
+      g = integrate(
+          [&](double xi) {
+            return PI * xi * xi * xi * 0.5 * c0 * (1 - xi / DELTA) * s0 * s0 * xi;
+          },
+          0.0, DELTA);
+    else
+      g = integrate(
+          [&](double xi) {
+            return 2.0 * xi * xi * 0.5 * c0 * (1 - xi / DELTA) * s0 * s0 * xi;
+          },
+          0.0, DELTA);
+    EXPECT_NEAR(g / g0, 1.0, 1e-10) << model_name(m);
+    EXPECT_NEAR(fracture_energy_of_bonds(m, c0, s0, DELTA) / g0, 1.0, 1e-13);
+  }
+}
+
+TEST(Physics, ToughnessConversion)
+{
+  // paper Table 1: Longmaxi shale G0 = 114.2 J/m^2 in plane stress
+  EXPECT_NEAR(fracture_energy_from_toughness(Model::PLANE_STRESS, E, KIC), 114.2307, 1e-3);
+  EXPECT_NEAR(fracture_energy_from_toughness(Model::PLANE_STRAIN, E, KIC),
+              114.2307 * (1 - 1.0 / 16), 1e-3);
+  // paper Table 3: the two plies, 24.0 and 57.2 J/m^2
+  EXPECT_NEAR(fracture_energy_from_toughness(Model::PLANE_STRESS, 40.84e9, KIC), 24.0, 0.01);
+  EXPECT_NEAR(fracture_energy_from_toughness(Model::PLANE_STRESS, 17.12e9, KIC), 57.25, 0.01);
+}
+
+TEST(Physics, InnerLayerBondIsTheSingleMaterialBond)
+{
+  const BondMaterial a{E, 114.2};
+  for (auto rule : {InterlayerRule::MIN, InterlayerRule::ENERGY, InterlayerRule::MAX}) {
+    const auto b = bond_constants(Model::PLANE_STRESS, a, a, DELTA, rule);
+    EXPECT_EQ(b.c0, conical_c0(Model::PLANE_STRESS, E, DELTA));    // bitwise
+    EXPECT_EQ(b.sc, critical_stretch(Model::PLANE_STRESS, E, 114.2, DELTA));
+  }
+}
+
+TEST(Physics, InterlayerBondTwoParallelHalves)
+{
+  const BondMaterial p1{40.84e9, 24.0}, p2{17.12e9, 57.25};
+  for (Model m : {Model::PLANE_STRESS, Model::PLANE_STRAIN, Model::THREE_D}) {
+    const double c1 = conical_c0(m, p1.youngs_modulus, DELTA);
+    const double c2 = conical_c0(m, p2.youngs_modulus, DELTA);
+    const double s1 = critical_stretch(m, p1.youngs_modulus, p1.g0, DELTA);
+    const double s2 = critical_stretch(m, p2.youngs_modulus, p2.g0, DELTA);
+    const auto bmin = bond_constants(m, p1, p2, DELTA, InterlayerRule::MIN);
+    // mean micro-modulus, halves of each material's c0
+    EXPECT_NEAR(bmin.c0, 0.5 * (c1 + c2), 1e-12 * c1);
+    EXPECT_NEAR(bmin.c0_i, 0.5 * c1, 1e-12 * c1);
+    EXPECT_NEAR(bmin.c0_j, 0.5 * c2, 1e-12 * c1);
+    EXPECT_EQ(bmin.sc, std::min(s1, s2));
+    EXPECT_EQ(bond_constants(m, p1, p2, DELTA, InterlayerRule::MAX).sc, std::max(s1, s2));
+    const auto be = bond_constants(m, p1, p2, DELTA, InterlayerRule::ENERGY);
+    // energy rule: pair energy at sc = sum of the halves' critical energies
+    EXPECT_NEAR((bmin.c0_i + bmin.c0_j) * be.sc * be.sc, bmin.c0_i * s1 * s1 + bmin.c0_j * s2 * s2,
+                1e-12 * bmin.c0 * s1 * s1);
+    // ... i.e. the interface fracture energy is the mean of G0_1 and G0_2
+    EXPECT_NEAR(fracture_energy_of_bonds(m, be.c0, be.sc, DELTA), 0.5 * (p1.g0 + p2.g0), 1e-9);
+    EXPECT_LT(bmin.sc, be.sc);
+    EXPECT_LT(be.sc, std::max(s1, s2));
+    // symmetric to the last bit
+    for (auto rule : {InterlayerRule::MIN, InterlayerRule::ENERGY, InterlayerRule::MAX}) {
+      const auto ab = bond_constants(m, p1, p2, DELTA, rule),
+                 ba = bond_constants(m, p2, p1, DELTA, rule);
+      EXPECT_EQ(ab.c0, ba.c0);
+      EXPECT_EQ(ab.sc, ba.sc);
+    }
+  }
+}
+
+TEST(Physics, StableTimeStep)
+{
+  EXPECT_DOUBLE_EQ(stable_time_step(2550.0, 2.0 * 2550.0 / 1e-14), 1e-7);
+  EXPECT_TRUE(std::isinf(stable_time_step(2550.0, 0.0)));
+}
+
+TEST(Physics, Keywords)
+{
+  Model m;
+  InterlayerRule r;
+  EXPECT_TRUE(parse_model("plane_stress", m));
+  EXPECT_EQ(m, Model::PLANE_STRESS);
+  EXPECT_TRUE(parse_model("plane_strain", m));
+  EXPECT_EQ(m, Model::PLANE_STRAIN);
+  EXPECT_TRUE(parse_model("3d", m));
+  EXPECT_EQ(m, Model::THREE_D);
+  EXPECT_FALSE(parse_model("2d", m));
+  EXPECT_TRUE(parse_interlayer_rule("energy", r));
+  EXPECT_EQ(r, InterlayerRule::ENERGY);
+  EXPECT_FALSE(parse_interlayer_rule("average", r));
+}
+
+// ---------------------------------------------------------------- materials
+
+TEST(Material, ParseLine)
+{
+  const auto m = parse_material_line("longmaxi 8.58e9 KIC 0.99e6 2550");
+  EXPECT_EQ(m.name, "longmaxi");
+  EXPECT_EQ(m.youngs_modulus, 8.58e9);
+  EXPECT_EQ(m.fracture, FractureInput::KIC);
+  EXPECT_EQ(m.density, 2550.0);
+  EXPECT_NEAR(m.g0(Model::PLANE_STRESS), 114.2307, 1e-3);
+  const auto s = parse_material_line("sandstone 28.12e9 G0 30");
+  EXPECT_EQ(s.g0(Model::THREE_D), 30.0);
+  EXPECT_EQ(s.density, 0.0);
+}
+
+TEST(Material, MalformedLines)
+{
+  const char *bad[] = {
+      "longmaxi",                             // too few words
+      "longmaxi 8.58e9 KIC",                  // missing value
+      "longmaxi 8.58e9 KIC 0.99e6 2550 x",    // too many words
+      "longmaxi 8.58x9 KIC 0.99e6",           // not a number
+      "longmaxi -8.58e9 KIC 0.99e6",          // negative E
+      "longmaxi 0 KIC 0.99e6",                // zero E
+      "longmaxi 8.58e9 K 0.99e6",             // unknown fracture key
+      "longmaxi 8.58e9 G0 -1",                // negative G0
+      "longmaxi 8.58e9 KIC 0",                // zero KIC
+      "longmaxi 8.58e9 G0 30 -2550",          // negative density
+      "longmaxi nan G0 30",                   // not finite
+      "longmaxi 1e999 G0 30",                 // overflow
+  };
+  for (const char *line : bad)
+    EXPECT_THROW(parse_material_line(line), std::invalid_argument) << line;
+}
+
+TEST(Material, ErrorNamesTheWord)
+{
+  try {
+    parse_material_line("longmaxi 8.58e9 KIC 0.99eX");
+    FAIL();
+  } catch (std::invalid_argument &e) {
+    EXPECT_NE(std::string(e.what()).find("0.99eX"), std::string::npos);
+  }
+}
+
+TEST(Material, Keywords)
+{
+  auto m = parse_material_keywords({"E", "1e9", "G0", "10", "density", "2000"});
+  EXPECT_EQ(m.youngs_modulus, 1e9);
+  EXPECT_EQ(m.g0(Model::PLANE_STRESS), 10.0);
+  EXPECT_THROW(parse_material_keywords({"E", "1e9"}), std::invalid_argument);
+  EXPECT_THROW(parse_material_keywords({"G0", "10"}), std::invalid_argument);
+  EXPECT_THROW(parse_material_keywords({"E", "1e9", "G0", "10", "KIC", "1"}),
+               std::invalid_argument);
+  EXPECT_THROW(parse_material_keywords({"E", "1e9", "G0"}), std::invalid_argument);
+  EXPECT_THROW(parse_material_keywords({"E", "1e9", "G0", "10", "nu", "0.3"}),
+               std::invalid_argument);
+  EXPECT_THROW(parse_material_keywords({"E", "-1e9", "G0", "10"}), std::invalid_argument);
+}

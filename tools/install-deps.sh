@@ -1,0 +1,29 @@
+#!/bin/bash
+# Install the Debian packages PERI_SHALE needs to build, test and plot.
+# Idempotent: packages already present are skipped; nothing is done when all are.
+set -euo pipefail
+
+PKGS=(g++ cmake make ccache pkg-config dpkg-dev
+      openmpi-bin libopenmpi-dev libeigen3-dev
+      libpng-dev libjpeg-dev zlib1g-dev gzip
+      libgtest-dev googletest
+      gnuplot-nox python3 xz-utils)
+
+missing=()
+for p in "${PKGS[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#PKGS[@]} packages present"
+  exit 0
+fi
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
