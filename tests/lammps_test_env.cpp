@@ -21,10 +21,10 @@ std::string scratch_dir()
   return PERI_SHALE_TEST_TMP;
 }
 
-Lammps::Lammps(MPI_Comm comm)
+Lammps::Lammps(MPI_Comm comm, const std::string &logfile)
 {
   const bool verbose = std::getenv("PERI_SHALE_TEST_VERBOSE") != nullptr;
-  std::vector<const char *> args = {"peri_shale_test", "-log", "none", "-nocite"};
+  std::vector<const char *> args = {"peri_shale_test", "-log", logfile.c_str(), "-nocite"};
   if (!verbose) {
     args.push_back("-screen");
     args.push_back("none");

@@ -18,7 +18,7 @@ std::string scratch_dir();
 // One LAMMPS instance on a communicator, quiet unless PERI_SHALE_TEST_VERBOSE is set.
 class Lammps {
  public:
-  explicit Lammps(MPI_Comm comm = MPI_COMM_WORLD);
+  explicit Lammps(MPI_Comm comm = MPI_COMM_WORLD, const std::string &logfile = "none");
   ~Lammps();
   Lammps(const Lammps &) = delete;
   Lammps &operator=(const Lammps &) = delete;

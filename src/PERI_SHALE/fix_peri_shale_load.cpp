@@ -144,7 +144,7 @@ void FixPeriShaleLoad::init()
 
 /* ---------------------------------------------------------------------- */
 
-void FixPeriShaleLoad::setup_pre_force(int /*vflag*/)
+void FixPeriShaleLoad::mark_nofail_zone()
 {
   // no-fail zone: the loaded particles and every partner of theirs, i.e.
   // all particles within one horizon of the loaded layer
@@ -171,6 +171,9 @@ void FixPeriShaleLoad::setup_pre_force(int /*vflag*/)
 
 void FixPeriShaleLoad::setup(int vflag)
 {
+  // (the bond fix cleared the zones at this setup's post-neighbor stage;
+  // the zone applies from the first step of the run)
+  mark_nofail_zone();
   have_prev = 0;
   apply(vflag, false);
   check_boundary_layer();

@@ -27,7 +27,6 @@ class FixPeriShaleLoad : public Fix {
   int setmask() override;
   void init() override;
   void setup(int) override;
-  void setup_pre_force(int) override;
   void min_setup(int) override;
   void post_force(int) override;
   void min_post_force(int) override;
@@ -59,6 +58,7 @@ class FixPeriShaleLoad : public Fix {
   void current_traction(double *t);
   void apply(int vflag, bool accumulate_work);
   void check_boundary_layer();
+  void mark_nofail_zone();
 };
 
 }    // namespace LAMMPS_NS

@@ -90,6 +90,7 @@ void PairPeriShale::compute(int eflag, int vflag)
   tagint *const *partner = bonds->partner_tags();
   double *const *r0 = bonds->reference_length();
   int *const *jlocal = bonds->partner_index();
+  const int *nofail = bonds->nofail_flags();
   const double inv_h = inv_thickness();
   const double inv_delta = 1.0 / delta;
 
@@ -128,7 +129,7 @@ void PairPeriShale::compute(int eflag, int vflag)
       const double aj = vfrac[j] * inv_h;
       const double c = cpeak[itype][jtype] * (1.0 - xi * inv_delta);
 
-      if (s > scrit[itype][jtype]) {
+      if (s > scrit[itype][jtype] && !(nofail[i] | nofail[j])) {
         // both parallel halves of the bond break together, at both ends
         const double w = PeriShale::bond_energy(c, s, xi);
         dissipated += (jlocal_atom ? 1.0 : 0.5) * w * ai * aj;

@@ -1,0 +1,495 @@
+// Loads, pre-existing cracks, the stable time step and contact, driven
+// through the LAMMPS library interface.
+
+#include "lammps_test_env.h"
+
+#include "atom.h"
+#include "exceptions.h"
+#include "fix_peri_shale_bonds.h"
+#include "force.h"
+#include "modify.h"
+#include "pair_peri_shale.h"
+#include "peri_shale_physics.h"
+
+#include "gtest/gtest.h"
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+using namespace PeriShaleTest;
+
+namespace {
+constexpr double PI = 3.14159265358979323846;
+constexpr double DX = 5.0e-4;
+constexpr double DELTA = 2.0e-3;
+constexpr double E_LM = 8.58e9;
+constexpr double RHO = 2550.0;
+
+std::vector<std::string> plate(int nx, int ny, const std::string &boundary = "s s p",
+                               const std::string &extra = "")
+{
+  auto c = plate_2d(nx, ny, DX, DELTA, boundary, 1, extra);
+  c.emplace_back("pair_coeff * * " + potential_file() + " longmaxi");
+  return c;
+}
+
+LAMMPS_NS::FixPeriShaleBonds *bonds_of(Lammps &l)
+{
+  return dynamic_cast<LAMMPS_NS::FixPeriShaleBonds *>(
+      l.lmp->modify->get_fix_by_id(LAMMPS_NS::FixPeriShaleBonds::ID));
+}
+
+std::string read_file(const std::string &path)
+{
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// independent crossing test: solve p + t (q - p) = a + u (b - a) for t, u
+bool crosses(double px, double py, double qx, double qy, double ax, double ay, double bx, double by)
+{
+  const double rx = qx - px, ry = qy - py, sx = bx - ax, sy = by - ay;
+  const double den = rx * sy - ry * sx;
+  if (den == 0.0) return false;
+  const double t = ((ax - px) * sy - (ay - py) * sx) / den;
+  const double u = ((ax - px) * ry - (ay - py) * rx) / den;
+  return t > 0.0 && t < 1.0 && u >= 0.0 && u <= 1.0;
+}
+}    // namespace
+
+// ------------------------------------------------------------------ load
+
+// Total applied force = traction x loaded length (per unit thickness in 2d),
+// to round-off; the pressure form pushes into the body.
+TEST(Load, TotalForceIsTractionTimesLength)
+{
+  Lammps l;
+  l.cmds(plate(20, 10));
+  l.cmds({"region top block INF INF 9.5 INF INF INF", "group top region top",
+          "region bot block INF INF INF 0.5 INF INF", "group bot region bot",
+          "fix up top peri/shale/load traction 0 8.5e6 0",
+          "fix down bot peri/shale/load pressure 3.0e6 ylo", "fix 1 all nve", "timestep 1e-8",
+          "thermo_style custom step f_up[1] f_up[2] f_down[2]", "run 0"});
+  const double ntop = 21, length = ntop * DX;    // 21 particles of a 20-spacing row
+  EXPECT_NEAR(l.eval("f_up[2]") / (8.5e6 * length), 1.0, 1e-14);
+  EXPECT_EQ(l.eval("f_up[1]"), 0.0);
+  // pressure on the ylo face pushes up (into the body)
+  EXPECT_NEAR(l.eval("f_down[2]") / (3.0e6 * length), 1.0, 1e-14);
+}
+
+// Work of the load for a rigid translation of the loaded layer: force times
+// displacement, to round-off.
+TEST(Load, WorkForRigidTranslation)
+{
+  Lammps l;
+  l.cmds(plate(20, 10));
+  l.cmds({"region top block INF INF 9.5 INF INF INF", "group top region top",
+          "group rest subtract all top", "fix up top peri/shale/load traction 2.0e6 -1.0e6 0",
+          "fix mv top move linear 0.3 0.2 0 units box", "fix 1 rest nve", "timestep 1e-8",
+          "thermo_style custom step f_up[1] f_up[2] f_up[4]", "run 500"});
+  const double length = 21 * DX;
+  const double fx = 2.0e6 * length, fy = -1.0e6 * length;
+  const double t = 500 * 1e-8;
+  const double expect = fx * 0.3 * t + fy * 0.2 * t;
+  EXPECT_NEAR(l.eval("f_up[4]") / expect, 1.0, 1e-12);
+}
+
+// Start time and ramp: zero before t0, linear over the ramp, then held.
+TEST(Load, StartAndRamp)
+{
+  Lammps l;
+  l.cmds(plate(20, 10));
+  l.cmds({"region top block INF INF 9.5 INF INF INF", "group top region top",
+          "fix up top peri/shale/load traction 0 1.0e6 0 start 1.0e-6 ramp 2.0e-6", "fix 1 all nve",
+          "timestep 1e-8", "thermo_style custom step f_up[2]", "thermo 1"});
+  const double full = 1.0e6 * 21 * DX;
+  l.cmd("run 50");    // t = 0.5 us
+  EXPECT_EQ(l.eval("f_up[2]"), 0.0);
+  l.cmd("run 150");    // t = 2 us: half way up the ramp
+  EXPECT_NEAR(l.eval("f_up[2]") / full, 0.5, 1e-9);
+  l.cmd("run 200");    // t = 4 us: held
+  EXPECT_NEAR(l.eval("f_up[2]") / full, 1.0, 1e-14);
+}
+
+// A time history from an equal-style variable.
+TEST(Load, VariableHistory)
+{
+  Lammps l;
+  l.cmds(plate(20, 10));
+  l.cmds({"region top block INF INF 9.5 INF INF INF", "group top region top",
+          "variable sy equal 1.0e6*sin(2*PI*time/1.0e-5)",
+          "fix up top peri/shale/load traction 0 v_sy 0", "fix 1 all nve", "timestep 1e-8",
+          "thermo_style custom step f_up[2]", "run 250"});
+  EXPECT_NEAR(l.eval("f_up[2]") / (1.0e6 * 21 * DX), 1.0, 1e-9);    // t = T/4
+}
+
+// A step load sends a plane wave up a laterally periodic plate (plane
+// stress, uniaxial strain). Classical speed c = sqrt(E / (rho (1 - nu^2))),
+// nu = 1/3. The prediction for the discrete PD body, derived here: the
+// m = 4 lattice gives the long-wave speed c_L = sqrt(S2 / 2 rho) and the
+// dispersion omega = c_L k (1 - beta k^2), beta = S4 / (24 S2), with S2, S4
+// lattice sums of the bond stiffness; a step front then spreads as an Airy
+// integral and its half-amplitude point lags x = c_L t by
+// zeta_h (3 beta c_L t)^(1/3), zeta_h = -0.4097 (where the Airy integral
+// from zeta to infinity is 1/2). The arrival time difference between two
+// probes must match that prediction within 1.5% (2-step sampling: 0.3%; the
+// remaining 1% allows for the finite amplitude and the lattice's
+// higher-order dispersion), and the classical speed within 3%.
+TEST(Load, PlaneWaveArrivalTime)
+{
+  Lammps l;
+  l.cmds(plate(12, 130, "p s p"));
+  const double nu = 1.0 / 3.0, sigma = 1.0e6;
+  const double c = std::sqrt(E_LM / (RHO * (1 - nu * nu)));
+  const double c0 = PeriShale::conical_c0(PeriShale::Model::PLANE_STRESS, E_LM, DELTA);
+  double s2 = 0.0, s4 = 0.0;
+  for (int a = -4; a <= 4; a++)
+    for (int b = -4; b <= 4; b++) {
+      const double xi = DX * std::sqrt(a * a + b * b), y = b * DX;
+      if (xi == 0.0 || xi > DELTA * (1 + 1e-10)) continue;
+      const double k = c0 * (1 - xi / DELTA) / (xi * xi * xi) * DX * DX;
+      s2 += k * y * y * y * y;
+      s4 += k * y * y * y * y * y * y;
+    }
+  const double cl = std::sqrt(s2 / (2 * RHO)), beta = s4 / (24 * s2), zeta = -0.4097;
+  auto predicted = [&](double d) {
+    double t = d / cl;
+    for (int it = 0; it < 60; it++) t = (d - zeta * std::cbrt(3 * beta * cl * t)) / cl;
+    return t;
+  };
+  l.cmds({"region bot block INF INF INF 0.5 INF INF", "group bot region bot",
+          "region p1 block INF INF 29.5 30.5 INF INF", "group p1 region p1",
+          "region p2 block INF INF 89.5 90.5 INF INF", "group p2 region p2",
+          "fix push bot peri/shale/load traction 0 1.0e6 0", "fix 1 all nve", "timestep 2e-8",
+          "compute v1 p1 reduce ave vy", "compute v2 p2 reduce ave vy",
+          "thermo_style custom step c_v1 c_v2", "thermo 2", "run 0"});
+  const double vinc = sigma / (RHO * c);    // particle velocity behind the front
+  double tprev = 0.0, vprev[2] = {0.0, 0.0}, tarrive[2] = {-1.0, -1.0};
+  for (int k = 0; k < 800 && tarrive[1] < 0; k++) {
+    l.cmd("run 2");
+    const double t = l.eval("time"), v[2] = {l.eval("c_v1"), l.eval("c_v2")};
+    for (int p = 0; p < 2; p++)
+      if (tarrive[p] < 0 && v[p] >= 0.5 * vinc)
+        tarrive[p] = tprev + (t - tprev) * (0.5 * vinc - vprev[p]) / (v[p] - vprev[p]);
+    tprev = t;
+    vprev[0] = v[0];
+    vprev[1] = v[1];
+  }
+  ASSERT_GT(tarrive[1], 0.0) << "the wave never reached the far probe";
+  const double dt_meas = tarrive[1] - tarrive[0];
+  EXPECT_NEAR(dt_meas / (predicted(90 * DX) - predicted(30 * DX)), 1.0, 0.015);
+  EXPECT_NEAR((60 * DX / dt_meas) / c, 1.0, 0.03);
+  EXPECT_LT(cl, c);    // the lattice is slightly softer than the continuum
+}
+
+// ------------------------------------------------------------------ cracks
+
+// Bonds removed by crack segments equal an independent count: a straight
+// segment that ends inside the body, and an oblique one.
+TEST(Crack, RemovesTheBondsThatCrossIt)
+{
+  struct Seg {
+    double ax, ay, bx, by;
+  } segs[] = {{-1.0 * DX, 10.5 * DX, 12.37 * DX, 10.5 * DX},      // from the edge, ends inside
+              {4.23 * DX, 3.17 * DX, 15.71 * DX, 16.93 * DX}};    // oblique, both ends inside
+  // (tips are off every bond line: a tip exactly on a bond is a tie that
+  // round-off decides either way)
+  // lattice 0..20 x 0..20 (21 x 21 particles)
+  for (const auto &sg : segs) {
+    long expect = 0;
+    for (int i = 0; i <= 20; i++)
+      for (int j = 0; j <= 20; j++)
+        for (int k = 0; k <= 20; k++)
+          for (int m = 0; m <= 20; m++) {
+            if (i * 21 + j >= k * 21 + m) continue;
+            const double dxl = (k - i) * DX, dyl = (m - j) * DX;
+            if (std::sqrt(dxl * dxl + dyl * dyl) > DELTA * (1 + 1e-10)) continue;
+            if (crosses(i * DX, j * DX, k * DX, m * DX, sg.ax, sg.ay, sg.bx, sg.by)) expect++;
+          }
+    ASSERT_GT(expect, 50);
+    Lammps with, without;
+    without.cmds(plate(20, 20));
+    with.cmds(plate(20, 20));
+    char buf[256];
+    snprintf(buf, sizeof(buf), "fix notch all peri/shale/crack segment %.17g %.17g %.17g %.17g",
+             sg.ax, sg.ay, sg.bx, sg.by);
+    with.cmd(buf);
+    for (Lammps *l : {&with, &without})
+      l->cmds({"compute nb all peri/shale/bonds", "thermo_style custom step c_nb[3]", "run 0"});
+    EXPECT_EQ(without.eval("c_nb[3]") - with.eval("c_nb[3]"), (double) expect) << buf;
+  }
+}
+
+// Pre-cut bonds count as broken in the damage (default), so the notch shows
+// in damage maps; with "damage no" they are simply absent.
+TEST(Crack, PreCutBondsInTheDamage)
+{
+  for (bool counted : {true, false}) {
+    Lammps l;
+    l.cmds(plate(20, 20));
+    l.cmd(std::string("fix notch all peri/shale/crack segment -0.001 0.00525 0.02 0.00525 "
+                      "damage ") +
+          (counted ? "yes" : "no"));
+    l.cmds({"compute d all peri/shale/damage/atom", "region mid block 8 12 9.9 10.1 INF INF",
+            "group mid region mid", "compute dmax mid reduce max c_d[1]",
+            "compute dmin mid reduce min c_d[1]", "thermo_style custom step c_dmax c_dmin",
+            "run 0"});
+    // a particle just below the full-width cut: the share of its 48
+    // partners above it (rows 1 to 4 up): 9+7+7+... counted directly
+    long above = 0;
+    for (int a = -4; a <= 4; a++)
+      for (int b = 1; b <= 4; b++)
+        if (a * a + b * b <= 16) above++;
+    if (counted) {
+      EXPECT_NEAR(l.eval("c_dmax"), above / 48.0, 1e-12);    // all volumes equal
+      EXPECT_NEAR(l.eval("c_dmin"), above / 48.0, 1e-12);
+    } else
+      EXPECT_EQ(l.eval("c_dmax"), 0.0);
+  }
+}
+
+TEST(Crack, BadInput)
+{
+  auto c = plate(10, 10);
+  expect_error(c, "fix c all peri/shale/crack segment 0.001 0.001 0.001 0.001",
+               {"peri/shale/crack", "zero length", "0.001"});
+  expect_error(c, "fix c all peri/shale/crack segment 0.001 0.001 0.002", {"peri/shale/crack"});
+  expect_error(c, "fix c all peri/shale/crack line 0 0 1 1", {"peri/shale/crack", "line"});
+  expect_error(c, "fix c all peri/shale/crack polygon 3 0 0 0 1 0 0 0 1 0",
+               {"peri/shale/crack", "polygon is for 3d"});
+  expect_error(c, "fix c all peri/shale/crack segment 0 0 1 1 damage maybe", {"maybe"});
+  auto after = c;
+  after.emplace_back("fix 1 all nve");
+  after.emplace_back("run 0");
+  expect_error(after, "fix c all peri/shale/crack segment 0 0 0.001 0.001",
+               {"peri/shale/crack", "bond families already exist", "before the first run"});
+}
+
+TEST(Load, BadInput)
+{
+  auto c = plate(10, 10);
+  c.emplace_back("region top block INF INF 9.5 INF INF INF");
+  c.emplace_back("group top region top");
+  expect_error(c, "fix f top peri/shale/load traction 0 1e6 0 ramp -1e-6",
+               {"peri/shale/load", "ramp", "-1e-6"});
+  expect_error(c, "fix f top peri/shale/load traction 0 1e6 0 spin 2", {"peri/shale/load", "spin"});
+  expect_error(c, "fix f top peri/shale/load pressure 1e6 top", {"peri/shale/load", "top"});
+  expect_error(c, "fix f top peri/shale/load pressure 1e6 zhi", {"zhi", "2d"});
+  expect_error(c, "fix f top peri/shale/load traction 0 1e6 5", {"z component", "2d"});
+  expect_error(c, "fix f top peri/shale/load push 1e6", {"peri/shale/load", "push"});
+  expect_error(c, "fix f top peri/shale/load traction 0 1e6 0 layer 0", {"layer", "0"});
+  auto v = c;
+  v.emplace_back("fix f top peri/shale/load traction 0 v_nosuch 0");
+  v.emplace_back("fix 1 all nve");
+  expect_error(v, "run 0", {"peri/shale/load", "variable nosuch does not exist"});
+  auto t = c;
+  t.emplace_back("fix 1 all nve");
+  expect_error(t, "fix dt all peri/shale/timestep 1.5", {"peri/shale/timestep", "1.5"});
+}
+
+// A load on particles far from the boundary is accepted with a warning.
+TEST(Load, WarnsWhenNotABoundaryLayer)
+{
+  const std::string log = scratch_dir() + "/load_warning.log";
+  {
+    Lammps l(MPI_COMM_WORLD, log);
+    l.cmds(plate(20, 20));
+    l.cmds({"region mid block INF INF 9.5 10.5 INF INF", "group mid region mid",
+            "fix f mid peri/shale/load traction 0 1e6 0", "fix 1 all nve", "timestep 1e-8",
+            "run 0"});
+  }
+  EXPECT_NE(read_file(log).find("farther than the layer thickness"), std::string::npos);
+}
+
+// No-fail zone: with nofail yes no bond within one horizon of the loaded
+// layer breaks even under a load that tears the row off without it.
+TEST(Load, NoFailZone)
+{
+  auto run = [](bool nofail) {
+    Lammps l;
+    l.cmds(plate(30, 20));
+    l.cmds({"region top block INF INF 19.5 INF INF INF", "group top region top",
+            std::string("fix up top peri/shale/load traction 0 2.0e8 0 nofail ") +
+                (nofail ? "yes" : "no"),
+            "compute d all peri/shale/damage/atom", "region band block INF INF 15.5 INF INF INF",
+            "group band region band", "compute dband band reduce max c_d[1]",
+            "thermo_style custom step c_dband", "fix 1 all nve", "timestep 2e-8", "run 200"});
+    return l.eval("c_dband");
+  };
+  EXPECT_GT(run(false), 0.3);    // the loaded rows tear off
+  EXPECT_EQ(run(true), 0.0);     // no bond near the loaded edge broke
+}
+
+// ------------------------------------------------------------------ time step
+
+// The reported critical time step matches the formula evaluated here. The
+// estimate bounds the highest lattice frequency from above, so the true
+// limit of velocity Verlet, 2 / omega_max, lies above it (1.70 x at m = 4,
+// computed here): a run at 0.9 and one at 1.5 of the estimate stay bounded
+// (the second after a warning), one just above the true limit blows up.
+TEST(Timestep, StableEstimate)
+{
+  const double c0 = PeriShale::conical_c0(PeriShale::Model::PLANE_STRESS, E_LM, DELTA);
+  double sum = 0.0;
+  const int R = 4;
+  for (int a = -R; a <= R; a++)
+    for (int b = -R; b <= R; b++) {
+      const double xi = DX * std::sqrt(a * a + b * b);
+      if (xi == 0.0 || xi > DELTA * (1 + 1e-10)) continue;
+      sum += DX * DX * c0 * (1 - xi / DELTA) / xi;
+    }
+  const double dtcrit = std::sqrt(2.0 * RHO / sum);
+
+  auto energy_growth = [&](double factor, const std::string &log) {
+    Lammps l(MPI_COMM_WORLD, log);
+    // an unbreakable rock (huge G0): an instability must show as growing
+    // energy, not as bonds that break and stop it
+    auto c = plate_2d(16, 16, DX, DELTA, "p p p");
+    c.emplace_back("pair_coeff 1 1 E 8.58e9 G0 1.0e12");
+    l.cmds(c);
+    l.cmds({"velocity all create 2.0e24 87287 dist gaussian", "fix 1 all nve",
+            "fix dt all peri/shale/timestep 1.0", "thermo_style custom step etotal f_dt", "run 0"});
+    EXPECT_NEAR(l.eval("f_dt") / dtcrit, 1.0, 1e-12);
+    l.cmd("unfix dt");
+    l.cmd("thermo_style custom step etotal");
+    char buf[64];
+    snprintf(buf, sizeof(buf), "timestep %.17g", factor * dtcrit);
+    l.cmd(buf);
+    l.cmd("run 0");
+    // the largest |E/E0 - 1| over 1000 steps, sampled every 50
+    const double e0 = l.eval("etotal");
+    double worst = 0.0;
+    for (int k = 0; k < 20; k++) {
+      try {
+        l.cmd("run 50");
+      } catch (LAMMPS_NS::LAMMPSException &) {
+        return HUGE_VAL;    // atoms flew out of the box: blown up
+      }
+      const double e = l.eval("etotal") / e0;
+      if (!std::isfinite(e)) return HUGE_VAL;
+      worst = std::max(worst, std::fabs(e - 1.0));
+    }
+    return worst;
+  };
+  // The true limit of velocity Verlet on this lattice, 2 / omega_max, from
+  // the largest eigenvalue of the dynamical matrix over the Brillouin zone:
+  // the estimate is conservative by a factor 1.70 at m = 4.
+  double wmax2 = 0.0;
+  const int nk = 80;
+  for (int ka = 0; ka <= nk; ka++)
+    for (int kb = 0; kb <= nk; kb++) {
+      const double kx = PI * ka / nk / DX, ky = PI * kb / nk / DX;
+      double xx = 0.0, xy = 0.0, yy = 0.0;
+      for (int a = -R; a <= R; a++)
+        for (int b = -R; b <= R; b++) {
+          const double xi = DX * std::sqrt(a * a + b * b);
+          if (xi == 0.0 || xi > DELTA * (1 + 1e-10)) continue;
+          const double w = DX * DX * c0 * (1 - xi / DELTA) / xi *
+              (1 - std::cos(kx * a * DX + ky * b * DX)) / (xi * xi);
+          xx += w * a * a * DX * DX;
+          xy += w * a * b * DX * DX;
+          yy += w * b * b * DX * DX;
+        }
+      const double tr = xx + yy, det = xx * yy - xy * xy;
+      wmax2 = std::max(wmax2, (0.5 * tr + std::sqrt(std::max(0.25 * tr * tr - det, 0.0))) / RHO);
+    }
+  const double ratio_true = 2.0 / std::sqrt(wmax2) / dtcrit;
+  EXPECT_NEAR(ratio_true, 1.70, 0.01);
+
+  const std::string log_ok = scratch_dir() + "/dt_ok.log",
+                    log_warn = scratch_dir() + "/dt_warn.log";
+  const std::string log_bad = scratch_dir() + "/dt_bad.log";
+  const double stable = energy_growth(0.9, log_ok);
+  const double conservative = energy_growth(1.5, log_warn);
+  const double unstable = energy_growth(1.2 * ratio_true, log_bad);
+  // velocity Verlet below its limit: the energy error is bounded (large
+  // close to the limit), above it the energy grows without bound
+  EXPECT_LT(stable, 0.5);
+  EXPECT_LT(conservative, 2.0);
+  EXPECT_GT(unstable, 1e6);
+  EXPECT_EQ(read_file(log_ok).find("exceeds"), std::string::npos);
+  EXPECT_NE(read_file(log_warn).find("WARNING: Pair peri/shale: timestep"), std::string::npos);
+  EXPECT_NE(read_file(log_bad).find("WARNING: Pair peri/shale: timestep"), std::string::npos);
+}
+
+TEST(Timestep, ErrorWhenAsked)
+{
+  auto c = plate(10, 10, "s s p", "timestep_check error");
+  c.emplace_back("fix 1 all nve");
+  c.emplace_back("timestep 1.0e-6");
+  expect_error(c, "run 0", {"peri/shale", "timestep 1e-06", "exceeds", "stable time step"});
+}
+
+// ------------------------------------------------------------------ contact
+
+// Two blocks with no bonds between them driven into each other: with
+// contact on, no two particles of different blocks come closer than half a
+// lattice spacing; without it they pass through each other.
+TEST(Contact, BlocksDoNotInterpenetrate)
+{
+  auto min_gap = [](bool contact) {
+    Lammps l;
+    l.cmds({"units si",
+            "dimension 2",
+            "boundary s s p",
+            "atom_style peri",
+            "atom_modify map array",
+            "lattice sq 0.0005",
+            "region box block 0 27 0 10 -0.5 0.5",
+            "create_box 1 box",
+            "region a block 0 10 0 10 INF INF",
+            "region b block 17 27 0 10 INF INF",
+            "create_atoms 1 region a",
+            "create_atoms 1 region b",
+            "group a region a",
+            "group b region b",
+            "set group all density 2550",
+            "set group all volume 1.25e-10",
+            std::string("pair_style peri/shale 0.002 contact ") + (contact ? "yes" : "no"),
+            "pair_coeff * * " + potential_file() + " longmaxi",
+            "velocity a set 40 0 0 units box",
+            "velocity b set -40 0 0 units box",
+            "fix 1 all nve",
+            "timestep 2e-8",
+            "thermo 100",
+            "run 0"});
+    auto *atom = l.lmp->atom;
+    double gap = 1.0;
+    for (int step = 0; step < 60; step++) {
+      l.cmd("run 100");
+      double xmax_a = -1.0, xmin_b = 1.0;
+      for (int i = 0; i < atom->nlocal; i++) {
+        if (atom->x0[i][0] < 0.006)
+          xmax_a = std::max(xmax_a, atom->x[i][0]);
+        else
+          xmin_b = std::min(xmin_b, atom->x[i][0]);
+      }
+      gap = std::min(gap, xmin_b - xmax_a);
+    }
+    return gap;
+  };
+  EXPECT_GT(min_gap(true), 0.5 * DX);
+  EXPECT_LT(min_gap(false), 0.0);
+}
+
+// With contact off a tension run is bit-identical to one that never names it.
+TEST(Contact, OffIsTheDefault)
+{
+  auto run = [](const std::string &extra) {
+    Lammps l;
+    l.cmds(plate(30, 16, "s s p", extra));
+    l.cmds({"region upper block INF 12 8 INF INF INF", "group upper region upper",
+            "region lower block INF 12 INF 8 INF INF", "group lower region lower",
+            "velocity upper set 0 6 0 units box", "velocity lower set 0 -6 0 units box",
+            "timestep 2.0e-8", "fix 1 all nve", "run 300"});
+    std::map<LAMMPS_NS::tagint, std::array<double, 2>> x;
+    auto *atom = l.lmp->atom;
+    for (int i = 0; i < atom->nlocal; i++) x[atom->tag[i]] = {atom->x[i][0], atom->x[i][1]};
+    return x;
+  };
+  EXPECT_TRUE(run("") == run("contact no"));
+}
