@@ -60,7 +60,8 @@ list(REMOVE_ITEM PERI_SHALE_SOURCES ${PERI_SHALE_DIR}/peri_shale_plugin.cpp)
 # sources that need no LAMMPS header (unit-tested on their own)
 set(PERI_SHALE_PURE_SOURCES ${PERI_SHALE_DIR}/peri_shale_physics.cpp
                             ${PERI_SHALE_DIR}/peri_shale_material.cpp
-                            ${PERI_SHALE_DIR}/peri_shale_geometry.cpp)
+                            ${PERI_SHALE_DIR}/peri_shale_geometry.cpp
+                            ${PERI_SHALE_DIR}/peri_shale_cracks.cpp)
 
 target_sources(lammps PRIVATE ${PERI_SHALE_SOURCES})
 target_include_directories(lammps PRIVATE ${PERI_SHALE_DIR} ${PROJECT_SOURCE_DIR}/src)

@@ -21,7 +21,7 @@ ComputePeriShaleDamageAtom::ComputePeriShaleDamageAtom(LAMMPS *lmp, int narg, ch
 {
   if (narg != 3) error->all(FLERR, "Compute {} takes no arguments after the group", style);
   peratom_flag = 1;
-  size_peratom_cols = 2;
+  size_peratom_cols = 3;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -49,7 +49,7 @@ void ComputePeriShaleDamageAtom::compute_peratom()
   if (atom->nmax > nmax) {
     memory->destroy(values);
     nmax = atom->nmax;
-    memory->create(values, nmax, 2, "peri/shale/damage/atom:values");
+    memory->create(values, nmax, 3, "peri/shale/damage/atom:values");
     array_atom = values;
   }
 
@@ -60,9 +60,10 @@ void ComputePeriShaleDamageAtom::compute_peratom()
   tagint *const *partner = bonds->partner_tags();
   int *const *jlocal = bonds->partner_index();
   const double *vfamily = bonds->family_volume();
+  const double *vprecut = bonds->precut_volume();
 
   for (int i = 0; i < nlocal; i++) {
-    values[i][0] = values[i][1] = 0.0;
+    values[i][0] = values[i][1] = values[i][2] = 0.0;
     if (!(mask[i] & groupbit) || !bonds->built()) continue;
     double vintact = 0.0;
     int nintact = 0;
@@ -75,6 +76,9 @@ void ComputePeriShaleDamageAtom::compute_peratom()
     }
     values[i][0] = (vfamily[i] > 0.0) ? 1.0 - vintact / vfamily[i] : 0.0;
     values[i][1] = nintact;
+    // damage grown during the runs: without the bonds the pre-cracks removed
+    const double vgrown = vfamily[i] - vprecut[i];
+    values[i][2] = (vgrown > 0.0) ? 1.0 - vintact / vgrown : 0.0;
   }
 }
 
@@ -82,5 +86,5 @@ void ComputePeriShaleDamageAtom::compute_peratom()
 
 double ComputePeriShaleDamageAtom::memory_usage()
 {
-  return 2.0 * nmax * sizeof(double);
+  return 3.0 * nmax * sizeof(double);
 }

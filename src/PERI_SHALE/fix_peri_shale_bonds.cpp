@@ -31,9 +31,9 @@ using namespace FixConst;
 
 FixPeriShaleBonds::FixPeriShaleBonds(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), built_flag(0), maxpartner(1), npartner(nullptr), partner(nullptr),
-    r0(nullptr), jlocal(nullptr), vfamily(nullptr), nofail(nullptr), nofail_active(0),
-    dissipated_local(0.0), dissipated_restart(0.0), lost_local(0), lost_restart(0), list(nullptr),
-    pair(nullptr)
+    r0(nullptr), jlocal(nullptr), vfamily(nullptr), vprecut(nullptr), nofail(nullptr),
+    nofail_active(0), dissipated_local(0.0), dissipated_restart(0.0), lost_local(0),
+    lost_restart(0), list(nullptr), pair(nullptr)
 {
   if (narg != 3)
     error->all(FLERR, "Fix {} is internal to pair peri/shale and takes no arguments", style);
@@ -61,6 +61,7 @@ FixPeriShaleBonds::~FixPeriShaleBonds()
   memory->destroy(jlocal);
   memory->destroy(vfamily);
   memory->destroy(nofail);
+  memory->destroy(vprecut);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -77,7 +78,7 @@ void FixPeriShaleBonds::init()
   pair = dynamic_cast<PairPeriShale *>(force->pair);
   if (!pair) error->all(FLERR, "Fix {} requires pair style peri/shale", style);
   if (!built_flag) neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL);
-  maxexchange = 2 * maxpartner + 4;
+  maxexchange = 2 * maxpartner + 5;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -243,6 +244,7 @@ void FixPeriShaleBonds::build_families()
   for (int i = 0; i < nlocal; i++) {
     npartner[i] = 0;
     vfamily[i] = 0.0;
+    vprecut[i] = 0.0;
   }
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
@@ -271,7 +273,10 @@ void FixPeriShaleBonds::build_families()
       } else {
         ncut_local++;
         cut_tags.push_back(tag[j]);
-        if (state == CUT_COUNTED) vfamily[i] += vfrac[j];
+        if (state == CUT_COUNTED) {
+          vfamily[i] += vfrac[j];
+          vprecut[i] += vfrac[j];
+        }
       }
     }
     nbonds_local += npartner[i];
@@ -279,7 +284,7 @@ void FixPeriShaleBonds::build_families()
   }
 
   built_flag = 1;
-  maxexchange = 2 * maxpartner + 4;
+  maxexchange = 2 * maxpartner + 5;
 
   bigint nbonds = 0, nmat_local = 0, nmat = 0, ncut = 0;
   MPI_Allreduce(&ncut_local, &ncut, 1, MPI_LMP_BIGINT, MPI_SUM, world);
@@ -414,6 +419,7 @@ void FixPeriShaleBonds::grow_arrays(int nmax)
   memory->grow(jlocal, nmax, maxpartner, "peri/shale:jlocal");
   memory->grow(vfamily, nmax, "peri/shale:vfamily");
   memory->grow(nofail, nmax, "peri/shale:nofail");
+  memory->grow(vprecut, nmax, "peri/shale:vprecut");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -427,6 +433,7 @@ void FixPeriShaleBonds::copy_arrays(int i, int j, int /*delflag*/)
     jlocal[j][k] = jlocal[i][k];
   }
   vfamily[j] = vfamily[i];
+  vprecut[j] = vprecut[i];
   nofail[j] = nofail[i];
 }
 
@@ -436,6 +443,7 @@ void FixPeriShaleBonds::set_arrays(int i)
 {
   npartner[i] = 0;
   vfamily[i] = 0.0;
+  vprecut[i] = 0.0;
   nofail[i] = 0;
 }
 
@@ -446,6 +454,7 @@ int FixPeriShaleBonds::pack_exchange(int i, double *buf)
   int m = 0;
   buf[m++] = npartner[i];
   buf[m++] = vfamily[i];
+  buf[m++] = vprecut[i];
   buf[m++] = nofail[i];
   for (int k = 0; k < npartner[i]; k++) {
     buf[m++] = ubuf(partner[i][k]).d;
@@ -461,6 +470,7 @@ int FixPeriShaleBonds::unpack_exchange(int nlocal, double *buf)
   int m = 0;
   npartner[nlocal] = static_cast<int>(buf[m++]);
   vfamily[nlocal] = buf[m++];
+  vprecut[nlocal] = buf[m++];
   nofail[nlocal] = static_cast<int>(buf[m++]);
   for (int k = 0; k < npartner[nlocal]; k++) {
     partner[nlocal][k] = (tagint) ubuf(buf[m++]).i;
@@ -505,7 +515,7 @@ void FixPeriShaleBonds::restart(char *buf)
   dissipated_local = 0.0;
   lost_local = 0;
   reallocate_partners(newmax);
-  maxexchange = 2 * maxpartner + 4;
+  maxexchange = 2 * maxpartner + 5;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -513,9 +523,10 @@ void FixPeriShaleBonds::restart(char *buf)
 int FixPeriShaleBonds::pack_restart(int i, double *buf)
 {
   int m = 0;
-  buf[m++] = 2 * npartner[i] + 3;
+  buf[m++] = 2 * npartner[i] + 4;
   buf[m++] = npartner[i];
   buf[m++] = vfamily[i];
+  buf[m++] = vprecut[i];
   for (int k = 0; k < npartner[i]; k++) {
     buf[m++] = ubuf(partner[i][k]).d;
     buf[m++] = r0[i][k];
@@ -537,6 +548,7 @@ void FixPeriShaleBonds::unpack_restart(int nlocal, int nth)
                maxpartner);
   npartner[nlocal] = n;
   vfamily[nlocal] = extra[nlocal][m++];
+  vprecut[nlocal] = extra[nlocal][m++];
   for (int k = 0; k < n; k++) {
     partner[nlocal][k] = (tagint) ubuf(extra[nlocal][m++]).i;
     r0[nlocal][k] = extra[nlocal][m++];
@@ -548,14 +560,14 @@ void FixPeriShaleBonds::unpack_restart(int nlocal, int nth)
 
 int FixPeriShaleBonds::size_restart(int nlocal)
 {
-  return 2 * npartner[nlocal] + 3;
+  return 2 * npartner[nlocal] + 4;
 }
 
 /* ---------------------------------------------------------------------- */
 
 int FixPeriShaleBonds::maxsize_restart()
 {
-  return 2 * maxpartner + 3;
+  return 2 * maxpartner + 4;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -563,7 +575,7 @@ int FixPeriShaleBonds::maxsize_restart()
 double FixPeriShaleBonds::memory_usage()
 {
   const double nmax = atom->nmax;
-  double bytes = 2 * nmax * sizeof(int) + nmax * sizeof(double);
+  double bytes = 2 * nmax * sizeof(int) + 2 * nmax * sizeof(double);
   bytes += nmax * maxpartner * (sizeof(tagint) + sizeof(double) + sizeof(int));
   return bytes;
 }

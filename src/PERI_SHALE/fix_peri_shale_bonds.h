@@ -61,6 +61,8 @@ class FixPeriShaleBonds : public Fix {
   double *const *reference_length() const { return r0; }
   int *const *partner_index() const { return jlocal; }
   const double *family_volume() const { return vfamily; }
+  // part of family_volume() that pre-cracks removed (counted as damage)
+  const double *precut_volume() const { return vprecut; }
   // total energy dissipated by broken bonds (J; J/m in 2D), all ranks
   double dissipated_energy() const;
   // number of bonds lost because a partner was no longer a ghost
@@ -94,6 +96,7 @@ class FixPeriShaleBonds : public Fix {
   double **r0;         // reference bond length
   int **jlocal;        // local index of partner (closest image), -1 if absent
   double *vfamily;     // sum of partner volumes of the reference family
+  double *vprecut;     // part of vfamily removed by pre-cracks
   int *nofail;         // 1: bonds of this particle never break
   int nofail_active;
   double last_dtcrit = 0.0;

@@ -10,6 +10,7 @@
 #include "version.h"
 
 #include "compute_peri_shale_bonds.h"
+#include "compute_peri_shale_crack_tips.h"
 #include "compute_peri_shale_damage_atom.h"
 #include "compute_peri_shale_energy.h"
 #include "fix_peri_shale_bonds.h"
@@ -67,6 +68,8 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
                nullptr, (lammpsplugin_factory2 *) &make_fix<FixPeriShaleTimestep>);
   register_one(reg, lmp, handle, "compute", "peri/shale/damage/atom", "peri/shale damage per atom",
                nullptr, (lammpsplugin_factory2 *) &make_compute<ComputePeriShaleDamageAtom>);
+  register_one(reg, lmp, handle, "compute", "peri/shale/crack/tips", "peri/shale crack tips",
+               nullptr, (lammpsplugin_factory2 *) &make_compute<ComputePeriShaleCrackTips>);
   register_one(reg, lmp, handle, "compute", "peri/shale/bonds", "peri/shale bond counts", nullptr,
                (lammpsplugin_factory2 *) &make_compute<ComputePeriShaleBonds>);
   register_one(reg, lmp, handle, "compute", "peri/shale/energy", "peri/shale energy balance",
