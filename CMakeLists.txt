@@ -61,7 +61,8 @@ list(REMOVE_ITEM PERI_SHALE_SOURCES ${PERI_SHALE_DIR}/peri_shale_plugin.cpp)
 set(PERI_SHALE_PURE_SOURCES ${PERI_SHALE_DIR}/peri_shale_physics.cpp
                             ${PERI_SHALE_DIR}/peri_shale_material.cpp
                             ${PERI_SHALE_DIR}/peri_shale_geometry.cpp
-                            ${PERI_SHALE_DIR}/peri_shale_cracks.cpp)
+                            ${PERI_SHALE_DIR}/peri_shale_cracks.cpp
+                            ${PERI_SHALE_DIR}/peri_shale_strain.cpp)
 
 target_sources(lammps PRIVATE ${PERI_SHALE_SOURCES})
 target_include_directories(lammps PRIVATE ${PERI_SHALE_DIR} ${PROJECT_SOURCE_DIR}/src)

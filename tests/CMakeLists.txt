@@ -16,7 +16,7 @@ set(PERI_SHALE_POTENTIALS ${PROJECT_SOURCE_DIR}/potentials)
 set(TEST_ENV "LAMMPS_POTENTIALS=${PERI_SHALE_POTENTIALS};OMP_NUM_THREADS=1;OMPI_MCA_rmaps_base_oversubscribe=1")
 
 # --- pure physics, no LAMMPS ---
-add_executable(test_physics unit/test_physics.cpp unit/test_geometry.cpp unit/test_cracks.cpp ${PERI_SHALE_PURE_SOURCES})
+add_executable(test_physics unit/test_physics.cpp unit/test_geometry.cpp unit/test_cracks.cpp unit/test_strain.cpp ${PERI_SHALE_PURE_SOURCES})
 target_include_directories(test_physics PRIVATE ${PERI_SHALE_DIR})
 target_link_libraries(test_physics PRIVATE GTest::gtest_main Eigen3::Eigen)
 add_test(NAME unit.physics COMMAND test_physics)
@@ -72,3 +72,31 @@ if(PERI_SHALE_PLUGIN AND TARGET lammps_plain)
   set_tests_properties(plugin.plain_lammps_lacks_style PROPERTIES
     PASS_REGULAR_EXPRESSION "Unrecognized pair style 'peri/shale'")
 endif()
+
+# --- the example decks, shortened (coarse grid, a few microseconds) ---
+set(EXAMPLES ${PROJECT_SOURCE_DIR}/examples)
+add_test(NAME deck.s1_short
+  COMMAND $<TARGET_FILE:lmp> -in in.s1 -log none -var dx 2e-3 -var tend 20e-6 -var images 0
+  WORKING_DIRECTORY ${EXAMPLES}/S1_notched_plate)
+set_tests_properties(deck.s1_short PROPERTIES
+  PASS_REGULAR_EXPRESSION "CHECK load force 850000.000000 N/m.*CHECK energy balance ok"
+  FAIL_REGULAR_EXPRESSION "FAIL;ERROR")
+add_test(NAME deck.s3_short
+  COMMAND $<TARGET_FILE:lmp> -in in.s3 -log none -var dx 1.5e-3 -var tend 30e-6 -var images 0
+    -var out short_np1
+  WORKING_DIRECTORY ${EXAMPLES}/S3_two_ply)
+add_test(NAME deck.s3_short_mpi2
+  COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${MPI_EXTRA_FLAGS} $<TARGET_FILE:lmp>
+    -in in.s3 -log none -var dx 1.5e-3 -var tend 30e-6 -var images 0 -var out short_np2
+  WORKING_DIRECTORY ${EXAMPLES}/S3_two_ply)
+set_tests_properties(deck.s3_short deck.s3_short_mpi2 PROPERTIES
+  PASS_REGULAR_EXPRESSION "CHECK load force -825000.000000 N/m.*CHECK energy balance ok"
+  FAIL_REGULAR_EXPRESSION "FAIL;ERROR")
+set_tests_properties(deck.s3_short_mpi2 PROPERTIES PROCESSORS 2)
+add_test(NAME deck.s2_short
+  COMMAND $<TARGET_FILE:lmp> -in in.s2 -log none -var dx 2e-3 -var tend 30e-6 -var images 0
+    -var out short
+  WORKING_DIRECTORY ${EXAMPLES}/S2_sandstone)
+set_tests_properties(deck.s2_short PROPERTIES
+  PASS_REGULAR_EXPRESSION "CHECK load force -800000.000000 N/m.*CHECK energy balance ok"
+  FAIL_REGULAR_EXPRESSION "FAIL;ERROR")

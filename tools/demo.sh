@@ -3,11 +3,11 @@
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 BUILD=${PERI_SHALE_BUILD:-$ROOT/build}
-DEMO_DIR=${PERI_SHALE_DEMO_DIR:-$ROOT/examples/two_ply_opening}
-DEMO_DECK=${PERI_SHALE_DEMO_DECK:-in.two_ply_opening}
+DEMO_DIR=${PERI_SHALE_DEMO_DIR:-$ROOT/examples/S3_two_ply}
+DEMO_DECK=${PERI_SHALE_DEMO_DECK:-in.s3}
 start=$(date +%s)
 bash "$ROOT/tools/build.sh"
 cd "$DEMO_DIR"
-OMP_NUM_THREADS=1 "$BUILD/lmp" -in "$DEMO_DECK" -log log.demo "$@"
+OMP_NUM_THREADS=1 "$BUILD/lmp" -in "$DEMO_DECK" -log log.demo -var beta 30 -var out demo_beta30 "$@"
 echo "demo.sh: done in $(( $(date +%s) - start )) s; log and pictures in $DEMO_DIR"
 ls "$DEMO_DIR"/*.png 2>/dev/null | tail -3

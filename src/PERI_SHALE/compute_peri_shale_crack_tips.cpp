@@ -21,12 +21,13 @@
 #include "peri_shale_physics.h"
 #include "update.h"
 
+#include <cmath>
 #include <cstring>
 
 using namespace LAMMPS_NS;
 
 static constexpr int NCOLS = 8;
-static constexpr int NVEC = 3;
+static constexpr int NVEC = 9;
 
 /* ---------------------------------------------------------------------- */
 
@@ -136,6 +137,16 @@ void ComputePeriShaleCrackTips::find()
     out[0] = static_cast<double>(cracks.size());
     out[1] = static_cast<double>(pts.size());
     out[2] = cracks.empty() ? 0.0 : cracks.front().span;
+    // extent of all damaged particles: the farthest crack tips in x, y, z
+    for (int d = 0; d < 3; d++) {
+      out[3 + 2 * d] = pts.empty() ? 0.0 : HUGE_VAL;
+      out[4 + 2 * d] = pts.empty() ? 0.0 : -HUGE_VAL;
+    }
+    for (const auto &p : pts)
+      for (int d = 0; d < 3; d++) {
+        out[3 + 2 * d] = std::min(out[3 + 2 * d], p[d]);
+        out[4 + 2 * d] = std::max(out[4 + 2 * d], p[d]);
+      }
     for (std::size_t c = 0; c < cracks.size() && static_cast<int>(c) < maxcracks; c++) {
       double *row = &out[NVEC + c * NCOLS];
       row[0] = cracks[c].npoints;

@@ -196,9 +196,19 @@ void FixPeriShaleBonds::check_timestep()
 
 /* ---------------------------------------------------------------------- */
 
+void FixPeriShaleBonds::reference_minimum_image(double *d) const
+{
+  for (int k = 0; k < 3; k++)
+    if (domain->periodicity[k] && ref_prd[k] > 0.0)
+      d[k] -= ref_prd[k] * std::round(d[k] / ref_prd[k]);
+}
+
+/* ---------------------------------------------------------------------- */
+
 void FixPeriShaleBonds::build_families()
 {
   neighbor->build_one(list);
+  for (int k = 0; k < 3; k++) ref_prd[k] = domain->prd[k];
 
   const int nlocal = atom->nlocal;
   const tagint *tag = atom->tag;
@@ -227,7 +237,7 @@ void FixPeriShaleBonds::build_families()
       const int j = jlist[jj] & NEIGHMASK;
       if (!pair->has_material(type[j])) continue;
       double d[3] = {x0[j][0] - x0[i][0], x0[j][1] - x0[i][1], x0[j][2] - x0[i][2]};
-      pair->minimum_image(d);
+      reference_minimum_image(d);
       const double r = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
       if (r <= cut && r > 0.0 && bond_state(x0[i], d, cracks) == BOND) count[i]++;
       // (several periodic images of one partner may be listed: counted in
@@ -256,7 +266,7 @@ void FixPeriShaleBonds::build_families()
       const int j = jlist[jj] & NEIGHMASK;
       if (!pair->has_material(type[j])) continue;
       double d[3] = {x0[j][0] - x0[i][0], x0[j][1] - x0[i][1], x0[j][2] - x0[i][2]};
-      pair->minimum_image(d);
+      reference_minimum_image(d);
       const double r = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
       if (r > cut || r == 0.0) continue;
       // one bond per partner, whichever periodic image the list holds
@@ -489,11 +499,17 @@ void FixPeriShaleBonds::write_restart(FILE *fp)
   const double dissipated = dissipated_energy();
   const bigint lost = lost_bonds();
   if (comm->me == 0) {
-    double list[5] = {1.0, static_cast<double>(built_flag), static_cast<double>(maxpartner),
-                      dissipated, ubuf(lost).d};
-    int size = 5 * sizeof(double);
+    double list[8] = {2.0,
+                      static_cast<double>(built_flag),
+                      static_cast<double>(maxpartner),
+                      dissipated,
+                      ubuf(lost).d,
+                      ref_prd[0],
+                      ref_prd[1],
+                      ref_prd[2]};
+    int size = 8 * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 5, fp);
+    fwrite(list, sizeof(double), 8, fp);
   }
 }
 
@@ -503,7 +519,7 @@ void FixPeriShaleBonds::restart(char *buf)
 {
   auto *list = (double *) buf;
   const int version = static_cast<int>(list[0]);
-  if (version != 1)
+  if (version != 2)
     error->all(FLERR, "Fix {}: restart file has unknown bond-family format {}", style, version);
   built_flag = static_cast<int>(list[1]);
   const int newmax = static_cast<int>(list[2]);
@@ -512,6 +528,7 @@ void FixPeriShaleBonds::restart(char *buf)
   // the energy dissipated before the restart is counted once, on rank 0
   dissipated_restart = (comm->me == 0) ? list[3] : 0.0;
   lost_restart = (comm->me == 0) ? (bigint) ubuf(list[4]).i : 0;
+  for (int k = 0; k < 3; k++) ref_prd[k] = list[5 + k];
   dissipated_local = 0.0;
   lost_local = 0;
   reallocate_partners(newmax);

@@ -63,6 +63,9 @@ class FixPeriShaleBonds : public Fix {
   const double *family_volume() const { return vfamily; }
   // part of family_volume() that pre-cracks removed (counted as damage)
   const double *precut_volume() const { return vprecut; }
+  // minimum image of a reference-position difference in the box the
+  // families were built in (x0 lives in that box, not the current one)
+  void reference_minimum_image(double *d) const;
   // total energy dissipated by broken bonds (J; J/m in 2D), all ranks
   double dissipated_energy() const;
   // number of bonds lost because a partner was no longer a ghost
@@ -100,6 +103,7 @@ class FixPeriShaleBonds : public Fix {
   int *nofail;         // 1: bonds of this particle never break
   int nofail_active;
   double last_dtcrit = 0.0;
+  double ref_prd[3] = {0.0, 0.0, 0.0};    // periodic lengths of the reference box
   double dissipated_local, dissipated_restart;
   bigint lost_local, lost_restart;
   class NeighList *list;

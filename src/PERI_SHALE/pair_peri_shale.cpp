@@ -198,7 +198,7 @@ void PairPeriShale::compute_contact()
       const double rsq = delx * delx + dely * dely + delz * delz;
       if (rsq >= dmax * dmax) continue;
       double d0[3] = {x0[i][0] - x0[j][0], x0[i][1] - x0[j][1], x0[i][2] - x0[j][2]};
-      minimum_image(d0);
+      bonds->reference_minimum_image(d0);
       const double r0ref = sqrt(d0[0] * d0[0] + d0[1] * d0[1] + d0[2] * d0[2]);
       const double dij = MIN(0.9 * r0ref, dmax);
       const double r = sqrt(rsq);

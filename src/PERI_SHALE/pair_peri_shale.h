@@ -57,6 +57,11 @@ class PairPeriShale : public Pair {
   double bond_energy(int itype, int jtype, double r, double r0) const;
   double critical_stretch(int itype, int jtype) const { return scrit[itype][jtype]; }
   double peak_modulus(int itype, int jtype) const { return cpeak[itype][jtype]; }
+  // Young's modulus of the material of a type (0 for NULL types)
+  double youngs_modulus_of(int itype) const
+  {
+    return has_material(itype) ? materials[type2mat[itype]].youngs_modulus : 0.0;
+  }
 
  protected:
   double delta;

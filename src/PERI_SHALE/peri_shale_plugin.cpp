@@ -13,6 +13,7 @@
 #include "compute_peri_shale_crack_tips.h"
 #include "compute_peri_shale_damage_atom.h"
 #include "compute_peri_shale_energy.h"
+#include "compute_peri_shale_strain_atom.h"
 #include "fix_peri_shale_bonds.h"
 #include "fix_peri_shale_crack.h"
 #include "fix_peri_shale_load.h"
@@ -72,6 +73,8 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
                nullptr, (lammpsplugin_factory2 *) &make_compute<ComputePeriShaleCrackTips>);
   register_one(reg, lmp, handle, "compute", "peri/shale/bonds", "peri/shale bond counts", nullptr,
                (lammpsplugin_factory2 *) &make_compute<ComputePeriShaleBonds>);
+  register_one(reg, lmp, handle, "compute", "peri/shale/strain/atom", "peri/shale strain, stress",
+               nullptr, (lammpsplugin_factory2 *) &make_compute<ComputePeriShaleStrainAtom>);
   register_one(reg, lmp, handle, "compute", "peri/shale/energy", "peri/shale energy balance",
                nullptr, (lammpsplugin_factory2 *) &make_compute<ComputePeriShaleEnergy>);
 }

@@ -362,3 +362,23 @@ TEST(PairPeriShale, EnergyConservationIntactBody)
   // physical = density convention x particle area (uniform lattice)
   EXPECT_NEAR(l.eval("c_en[1]") / (l.eval("ke") * DX * DX), 1.0, 1e-12);
 }
+
+// The shape-tensor strain of an affinely stretched periodic body is the
+// applied strain at every particle, and its stress is Hooke's law.
+TEST(PairPeriShale, StrainComputeOfAHomogeneousStretch)
+{
+  Lammps l;
+  l.cmds(plate_2d(20, 20, DX, DELTA, "p p p"));
+  l.cmds({"pair_coeff * * " + potential_file() + " longmaxi", "run 0",
+          "change_box all x scale 1.001 y scale 0.9995 remap",
+          "compute st all peri/shale/strain/atom", "compute exx all reduce max c_st[1]",
+          "compute exxmin all reduce min c_st[1]", "compute eyy all reduce ave c_st[2]",
+          "compute sxx all reduce ave c_st[7]", "compute exy all reduce max c_st[4]",
+          "thermo_style custom step c_exx c_exxmin c_eyy c_sxx c_exy", "run 0"});
+  EXPECT_NEAR(l.eval("c_exx"), 1e-3, 1e-12);
+  EXPECT_NEAR(l.eval("c_exxmin"), 1e-3, 1e-12);
+  EXPECT_NEAR(l.eval("c_eyy"), -5e-4, 1e-12);
+  EXPECT_NEAR(std::fabs(l.eval("c_exy")), 0.0, 1e-12);
+  const double nu = 1.0 / 3.0;
+  EXPECT_NEAR(l.eval("c_sxx") / (E_LM / (1 - nu * nu) * (1e-3 - nu * 5e-4)), 1.0, 1e-9);
+}

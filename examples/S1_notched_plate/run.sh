@@ -1,0 +1,48 @@
+#!/bin/bash
+# Runs scene S1 (paper Figs. 8 and 9) at the six resolutions and assembles
+# the figures into figs/. usage: ./run.sh [MPI ranks, default 1]
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")"
+NP=${1:-1}
+LMP=${LMP:-../../build/lmp}
+run() {    # dx m
+  local t0=$(date +%s.%N)
+  if [ "$NP" -gt 1 ]; then
+    mpirun -np "$NP" --oversubscribe $( [ "$(id -u)" = 0 ] && echo --allow-run-as-root ) \
+      "$LMP" -in in.s1 -log "log.s1_dx$1_m$2" -var dx "$1" -var m "$2" > /dev/null
+  else
+    "$LMP" -in in.s1 -log "log.s1_dx$1_m$2" -var dx "$1" -var m "$2" > /dev/null
+  fi
+  printf "%s %s %.1f\n" "$1" "$2" "$(echo "$(date +%s.%N) - $t0" | bc)" >> timings_np$NP.txt
+}
+rm -f timings_np$NP.txt
+export OMP_NUM_THREADS=1
+# delta-convergence at m = 4: delta = 2, 1.6, 1.333 mm
+run 0.5e-3 4
+run 0.4e-3 4
+run 0.33333333333e-3 4
+# m-convergence at delta = 2 mm: dx = 0.8, 0.4 mm (0.5 mm is above)
+run 0.8e-3 2.5
+run 0.4e-3 5
+mkdir -p figs
+../sheet.sh figs/fig8_delta_convergence.png 3 1 750 320 \
+  "S1 damage at 60 us, m = 4: delta-convergence" \
+  s1_dx0.5e-3_m4_60us.png "delta = 2 mm, dx = 0.5 mm" \
+  s1_dx0.4e-3_m4_60us.png "delta = 1.6 mm, dx = 0.4 mm" \
+  s1_dx0.33333333333e-3_m4_60us.png "delta = 1.333 mm, dx = 0.333 mm"
+../sheet.sh figs/fig9_m_convergence.png 3 1 750 320 \
+  "S1 damage at 60 us, delta = 2 mm: m-convergence" \
+  s1_dx0.8e-3_m2.5_60us.png "m = 2.5, dx = 0.8 mm" \
+  s1_dx0.5e-3_m4_60us.png "m = 4, dx = 0.5 mm" \
+  s1_dx0.4e-3_m5_60us.png "m = 5, dx = 0.4 mm"
+# crack front position against time for every run
+gnuplot <<'GP'
+set terminal pngcairo size 800,500 font 'Sans,11'
+set output 'figs/s1_crack_front.png'
+set xlabel 'time (us)'; set ylabel 'crack front x (mm)'; set key left top
+set title 'S1: crack front (damaged particle farthest along x; notch tip at 50 mm)'
+plot for [f in 's1_dx0.5e-3_m4 s1_dx0.4e-3_m4 s1_dx0.33333333333e-3_m4 s1_dx0.8e-3_m2.5 s1_dx0.4e-3_m5'] \
+  f.'_tips.dat' u ($1*1e6):($4>0?$4*1e3:NaN) w l lw 2 t f noenhanced
+GP
+python3 ../s1_table.py > figs/s1_table.md
+cat figs/s1_table.md

@@ -1,0 +1,52 @@
+#!/bin/bash
+# Runs scene S3 (paper Figs. 13 to 17) for beta = 0, 15, 30, 45, 60 deg and
+# the three inter-layer rules at beta = 30 deg, then assembles figs/.
+# usage: ./run.sh [MPI ranks, default 1]
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")"
+NP=${1:-1}
+LMP=${LMP:-../../build/lmp}
+export OMP_NUM_THREADS=1
+MPI=()
+if [ "$NP" -gt 1 ]; then
+  MPI=(mpirun -np "$NP" --oversubscribe)
+  [ "$(id -u)" = 0 ] && MPI+=(--allow-run-as-root)
+fi
+rm -f timings_np$NP.txt
+run() {    # out-prefix, then -var pairs
+  local out=$1
+  shift
+  local t0=$(date +%s.%N)
+  "${MPI[@]}" "$LMP" -in in.s3 -log "log.$out" -var out "$out" "$@" > /dev/null
+  printf "%s %.1f\n" "$out" "$(echo "$(date +%s.%N) - $t0" | bc)" >> timings_np$NP.txt
+}
+for b in 0 15 30 45 60; do run "s3_beta$b" -var beta $b; done
+for r in energy max; do run "s3_beta30_$r" -var beta 30 -var rule $r; done
+
+mkdir -p figs
+args=()
+for b in 0 15 30 45 60; do
+  for t in 40us 54us 60us end; do
+    args+=("s3_beta${b}_$t.png" "beta = $b deg, ${t/end/120us}")
+  done
+done
+../sheet.sh figs/figs13-17_s3_sheet.png 5 4 200 400 \
+  "S3 two-ply shale, sigma0 = 11 MPa compression: damage (rows beta = 0..60 deg; columns 40, 54, 60, 120 us)" \
+  "${args[@]}"
+../sheet.sh figs/s3_rules_beta30.png 1 3 250 500 \
+  "S3 beta = 30 deg at 120 us: inter-layer break rule" \
+  s3_beta30_end.png "min (default)" s3_beta30_energy_end.png "energy" s3_beta30_max_end.png "max"
+gnuplot <<'GP'
+set terminal pngcairo size 1000,450 font 'Sans,11'
+set output 'figs/s3_crack_tips.png'
+set multiplot layout 1,2
+set xlabel 'time (us)'; set key left top
+set title 'ply 1 (upper): highest crack tip'; set ylabel 'y (mm)'
+plot for [b in '0 15 30 45 60'] 's3_beta'.b.'_tips.dat' u ($1*1e6):($3>0?$4*1e3:NaN) w l lw 2 t 'beta '.b
+set title 'ply 2 (lower): lowest crack tip'
+plot for [b in '0 15 30 45 60'] 's3_beta'.b.'_tips.dat' u ($1*1e6):($6>0?$7*1e3:NaN) w l lw 2 t 'beta '.b
+unset multiplot
+GP
+cp s3_beta30_stress30us.png figs/s3_beta30_von_mises_30us.png
+python3 ../s3_table.py > figs/s3_table.md
+cat figs/s3_table.md
