@@ -29,7 +29,7 @@ target_compile_definitions(peri_shale_testlib PUBLIC
   PERI_SHALE_POTENTIALS="${PERI_SHALE_POTENTIALS}"
   PERI_SHALE_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
 
-foreach(t pair bad_input restart load_crack)
+foreach(t pair bad_input restart load_crack hard_cases)
   add_executable(test_${t} lammps/test_${t}.cpp lammps_test_main.cpp)
   target_link_libraries(test_${t} PRIVATE peri_shale_testlib)
   add_test(NAME lammps.${t} COMMAND test_${t})
@@ -100,3 +100,16 @@ add_test(NAME deck.s2_short
 set_tests_properties(deck.s2_short PROPERTIES
   PASS_REGULAR_EXPRESSION "CHECK load force -800000.000000 N/m.*CHECK energy balance ok"
   FAIL_REGULAR_EXPRESSION "FAIL;ERROR")
+
+# --- valgrind memcheck on a small 2d run through every command ---
+find_program(VALGRIND valgrind)
+if(VALGRIND)
+  add_test(NAME valgrind.memcheck_small_run
+    COMMAND ${VALGRIND} --error-exitcode=3 --leak-check=full --errors-for-leak-kinds=definite
+      --suppressions=${CMAKE_CURRENT_SOURCE_DIR}/valgrind/openmpi.supp
+      $<TARGET_FILE:lmp> -in ${DECKS}/in.valgrind -log none
+      -var pot ${PERI_SHALE_POTENTIALS}/shale.peri_shale
+      -var restart ${CMAKE_CURRENT_BINARY_DIR}/valgrind.restart)
+  set_tests_properties(valgrind.memcheck_small_run PROPERTIES
+    PASS_REGULAR_EXPRESSION "ERROR SUMMARY: 0 errors")
+endif()

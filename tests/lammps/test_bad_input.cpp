@@ -3,10 +3,16 @@
 
 #include "lammps_test_env.h"
 
+#include "exceptions.h"
+#include "force.h"
+#include "pair.h"
+
 #include "gtest/gtest.h"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 
 using namespace PeriShaleTest;
 
@@ -142,4 +148,59 @@ TEST(BadInput, ComputesNeedThePair)
   auto d = plate();
   expect_error(d, "compute e all peri/shale/energy bogus", {"peri/shale/energy", "bogus"});
   expect_error(d, "compute b all peri/shale/bonds extra", {"peri/shale/bonds"});
+}
+
+// Randomised corruption of the package's material file, read by pair_coeff
+// (fixed seed, 200 files): every file is either accepted, with positive
+// finite constants, or rejected with a LAMMPS error; never a crash or hang.
+TEST(BadInput, RandomisedMaterialFiles)
+{
+  std::ifstream in(potential_file());
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string original = ss.str();
+  unsigned long long state = 4242ULL;
+  auto next = [&state]() {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<unsigned>(state >> 33);
+  };
+  int accepted = 0, rejected = 0;
+  for (int n = 0; n < 200; n++) {
+    std::string text = original;
+    const int edits = 1 + next() % 6;
+    for (int e = 0; e < edits; e++) {
+      const std::size_t pos = next() % text.size();
+      switch (next() % 4) {
+        case 0:
+          text[pos] = static_cast<char>(32 + next() % 95);
+          break;
+        case 1:
+          text.erase(pos, 1 + next() % 8);
+          break;
+        case 2:
+          text.insert(pos, 1, "0123456789.eE-+ \n#G"[next() % 19]);
+          break;
+        default:
+          text.resize(pos);    // truncated file
+      }
+      if (text.empty()) text = "\n";
+    }
+    const std::string path = write_file("fuzz.peri_shale", text);
+    Lammps l;
+    l.cmds(plate(1));
+    try {
+      l.cmd("pair_coeff * * " + path + " longmaxi");
+      int dim = 0;
+      l.cmd("run 0");
+      auto **c0 = static_cast<double **>(l.lmp->force->pair->extract("c0", dim));
+      auto **sc = static_cast<double **>(l.lmp->force->pair->extract("sc", dim));
+      ASSERT_TRUE(std::isfinite(c0[1][1]) && c0[1][1] > 0.0);
+      ASSERT_TRUE(std::isfinite(sc[1][1]) && sc[1][1] > 0.0);
+      accepted++;
+    } catch (LAMMPS_NS::LAMMPSException &) {
+      rejected++;
+    }
+  }
+  EXPECT_GT(accepted, 5);
+  EXPECT_GT(rejected, 50);
 }

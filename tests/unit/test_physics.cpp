@@ -257,3 +257,47 @@ TEST(Material, Keywords)
                std::invalid_argument);
   EXPECT_THROW(parse_material_keywords({"E", "-1e9", "G0", "10"}), std::invalid_argument);
 }
+
+// Randomised corruption of material lines (fixed seed, bounded count): the
+// parser returns a valid material or throws std::invalid_argument; nothing
+// else (no other exception, no crash, no non-finite or non-positive value).
+TEST(Material, RandomisedCorruption)
+{
+  const std::string good[] = {"longmaxi 8.58e9 KIC 0.99e6 2550", "sandstone 28.12e9 G0 30.0 2620",
+                              "glass 72.0e9 G0 3.8"};
+  const std::string alphabet = "0123456789.eE+-xKICG \t#nainf";
+  unsigned long long state = 20261212ULL;
+  auto next = [&state]() {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<unsigned>(state >> 33);
+  };
+  int accepted = 0, rejected = 0;
+  for (int n = 0; n < 100000; n++) {
+    std::string line = good[next() % 3];
+    const int edits = 1 + next() % 4;
+    for (int e = 0; e < edits; e++) {
+      const std::size_t pos = line.empty() ? 0 : next() % line.size();
+      switch (next() % 3) {
+        case 0:
+          if (!line.empty()) line[pos] = alphabet[next() % alphabet.size()];
+          break;
+        case 1:
+          if (!line.empty()) line.erase(pos, 1);
+          break;
+        default:
+          line.insert(pos, 1, alphabet[next() % alphabet.size()]);
+      }
+    }
+    try {
+      const auto m = parse_material_line(line);
+      ASSERT_TRUE(std::isfinite(m.youngs_modulus) && m.youngs_modulus > 0.0) << line;
+      ASSERT_TRUE(std::isfinite(m.fracture_value) && m.fracture_value > 0.0) << line;
+      ASSERT_TRUE(std::isfinite(m.density) && m.density >= 0.0) << line;
+      accepted++;
+    } catch (std::invalid_argument &) {
+      rejected++;
+    }
+  }
+  EXPECT_GT(accepted, 1000);    // many corruptions are still valid lines
+  EXPECT_GT(rejected, 10000);
+}
