@@ -57,6 +57,10 @@ set(LAMMPS_STYLES_DIR ${CMAKE_BINARY_DIR}/lammps/styles)
 set(PERI_SHALE_DIR ${PROJECT_SOURCE_DIR}/src/PERI_SHALE)
 file(GLOB PERI_SHALE_SOURCES CONFIGURE_DEPENDS ${PERI_SHALE_DIR}/[^.]*.cpp)
 list(REMOVE_ITEM PERI_SHALE_SOURCES ${PERI_SHALE_DIR}/peri_shale_plugin.cpp)
+# the OpenMP style needs LAMMPS's OPENMP package (built here, not assumed in
+# a LAMMPS that loads the plugin)
+set(PERI_SHALE_OMP_SOURCES ${PERI_SHALE_DIR}/pair_peri_shale_omp.cpp)
+list(REMOVE_ITEM PERI_SHALE_SOURCES ${PERI_SHALE_OMP_SOURCES})
 # sources that need no LAMMPS header (unit-tested on their own)
 set(PERI_SHALE_PURE_SOURCES ${PERI_SHALE_DIR}/peri_shale_physics.cpp
                             ${PERI_SHALE_DIR}/peri_shale_material.cpp
@@ -64,7 +68,7 @@ set(PERI_SHALE_PURE_SOURCES ${PERI_SHALE_DIR}/peri_shale_physics.cpp
                             ${PERI_SHALE_DIR}/peri_shale_cracks.cpp
                             ${PERI_SHALE_DIR}/peri_shale_strain.cpp)
 
-target_sources(lammps PRIVATE ${PERI_SHALE_SOURCES})
+target_sources(lammps PRIVATE ${PERI_SHALE_SOURCES} ${PERI_SHALE_OMP_SOURCES})
 target_include_directories(lammps PRIVATE ${PERI_SHALE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(lammps PRIVATE Eigen3::Eigen)
 

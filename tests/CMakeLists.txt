@@ -36,6 +36,13 @@ foreach(t pair bad_input restart load_crack hard_cases)
   set_tests_properties(lammps.${t} PROPERTIES ENVIRONMENT "${TEST_ENV}")
 endforeach()
 
+# the OpenMP style against the serial one, on 2 threads
+add_executable(test_omp lammps/test_omp.cpp lammps_test_main.cpp)
+target_link_libraries(test_omp PRIVATE peri_shale_testlib)
+add_test(NAME lammps.omp_2threads COMMAND test_omp)
+set_tests_properties(lammps.omp_2threads PROPERTIES
+  ENVIRONMENT "LAMMPS_POTENTIALS=${PERI_SHALE_POTENTIALS};OMP_NUM_THREADS=2" PROCESSORS 2)
+
 # serial against 2 MPI ranks inside one program
 add_executable(test_mpi lammps/test_mpi.cpp)
 target_link_libraries(test_mpi PRIVATE peri_shale_testlib)

@@ -364,8 +364,12 @@ void FixPeriShaleBonds::break_reverse_copy(int j, tagint itag)
 {
   for (int k = 0; k < npartner[j]; k++)
     if (partner[j][k] == itag) {
+      // (j's thread may read this entry at the same time under OpenMP; its
+      // local index stays valid until the next re-neighboring)
+#if defined(_OPENMP)
+#pragma omp atomic write
+#endif
       partner[j][k] = -itag;
-      jlocal[j][k] = -1;
       return;
     }
 }

@@ -27,7 +27,6 @@ class PairPeriShale : public Pair {
   PairPeriShale(class LAMMPS *);
   ~PairPeriShale() override;
   void compute(int, int) override;
-  void compute_contact();
   void settings(int, char **) override;
   void coeff(int, char **) override;
   void init_style() override;
@@ -85,6 +84,15 @@ class PairPeriShale : public Pair {
   double dt_crit_cache = 0.0;
 
   class FixPeriShaleBonds *bonds;
+
+  // the bond and contact loops over particles [ifrom, ito) (list entries
+  // for contact), adding forces to f and calling tally(i, j, nlocal,
+  // newton, evdwl, fpair, delx, dely, delz) when EVFLAG; defined in
+  // pair_peri_shale_kernel.h
+  template <int EVFLAG, class Tally>
+  void bond_kernel(int ifrom, int ito, double **f, Tally &tally, double &dissipated, bigint &lost);
+  template <int EVFLAG, class Tally>
+  void contact_kernel(int iifrom, int iito, double **f, Tally &tally);
 
   void allocate();
   void read_file(const std::string &file, int narg, char **arg);

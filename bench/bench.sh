@@ -1,0 +1,69 @@
+#!/bin/bash
+# Side-by-side benchmark of pair_style peri/shale against the PERI package's
+# peri/pmb (and peri/pmb/omp) on the same 3d lattice, horizon and partner
+# count, in one invocation, alternating, REPS repetitions each; serial,
+# 2 MPI ranks, 2 OpenMP threads. Prints medians with min and max.
+# usage: bench.sh [REPS=5] [STEPS=100] [HF=2.25]
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")"
+REPS=${1:-5}
+STEPS=${2:-100}
+HF=${3:-2.25}
+LMP=${LMP:-../build/lmp}
+MPIRUN=(mpirun --oversubscribe)
+[ "$(id -u)" = 0 ] && MPIRUN+=(--allow-run-as-root)
+out=$(mktemp -d)
+
+# name | launcher | lmp args
+configs=(
+  "pmb serial||-var style pmb"
+  "shale serial||-var style shale"
+  "shale+contact serial||-var style shale -var contact yes"
+  "pmb 2 ranks|${MPIRUN[*]} -np 2|-var style pmb"
+  "shale 2 ranks|${MPIRUN[*]} -np 2|-var style shale"
+  "pmb/omp 2 threads|OMP2|-var style pmb -sf omp -pk omp 2"
+  "shale 1 thread (omp run)|OMP2|-var style shale"
+)
+for rep in $(seq 1 "$REPS"); do
+  for k in "${!configs[@]}"; do
+    IFS='|' read -r name launch args <<< "${configs[$k]}"
+    log="$out/log.$k.$rep"
+    if [ "$launch" = OMP2 ]; then
+      OMP_NUM_THREADS=2 $LMP -in in.slab -log "$log" -screen none -var steps "$STEPS" -var hf "$HF" $args
+    else
+      OMP_NUM_THREADS=1 $launch $LMP -in in.slab -log "$log" -screen none -var steps "$STEPS" -var hf "$HF" $args
+    fi
+  done
+done
+
+python3 - "$out" "$REPS" "$STEPS" "$HF" "${configs[@]}" <<'PY'
+import re, statistics, sys
+out, reps, steps, hf = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), sys.argv[4]
+configs = sys.argv[5:]
+def parse(path):
+    text = open(path).read()
+    loops = re.findall(r'Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps with (\d+) atoms', text)
+    t, n, atoms = loops[-1]
+    m = re.search(r'bonds \(\d+ per particle: mean ([0-9.]+)', text)
+    partners = float(m.group(1)) if m else None
+    mem = re.findall(r'Per MPI rank memory allocation \(min/avg/max\) = [0-9.]+ \| ([0-9.]+)', text)
+    return float(t) / int(n), int(atoms), partners, float(mem[-1]) if mem else None
+rows = []
+partners = None
+for k, c in enumerate(configs):
+    name = c.split('|')[0]
+    vals = [parse('%s/log.%d.%d' % (out, k, r)) for r in range(1, reps + 1)]
+    times = [v[0] for v in vals]
+    atoms = vals[0][1]
+    if vals[0][2]: partners = vals[0][2]
+    rows.append((name, statistics.median(times), min(times), max(times), atoms, vals[0][3]))
+print('lattice: simple cubic, %d particles, horizon %s spacings, %s partners per particle (mean), %d steps, %d repetitions' % (rows[0][4], hf, partners, steps, reps))
+print()
+print('| run | time per step (ms), median [min, max] | ns per partner per particle per step | speed-up vs peri/pmb serial | memory per rank (MB) |')
+print('|---|---|---|---|---|')
+base = rows[0][1]
+for name, med, lo, hi, atoms, mem in rows:
+    ns = med / (atoms * partners) * 1e9
+    print('| %s | %.2f [%.2f, %.2f] | %.2f | %.2f | %s |' % (name, med * 1e3, lo * 1e3, hi * 1e3, ns, base / med, mem))
+PY
+rm -rf "$out"

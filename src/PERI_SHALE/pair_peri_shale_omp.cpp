@@ -1,0 +1,80 @@
+/* ----------------------------------------------------------------------
+   PERI_SHALE: bond-based peridynamics for layered rock, a LAMMPS package.
+
+   pair_style peri/shale/omp: the bond and contact loops of peri/shale run
+   on OpenMP threads, each with its own force array (OPENMP package).
+------------------------------------------------------------------------- */
+
+#include "pair_peri_shale_omp.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "fix_peri_shale_bonds.h"
+#include "force.h"
+#include "neigh_list.h"
+#include "pair_peri_shale_kernel.h"
+#include "suffix.h"
+
+#include "omp_compat.h"
+
+using namespace LAMMPS_NS;
+
+/* ---------------------------------------------------------------------- */
+
+PairPeriShaleOMP::PairPeriShaleOMP(LAMMPS *lmp) : PairPeriShale(lmp), ThrOMP(lmp, THR_PAIR)
+{
+  suffix_flag |= Suffix::OMP;
+  respa_enable = 0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairPeriShaleOMP::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  const int nall = atom->nlocal + atom->nghost;
+  const int nthreads = comm->nthreads;
+  const int nlocal = atom->nlocal;
+  const int inum = contact_flag ? list->inum : 0;
+  double dissipated = 0.0;
+  bigint lost = 0;
+
+#if defined(_OPENMP)
+#pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(eflag, vflag) reduction(+ : dissipated, lost)
+#endif
+  {
+    int ifrom, ito, tid;
+    loop_setup_thr(ifrom, ito, tid, nlocal, nthreads);
+    ThrData *thr = fix->get_thr(tid);
+    thr->timer(Timer::START);
+    ev_setup_thr(eflag, vflag, nall, eatom, vatom, nullptr, thr);
+    auto tally = [this, thr](int i, int j, int nl, int newton, double evdwl, double fpair,
+                             double delx, double dely, double delz) {
+      ev_tally_thr(this, i, j, nl, newton, evdwl, 0.0, fpair, delx, dely, delz, thr);
+    };
+    double **f = thr->get_f();
+    if (evflag)
+      bond_kernel<1>(ifrom, ito, f, tally, dissipated, lost);
+    else
+      bond_kernel<0>(ifrom, ito, f, tally, dissipated, lost);
+    if (contact_flag) {
+      int cfrom, cto;
+      loop_setup_thr(cfrom, cto, tid, inum, nthreads);
+      if (evflag)
+        contact_kernel<1>(cfrom, cto, f, tally);
+      else
+        contact_kernel<0>(cfrom, cto, f, tally);
+    }
+    thr->timer(Timer::PAIR);
+    reduce_thr(this, eflag, vflag, thr);
+  }
+  bonds->add_dissipated(dissipated);
+  if (lost) bonds->add_lost(lost);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairPeriShaleOMP::memory_usage()
+{
+  return PairPeriShale::memory_usage() + memory_usage_thr();
+}

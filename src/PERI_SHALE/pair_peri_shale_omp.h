@@ -1,0 +1,31 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   PERI_SHALE: bond-based peridynamics for layered rock, a LAMMPS package.
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(peri/shale/omp,PairPeriShaleOMP);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_PERI_SHALE_OMP_H
+#define LMP_PAIR_PERI_SHALE_OMP_H
+
+#include "pair_peri_shale.h"
+#include "thr_omp.h"
+
+namespace LAMMPS_NS {
+
+// pair_style peri/shale with OpenMP threads (OPENMP package conventions:
+// per-thread force arrays, reduced by ThrOMP). Same bonds, same breaking.
+class PairPeriShaleOMP : public PairPeriShale, public ThrOMP {
+ public:
+  PairPeriShaleOMP(class LAMMPS *);
+  void compute(int, int) override;
+  double memory_usage() override;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

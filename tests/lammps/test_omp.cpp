@@ -1,0 +1,74 @@
+// pair_style peri/shale/omp against peri/shale on a cracking run: the same
+// broken bonds and positions to round-off (the per-thread force arrays are
+// summed in another order), in serial and with contact.
+
+#include "lammps_test_env.h"
+
+#include "atom.h"
+#include "fix_peri_shale_bonds.h"
+#include "force.h"
+#include "modify.h"
+#include "pair.h"
+
+#include "gtest/gtest.h"
+
+#include <cmath>
+#include <map>
+#include <set>
+
+using namespace PeriShaleTest;
+
+namespace {
+constexpr double DX = 5.0e-4;
+
+struct State {
+  std::map<LAMMPS_NS::tagint, std::array<double, 3>> x;
+  std::set<std::pair<LAMMPS_NS::tagint, LAMMPS_NS::tagint>> broken;
+  double pe = 0.0;
+  std::string style;
+};
+
+State run(bool omp, const std::string &extra)
+{
+  Lammps l;
+  if (omp) l.cmds({"package omp 2", "suffix omp"});
+  auto c = plate_2d(40, 16, DX, 4 * DX, "s s p", 1, extra);
+  l.cmds(c);
+  l.cmds({"pair_coeff * * " + potential_file() + " longmaxi",
+          "region upper block INF 12 8 INF INF INF", "group upper region upper",
+          "region lower block INF 12 INF 8 INF INF", "group lower region lower",
+          "velocity upper set 0 7 0 units box", "velocity lower set 0 -7 0 units box",
+          "timestep 2.0e-8", "fix 1 all nve", "thermo_style custom step pe", "thermo 100",
+          "run 800"});
+  State s;
+  s.style = l.lmp->force->pair_style;
+  s.pe = l.eval("pe");
+  auto *atom = l.lmp->atom;
+  auto *fix = dynamic_cast<LAMMPS_NS::FixPeriShaleBonds *>(
+      l.lmp->modify->get_fix_by_id(LAMMPS_NS::FixPeriShaleBonds::ID));
+  for (int i = 0; i < atom->nlocal; i++) {
+    s.x[atom->tag[i]] = {atom->x[i][0], atom->x[i][1], atom->x[i][2]};
+    for (int k = 0; k < fix->npartner_of()[i]; k++)
+      if (fix->partner_tags()[i][k] < 0)
+        s.broken.insert({atom->tag[i], -fix->partner_tags()[i][k]});
+  }
+  return s;
+}
+}    // namespace
+
+TEST(Omp, SameResultsAsTheSerialKernel)
+{
+  for (const std::string extra : {"", "contact yes"}) {
+    const State ser = run(false, extra), thr = run(true, extra);
+    ASSERT_EQ(ser.style, "peri/shale");
+    ASSERT_EQ(thr.style, "peri/shale/omp");
+    EXPECT_GT(ser.broken.size(), 200u);
+    EXPECT_EQ(ser.broken, thr.broken) << extra;
+    double maxdiff = 0.0;
+    for (const auto &kv : ser.x)
+      for (int d = 0; d < 3; d++)
+        maxdiff = std::max(maxdiff, std::fabs(kv.second[d] - thr.x.at(kv.first)[d]));
+    EXPECT_LT(maxdiff, 1e-13) << extra;
+    EXPECT_NEAR(thr.pe / ser.pe, 1.0, 1e-9) << extra;
+  }
+}
