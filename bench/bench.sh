@@ -22,7 +22,7 @@ configs=(
   "pmb 2 ranks|${MPIRUN[*]} -np 2|-var style pmb"
   "shale 2 ranks|${MPIRUN[*]} -np 2|-var style shale"
   "pmb/omp 2 threads|OMP2|-var style pmb -sf omp -pk omp 2"
-  "shale 1 thread (omp run)|OMP2|-var style shale"
+  "shale/omp 2 threads|OMP2|-var style shale -sf omp -pk omp 2"
 )
 for rep in $(seq 1 "$REPS"); do
   for k in "${!configs[@]}"; do
