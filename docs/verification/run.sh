@@ -1,0 +1,57 @@
+#!/bin/bash
+# Generates docs/verification.md and its plots from runs of the package:
+# closed-form checks, S1 convergence with cost, options that trade accuracy
+# for speed. usage: docs/verification/run.sh   (about 3 minutes here)
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")"
+LMP=${LMP:-../../build/lmp}
+export OMP_NUM_THREADS=1
+export LAMMPS_POTENTIALS="$(cd ../../potentials && pwd)"
+OUT=runs
+mkdir -p "$OUT"
+timed() {    # name, then lmp args; appends "name seconds" to runs/timings.txt
+  local name=$1
+  shift
+  local t0=$(date +%s.%N)
+  "$LMP" -log "$OUT/log.$name" "$@" > "$OUT/out.$name"
+  printf "%s %.2f\n" "$name" "$(echo "$(date +%s.%N) - $t0" | bc)" >> "$OUT/timings.txt"
+}
+rm -f "$OUT/timings.txt"
+for m in 3 4 5; do
+  timed stretch_pstress_m$m -in in.stretch -var model plane_stress -var kind 1 -var m $m
+  timed stretch_pstrain_m$m -in in.stretch -var model plane_strain -var kind 2 -var m $m
+  timed stretch_3d_m$m -in in.stretch -var model 3d -var kind 3 -var m $m
+done
+for m in 2.5 3 4 5; do timed cut_m$m -in in.cut -var m $m; done
+for f in 0.5 0.8 1.0; do (cd "$OUT" && "../$LMP" -in ../in.energy -log none -var safety $f > /dev/null); done
+(cd "$OUT" && "../$LMP" -in ../in.wave -log none > /dev/null)
+
+# S1: convergence (the example's six runs plus a finer reference), and the
+# time-step safety factor as an accuracy/speed option
+S1=../../examples/S1_notched_plate
+s1() {    # name, then -var pairs
+  local name=$1
+  shift
+  local t0=$(date +%s.%N)
+  (cd $S1 && "../../build/lmp" -in in.s1 -log "log.$name" -var images 0 -var out "$name" "$@" > /dev/null)
+  cp "$S1/${name}_tips.dat" "$OUT/"
+  printf "%s %.2f\n" "$name" "$(echo "$(date +%s.%N) - $t0" | bc)" >> "$OUT/timings.txt"
+}
+s1 s1_dx0.8_m2.5 -var dx 0.8e-3 -var m 2.5
+s1 s1_dx0.5_m4 -var dx 0.5e-3 -var m 4
+s1 s1_dx0.4_m4 -var dx 0.4e-3 -var m 4
+s1 s1_dx0.333_m4 -var dx 0.33333333333e-3 -var m 4
+s1 s1_dx0.4_m5 -var dx 0.4e-3 -var m 5
+s1 s1_dx0.25_m8 -var dx 0.25e-3 -var m 8
+s1 s1_dx0.25_m4 -var dx 0.25e-3 -var m 4
+for f in 0.5 1.0; do
+  sed "s/peri\/shale\/timestep 0.8/peri\/shale\/timestep $f/" $S1/in.s1 > $S1/in.s1_safety
+  name=s1_dx0.5_m4_safety$f
+  t0=$(date +%s.%N)
+  (cd $S1 && "../../build/lmp" -in in.s1_safety -log "log.$name" -var images 0 -var out "$name" > /dev/null)
+  cp "$S1/${name}_tips.dat" "$OUT/"
+  printf "%s %.2f\n" "$name" "$(echo "$(date +%s.%N) - $t0" | bc)" >> "$OUT/timings.txt"
+  rm -f $S1/in.s1_safety
+done
+python3 report.py "$OUT" > ../verification.md
+echo "wrote docs/verification.md"
