@@ -144,7 +144,7 @@ w('4 horizons. Errors are against the finest run of each series: delta-refinemen
 w('dx = 0.25 mm (delta = 1 mm), m-refinement at delta = 2 mm against dx = 0.25 mm (m = 8).')
 w('"G/G0 before branching" is the energy dissipated per unit crack advance, before branching,')
 w('over G0: above 1 because bonds also break off the crack line (a damage band about 2 delta wide).')
-    w('The 0.5 mm, m = 4 run belongs to both series; its errors are against the delta-series reference.\n')
+w('The 0.5 mm, m = 4 run belongs to both series; its errors are against the delta-series reference.\n')
 w('| series | dx (mm) | m | delta (mm) | particles | front (mm) | front error (mm) | branching (us) | branching error (us) | G/G0 before branching | wall time (s) |')
 w('|---|---|---|---|---|---|---|---|---|---|---|')
 plot_rows = []
