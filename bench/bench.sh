@@ -19,6 +19,7 @@ configs=(
   "pmb serial||-var style pmb"
   "shale serial||-var style shale"
   "shale+contact serial||-var style shale -var contact yes"
+  "shale serial, energy+virial every step||-var style shale -var eevery 1"
   "pmb 2 ranks|${MPIRUN[*]} -np 2|-var style pmb"
   "shale 2 ranks|${MPIRUN[*]} -np 2|-var style shale"
   "pmb/omp 2 threads|OMP2|-var style pmb -sf omp -pk omp 2"

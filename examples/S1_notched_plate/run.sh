@@ -44,5 +44,17 @@ set title 'S1: crack front (damaged particle farthest along x; notch tip at 50 m
 plot for [f in 's1_dx0.5e-3_m4 s1_dx0.4e-3_m4 s1_dx0.33333333333e-3_m4 s1_dx0.8e-3_m2.5 s1_dx0.4e-3_m5'] \
   f.'_tips.dat' u ($1*1e6):($4>0?$4*1e3:NaN) w l lw 2 t f noenhanced
 GP
+# crack speed against time (the front's x, smoothed over 4 us)
+for f in s1_dx0.5e-3_m4 s1_dx0.4e-3_m4 s1_dx0.33333333333e-3_m4 s1_dx0.8e-3_m2.5 s1_dx0.4e-3_m5; do
+  python3 ../crack_speed.py ${f}_tips.dat 4 > ${f}_speed.dat
+done
+gnuplot <<'GP'
+set terminal pngcairo size 800,500 font 'Sans,11'
+set output 'figs/s1_crack_speed.png'
+set xlabel 'time (us)'; set ylabel 'crack speed (m/s)'; set key left top
+set title 'S1: crack front speed (least-squares slope over 4 us)'
+plot for [f in 's1_dx0.5e-3_m4 s1_dx0.4e-3_m4 s1_dx0.33333333333e-3_m4 s1_dx0.8e-3_m2.5 s1_dx0.4e-3_m5'] \
+  f.'_speed.dat' u ($1*1e6):2 w l lw 2 t f noenhanced
+GP
 python3 ../s1_table.py > figs/s1_table.md
 cat figs/s1_table.md

@@ -47,6 +47,22 @@ set title 'ply 2 (lower): lowest crack tip'
 plot for [b in '0 15 30 45 60'] 's3_beta'.b.'_tips.dat' u ($1*1e6):($6>0?$7*1e3:NaN) w l lw 2 t 'beta '.b
 unset multiplot
 GP
+# tip speeds against time in each ply (smoothed over 4 us)
+for b in 0 15 30 45 60; do
+  python3 ../crack_speed.py s3_beta${b}_tips.dat 4 > s3_beta${b}_speed1.dat
+  python3 ../crack_speed.py s3_beta${b}_tips.dat 7 > s3_beta${b}_speed2.dat
+done
+gnuplot <<'GP'
+set terminal pngcairo size 1000,450 font 'Sans,11'
+set output 'figs/s3_crack_speed.png'
+set multiplot layout 1,2
+set xlabel 'time (us)'; set ylabel 'tip speed (m/s)'; set key left top; set yrange [0:*]
+set title 'ply 1 (upper): highest tip'
+plot for [b in '0 15 30 45 60'] 's3_beta'.b.'_speed1.dat' u ($1*1e6):2 w l lw 2 t 'beta '.b
+set title 'ply 2 (lower): lowest tip'
+plot for [b in '0 15 30 45 60'] 's3_beta'.b.'_speed2.dat' u ($1*1e6):2 w l lw 2 t 'beta '.b
+unset multiplot
+GP
 cp s3_beta30_stress30us.png figs/s3_beta30_von_mises_30us.png
 python3 ../s3_table.py > figs/s3_table.md
 cat figs/s3_table.md

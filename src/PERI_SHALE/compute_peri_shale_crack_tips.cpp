@@ -5,6 +5,7 @@
      threshold phi   damage above which a particle belongs to a crack (0.35)
      link L          particles closer than L are in the same crack (m; 2 dx)
      max N           number of cracks reported, largest first (10)
+     branch W        a crack wider than W has branched (m; 4 horizons)
 ------------------------------------------------------------------------- */
 
 #include "compute_peri_shale_crack_tips.h"
@@ -27,13 +28,13 @@
 using namespace LAMMPS_NS;
 
 static constexpr int NCOLS = 8;
-static constexpr int NVEC = 9;
+static constexpr int NVEC = 10;
 
 /* ---------------------------------------------------------------------- */
 
 ComputePeriShaleCrackTips::ComputePeriShaleCrackTips(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), threshold(0.35), link_user(0.0), link(0.0), maxcracks(10),
-    table(nullptr), last(-1), bonds(nullptr)
+    Compute(lmp, narg, arg), threshold(0.35), link_user(0.0), link(0.0), branch_user(0.0),
+    branch(0.0), first_branch(-1.0), maxcracks(10), table(nullptr), last(-1), bonds(nullptr)
 {
   int iarg = 3;
   while (iarg < narg) {
@@ -46,12 +47,16 @@ ComputePeriShaleCrackTips::ComputePeriShaleCrackTips(LAMMPS *lmp, int narg, char
       link_user = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (!(link_user > 0.0))
         error->all(FLERR, "Compute {} link must be > 0 (m), got {}", style, arg[iarg + 1]);
+    } else if (strcmp(arg[iarg], "branch") == 0) {
+      branch_user = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(branch_user > 0.0))
+        error->all(FLERR, "Compute {} branch must be > 0 (m), got {}", style, arg[iarg + 1]);
     } else if (strcmp(arg[iarg], "max") == 0) {
       maxcracks = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
       if (maxcracks < 1) error->all(FLERR, "Compute {} max must be >= 1, got {}", style, maxcracks);
     } else {
-      error->all(FLERR, "Unknown compute {} keyword {} (expected threshold, link, max)", style,
-                 arg[iarg]);
+      error->all(FLERR, "Unknown compute {} keyword {} (expected threshold, link, branch, max)",
+                 style, arg[iarg]);
     }
     iarg += 2;
   }
@@ -83,6 +88,7 @@ void ComputePeriShaleCrackTips::init()
   if (!pair || fixes.empty()) error->all(FLERR, "Compute {} requires pair style peri/shale", style);
   bonds = dynamic_cast<FixPeriShaleBonds *>(fixes.front());
   link = (link_user > 0.0) ? link_user : 2.0 * pair->grid_spacing();
+  branch = (branch_user > 0.0) ? branch_user : 4.0 * pair->horizon();
   if (!(link > 0.0)) error->all(FLERR, "Compute {}: give the link distance", style);
   last = -1;
 }
@@ -157,6 +163,11 @@ void ComputePeriShaleCrackTips::find()
       row[7] = cracks[c].span;
       out[2] = std::max(out[2], cracks[c].span);
     }
+    bool branched = false;
+    for (const auto &c : cracks) branched = branched || (c.width > branch);
+    const double now = update->atime + (update->ntimestep - update->atimestep) * update->dt;
+    if (branched && first_branch < 0.0) first_branch = now;
+    out[9] = first_branch;
   }
   MPI_Bcast(out.data(), out.size(), MPI_DOUBLE, 0, world);
   for (int k = 0; k < NVEC; k++) vector[k] = out[k];

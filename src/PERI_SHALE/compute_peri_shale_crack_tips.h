@@ -27,7 +27,8 @@ class ComputePeriShaleCrackTips : public Compute {
   void compute_array() override;
 
  private:
-  double threshold, link_user, link;
+  double threshold, link_user, link, branch_user, branch;
+  double first_branch;    // time (s) a crack was first seen branched, -1 before
   int maxcracks;
   double **table;
   bigint last;

@@ -88,6 +88,14 @@ std::vector<Crack> find_cracks(const std::vector<Eigen::Vector3d> &points, doubl
     c.tip2 = points[b];
     if (tip_before(c.tip2, c.tip1)) std::swap(c.tip1, c.tip2);
     c.span = (c.tip1 - c.tip2).norm();
+    c.width = 0.0;
+    if (c.span > 0.0) {
+      const Eigen::Vector3d axis = (c.tip1 - c.tip2) / c.span;
+      for (int i : idx) {
+        const Eigen::Vector3d d = points[i] - c.tip2;
+        c.width = std::max(c.width, (d - d.dot(axis) * axis).norm());
+      }
+    }
     cracks.push_back(c);
   }
   std::stable_sort(cracks.begin(), cracks.end(), [](const Crack &x, const Crack &y) {

@@ -45,3 +45,23 @@ TEST(Cracks, LinkDistanceSplitsOrJoins)
   EXPECT_EQ(find_cracks(pts, 2.5).size(), 1u);
   EXPECT_TRUE(find_cracks({}, 1.0).empty());
 }
+
+TEST(Cracks, WidthTellsABranchedCrack)
+{
+  std::vector<Vector3d> pts;
+  // a straight stem from x = 0 to 10 along y = 0, then two branches at +-30 deg
+  for (int k = 0; k <= 20; k++) pts.emplace_back(0.5 * k, 0.0, 0.0);
+  for (int k = 1; k <= 20; k++) {
+    pts.emplace_back(10.0 + 0.5 * k * std::cos(0.5236), 0.5 * k * std::sin(0.5236), 0.0);
+    pts.emplace_back(10.0 + 0.5 * k * std::cos(0.5236), -0.5 * k * std::sin(0.5236), 0.0);
+  }
+  const auto cracks = find_cracks(pts, 1.0);
+  ASSERT_EQ(cracks.size(), 1u);
+  // the branch tips are 10 sin(30) = 5 off the axis: the crack is 5 wide
+  // about the chord between its longest-span ends (a stem end and a branch tip)
+  EXPECT_GT(cracks[0].width, 2.0);
+  // a straight crack has no width
+  std::vector<Vector3d> line;
+  for (int k = 0; k <= 20; k++) line.emplace_back(0.5 * k, 0.25 * k, 0.0);
+  EXPECT_NEAR(find_cracks(line, 1.0)[0].width, 0.0, 1e-12);
+}
