@@ -1,25 +1,14 @@
 #!/usr/bin/env python3
 """Table of the S1 runs: crack front at 60 us, branching time, crack speed,
 from the *_tips.dat histories and log timings in the current folder."""
-import glob, os, re
-
-def load(path):
-    rows = []
-    for line in open(path):
-        if line.startswith('#') or not line.strip():
-            continue
-        rows.append([float(v) for v in line.split()])
-    return rows
+import glob, os, re, sys
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from tips_data import load, timings as read_timings
 
 print('| dx (mm) | m | delta (mm) | particles | front x at 60 us (mm) | branching at (us) | mean speed 30-60 us (m/s) | wall time (s), ranks |')
 print('|---|---|---|---|---|---|---|---|')
-timings = {}
-for tf in glob.glob('timings_np*.txt'):
-    np_ = tf[len('timings_np'):-4]
-    for line in open(tf):
-        dx, m, t = line.split()
-        timings[(dx, m)] = '%s, %s' % (t, np_)
-for path in sorted(glob.glob('s1_dx*_tips.dat'), key=lambda p: (float(re.search('_m([0-9.]+)_', p).group(1)), -float(re.search('dx([0-9.e-]+)_m', p).group(1)))):
+timings = {tuple(k.split()): v for k, v in read_timings().items()}
+for path in sorted(glob.glob('s1_dx*e-3_m*_tips.dat'), key=lambda p: (float(re.search('_m([0-9.]+)_', p).group(1)), -float(re.search('dx([0-9.e-]+)_m', p).group(1)))):
     m_ = re.search(r's1_dx([0-9.e-]+)_m([0-9.]+)_tips', path)
     dx, m = m_.group(1), m_.group(2)
     rows = load(path)

@@ -2,15 +2,9 @@
 """Table of the S3 runs from the *_tips.dat histories: crack initiation and
 tip speeds in each ply (tip distance from the flaw's outer tip per time,
 from first growth until the tip is 5 mm from the plate edge or the run ends)."""
-import glob, math, re
-
-def load(path):
-    rows = []
-    for line in open(path):
-        if line.startswith('#') or not line.strip():
-            continue
-        rows.append([float(v) for v in line.split()])
-    return rows
+import glob, math, os, re, sys
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from tips_data import load, timings as read_timings
 
 def speed(rows, col, ncol, edge, sign):
     grown = [r for r in rows if r[ncol] > 0]
@@ -23,11 +17,7 @@ def speed(rows, col, ncol, edge, sign):
         return t0, None
     return t0, abs(y1 - y0) / (t1 - t0)
 
-timings = {}
-for tf in glob.glob('timings_np*.txt'):
-    for line in open(tf):
-        name, t = line.split()
-        timings[name] = '%s (%s)' % (t, tf[len('timings_np'):-4])
+timings = read_timings()
 print('| run | cracks start (us), ply 1 / ply 2 | tip speed ply 1 (m/s) | tip speed ply 2 (m/s) | faster | broken bonds at 120 us | wall time (s) (ranks) |')
 print('|---|---|---|---|---|---|---|')
 for path in sorted(glob.glob('s3_beta*_tips.dat'), key=lambda p: (len(p), p)):

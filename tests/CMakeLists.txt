@@ -84,6 +84,7 @@ endif()
 set(EXAMPLES ${PROJECT_SOURCE_DIR}/examples)
 add_test(NAME deck.s1_short
   COMMAND $<TARGET_FILE:lmp> -in in.s1 -log none -var dx 2e-3 -var tend 20e-6 -var images 0
+    -var out ctest_s1
   WORKING_DIRECTORY ${EXAMPLES}/S1_notched_plate)
 set_tests_properties(deck.s1_short PROPERTIES
   PASS_REGULAR_EXPRESSION "CHECK load force 850000.000000 N/m.*CHECK energy balance ok"

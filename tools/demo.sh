@@ -10,4 +10,4 @@ bash "$ROOT/tools/build.sh"
 cd "$DEMO_DIR"
 OMP_NUM_THREADS=1 "$BUILD/lmp" -in "$DEMO_DECK" -log log.demo -var beta 30 -var out demo_beta30 "$@"
 echo "demo.sh: done in $(( $(date +%s) - start )) s; log and pictures in $DEMO_DIR"
-ls "$DEMO_DIR"/*.png 2>/dev/null | tail -3
+ls "$DEMO_DIR"/demo_beta30_*.png 2>/dev/null

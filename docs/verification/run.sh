@@ -33,8 +33,8 @@ s1() {    # name, then -var pairs
   local name=$1
   shift
   local t0=$(date +%s.%N)
-  (cd $S1 && "../../build/lmp" -in in.s1 -log "log.$name" -var images 0 -var out "$name" "$@" > /dev/null)
-  cp "$S1/${name}_tips.dat" "$OUT/"
+  (cd $S1 && "../../build/lmp" -in in.s1 -log "log.verif_$name" -var images 0 -var out "verif_$name" "$@" > /dev/null)
+  cp "$S1/verif_${name}_tips.dat" "$OUT/${name}_tips.dat"
   printf "%s %.2f\n" "$name" "$(echo "$(date +%s.%N) - $t0" | bc)" >> "$OUT/timings.txt"
 }
 s1 s1_dx0.8_m2.5 -var dx 0.8e-3 -var m 2.5
@@ -48,8 +48,8 @@ for f in 0.5 1.0; do
   sed "s/peri\/shale\/timestep 0.8/peri\/shale\/timestep $f/" $S1/in.s1 > $S1/in.s1_safety
   name=s1_dx0.5_m4_safety$f
   t0=$(date +%s.%N)
-  (cd $S1 && "../../build/lmp" -in in.s1_safety -log "log.$name" -var images 0 -var out "$name" > /dev/null)
-  cp "$S1/${name}_tips.dat" "$OUT/"
+  (cd $S1 && "../../build/lmp" -in in.s1_safety -log "log.verif_$name" -var images 0 -var out "verif_$name" > /dev/null)
+  cp "$S1/verif_${name}_tips.dat" "$OUT/${name}_tips.dat"
   printf "%s %.2f\n" "$name" "$(echo "$(date +%s.%N) - $t0" | bc)" >> "$OUT/timings.txt"
   rm -f $S1/in.s1_safety
 done

@@ -4,19 +4,13 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 NP=${1:-1}
-LMP=${LMP:-../../build/lmp}
+source ../launcher.sh
 run() {    # dx m
   local t0=$(date +%s.%N)
-  if [ "$NP" -gt 1 ]; then
-    mpirun -np "$NP" --oversubscribe $( [ "$(id -u)" = 0 ] && echo --allow-run-as-root ) \
-      "$LMP" -in in.s1 -log "log.s1_dx$1_m$2" -var dx "$1" -var m "$2" > /dev/null
-  else
-    "$LMP" -in in.s1 -log "log.s1_dx$1_m$2" -var dx "$1" -var m "$2" > /dev/null
-  fi
+  "${MPI[@]}" "$LMP" -in in.s1 -log "log.s1_dx$1_m$2" -var dx "$1" -var m "$2" > /dev/null
   printf "%s %s %.1f\n" "$1" "$2" "$(echo "$(date +%s.%N) - $t0" | bc)" >> timings_np$NP.txt
 }
 rm -f timings_np$NP.txt
-export OMP_NUM_THREADS=1
 # delta-convergence at m = 4: delta = 2, 1.6, 1.333 mm
 run 0.5e-3 4
 run 0.4e-3 4

@@ -4,13 +4,7 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 NP=${1:-1}
-LMP=${LMP:-../../build/lmp}
-export OMP_NUM_THREADS=1
-MPI=()
-if [ "$NP" -gt 1 ]; then
-  MPI=(mpirun -np "$NP" --oversubscribe)
-  [ "$(id -u)" = 0 ] && MPI+=(--allow-run-as-root)
-fi
+source ../launcher.sh
 rm -f timings_np$NP.txt
 for s in 10e6 20e6 30e6; do
   t0=$(date +%s.%N)

@@ -5,13 +5,7 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 NP=${1:-1}
-LMP=${LMP:-../../build/lmp}
-export OMP_NUM_THREADS=1
-MPI=()
-if [ "$NP" -gt 1 ]; then
-  MPI=(mpirun -np "$NP" --oversubscribe)
-  [ "$(id -u)" = 0 ] && MPI+=(--allow-run-as-root)
-fi
+source ../launcher.sh
 rm -f timings_np$NP.txt
 run() {    # out-prefix, then -var pairs
   local out=$1

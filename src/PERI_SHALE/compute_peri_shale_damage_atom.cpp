@@ -35,10 +35,7 @@ ComputePeriShaleDamageAtom::~ComputePeriShaleDamageAtom()
 
 void ComputePeriShaleDamageAtom::init()
 {
-  auto fixes = modify->get_fix_by_style(FixPeriShaleBonds::ID);
-  if (fixes.empty())
-    error->all(FLERR, "Compute {} requires pair style peri/shale (its bond fix is missing)", style);
-  bonds = dynamic_cast<FixPeriShaleBonds *>(fixes.front());
+  bonds = FixPeriShaleBonds::find(lmp, fmt::format("Compute {}", style));
 }
 
 /* ---------------------------------------------------------------------- */

@@ -56,10 +56,7 @@ void ComputePeriShaleEnergy::init()
 {
   pair = dynamic_cast<PairPeriShale *>(force->pair);
   if (!pair) error->all(FLERR, "Compute {} requires pair style peri/shale", style);
-  auto fixes = modify->get_fix_by_style(FixPeriShaleBonds::ID);
-  if (fixes.empty())
-    error->all(FLERR, "Compute {} requires pair style peri/shale (its bond fix is missing)", style);
-  bonds = dynamic_cast<FixPeriShaleBonds *>(fixes.front());
+  bonds = FixPeriShaleBonds::find(lmp, fmt::format("Compute {}", style));
   for (const auto &id : work_fix_ids) {
     Fix *f = modify->get_fix_by_id(id);
     if (!f) error->all(FLERR, "Compute {}: work fix {} does not exist", style, id);

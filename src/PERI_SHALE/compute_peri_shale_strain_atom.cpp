@@ -39,9 +39,7 @@ ComputePeriShaleStrainAtom::~ComputePeriShaleStrainAtom()
 void ComputePeriShaleStrainAtom::init()
 {
   pair = dynamic_cast<PairPeriShale *>(force->pair);
-  auto fixes = modify->get_fix_by_style(FixPeriShaleBonds::ID);
-  if (!pair || fixes.empty()) error->all(FLERR, "Compute {} requires pair style peri/shale", style);
-  bonds = dynamic_cast<FixPeriShaleBonds *>(fixes.front());
+  bonds = FixPeriShaleBonds::find(lmp, fmt::format("Compute {}", style));
 }
 
 /* ----------------------------------------------------------------------

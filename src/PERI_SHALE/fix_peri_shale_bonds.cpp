@@ -66,6 +66,18 @@ FixPeriShaleBonds::~FixPeriShaleBonds()
 
 /* ---------------------------------------------------------------------- */
 
+FixPeriShaleBonds *FixPeriShaleBonds::find(LAMMPS *lmp, const std::string &who)
+{
+  FixPeriShaleBonds *bonds = nullptr;
+  for (auto *f : lmp->modify->get_fix_by_style(ID))
+    if (!bonds) bonds = dynamic_cast<FixPeriShaleBonds *>(f);
+  if (!bonds || !dynamic_cast<PairPeriShale *>(lmp->force->pair))
+    lmp->error->all(FLERR, "{} requires pair style peri/shale", who);
+  return bonds;
+}
+
+/* ---------------------------------------------------------------------- */
+
 int FixPeriShaleBonds::setmask()
 {
   return POST_NEIGHBOR | MIN_POST_NEIGHBOR;

@@ -13,6 +13,7 @@ FixStyle(PERI_SHALE_BONDS,FixPeriShaleBonds);
 
 #include "fix.h"
 
+#include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -90,6 +91,8 @@ class FixPeriShaleBonds : public Fix {
   void set_pair(class PairPeriShale *p) { pair = p; }
 
   static constexpr const char *ID = "PERI_SHALE_BONDS";
+  // the bond fix of pair peri/shale, or an error naming `who` when there is none
+  static FixPeriShaleBonds *find(class LAMMPS *lmp, const std::string &who);
 
  private:
   int built_flag;
