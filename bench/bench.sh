@@ -68,3 +68,29 @@ for name, med, lo, hi, atoms, mem in rows:
     print('| %s | %.2f [%.2f, %.2f] | %.2f | %.2f | %s |' % (name, med * 1e3, lo * 1e3, hi * 1e3, ns, base / med, mem))
 PY
 rm -rf "$out"
+
+# the paper's 2d scene S3 (45 000 particles, beta = 30 deg, the first 20 us)
+echo
+echo "S3 two-ply scene, 45 000 particles, contact on, 20 us; median [min, max] of $REPS"
+s3=$(mktemp -d)
+for rep in $(seq 1 "$REPS"); do
+  (cd ../examples/S3_two_ply &&
+    OMP_NUM_THREADS=1 "../$LMP" -in in.s3 -log "$s3/ser.$rep" -screen none -var tend 20e-6 -var images 0 -var out "$s3/o" &&
+    OMP_NUM_THREADS=1 "${MPIRUN[@]}" -np 2 "../$LMP" -in in.s3 -log "$s3/mpi.$rep" -screen none -var tend 20e-6 -var images 0 -var out "$s3/o" &&
+    OMP_NUM_THREADS=2 "../$LMP" -in in.s3 -log "$s3/omp.$rep" -screen none -var tend 20e-6 -var images 0 -var out "$s3/o" -sf omp -pk omp 2)
+done
+python3 - "$s3" "$REPS" <<'PY'
+import re, statistics, sys
+d, reps = sys.argv[1], int(sys.argv[2])
+def per_step(path):
+    t, n = re.findall(r'Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps', open(path).read())[-1]
+    return float(t) / int(n)
+med = {}
+print('| run | time per step (ms), median [min, max] | speed-up vs serial |')
+print('|---|---|---|')
+for k, name in (('ser', 'peri/shale serial'), ('mpi', 'peri/shale 2 ranks'), ('omp', 'peri/shale/omp 2 threads')):
+    v = [per_step('%s/%s.%d' % (d, k, r)) for r in range(1, reps + 1)]
+    med[k] = statistics.median(v)
+    print('| %s | %.2f [%.2f, %.2f] | %.2f |' % (name, med[k] * 1e3, min(v) * 1e3, max(v) * 1e3, med['ser'] / med[k]))
+PY
+rm -rf "$s3"

@@ -121,3 +121,20 @@ if(VALGRIND)
   set_tests_properties(valgrind.memcheck_small_run PROPERTIES
     PASS_REGULAR_EXPRESSION "ERROR SUMMARY: 0 errors")
 endif()
+
+# --- the build refuses a folder that is not LAMMPS, and a LAMMPS too old ---
+set(FAKE_OLD ${CMAKE_CURRENT_BINARY_DIR}/fake_old_lammps)
+foreach(f src/lammps.cpp cmake/CMakeLists.txt src/PERI/atom_vec_peri.cpp src/PLUGIN/plugin.cpp)
+  file(WRITE ${FAKE_OLD}/${f} "")
+endforeach()
+file(WRITE ${FAKE_OLD}/src/version.h "#define LAMMPS_VERSION \"2 Aug 2023\"\n")
+add_test(NAME cmake.refuses_a_folder_that_is_not_lammps
+  COMMAND ${CMAKE_COMMAND} -S ${PROJECT_SOURCE_DIR} -B ${CMAKE_CURRENT_BINARY_DIR}/refuse1
+    -DLAMMPS_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(cmake.refuses_a_folder_that_is_not_lammps PROPERTIES
+  PASS_REGULAR_EXPRESSION "is not a LAMMPS source tree")
+add_test(NAME cmake.refuses_an_old_lammps
+  COMMAND ${CMAKE_COMMAND} -S ${PROJECT_SOURCE_DIR} -B ${CMAKE_CURRENT_BINARY_DIR}/refuse2
+    -DLAMMPS_SOURCE_DIR=${FAKE_OLD})
+set_tests_properties(cmake.refuses_an_old_lammps PROPERTIES
+  PASS_REGULAR_EXPRESSION "version[ \n]+2[ \n]+Aug[ \n]+2023")
