@@ -204,3 +204,71 @@ TEST(BadInput, RandomisedMaterialFiles)
   EXPECT_GT(accepted, 5);
   EXPECT_GT(rejected, 50);
 }
+
+// The catalogue: malformed input to every command of the package, one row
+// each, run on the same small plate (pair style and material defined where
+// the command needs them). Every row must stop with an error that names the
+// command (or its style) and the offending word.
+TEST(BadInput, Catalogue)
+{
+  struct Row {
+    int stage;    // 0: box only, 1: + pair_style, 2: + pair_coeff, 3: + a run
+    std::string command;
+    std::vector<std::string> needles;
+  };
+  const std::string pot = potential_file();
+  const std::vector<Row> rows = {
+      {0, "pair_style peri/shale -1", {"peri/shale", "horizon", "-1"}},
+      {0, "pair_style peri/shale 0.002 model membrane", {"peri/shale", "membrane"}},
+      {0, "pair_style peri/shale 0.002 interlayer avg", {"peri/shale", "avg"}},
+      {0, "pair_style peri/shale 0.002 thickness 0", {"peri/shale", "thickness", "0"}},
+      {0, "pair_style peri/shale 0.002 timestep_check maybe", {"timestep_check", "maybe"}},
+      {0, "pair_style peri/shale 0.002 timestep_safety -2", {"timestep_safety", "-2"}},
+      {0, "pair_style peri/shale 0.002 contact sometimes", {"sometimes"}},
+      {0, "pair_style peri/shale 0.002 contact_scale 0", {"contact_scale", "0"}},
+      {0, "pair_style peri/shale 0.002 model 3d", {"peri/shale", "3d"}},
+      {1, "pair_coeff * * " + pot, {"pair_coeff peri/shale", "0 material names"}},
+      {1, "pair_coeff * * " + pot + " basalt", {"pair_coeff peri/shale", "basalt"}},
+      {1, "pair_coeff * * nosuch.peri_shale longmaxi", {"pair_coeff peri/shale", "nosuch"}},
+      {1, "pair_coeff 1 1 E 1e9 G0 -5", {"pair_coeff peri/shale", "G0", "-5"}},
+      {1, "pair_coeff 1 1 E abc G0 5", {"abc"}},
+      {1, "pair_coeff 1 1 E 1e9 KIC -1", {"pair_coeff peri/shale", "KIC", "-1"}},
+      {1, "pair_coeff 1 1 E 1e9 G0 5 density -3", {"pair_coeff peri/shale", "density"}},
+      {2, "fix c all peri/shale/crack", {"peri/shale/crack"}},
+      {2, "fix c all peri/shale/crack segment 0 0 0 0", {"peri/shale/crack", "zero length"}},
+      {2, "fix c all peri/shale/crack polygon 4 0 0 0 1 0 0 1 1 0 0 1 0", {"polygon", "3d"}},
+      {2, "fix c all peri/shale/crack segment 0 0 1 1 wiggle 2", {"peri/shale/crack", "wiggle"}},
+      {2, "fix l all peri/shale/load traction 1 2", {"peri/shale/load"}},
+      {2, "fix l all peri/shale/load pressure 1e6 middle", {"peri/shale/load", "middle"}},
+      {2, "fix l all peri/shale/load traction 0 1 0 start", {"peri/shale/load", "start"}},
+      {2, "fix l all peri/shale/load traction 0 1 0 ramp -3", {"ramp", "-3"}},
+      {2, "fix l all peri/shale/load traction 0 1 0 layer -1", {"layer", "-1"}},
+      {2, "fix l all peri/shale/load traction 0 1 0 nofail perhaps", {"perhaps"}},
+      {2, "fix t all peri/shale/timestep", {"peri/shale/timestep"}},
+      {2, "fix t all peri/shale/timestep 0", {"peri/shale/timestep", "0"}},
+      {2, "fix b all PERI_SHALE_BONDS extra", {"PERI_SHALE_BONDS", "internal"}},
+      {2, "compute d all peri/shale/damage/atom 1", {"peri/shale/damage/atom"}},
+      {2, "compute b all peri/shale/bonds 2", {"peri/shale/bonds"}},
+      {2, "compute e all peri/shale/energy work", {"peri/shale/energy"}},
+      {2, "compute t all peri/shale/crack/tips threshold 1.5", {"crack/tips", "threshold", "1.5"}},
+      {2, "compute t all peri/shale/crack/tips link 0", {"crack/tips", "link", "0"}},
+      {2, "compute t all peri/shale/crack/tips max 0", {"crack/tips", "max", "0"}},
+      {2, "compute t all peri/shale/crack/tips branch -1", {"crack/tips", "branch", "-1"}},
+      {2, "compute s all peri/shale/strain/atom x", {"peri/shale/strain/atom"}},
+      {3,
+       "fix c all peri/shale/crack segment 0 0 0.001 0.001",
+       {"peri/shale/crack", "already exist"}},
+  };
+  ASSERT_GE(rows.size(), 25u);
+  for (const auto &row : rows) {
+    auto c = plate();
+    c.pop_back();    // plate() ends with pair_style
+    if (row.stage >= 1) c.emplace_back("pair_style peri/shale 0.002");
+    if (row.stage >= 2) c.emplace_back("pair_coeff * * " + pot + " longmaxi");
+    if (row.stage >= 3) {
+      c.emplace_back("fix 1 all nve");
+      c.emplace_back("run 0");
+    }
+    expect_error(c, row.command, row.needles);
+  }
+}
