@@ -1,6 +1,7 @@
 // pair_style peri/shale/omp against peri/shale on a cracking run: the same
 // broken bonds and positions to round-off (the per-thread force arrays are
-// summed in another order), in serial and with contact.
+// summed in another order), in serial and with contact; and the kernel
+// against a straightforward loop written in the test.
 
 #include "lammps_test_env.h"
 
@@ -9,6 +10,7 @@
 #include "force.h"
 #include "modify.h"
 #include "pair.h"
+#include "pair_peri_shale.h"
 
 #include "gtest/gtest.h"
 
@@ -71,4 +73,51 @@ TEST(Omp, SameResultsAsTheSerialKernel)
     EXPECT_LT(maxdiff, 1e-13) << extra;
     EXPECT_NEAR(thr.pe / ser.pe, 1.0, 1e-9) << extra;
   }
+}
+
+// The kernel (each local bond computed once, tag-ordered) against the
+// straightforward one written here: every intact bond from both ends, with
+// atom->map() per bond, on a cracking plate. Forces agree to round-off.
+TEST(Kernel, SameForcesAsTheStraightforwardLoop)
+{
+  Lammps l;
+  auto c = plate_2d(40, 16, DX, 4 * DX, "s s p");
+  l.cmds(c);
+  l.cmds({"pair_coeff * * " + potential_file() + " longmaxi",
+          "region upper block INF 12 8 INF INF INF", "group upper region upper",
+          "region lower block INF 12 INF 8 INF INF", "group lower region lower",
+          "velocity upper set 0 7 0 units box", "velocity lower set 0 -7 0 units box",
+          "timestep 2.0e-8", "fix 1 all nve", "run 500", "unfix 1", "run 0"});
+  auto *atom = l.lmp->atom;
+  auto *pair = dynamic_cast<LAMMPS_NS::PairPeriShale *>(l.lmp->force->pair);
+  auto *fix = dynamic_cast<LAMMPS_NS::FixPeriShaleBonds *>(
+      l.lmp->modify->get_fix_by_id(LAMMPS_NS::FixPeriShaleBonds::ID));
+  long broken = 0;
+  double worst = 0.0, fscale = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    double fref[3] = {0.0, 0.0, 0.0};
+    for (int k = 0; k < fix->npartner_of()[i]; k++) {
+      const auto t = fix->partner_tags()[i][k];
+      if (t <= 0) {
+        broken++;
+        continue;
+      }
+      const int j = atom->map(t);
+      ASSERT_GE(j, 0);
+      double d[3] = {atom->x[j][0] - atom->x[i][0], atom->x[j][1] - atom->x[i][1],
+                     atom->x[j][2] - atom->x[i][2]};
+      const double r = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+      const double xi = fix->reference_length()[i][k];
+      const double cb = pair->peak_modulus(atom->type[i], atom->type[j]) * (1.0 - xi / (4 * DX));
+      const double s = (r - xi) / xi;
+      const double aj = atom->vfrac[j] / pair->thickness();
+      for (int q = 0; q < 3; q++) fref[q] += cb * s * d[q] / r * aj;
+    }
+    for (int q = 0; q < 3; q++) {
+      worst = std::max(worst, std::fabs(atom->f[i][q] - fref[q]));
+      fscale = std::max(fscale, std::fabs(fref[q]));
+    }
+  }
+  EXPECT_GT(broken, 400);    // the plate is cracking
+  EXPECT_LT(worst, 1e-12 * fscale);
 }
