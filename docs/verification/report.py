@@ -135,29 +135,34 @@ def summary(name, dx, m):
     pre = [r for r in t if r[0] < tb and r[3] > 0]
     gd = (pre[-1][7] - pre[0][7]) / (pre[-1][3] - pre[0][3]) / G0 if len(pre) > 2 and pre[-1][3] > pre[0][3] else float('nan')
     atoms = round(0.1 / (dx * 1e-3)) * round(0.04 / (dx * 1e-3))
-    return front, tb, gd, atoms
+    span = t[-1][8] if len(t[-1]) > 8 else float('nan')
+    return front, tb, gd, atoms, span
 ref_delta = summary('s1_dx0.25_m4', 0.25, 4)
+# (front, branching time, G/G0, particles, crack length)
 ref_m = summary('s1_dx0.25_m8', 0.25, 8)
 w('Scene S1 (Longmaxi shale, 8.5 MPa) at 60 us, serial. Crack front = damaged particle (grown')
-w('damage > 0.35) farthest along x; branching = first time the damaged zone spreads in y beyond')
+w('damage > 0.35) farthest along x; crack length = the longest span of the grown crack (compute')
+w('peri/shale/crack/tips: from the notch tip to the farthest branch tip); branching = first time the damaged zone spreads in y beyond')
 w('4 horizons. Errors are against the finest run of each series: delta-refinement at m = 4 against')
 w('dx = 0.25 mm (delta = 1 mm), m-refinement at delta = 2 mm against dx = 0.25 mm (m = 8).')
 w('"G/G0 before branching" is the energy dissipated per unit crack advance, before branching,')
 w('over G0: above 1 because bonds also break off the crack line (a damage band about 2 delta wide).')
 w('The 0.5 mm, m = 4 run belongs to both series; its errors are against the delta-series reference.\n')
-w('| series | dx (mm) | m | delta (mm) | particles | front (mm) | front error (mm) | branching (us) | branching error (us) | G/G0 before branching | wall time (s) |')
-w('|---|---|---|---|---|---|---|---|---|---|---|')
+w('| series | dx (mm) | m | delta (mm) | particles | front (mm) | front error (mm) | crack length (mm) | length error (mm) | branching (us) | branching error (us) | G/G0 before branching | wall time (s) |')
+w('|---|---|---|---|---|---|---|---|---|---|---|---|---|')
 plot_rows = []
 for name, dx, m in cases:
-    front, tb, gd, atoms = summary(name, dx, m)
+    front, tb, gd, atoms, span = summary(name, dx, m)
     series = 'delta' if m == 4 else 'm'
     if name == 's1_dx0.5_m4':
         series = 'both'
     ref = ref_delta if m == 4 else ref_m
     fe = abs(front - ref[0]) * 1e3
+    le = abs(span - ref[4]) * 1e3
     be = abs(tb - ref[1]) * 1e6
-    w('| %s | %.3f | %g | %.3f | %d | %.2f | %.2f | %.1f | %.1f | %.2f | %s |' % (
-        series, dx, m, dx * m, atoms, front * 1e3, fe, tb * 1e6, be, gd, timings[name]))
+    w('| %s | %.3f | %g | %.3f | %d | %.2f | %.2f | %.2f | %.2f | %.1f | %.1f | %.2f | %s |' % (
+        series, dx, m, dx * m, atoms, front * 1e3, fe, span * 1e3, le, tb * 1e6, be, gd,
+        timings[name]))
     if name not in ('s1_dx0.25_m4', 's1_dx0.25_m8'):
         plot_rows.append((float(timings[name]), fe, be, '%s dx %.3g m %g' % (series, dx, m)))
 w('')
@@ -183,7 +188,7 @@ w('resolution (sections 1, 2, 5) and the time-step safety factor are the choices
 w('| fix peri/shale/timestep safety | front at 60 us (mm) | branching (us) | wall time (s) |')
 w('|---|---|---|---|')
 for f, name in (('0.5', 's1_dx0.5_m4_safety0.5'), ('0.8', 's1_dx0.5_m4'), ('1.0', 's1_dx0.5_m4_safety1.0')):
-    front, tb, gd, atoms = summary(name, 0.5, 4)
+    front, tb, gd, atoms, span = summary(name, 0.5, 4)
     w('| %s | %.2f | %.1f | %s |' % (f, front * 1e3, tb * 1e6, timings[name]))
 w('\nContact (`pair_style ... contact yes`) costs time without changing a tension result')
 w('(bit-identical when off, see `Contact.OffIsTheDefault`); its cost is in docs/performance.md.')
