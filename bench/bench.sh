@@ -3,11 +3,11 @@
 # peri/pmb (and peri/pmb/omp) on the same 3d lattice, horizon and partner
 # count, in one invocation, alternating, REPS repetitions each; serial,
 # 2 MPI ranks, 2 OpenMP threads. Prints medians with min and max.
-# usage: bench.sh [REPS=5] [STEPS=100] [HF=2.25]
+# usage: bench.sh [REPS=5] [STEPS=300] [HF=2.25]
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 REPS=${1:-5}
-STEPS=${2:-100}
+STEPS=${2:-300}
 HF=${3:-2.25}
 LMP=${LMP:-../build/lmp}
 MPIRUN=(mpirun --oversubscribe)
@@ -18,6 +18,8 @@ out=$(mktemp -d)
 configs=(
   "pmb serial||-var style pmb"
   "shale serial||-var style shale"
+  "pmb serial, 1 mm skin||-var style pmb -var skin 2"
+  "shale serial, 1 mm skin||-var style shale -var skin 2"
   "shale+contact serial||-var style shale -var contact yes"
   "shale serial, energy+virial every step||-var style shale -var eevery 1"
   "pmb 2 ranks|${MPIRUN[*]} -np 2|-var style pmb"
@@ -94,3 +96,32 @@ for k, name in (('ser', 'peri/shale serial'), ('mpi', 'peri/shale 2 ranks'), ('o
     print('| %s | %.2f [%.2f, %.2f] | %.2f |' % (name, med[k] * 1e3, min(v) * 1e3, max(v) * 1e3, med['ser'] / med[k]))
 PY
 rm -rf "$s3"
+
+# instruction counts (valgrind callgrind): repeatable whatever else the
+# machine runs; the ratio of the pair's work at equal work per step
+if command -v valgrind > /dev/null; then
+  echo
+  echo "Instructions in the time steps (callgrind, Verlet::run only, serial, 20 x 20 x 10 cells, 20 steps)"
+  cg=$(mktemp -d)
+  for style in pmb shale; do
+    OMP_NUM_THREADS=1 valgrind --tool=callgrind --callgrind-out-file="$cg/cg.$style" \
+      --toggle-collect='LAMMPS_NS::Verlet::run*' \
+      $LMP -in in.slab -log none -screen none -var style $style -var n 20 -var steps 20 \
+      -var hf "$HF" > /dev/null 2>&1
+  done
+  python3 - "$cg" <<'PY'
+import re, sys
+d = sys.argv[1]
+def total(path):
+    # inclusive count of Verlet::run (the time steps, without set-up)
+    text = open(path).read()
+    m = re.search(r'^summary: (\d+)', text, re.M) or re.search(r'^totals: (\d+)', text, re.M)
+    return int(m.group(1))
+a, b = total(d + '/cg.pmb'), total(d + '/cg.shale')
+print('| style | instructions in 20 steps | ratio to peri/pmb |')
+print('|---|---|---|')
+print('| peri/pmb | %d | 1.00 |' % a)
+print('| peri/shale | %d | %.2f |' % (b, b / a))
+PY
+  rm -rf "$cg"
+fi

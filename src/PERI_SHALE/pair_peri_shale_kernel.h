@@ -54,6 +54,8 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
     const double *ir0 = r0[i];
     const int jnum = npartner[i];
     const double xi0 = x[i][0], xi1 = x[i][1], xi2 = x[i][2];
+    const double *cpeak_i = cpeak[itype];
+    const double *scrit_i = scrit[itype];
     double fi0 = 0.0, fi1 = 0.0, fi2 = 0.0;
 
     for (int k = 0; k < jnum; k++) {
@@ -82,9 +84,9 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
       const double s = PeriShale::bond_stretch(r, xi);
       const int jtype = type[j];
       const double aj = vfrac[j] * inv_h;
-      const double c = cpeak[itype][jtype] * (1.0 - xi * inv_delta);
+      const double c = cpeak_i[jtype] * (1.0 - xi * inv_delta);
 
-      if (s > scrit[itype][jtype] && !(nofail[i] | nofail[j])) {
+      if (s > scrit_i[jtype] && !(nofail[i] | nofail[j])) {
         // both parallel halves of the bond break together, at both ends
         const double w = PeriShale::bond_energy(c, s, xi);
         dissipated += (jlocal_atom ? 1.0 : 0.5) * w * ai * aj;
