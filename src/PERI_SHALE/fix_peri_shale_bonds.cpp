@@ -32,7 +32,7 @@ using namespace FixConst;
 FixPeriShaleBonds::FixPeriShaleBonds(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), built_flag(0), maxpartner(1), npartner(nullptr), partner(nullptr),
     r0(nullptr), jlocal(nullptr), vfamily(nullptr), vprecut(nullptr), nofail(nullptr),
-    nofail_active(0), dissipated_local(0.0), dissipated_restart(0.0), lost_local(0),
+    nown(nullptr), nofail_active(0), dissipated_local(0.0), dissipated_restart(0.0), lost_local(0),
     lost_restart(0), list(nullptr), pair(nullptr)
 {
   if (narg != 3)
@@ -62,6 +62,7 @@ FixPeriShaleBonds::~FixPeriShaleBonds()
   memory->destroy(vfamily);
   memory->destroy(nofail);
   memory->destroy(vprecut);
+  memory->destroy(nown);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -355,9 +356,19 @@ int FixPeriShaleBonds::bond_state(const double *xi, const double *d,
 
 void FixPeriShaleBonds::refresh_local_indices()
 {
+  // local index of every partner, then each particle's entries reordered
+  // (stably) so that the bonds it computes come first: nown[i] entries,
+  // intact, to a ghost or to a local particle with a larger tag (or lost).
+  // The kernel loops over those only; the order only changes here, at
+  // re-neighboring, when local indices change anyway.
   const int nlocal = atom->nlocal;
+  const tagint *tag = atom->tag;
+  std::vector<tagint> t2(maxpartner);
+  std::vector<double> r2(maxpartner);
+  std::vector<int> j2(maxpartner);
   for (int i = 0; i < nlocal; i++) {
-    for (int k = 0; k < npartner[i]; k++) {
+    const int n = npartner[i];
+    for (int k = 0; k < n; k++) {
       const tagint t = partner[i][k];
       if (t <= 0) {
         jlocal[i][k] = -1;
@@ -366,6 +377,25 @@ void FixPeriShaleBonds::refresh_local_indices()
       int j = atom->map(t);
       if (j >= 0) j = domain->closest_image(i, j);
       jlocal[i][k] = j;
+    }
+    int m = 0;
+    for (int pass = 0; pass < 2; pass++) {
+      for (int k = 0; k < n; k++) {
+        const tagint t = partner[i][k];
+        const int j = jlocal[i][k];
+        const bool own = (t > 0) && (j < 0 || j >= nlocal || tag[j] > tag[i]);
+        if (own != (pass == 0)) continue;
+        t2[m] = t;
+        r2[m] = r0[i][k];
+        j2[m] = j;
+        m++;
+      }
+      if (pass == 0) nown[i] = m;
+    }
+    for (int k = 0; k < n; k++) {
+      partner[i][k] = t2[k];
+      r0[i][k] = r2[k];
+      jlocal[i][k] = j2[k];
     }
   }
 }
@@ -446,6 +476,7 @@ void FixPeriShaleBonds::grow_arrays(int nmax)
   memory->grow(vfamily, nmax, "peri/shale:vfamily");
   memory->grow(nofail, nmax, "peri/shale:nofail");
   memory->grow(vprecut, nmax, "peri/shale:vprecut");
+  memory->grow(nown, nmax, "peri/shale:nown");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -461,6 +492,7 @@ void FixPeriShaleBonds::copy_arrays(int i, int j, int /*delflag*/)
   vfamily[j] = vfamily[i];
   vprecut[j] = vprecut[i];
   nofail[j] = nofail[i];
+  nown[j] = nown[i];
 }
 
 /* ---------------------------------------------------------------------- */
@@ -471,6 +503,7 @@ void FixPeriShaleBonds::set_arrays(int i)
   vfamily[i] = 0.0;
   vprecut[i] = 0.0;
   nofail[i] = 0;
+  nown[i] = 0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -608,7 +641,7 @@ int FixPeriShaleBonds::maxsize_restart()
 double FixPeriShaleBonds::memory_usage()
 {
   const double nmax = atom->nmax;
-  double bytes = 2 * nmax * sizeof(int) + 2 * nmax * sizeof(double);
+  double bytes = 3 * nmax * sizeof(int) + 2 * nmax * sizeof(double);
   bytes += nmax * maxpartner * (sizeof(tagint) + sizeof(double) + sizeof(int));
   return bytes;
 }

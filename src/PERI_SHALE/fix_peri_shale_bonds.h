@@ -58,6 +58,9 @@ class FixPeriShaleBonds : public Fix {
   bool built() const { return built_flag != 0; }
   int max_partner() const { return maxpartner; }
   const int *npartner_of() const { return npartner; }
+  // the first nown[i] entries of particle i are the bonds it computes
+  // (valid from re-neighboring to re-neighboring)
+  const int *nown_of() const { return nown; }
   tagint *const *partner_tags() const { return partner; }
   double *const *reference_length() const { return r0; }
   int *const *partner_index() const { return jlocal; }
@@ -104,6 +107,7 @@ class FixPeriShaleBonds : public Fix {
   double *vfamily;     // sum of partner volumes of the reference family
   double *vprecut;     // part of vfamily removed by pre-cracks
   int *nofail;         // 1: bonds of this particle never break
+  int *nown;           // entries computed by this particle (first in its list)
   int nofail_active;
   double last_dtcrit = 0.0;
   double ref_prd[3] = {0.0, 0.0, 0.0};    // periodic lengths of the reference box

@@ -11,7 +11,9 @@
    for its own particle only. Both computations use the same arithmetic
    (x_j - x_i is the exact negative of x_i - x_j), so both ends of a bond
    always agree on whether it breaks, in serial and in parallel, with newton
-   on or off, and no reverse communication is needed.
+   on or off, and no reverse communication is needed. The bond fix sorts
+   each particle's entries at re-neighboring so that the bonds it computes
+   come first, and the loop visits only those.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_PAIR_PERI_SHALE_KERNEL_H
@@ -37,7 +39,7 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
   const double *vfrac = atom->vfrac;
   const int nlocal = atom->nlocal;
 
-  const int *npartner = bonds->npartner_of();
+  const int *nown = bonds->nown_of();
   tagint *const *partner = bonds->partner_tags();
   double *const *r0 = bonds->reference_length();
   int *const *jlocal = bonds->partner_index();
@@ -45,6 +47,9 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
   const double inv_h = inv_thickness();
   const double inv_delta = 1.0 / delta;
 
+  // only the bonds particle i computes: its first nown[i] entries (intact,
+  // to a ghost or to a local particle with a larger tag, as sorted by the
+  // bond fix at re-neighboring; entries broken since then are skipped)
   for (int i = ifrom; i < ito; i++) {
     const int itype = type[i];
     const double ai = vfrac[i] * inv_h;
@@ -52,7 +57,7 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
     tagint *ipartner = partner[i];
     const int *ij = jlocal[i];
     const double *ir0 = r0[i];
-    const int jnum = npartner[i];
+    const int jnum = nown[i];
     const double xi0 = x[i][0], xi1 = x[i][1], xi2 = x[i][2];
     const double *cpeak_i = cpeak[itype];
     const double *scrit_i = scrit[itype];
@@ -74,7 +79,6 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
         continue;
       }
       const bool jlocal_atom = j < nlocal;
-      if (jlocal_atom && jtag < itag) continue;    // done by j
 
       const double delx = x[j][0] - xi0;
       const double dely = x[j][1] - xi1;
