@@ -76,6 +76,25 @@ std::vector<std::string> plate_2d(int nx, int ny, double dx, double delta,
   return c;
 }
 
+std::vector<std::string> opening_plate(int nx, int ny, double v, const std::string &pair_extra)
+{
+  const double dx = 0.5e-3;
+  auto c = plate_2d(nx, ny, dx, 4 * dx, "s s p", 1, pair_extra);
+  char buf[128];
+  c.emplace_back("pair_coeff * * " + potential_file() + " longmaxi");
+  c.emplace_back("region upper block INF 12 8 INF INF INF");
+  c.emplace_back("group upper region upper");
+  c.emplace_back("region lower block INF 12 INF 8 INF INF");
+  c.emplace_back("group lower region lower");
+  snprintf(buf, sizeof(buf), "velocity upper set 0 %.17g 0 units box", v);
+  c.emplace_back(buf);
+  snprintf(buf, sizeof(buf), "velocity lower set 0 %.17g 0 units box", -v);
+  c.emplace_back(buf);
+  c.emplace_back("timestep 2.0e-8");
+  c.emplace_back("fix 1 all nve");
+  return c;
+}
+
 std::string expect_error(const std::vector<std::string> &setup, const std::string &bad,
                          const std::vector<std::string> &needles)
 {

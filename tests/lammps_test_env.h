@@ -37,6 +37,12 @@ std::vector<std::string> plate_2d(int nx, int ny, double dx, double delta,
                                   const std::string &boundary, int ntypes = 1,
                                   const std::string &pair_extra = "");
 
+// A plate of nx x ny particles (dx = 0.5 mm, m = 4, Longmaxi shale,
+// shrink-wrapped) whose left 12 columns start opening at +-v m/s about
+// y = 8 spacings, so a crack runs into it: the commands up to fix nve.
+std::vector<std::string> opening_plate(int nx, int ny, double v,
+                                       const std::string &pair_extra = "");
+
 // Run `setup`, then expect `bad` to fail with a LAMMPS error whose message
 // contains every one of `needles`. Returns the message.
 std::string expect_error(const std::vector<std::string> &setup, const std::string &bad,

@@ -481,11 +481,8 @@ TEST(Contact, OffIsTheDefault)
 {
   auto run = [](const std::string &extra) {
     Lammps l;
-    l.cmds(plate(30, 16, "s s p", extra));
-    l.cmds({"region upper block INF 12 8 INF INF INF", "group upper region upper",
-            "region lower block INF 12 INF 8 INF INF", "group lower region lower",
-            "velocity upper set 0 6 0 units box", "velocity lower set 0 -6 0 units box",
-            "timestep 2.0e-8", "fix 1 all nve", "run 300"});
+    l.cmds(opening_plate(30, 16, 6.0, extra));
+    l.cmd("run 300");
     std::map<LAMMPS_NS::tagint, std::array<double, 2>> x;
     auto *atom = l.lmp->atom;
     for (int i = 0; i < atom->nlocal; i++) x[atom->tag[i]] = {atom->x[i][0], atom->x[i][1]};

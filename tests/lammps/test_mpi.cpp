@@ -90,13 +90,8 @@ State run_plate(MPI_Comm comm, const std::string &newton)
 {
   Lammps l(comm);
   l.cmd("newton " + newton);
-  auto c = plate_2d(40, 16, DX, 4 * DX, "s s p");
-  l.cmds(c);
-  l.cmds({"pair_coeff * * " + potential_file() + " longmaxi",
-          "region upper block INF 12 8 INF INF INF", "group upper region upper",
-          "region lower block INF 12 INF 8 INF INF", "group lower region lower",
-          "velocity upper set 0 7 0 units box", "velocity lower set 0 -7 0 units box",
-          "timestep 2.0e-8", "fix 1 all nve", "thermo 100", "run 1000"});
+  l.cmds(opening_plate(40, 16, 7.0));
+  l.cmds({"thermo 100", "run 1000"});
   return gather(l, comm);
 }
 

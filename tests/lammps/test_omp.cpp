@@ -34,14 +34,8 @@ State run(bool omp, const std::string &extra)
 {
   Lammps l;
   if (omp) l.cmds({"package omp 2", "suffix omp"});
-  auto c = plate_2d(40, 16, DX, 4 * DX, "s s p", 1, extra);
-  l.cmds(c);
-  l.cmds({"pair_coeff * * " + potential_file() + " longmaxi",
-          "region upper block INF 12 8 INF INF INF", "group upper region upper",
-          "region lower block INF 12 INF 8 INF INF", "group lower region lower",
-          "velocity upper set 0 7 0 units box", "velocity lower set 0 -7 0 units box",
-          "timestep 2.0e-8", "fix 1 all nve", "thermo_style custom step pe", "thermo 100",
-          "run 800"});
+  l.cmds(opening_plate(40, 16, 7.0, extra));
+  l.cmds({"thermo_style custom step pe", "thermo 100", "run 800"});
   State s;
   s.style = l.lmp->force->pair_style;
   s.pe = l.eval("pe");
@@ -81,13 +75,8 @@ TEST(Omp, SameResultsAsTheSerialKernel)
 TEST(Kernel, SameForcesAsTheStraightforwardLoop)
 {
   Lammps l;
-  auto c = plate_2d(40, 16, DX, 4 * DX, "s s p");
-  l.cmds(c);
-  l.cmds({"pair_coeff * * " + potential_file() + " longmaxi",
-          "region upper block INF 12 8 INF INF INF", "group upper region upper",
-          "region lower block INF 12 INF 8 INF INF", "group lower region lower",
-          "velocity upper set 0 7 0 units box", "velocity lower set 0 -7 0 units box",
-          "timestep 2.0e-8", "fix 1 all nve", "run 500", "unfix 1", "run 0"});
+  l.cmds(opening_plate(40, 16, 7.0));
+  l.cmds({"run 500", "unfix 1", "run 0"});
   auto *atom = l.lmp->atom;
   auto *pair = dynamic_cast<LAMMPS_NS::PairPeriShale *>(l.lmp->force->pair);
   auto *fix = dynamic_cast<LAMMPS_NS::FixPeriShaleBonds *>(

@@ -46,14 +46,7 @@ State snapshot(Lammps &l)
 
 std::vector<std::string> cracking_plate()
 {
-  auto c = plate_2d(30, 16, DX, 4 * DX, "s s p");
-  c.insert(c.end(),
-           {"pair_coeff * * " + potential_file() + " longmaxi",
-            "region upper block INF 12 8 INF INF INF", "group upper region upper",
-            "region lower block INF 12 INF 8 INF INF", "group lower region lower",
-            "velocity upper set 0 6 0 units box", "velocity lower set 0 -6 0 units box",
-            "timestep 2.0e-8", "fix 1 all nve"});
-  return c;
+  return opening_plate(30, 16, 6.0);
 }
 }    // namespace
 
