@@ -138,3 +138,12 @@ add_test(NAME cmake.refuses_an_old_lammps
     -DLAMMPS_SOURCE_DIR=${FAKE_OLD})
 set_tests_properties(cmake.refuses_an_old_lammps PROPERTIES
   PASS_REGULAR_EXPRESSION "version[ \n]+2[ \n]+Aug[ \n]+2023")
+
+# --- every source file follows the repository's (LAMMPS's) clang-format style ---
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+  add_test(NAME format.clang_format COMMAND bash ${PROJECT_SOURCE_DIR}/tools/format.sh --check)
+  set_tests_properties(format.clang_format PROPERTIES
+    ENVIRONMENT "LAMMPS_SOURCE_DIR=${LAMMPS_SOURCE_DIR}"
+    PASS_REGULAR_EXPRESSION "all files follow")
+endif()
