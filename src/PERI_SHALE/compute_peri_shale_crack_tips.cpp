@@ -102,22 +102,12 @@ void ComputePeriShaleCrackTips::find()
 
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask;
-  const double *vfrac = atom->vfrac;
   double **x = atom->x;
-  const int *npartner = bonds->npartner_of();
-  tagint *const *partner = bonds->partner_tags();
-  int *const *jlocal = bonds->partner_index();
-  const double *vfamily = bonds->family_volume();
-  const double *vprecut = bonds->precut_volume();
 
   std::vector<double> mine;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit) || !bonds->built()) continue;
-    double vintact = 0.0;
-    for (int k = 0; k < npartner[i]; k++)
-      if (partner[i][k] > 0 && jlocal[i][k] >= 0) vintact += vfrac[jlocal[i][k]];
-    const double vgrown = vfamily[i] - vprecut[i];
-    const double phi = (vgrown > 0.0) ? 1.0 - vintact / vgrown : 0.0;
+    const double phi = bonds->damage(i, true);
     if (phi > threshold) mine.insert(mine.end(), {x[i][0], x[i][1], x[i][2]});
   }
 

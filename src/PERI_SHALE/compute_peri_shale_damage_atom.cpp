@@ -52,30 +52,18 @@ void ComputePeriShaleDamageAtom::compute_peratom()
 
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask;
-  const double *vfrac = atom->vfrac;
-  const int *npartner = bonds->npartner_of();
-  tagint *const *partner = bonds->partner_tags();
-  int *const *jlocal = bonds->partner_index();
   const double *vfamily = bonds->family_volume();
   const double *vprecut = bonds->precut_volume();
 
   for (int i = 0; i < nlocal; i++) {
     values[i][0] = values[i][1] = values[i][2] = 0.0;
     if (!(mask[i] & groupbit) || !bonds->built()) continue;
-    double vintact = 0.0;
     int nintact = 0;
-    for (int k = 0; k < npartner[i]; k++) {
-      const int j = jlocal[i][k];
-      if (partner[i][k] > 0 && j >= 0) {
-        vintact += vfrac[j];
-        nintact++;
-      }
-    }
-    values[i][0] = (vfamily[i] > 0.0) ? 1.0 - vintact / vfamily[i] : 0.0;
+    const double vintact = bonds->intact_volume(i, &nintact);
+    values[i][0] = PeriShale::damage(vintact, vfamily[i]);
     values[i][1] = nintact;
     // damage grown during the runs: without the bonds the pre-cracks removed
-    const double vgrown = vfamily[i] - vprecut[i];
-    values[i][2] = (vgrown > 0.0) ? 1.0 - vintact / vgrown : 0.0;
+    values[i][2] = PeriShale::damage(vintact, vfamily[i] - vprecut[i]);
   }
 }
 

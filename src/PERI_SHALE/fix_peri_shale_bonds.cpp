@@ -402,6 +402,30 @@ void FixPeriShaleBonds::refresh_local_indices()
 
 /* ---------------------------------------------------------------------- */
 
+double FixPeriShaleBonds::intact_volume(int i, int *nintact) const
+{
+  const double *vfrac = atom->vfrac;
+  double v = 0.0;
+  int n = 0;
+  for (int k = 0; k < npartner[i]; k++) {
+    const int j = jlocal[i][k];
+    if (partner[i][k] > 0 && j >= 0) {
+      v += vfrac[j];
+      n++;
+    }
+  }
+  if (nintact) *nintact = n;
+  return v;
+}
+
+double FixPeriShaleBonds::damage(int i, bool grown_only) const
+{
+  const double vref = grown_only ? vfamily[i] - vprecut[i] : vfamily[i];
+  return PeriShale::damage(intact_volume(i), vref);
+}
+
+/* ---------------------------------------------------------------------- */
+
 void FixPeriShaleBonds::break_reverse_copy(int j, tagint itag)
 {
   for (int k = 0; k < npartner[j]; k++)

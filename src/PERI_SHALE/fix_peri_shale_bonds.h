@@ -67,6 +67,11 @@ class FixPeriShaleBonds : public Fix {
   const double *family_volume() const { return vfamily; }
   // part of family_volume() that pre-cracks removed (counted as damage)
   const double *precut_volume() const { return vprecut; }
+  // volume of the intact partners of local particle i, and their number
+  double intact_volume(int i, int *nintact = nullptr) const;
+  // damage of local particle i: all of its reference family, or only the
+  // bonds that existed when the families were built (pre-cuts excluded)
+  double damage(int i, bool grown_only) const;
   // minimum image of a reference-position difference in the box the
   // families were built in (x0 lives in that box, not the current one)
   void reference_minimum_image(double *d) const;

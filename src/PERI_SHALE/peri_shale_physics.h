@@ -108,6 +108,13 @@ BondConstants bond_constants(Model model, const BondMaterial &mi, const BondMate
 // sum in the denominator (units 1/s^2 * kg/m^3).
 double stable_time_step(double density, double stiffness_sum);
 
+// Damage phi = 1 - (intact partner volume) / (reference family volume),
+// 0 for a particle without a family.
+inline double damage(double v_intact, double v_family)
+{
+  return (v_family > 0.0) ? 1.0 - v_intact / v_family : 0.0;
+}
+
 // Linear partial-volume weight of a partner at distance xi of a particle
 // with lattice spacing dx: 1 inside delta - dx/2, falls linearly to 1/2 at delta.
 double partial_volume_weight(double xi, double delta, double dx);
