@@ -104,11 +104,15 @@ TEST(HardCases, FragmentationUnderFiveTimesTheLoad)
           "fix dt all peri/shale/timestep 0.8", "fix 1 all nve",
           "thermo_style custom step c_nb[4] c_nb[5] ly", "thermo 100", "run 0"});
   const double ly0 = l.eval("ly");
+  const double all0 = l.eval("c_nb[3]");
   l.cmd("run 1500");
   ASSERT_TRUE(all_finite(l));
   EXPECT_GT(l.eval("c_nb[4]"), 0.05);    // broken fraction
   EXPECT_GT(l.eval("ly"), 1.5 * ly0);    // pieces flew apart, the box followed
-  EXPECT_GE(l.eval("c_nb[5]"), 0.0);     // lost bonds are counted, not a crash
+  // every bond is accounted for: intact + broken (lost ones included) is the
+  // number created, and lost bonds are among the broken ones
+  EXPECT_EQ(l.eval("c_nb[3]"), all0);
+  EXPECT_LE(l.eval("c_nb[5]"), l.eval("c_nb[2]"));
 }
 
 // Very small (m = 2) and large (m = 6) horizons: families, time step and a
