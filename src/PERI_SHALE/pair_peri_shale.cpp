@@ -403,6 +403,7 @@ void PairPeriShale::init_style()
   setup_tables();
   if (!reported) report();
   check_densities();
+  if (!reported) check_volumes();
   reported = 1;
 }
 
@@ -521,6 +522,29 @@ void PairPeriShale::check_densities()
                      "material's",
                      allbad);
   }
+}
+
+/* ----------------------------------------------------------------------
+   warn if the particle volumes do not match the lattice spacing (e.g. a
+   forgotten "set ... volume", which leaves create_atoms' 1 m^3)
+------------------------------------------------------------------------- */
+
+void PairPeriShale::check_volumes()
+{
+  if (!domain->lattice || domain->lattice->style == Lattice::NONE) return;
+  const double dx = domain->lattice->xlattice;
+  double vsum = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) vsum += atom->vfrac[i];
+  double all = 0.0;
+  MPI_Allreduce(&vsum, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  if (atom->natoms == 0) return;
+  const double v = all / static_cast<double>(atom->natoms);
+  const double expect = (domain->dimension == 2) ? dx * dx * thick : dx * dx * dx;
+  if (comm->me == 0 && fabs(v / expect - 1.0) > 0.01)
+    error->warning(FLERR,
+                   "Pair peri/shale: mean particle volume {:.6g} m^3 differs from the "
+                   "lattice cell {:.6g} m^3 (spacing {:.6g} m{}); check 'set ... volume'",
+                   v, expect, dx, domain->dimension == 2 ? " times the thickness" : "");
 }
 
 /* ---------------------------------------------------------------------- */

@@ -100,6 +100,7 @@ class PairPeriShale : public Pair {
   void setup_tables();
   void report();
   void check_densities();
+  void check_volumes();
 };
 
 }    // namespace LAMMPS_NS

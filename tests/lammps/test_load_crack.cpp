@@ -490,3 +490,24 @@ TEST(Contact, OffIsTheDefault)
   };
   EXPECT_TRUE(run("") == run("contact no"));
 }
+
+// A forgotten "set ... volume" (create_atoms leaves 1 m^3) is warned about.
+TEST(BadInput, VolumeThatDoesNotMatchTheLattice)
+{
+  const std::string log = scratch_dir() + "/volume_warning.log";
+  {
+    Lammps l(MPI_COMM_WORLD, log);
+    auto c = plate(10, 10);
+    c.emplace_back("set group all volume 1.0");
+    l.cmds(c);
+    l.cmds({"fix 1 all nve", "timestep 1e-9", "run 0"});
+  }
+  EXPECT_NE(read_file(log).find("differs from the lattice cell"), std::string::npos);
+  const std::string ok = scratch_dir() + "/volume_ok.log";
+  {
+    Lammps l(MPI_COMM_WORLD, ok);
+    l.cmds(plate(10, 10));
+    l.cmds({"fix 1 all nve", "timestep 1e-9", "run 0"});
+  }
+  EXPECT_EQ(read_file(ok).find("differs from the lattice cell"), std::string::npos);
+}
