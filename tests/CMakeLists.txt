@@ -132,7 +132,7 @@ add_test(NAME cmake.refuses_a_folder_that_is_not_lammps
   COMMAND ${CMAKE_COMMAND} -S ${PROJECT_SOURCE_DIR} -B ${CMAKE_CURRENT_BINARY_DIR}/refuse1
     -DLAMMPS_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(cmake.refuses_a_folder_that_is_not_lammps PROPERTIES
-  PASS_REGULAR_EXPRESSION "is not a LAMMPS source tree")
+  PASS_REGULAR_EXPRESSION "is[ \n]+not[ \n]+a[ \n]+LAMMPS[ \n]+source[ \n]+tree")
 add_test(NAME cmake.refuses_an_old_lammps
   COMMAND ${CMAKE_COMMAND} -S ${PROJECT_SOURCE_DIR} -B ${CMAKE_CURRENT_BINARY_DIR}/refuse2
     -DLAMMPS_SOURCE_DIR=${FAKE_OLD})
