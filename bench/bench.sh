@@ -4,6 +4,7 @@
 # count, in one invocation, alternating, REPS repetitions each; serial,
 # 2 MPI ranks, 2 OpenMP threads. Prints medians with min and max.
 # usage: bench.sh [REPS=5] [STEPS=300] [HF=2.25]
+# PARTS=slab,s3,callgrind (the default: all) picks the parts to run.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 REPS=${1:-5}
@@ -12,6 +13,8 @@ HF=${3:-2.25}
 LMP=${LMP:-../build/lmp}
 MPIRUN=(mpirun --oversubscribe)
 [ "$(id -u)" = 0 ] && MPIRUN+=(--allow-run-as-root)
+PARTS=${PARTS:-slab,s3,callgrind}
+part() { [[ ",$PARTS," == *",$1,"* ]]; }
 out=$(mktemp -d)
 
 # name | launcher | lmp args
@@ -27,6 +30,7 @@ configs=(
   "pmb/omp 2 threads|OMP2|-var style pmb -sf omp -pk omp 2"
   "shale/omp 2 threads|OMP2|-var style shale -sf omp -pk omp 2"
 )
+if part slab; then
 for rep in $(seq 1 "$REPS"); do
   for k in "${!configs[@]}"; do
     IFS='|' read -r name launch args <<< "${configs[$k]}"
@@ -69,9 +73,11 @@ for name, med, lo, hi, atoms, mem in rows:
     ns = med / (atoms * partners) * 1e9
     print('| %s | %.2f [%.2f, %.2f] | %.2f | %.2f | %s |' % (name, med * 1e3, lo * 1e3, hi * 1e3, ns, base / med, mem))
 PY
+fi
 rm -rf "$out"
 
 # the paper's 2d scene S3 (45 000 particles, beta = 30 deg, the first 20 us)
+if part s3; then
 echo
 echo "S3 two-ply scene, 45 000 particles, contact on, 20 us; median [min, max] of $REPS"
 s3=$(mktemp -d)
@@ -96,10 +102,11 @@ for k, name in (('ser', 'peri/shale serial'), ('mpi', 'peri/shale 2 ranks'), ('o
     print('| %s | %.2f [%.2f, %.2f] | %.2f |' % (name, med[k] * 1e3, min(v) * 1e3, max(v) * 1e3, med['ser'] / med[k]))
 PY
 rm -rf "$s3"
+fi
 
 # instruction counts (valgrind callgrind): repeatable whatever else the
 # machine runs; the ratio of the pair's work at equal work per step
-if command -v valgrind > /dev/null; then
+if part callgrind && command -v valgrind > /dev/null; then
   echo
   echo "Instructions in the time steps (callgrind, Verlet::run only, serial, 20 x 20 x 10 cells, 20 steps)"
   cg=$(mktemp -d)

@@ -50,17 +50,13 @@ void ComputePeriShaleBonds::compute_vector()
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask;
   const int *npartner = bonds->npartner_of();
-  tagint *const *partner = bonds->partner_tags();
+  const int *nbroken = bonds->nbroken_of();
 
   bigint ends[2] = {0, 0}, all[2] = {0, 0};
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    for (int k = 0; k < npartner[i]; k++) {
-      if (partner[i][k] > 0)
-        ends[0]++;
-      else
-        ends[1]++;
-    }
+    ends[0] += npartner[i] - nbroken[i];
+    ends[1] += nbroken[i];
   }
   MPI_Allreduce(ends, all, 2, MPI_LMP_BIGINT, MPI_SUM, world);
   const double intact = 0.5 * all[0], broken = 0.5 * all[1];

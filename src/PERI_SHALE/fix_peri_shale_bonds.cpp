@@ -32,8 +32,9 @@ using namespace FixConst;
 FixPeriShaleBonds::FixPeriShaleBonds(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), built_flag(0), maxpartner(1), npartner(nullptr), partner(nullptr),
     r0(nullptr), jlocal(nullptr), vfamily(nullptr), vprecut(nullptr), nofail(nullptr),
-    nown(nullptr), nofail_active(0), dissipated_local(0.0), dissipated_restart(0.0), lost_local(0),
-    lost_restart(0), list(nullptr), pair(nullptr)
+    nown(nullptr), nbroken(nullptr), nintact(nullptr), vintact(nullptr), nofail_active(0),
+    dissipated_local(0.0), dissipated_restart(0.0), lost_local(0), lost_restart(0), list(nullptr),
+    pair(nullptr)
 {
   if (narg != 3)
     error->all(FLERR, "Fix {} is internal to pair peri/shale and takes no arguments", style);
@@ -63,6 +64,9 @@ FixPeriShaleBonds::~FixPeriShaleBonds()
   memory->destroy(nofail);
   memory->destroy(vprecut);
   memory->destroy(nown);
+  memory->destroy(nbroken);
+  memory->destroy(nintact);
+  memory->destroy(vintact);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -363,6 +367,7 @@ void FixPeriShaleBonds::refresh_local_indices()
   // re-neighboring, when local indices change anyway.
   const int nlocal = atom->nlocal;
   const tagint *tag = atom->tag;
+  const double *vfrac = atom->vfrac;
   std::vector<tagint> t2(maxpartner);
   std::vector<double> r2(maxpartner);
   std::vector<int> j2(maxpartner);
@@ -392,31 +397,26 @@ void FixPeriShaleBonds::refresh_local_indices()
       }
       if (pass == 0) nown[i] = m;
     }
+    int nb = 0, ni = 0;
+    double vi = 0.0;
     for (int k = 0; k < n; k++) {
       partner[i][k] = t2[k];
       r0[i][k] = r2[k];
       jlocal[i][k] = j2[k];
+      if (t2[k] <= 0) {
+        nb++;
+      } else if (j2[k] >= 0) {
+        ni++;
+        vi += vfrac[j2[k]];
+      }
     }
+    nbroken[i] = nb;
+    nintact[i] = ni;
+    vintact[i] = vi;
   }
 }
 
 /* ---------------------------------------------------------------------- */
-
-double FixPeriShaleBonds::intact_volume(int i, int *nintact) const
-{
-  const double *vfrac = atom->vfrac;
-  double v = 0.0;
-  int n = 0;
-  for (int k = 0; k < npartner[i]; k++) {
-    const int j = jlocal[i][k];
-    if (partner[i][k] > 0 && j >= 0) {
-      v += vfrac[j];
-      n++;
-    }
-  }
-  if (nintact) *nintact = n;
-  return v;
-}
 
 double FixPeriShaleBonds::damage(int i, bool grown_only) const
 {
@@ -426,7 +426,7 @@ double FixPeriShaleBonds::damage(int i, bool grown_only) const
 
 /* ---------------------------------------------------------------------- */
 
-void FixPeriShaleBonds::break_reverse_copy(int j, tagint itag)
+void FixPeriShaleBonds::break_reverse_copy(int j, tagint itag, double vi)
 {
   for (int k = 0; k < npartner[j]; k++)
     if (partner[j][k] == itag) {
@@ -436,6 +436,7 @@ void FixPeriShaleBonds::break_reverse_copy(int j, tagint itag)
 #pragma omp atomic write
 #endif
       partner[j][k] = -itag;
+      count_break(j, vi);
       return;
     }
 }
@@ -501,6 +502,9 @@ void FixPeriShaleBonds::grow_arrays(int nmax)
   memory->grow(nofail, nmax, "peri/shale:nofail");
   memory->grow(vprecut, nmax, "peri/shale:vprecut");
   memory->grow(nown, nmax, "peri/shale:nown");
+  memory->grow(nbroken, nmax, "peri/shale:nbroken");
+  memory->grow(nintact, nmax, "peri/shale:nintact");
+  memory->grow(vintact, nmax, "peri/shale:vintact");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -517,6 +521,9 @@ void FixPeriShaleBonds::copy_arrays(int i, int j, int /*delflag*/)
   vprecut[j] = vprecut[i];
   nofail[j] = nofail[i];
   nown[j] = nown[i];
+  nbroken[j] = nbroken[i];
+  nintact[j] = nintact[i];
+  vintact[j] = vintact[i];
 }
 
 /* ---------------------------------------------------------------------- */
@@ -528,6 +535,9 @@ void FixPeriShaleBonds::set_arrays(int i)
   vprecut[i] = 0.0;
   nofail[i] = 0;
   nown[i] = 0;
+  nbroken[i] = 0;
+  nintact[i] = 0;
+  vintact[i] = 0.0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -665,7 +675,7 @@ int FixPeriShaleBonds::maxsize_restart()
 double FixPeriShaleBonds::memory_usage()
 {
   const double nmax = atom->nmax;
-  double bytes = 3 * nmax * sizeof(int) + 2 * nmax * sizeof(double);
+  double bytes = 5 * nmax * sizeof(int) + 3 * nmax * sizeof(double);
   bytes += nmax * maxpartner * (sizeof(tagint) + sizeof(double) + sizeof(int));
   return bytes;
 }

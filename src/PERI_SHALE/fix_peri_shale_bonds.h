@@ -68,7 +68,14 @@ class FixPeriShaleBonds : public Fix {
   // part of family_volume() that pre-cracks removed (counted as damage)
   const double *precut_volume() const { return vprecut; }
   // volume of the intact partners of local particle i, and their number
-  double intact_volume(int i, int *nintact = nullptr) const;
+  // (kept up to date by the kernel as bonds break: O(1))
+  double intact_volume(int i, int *n = nullptr) const
+  {
+    if (n) *n = nintact[i];
+    return vintact[i];
+  }
+  // number of broken (or lost) entries of local particle i
+  const int *nbroken_of() const { return nbroken; }
   // damage of local particle i: all of its reference family, or only the
   // bonds that existed when the families were built (pre-cuts excluded)
   double damage(int i, bool grown_only) const;
@@ -94,9 +101,37 @@ class FixPeriShaleBonds : public Fix {
   void add_dissipated(double e) { dissipated_local += e; }
   void add_lost(bigint n) { lost_local += n; }
   // mark the copy of bond (i -> tag) held by local atom j as broken
-  void break_reverse_copy(int j, tagint itag);
+  // (vi: volume of particle i)
+  void break_reverse_copy(int j, tagint itag, double vi);
+  // entry of local particle i to a present partner of volume vj broke
+  void count_break(int i, double vj)
+  {
+#if defined(_OPENMP)
+#pragma omp atomic
+#endif
+    nbroken[i]++;
+#if defined(_OPENMP)
+#pragma omp atomic
+#endif
+    nintact[i]--;
+#if defined(_OPENMP)
+#pragma omp atomic
+#endif
+    vintact[i] -= vj;
+  }
+  // entry of local particle i to an absent partner was marked lost
+  void count_lost(int i)
+  {
+#if defined(_OPENMP)
+#pragma omp atomic
+#endif
+    nbroken[i]++;
+  }
   // the pair style this fix serves
-  void set_pair(class PairPeriShale *p) { pair = p; }
+  void set_pair(class PairPeriShale *p)
+  {
+    pair = p;
+  }
 
   static constexpr const char *ID = "PERI_SHALE_BONDS";
   // the bond fix of pair peri/shale, or an error naming `who` when there is none
@@ -113,6 +148,11 @@ class FixPeriShaleBonds : public Fix {
   double *vprecut;     // part of vfamily removed by pre-cracks
   int *nofail;         // 1: bonds of this particle never break
   int *nown;           // entries computed by this particle (first in its list)
+  // bond-state summary of each local particle, recounted at re-neighboring
+  // and updated by the kernel when a bond breaks
+  int *nbroken;       // entries broken or lost
+  int *nintact;       // entries intact with the partner present
+  double *vintact;    // volume of those partners
   int nofail_active;
   double last_dtcrit = 0.0;
   double ref_prd[3] = {0.0, 0.0, 0.0};    // periodic lengths of the reference box

@@ -86,11 +86,60 @@ void PairPeriShale::compute(int eflag, int vflag)
   bonds->add_dissipated(dissipated);
   if (lost) bonds->add_lost(lost);
   if (contact_flag) {
+    update_contact_list();
     if (evflag)
       contact_kernel<1>(0, list->inum, atom->f, tally);
     else
       contact_kernel<0>(0, list->inum, atom->f, tally);
   }
+}
+
+/* ----------------------------------------------------------------------
+   contact candidates, trimmed from the neighbor list each time LAMMPS
+   re-neighbors: no particle moves more than half the skin before the next
+   re-neighboring, so pairs now farther apart than the contact reach plus
+   the skin cannot touch until then. The contact distance of each pair
+   (from the reference positions) is computed here once.
+------------------------------------------------------------------------- */
+
+void PairPeriShale::update_contact_list()
+{
+  if (neighbor->ago != 0 && contact_ncalls == neighbor->ncalls &&
+      static_cast<int>(contact_first.size()) == list->inum + 1)
+    return;
+  contact_ncalls = neighbor->ncalls;
+
+  double **x = atom->x;
+  double **x0 = atom->x0;
+  const int *type = atom->type;
+  const double dmax = 1.35 * contact_dx;
+  const double reach = dmax + neighbor->skin;
+  const double reachsq = reach * reach;
+  const int inum = list->inum;
+
+  contact_first.resize(inum + 1);
+  contact_j.clear();
+  contact_d.clear();
+  for (int ii = 0; ii < inum; ii++) {
+    contact_first[ii] = static_cast<int>(contact_j.size());
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    const int jnum = list->numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (cpeak[type[i]][type[j]] <= 0.0) continue;
+      const double delx = x[i][0] - x[j][0];
+      const double dely = x[i][1] - x[j][1];
+      const double delz = x[i][2] - x[j][2];
+      if (delx * delx + dely * dely + delz * delz >= reachsq) continue;
+      double d0[3] = {x0[i][0] - x0[j][0], x0[i][1] - x0[j][1], x0[i][2] - x0[j][2]};
+      bonds->reference_minimum_image(d0);
+      const double r0ref = sqrt(d0[0] * d0[0] + d0[1] * d0[1] + d0[2] * d0[2]);
+      contact_j.push_back(j);
+      contact_d.push_back(MIN(0.9 * r0ref, dmax));
+    }
+  }
+  contact_first[inum] = static_cast<int>(contact_j.size());
 }
 
 /* ----------------------------------------------------------------------
@@ -723,5 +772,6 @@ void *PairPeriShale::extract(const char *str, int &dim)
 double PairPeriShale::memory_usage()
 {
   const double n = atom->ntypes + 1;
-  return 6.0 * n * n * sizeof(double);
+  return 6.0 * n * n * sizeof(double) + contact_first.capacity() * sizeof(int) +
+      contact_j.capacity() * sizeof(int) + contact_d.capacity() * sizeof(double);
 }

@@ -94,6 +94,16 @@ class PairPeriShale : public Pair {
   template <int EVFLAG, class Tally>
   void contact_kernel(int iifrom, int iito, double **f, Tally &tally);
 
+  // contact candidates of each contact-list entry ii: the partners within
+  // the contact reach plus the neighbor skin (contact_j[contact_first[ii] ..
+  // contact_first[ii + 1]]) with their contact distance; trimmed from the
+  // horizon-sized list whenever LAMMPS re-neighbors, so the per-step loop
+  // visits a few partners per particle instead of the whole horizon
+  std::vector<int> contact_first, contact_j;
+  std::vector<double> contact_d;
+  bigint contact_ncalls = -1;
+  void update_contact_list();
+
   void allocate();
   void read_file(const std::string &file, int narg, char **arg);
   void set_type_material(int ilo, int ihi, const PeriShale::Material &m);

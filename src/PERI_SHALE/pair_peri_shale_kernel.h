@@ -75,6 +75,7 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
       if (j < 0) {
         // partner no longer within reach of this rank: the bond is lost
         ipartner[k] = -jtag;
+        bonds->count_lost(i);
         lost++;
         continue;
       }
@@ -95,7 +96,8 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
         const double w = PeriShale::bond_energy(c, s, xi);
         dissipated += (jlocal_atom ? 1.0 : 0.5) * w * ai * aj;
         ipartner[k] = -jtag;
-        if (jlocal_atom) bonds->break_reverse_copy(j, itag);
+        bonds->count_break(i, vfrac[j]);
+        if (jlocal_atom) bonds->break_reverse_copy(j, itag, vfrac[i]);
         continue;
       }
 
@@ -134,32 +136,28 @@ template <int EVFLAG, class Tally>
 void PairPeriShale::contact_kernel(int iifrom, int iito, double **f, Tally &tally)
 {
   double **x = atom->x;
-  double **x0 = atom->x0;
   const int *type = atom->type;
   const double *vfrac = atom->vfrac;
   const int nlocal = atom->nlocal;
   const int newton_pair = force->newton_pair;
   const double inv_h = inv_thickness();
   const double dmax = 1.35 * contact_dx;
+  const int *first = contact_first.data();
+  const int *cj = contact_j.data();
+  const double *cd = contact_d.data();
 
   for (int ii = iifrom; ii < iito; ii++) {
     const int i = list->ilist[ii];
     const int itype = type[i];
-    const int *jlist = list->firstneigh[i];
-    const int jnum = list->numneigh[i];
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
+    for (int m = first[ii]; m < first[ii + 1]; m++) {
+      const int j = cj[m];
       const int jtype = type[j];
-      if (cpeak[itype][jtype] <= 0.0) continue;
       const double delx = x[i][0] - x[j][0];
       const double dely = x[i][1] - x[j][1];
       const double delz = x[i][2] - x[j][2];
       const double rsq = delx * delx + dely * dely + delz * delz;
       if (rsq >= dmax * dmax) continue;
-      double d0[3] = {x0[i][0] - x0[j][0], x0[i][1] - x0[j][1], x0[i][2] - x0[j][2]};
-      bonds->reference_minimum_image(d0);
-      const double r0ref = sqrt(d0[0] * d0[0] + d0[1] * d0[1] + d0[2] * d0[2]);
-      const double dij = MIN(0.9 * r0ref, dmax);
+      const double dij = cd[m];
       const double r = sqrt(rsq);
       if (r >= dij || r <= 0.0) continue;
       const double k = contact_scale * cpeak[itype][jtype] / delta;

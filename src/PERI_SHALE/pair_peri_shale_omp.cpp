@@ -12,6 +12,7 @@
 #include "fix_peri_shale_bonds.h"
 #include "force.h"
 #include "neigh_list.h"
+#include "neighbor.h"
 #include "pair_peri_shale_kernel.h"
 #include "suffix.h"
 
@@ -38,6 +39,7 @@ void PairPeriShaleOMP::compute(int eflag, int vflag)
   const int inum = contact_flag ? list->inum : 0;
   double dissipated = 0.0;
   bigint lost = 0;
+  if (contact_flag) update_contact_list();
 
 #if defined(_OPENMP)
 #pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(eflag, vflag) reduction(+ : dissipated, lost)

@@ -110,3 +110,116 @@ TEST(Kernel, SameForcesAsTheStraightforwardLoop)
   EXPECT_GT(broken, 400);    // the plate is cracking
   EXPECT_LT(worst, 1e-12 * fscale);
 }
+
+// The per-particle bond summary that the kernel keeps up to date as bonds
+// break (broken entries, intact entries and their volume: what damage,
+// crack tips and the bond counts read) equals a recount of the bond lists
+// after a cracking run, serial and on 2 threads.
+TEST(Kernel, BondSummaryMatchesARecount)
+{
+  for (const bool omp : {false, true}) {
+    Lammps l;
+    if (omp) l.cmds({"package omp 2", "suffix omp"});
+    l.cmds(opening_plate(40, 16, 7.0));
+    l.cmds({"compute nb all peri/shale/bonds", "thermo_style custom step c_nb[2]", "thermo 100",
+            "run 700"});
+    auto *atom = l.lmp->atom;
+    auto *fix = dynamic_cast<LAMMPS_NS::FixPeriShaleBonds *>(
+        l.lmp->modify->get_fix_by_id(LAMMPS_NS::FixPeriShaleBonds::ID));
+    long ends_broken = 0;
+    int wrong_count = 0;
+    double worst = 0.0;
+    for (int i = 0; i < atom->nlocal; i++) {
+      int nb = 0, ni = 0;
+      double v = 0.0;
+      for (int k = 0; k < fix->npartner_of()[i]; k++) {
+        const int j = fix->partner_index()[i][k];
+        if (fix->partner_tags()[i][k] <= 0) {
+          nb++;
+        } else if (j >= 0) {
+          ni++;
+          v += atom->vfrac[j];
+        }
+      }
+      int n = -1;
+      const double vk = fix->intact_volume(i, &n);
+      if (nb != fix->nbroken_of()[i] || ni != n) wrong_count++;
+      worst = std::max(worst, std::fabs(vk - v) / atom->vfrac[i]);
+      ends_broken += nb;
+    }
+    EXPECT_GT(ends_broken, 800) << "omp " << omp;    // the plate cracked
+    EXPECT_EQ(wrong_count, 0) << "omp " << omp;
+    // a sum of at most 48 equal volumes, decremented: a few ulps
+    EXPECT_LT(worst, 1e-13) << "omp " << omp;
+    EXPECT_DOUBLE_EQ(l.eval("c_nb[2]"), 0.5 * ends_broken) << "omp " << omp;
+  }
+}
+
+// Contact forces from the trimmed per-step candidate list equal those of a
+// loop over every pair of particles written here, on a plate whose particles
+// were displaced at random by up to 0.12 spacings (so many pairs touch).
+// The contact force is the difference of two runs, with and without contact.
+TEST(Contact, TrimmedListGivesTheForcesOfAnAllPairsLoop)
+{
+  std::vector<std::vector<double>> f[2];
+  std::vector<std::vector<double>> x, x0;
+  std::vector<double> vol;
+  double c0 = 0.0, h = 0.0;
+  for (const int contact : {0, 1}) {
+    Lammps l;
+    l.cmds(opening_plate(24, 14, 0.0, contact ? "contact yes" : ""));
+    l.cmds({"displace_atoms all random 6.0e-5 6.0e-5 0 4711 units box", "run 0"});
+    auto *atom = l.lmp->atom;
+    auto *pair = dynamic_cast<LAMMPS_NS::PairPeriShale *>(l.lmp->force->pair);
+    c0 = pair->peak_modulus(1, 1);
+    h = pair->thickness();
+    std::vector<std::vector<double>> byTag(atom->natoms + 1, std::vector<double>(3, 0.0));
+    if (contact) {
+      x = x0 = byTag;
+      vol.assign(atom->natoms + 1, 0.0);
+    }
+    for (int i = 0; i < atom->nlocal; i++) {
+      const auto t = atom->tag[i];
+      for (int q = 0; q < 3; q++) {
+        byTag[t][q] = atom->f[i][q];
+        if (contact) {
+          x[t][q] = atom->x[i][q];
+          x0[t][q] = atom->x0[i][q];
+        }
+      }
+      if (contact) vol[t] = atom->vfrac[i];
+    }
+    f[contact] = byTag;
+  }
+  const double dx = 0.5e-3, delta = 4 * dx, dmax = 1.35 * dx, k = 15.0 * c0 / delta;
+  const size_t n = x.size();
+  std::vector<std::vector<double>> fc(n, std::vector<double>(3, 0.0));
+  int touching = 0;
+  for (size_t i = 1; i < n; i++)
+    for (size_t j = i + 1; j < n; j++) {
+      double d[3], d0[3];
+      for (int q = 0; q < 3; q++) {
+        d[q] = x[i][q] - x[j][q];
+        d0[q] = x0[i][q] - x0[j][q];
+      }
+      const double r = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+      const double dij =
+          std::min(0.9 * std::sqrt(d0[0] * d0[0] + d0[1] * d0[1] + d0[2] * d0[2]), dmax);
+      if (r >= dij) continue;
+      touching++;
+      const double fpair = k * (dij - r) / r;
+      for (int q = 0; q < 3; q++) {
+        fc[i][q] += d[q] * fpair * vol[j] / h;
+        fc[j][q] -= d[q] * fpair * vol[i] / h;
+      }
+    }
+  double worst = 0.0, scale = 0.0;
+  for (size_t i = 1; i < n; i++)
+    for (int q = 0; q < 3; q++) {
+      scale = std::max(scale, std::fabs(fc[i][q]));
+      worst = std::max(worst, std::fabs(f[1][i][q] - f[0][i][q] - fc[i][q]));
+    }
+  EXPECT_GT(touching, 50);
+  EXPECT_GT(scale, 0.0);
+  EXPECT_LT(worst, 1e-9 * scale);
+}
