@@ -86,14 +86,14 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
       const double delz = x[j][2] - xi2;
       const double r = sqrt(delx * delx + dely * dely + delz * delz);
       const double xi = ir0[k];
-      const double s = PeriShale::bond_stretch(r, xi);
+      const double dr = r - xi;    // stretch s = dr / xi, divided only where needed
       const int jtype = type[j];
       const double aj = vfrac[j] * inv_h;
       const double c = cpeak_i[jtype] * (1.0 - xi * inv_delta);
 
-      if (s > scrit_i[jtype] && !(nofail[i] | nofail[j])) {
+      if (dr > scrit_i[jtype] * xi && !(nofail[i] | nofail[j])) {
         // both parallel halves of the bond break together, at both ends
-        const double w = PeriShale::bond_energy(c, s, xi);
+        const double w = PeriShale::bond_energy(c, PeriShale::bond_stretch(r, xi), xi);
         dissipated += (jlocal_atom ? 1.0 : 0.5) * w * ai * aj;
         ipartner[k] = -jtag;
         bonds->count_break(i, vfrac[j]);
@@ -101,7 +101,8 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
         continue;
       }
 
-      const double fbond = (r > 0.0) ? c * s / r : 0.0;    // force density per partner area
+      // force density per partner area: c s / r
+      const double fbond = (r > 0.0) ? c * dr / (xi * r) : 0.0;
       fi0 += fbond * delx * aj;
       fi1 += fbond * dely * aj;
       fi2 += fbond * delz * aj;
@@ -114,7 +115,7 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
       if (EVFLAG) {
         // energy as density (like the kinetic energy under atom_style peri);
         // virial from the physical pair force (per unit thickness in 2d)
-        const double evdwl = eflag_either ? 0.5 * PeriShale::bond_energy(c, s, xi) * (ai + aj)
+        const double evdwl = eflag_either ? 0.5 * PeriShale::bond_energy(c, dr / xi, xi) * (ai + aj)
                                           : 0.0;
         tally(i, j, nlocal, 0, evdwl, -fbond * ai * aj, -delx, -dely, -delz);
       }
