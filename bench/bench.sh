@@ -4,7 +4,7 @@
 # count, in one invocation, alternating, REPS repetitions each; serial,
 # 2 MPI ranks, 2 OpenMP threads. Prints medians with min and max.
 # usage: bench.sh [REPS=5] [STEPS=300] [HF=2.25]
-# PARTS=slab,s3,callgrind (the default: all) picks the parts to run.
+# PARTS=slab,s3,callgrind,balance (the default: all) picks the parts to run.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 REPS=${1:-5}
@@ -13,7 +13,7 @@ HF=${3:-2.25}
 LMP=${LMP:-../build/lmp}
 MPIRUN=(mpirun --oversubscribe)
 [ "$(id -u)" = 0 ] && MPIRUN+=(--allow-run-as-root)
-PARTS=${PARTS:-slab,s3,callgrind}
+PARTS=${PARTS:-slab,s3,callgrind,balance}
 part() { [[ ",$PARTS," == *",$1,"* ]]; }
 out=$(mktemp -d)
 
@@ -129,6 +129,38 @@ print('| style | instructions in 20 steps | ratio to peri/pmb |')
 print('|---|---|---|')
 print('| peri/pmb | %d | 1.00 |' % a)
 print('| peri/shale | %d | %.2f |' % (b, b / a))
+PY
+  rm -rf "$cg"
+fi
+
+# work balance on 2 ranks, independent of the machine's load: instructions
+# in the pair compute during the first 3 us (27 steps) of S3, serial and
+# per rank
+if part balance && command -v valgrind > /dev/null && command -v callgrind_annotate > /dev/null; then
+  echo
+  echo "Work balance, S3 first 3 us (callgrind, Verlet::run only): instructions in the pair compute"
+  cg=$(mktemp -d)
+  (cd ../examples/S3_two_ply &&
+    OMP_NUM_THREADS=1 valgrind --tool=callgrind --callgrind-out-file="$cg/ser" \
+      --toggle-collect='LAMMPS_NS::Verlet::run*' "../$LMP" -in in.s3 -log none -screen none \
+      -var tend 3e-6 -var images 0 -var out "$cg/o" > /dev/null 2>&1 &&
+    OMP_NUM_THREADS=1 "${MPIRUN[@]}" -np 2 valgrind --tool=callgrind --callgrind-out-file="$cg/mpi.%p" \
+      --toggle-collect='LAMMPS_NS::Verlet::run*' "../$LMP" -in in.s3 -log none -screen none \
+      -var tend 3e-6 -var images 0 -var out "$cg/o" > /dev/null 2>&1)
+  python3 - "$cg" <<'PY'
+import glob, re, subprocess, sys
+d = sys.argv[1]
+def pair(path):
+    text = subprocess.run(['callgrind_annotate', path], capture_output=True, text=True).stdout
+    m = re.search(r'^\s*([0-9,]+) \([ 0-9.]+%\)\s+\S*PairPeriShale::compute', text, re.M)
+    return int(m.group(1).replace(',', ''))
+ser = pair(d + '/ser')
+ranks = [pair(p) for p in sorted(glob.glob(d + '/mpi.*'))]
+print('| run | instructions | serial / this |')
+print('|---|---|---|')
+print('| serial | %d | 1.00 |' % ser)
+for k, n in enumerate(ranks):
+    print('| 2 ranks, rank %d | %d | %.3f |' % (k, n, ser / n))
 PY
   rm -rf "$cg"
 fi
