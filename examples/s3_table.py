@@ -17,6 +17,14 @@ def speed(rows, col, ncol, edge, sign):
         return t0, None
     return t0, abs(y1 - y0) / (t1 - t0)
 
+def final_broken(name, fallback):
+    # the deck's closing line: "S3 done: ... N broken bonds at t = ..."
+    try:
+        m = re.findall(r'S3 done: .* (\d+) broken bonds at t', open('log.' + name).read())
+        return int(m[-1]) if m else fallback
+    except OSError:
+        return fallback
+
 timings = read_timings()
 print('| run | cracks start (us), ply 1 / ply 2 | tip speed ply 1 (m/s) | tip speed ply 2 (m/s) | faster | broken bonds at 120 us | wall time (s) (ranks) |')
 print('|---|---|---|---|---|---|---|')
@@ -31,4 +39,4 @@ for path in sorted(glob.glob('s3_beta*_tips.dat'), key=lambda p: (len(p), p)):
     faster = 'ply 1' if (v1 or 0) > (v2 or 0) else 'ply 2'
     print('| %s | %s / %s | %s | %s | %s | %d | %s |' % (
         name, '%.0f' % (t1 * 1e6) if t1 else '-', '%.0f' % (t2 * 1e6) if t2 else '-',
-        fmt(v1), fmt(v2), faster, rows[-1][7], timings.get(name, '-')))
+        fmt(v1), fmt(v2), faster, final_broken(name, rows[-1][7]), timings.get(name, '-')))
