@@ -30,6 +30,11 @@ struct State {
   std::map<Site, std::array<double, 3>> x;
   std::set<std::pair<Site, Site>> broken;
   long nintact_ends = 0;
+  // particles whose bond summary (kept by the kernel) differs from a recount
+  long summary_mismatches = 0;
+  // damage summed over all particles (from the summary), and the bonds
+  // counted broken by compute peri/shale/bonds
+  double damage_sum = 0.0, broken_compute = 0.0;
 };
 
 // gather positions and bond states of all ranks of `comm` to its rank 0
@@ -40,8 +45,25 @@ State gather(Lammps &l, MPI_Comm comm)
       l.lmp->modify->get_fix_by_id(LAMMPS_NS::FixPeriShaleBonds::ID));
   std::vector<double> xs;
   std::vector<long> bonds;
-  long nintact = 0;
+  long nintact = 0, mismatches = 0;
+  double damage = 0.0;
   for (int i = 0; i < atom->nlocal; i++) {
+    int nb = 0, ni = 0;
+    double v = 0.0;
+    for (int k = 0; k < fix->npartner_of()[i]; k++) {
+      const int j = fix->partner_index()[i][k];
+      if (fix->partner_tags()[i][k] <= 0) {
+        nb++;
+      } else if (j >= 0) {
+        ni++;
+        v += atom->vfrac[j];
+      }
+    }
+    int n = -1;
+    const double vk = fix->intact_volume(i, &n);
+    if (nb != fix->nbroken_of()[i] || ni != n || std::fabs(vk - v) > 1e-13 * atom->vfrac[i])
+      mismatches++;
+    damage += fix->damage(i, false);
     xs.insert(xs.end(),
               {(double) atom->tag[i], atom->x[i][0], atom->x[i][1], atom->x[i][2], atom->x0[i][0],
                atom->x0[i][1]});
@@ -71,9 +93,15 @@ State gather(Lammps &l, MPI_Comm comm)
   };
   auto allx = gather_vec(xs, MPI_DOUBLE);
   auto allb = gather_vec(bonds, MPI_LONG);
-  long sum = 0;
+  long sum = 0, allmismatches = 0;
+  double alldamage = 0.0;
   MPI_Reduce(&nintact, &sum, 1, MPI_LONG, MPI_SUM, 0, comm);
+  MPI_Reduce(&mismatches, &allmismatches, 1, MPI_LONG, MPI_SUM, 0, comm);
+  MPI_Reduce(&damage, &alldamage, 1, MPI_DOUBLE, MPI_SUM, 0, comm);
   State s;
+  s.summary_mismatches = allmismatches;
+  s.damage_sum = alldamage;
+  s.broken_compute = l.eval("c_nb[2]");
   std::map<tagint, Site> site;
   for (std::size_t k = 0; k < allx.size(); k += 6) {
     const Site here{std::lround(allx[k + 4] / DX), std::lround(allx[k + 5] / DX)};
@@ -91,7 +119,8 @@ State run_plate(MPI_Comm comm, const std::string &newton)
   Lammps l(comm);
   l.cmd("newton " + newton);
   l.cmds(opening_plate(40, 16, 7.0));
-  l.cmds({"thermo 100", "run 1000"});
+  l.cmds({"compute nb all peri/shale/bonds", "thermo_style custom step c_nb[2]", "thermo 100",
+          "run 1000"});
   return gather(l, comm);
 }
 
@@ -134,6 +163,15 @@ TEST(Mpi, SerialAgainstTwoRanks)
   // both ends of every broken bond agree (each bond is stored at both ends)
   for (const auto *s : {&ser, &par_on, &par_off})
     for (const auto &b : s->broken) EXPECT_TRUE(s->broken.count({b.second, b.first}));
+  // the per-particle bond summary the kernel keeps (for damage and the bond
+  // counts) equals a recount on every rank, also for bonds to ghosts
+  for (const auto *s : {&ser, &par_on, &par_off}) {
+    EXPECT_EQ(s->summary_mismatches, 0);
+    EXPECT_DOUBLE_EQ(s->broken_compute, 0.5 * s->broken.size());
+    // damage: the same bonds, so the same sum up to the decremented volumes' ulps
+    EXPECT_NEAR(s->damage_sum, ser.damage_sum, 1e-12 * ser.damage_sum);
+  }
+  EXPECT_GT(ser.damage_sum, 10.0);
 
   // positions: the force on an atom is summed in another order on 2 ranks,
   // so they differ by round-off that grows slowly over 1000 steps; bound it
