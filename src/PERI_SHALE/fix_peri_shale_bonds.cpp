@@ -365,6 +365,7 @@ void FixPeriShaleBonds::refresh_local_indices()
   // intact, to a ghost or to a local particle with a larger tag (or lost).
   // The kernel loops over those only; the order only changes here, at
   // re-neighboring, when local indices change anyway.
+  nrefresh++;
   const int nlocal = atom->nlocal;
   const tagint *tag = atom->tag;
   const double *vfrac = atom->vfrac;

@@ -61,6 +61,9 @@ class FixPeriShaleBonds : public Fix {
   // the first nown[i] entries of particle i are the bonds it computes
   // (valid from re-neighboring to re-neighboring)
   const int *nown_of() const { return nown; }
+  // number of times the lists were refreshed (changes whenever local
+  // indices, entry order or nown do)
+  bigint refresh_count() const { return nrefresh; }
   tagint *const *partner_tags() const { return partner; }
   double *const *reference_length() const { return r0; }
   int *const *partner_index() const { return jlocal; }
@@ -154,6 +157,7 @@ class FixPeriShaleBonds : public Fix {
   int *nintact;       // entries intact with the partner present
   double *vintact;    // volume of those partners
   int nofail_active;
+  bigint nrefresh = 0;
   double last_dtcrit = 0.0;
   double ref_prd[3] = {0.0, 0.0, 0.0};    // periodic lengths of the reference box
   double dissipated_local, dissipated_restart;

@@ -40,6 +40,7 @@ void PairPeriShaleOMP::compute(int eflag, int vflag)
   double dissipated = 0.0;
   bigint lost = 0;
   if (contact_flag) update_contact_list();
+  split_bonds(nthreads);
 
 #if defined(_OPENMP)
 #pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(eflag, vflag) reduction(+ : dissipated, lost)
@@ -47,6 +48,8 @@ void PairPeriShaleOMP::compute(int eflag, int vflag)
   {
     int ifrom, ito, tid;
     loop_setup_thr(ifrom, ito, tid, nlocal, nthreads);
+    ifrom = thr_first[tid];
+    ito = thr_first[tid + 1];
     ThrData *thr = fix->get_thr(tid);
     thr->timer(Timer::START);
     ev_setup_thr(eflag, vflag, nall, eatom, vatom, nullptr, thr);
@@ -72,6 +75,31 @@ void PairPeriShaleOMP::compute(int eflag, int vflag)
   }
   bonds->add_dissipated(dissipated);
   if (lost) bonds->add_lost(lost);
+}
+
+/* ----------------------------------------------------------------------
+   thread t computes the bonds of particles [thr_first[t], thr_first[t+1]):
+   equal shares of sum_i (nown[i] + 1), the +1 for the per-particle work
+------------------------------------------------------------------------- */
+
+void PairPeriShaleOMP::split_bonds(int nthreads)
+{
+  const int nlocal = atom->nlocal;
+  if (thr_refresh == bonds->refresh_count() && static_cast<int>(thr_first.size()) == nthreads + 1 &&
+      thr_first[nthreads] == nlocal)
+    return;
+  thr_refresh = bonds->refresh_count();
+  thr_first.assign(nthreads + 1, nlocal);
+  thr_first[0] = 0;
+  const int *nown = bonds->nown_of();
+  double total = 0.0;
+  for (int i = 0; i < nlocal; i++) total += nown[i] + 1.0;
+  double sum = 0.0;
+  int t = 1;
+  for (int i = 0; i < nlocal && t < nthreads; i++) {
+    while (t < nthreads && sum >= total * t / nthreads) thr_first[t++] = i;
+    sum += nown[i] + 1.0;
+  }
 }
 
 /* ---------------------------------------------------------------------- */

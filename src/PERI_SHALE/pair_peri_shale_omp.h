@@ -14,6 +14,8 @@ PairStyle(peri/shale/omp,PairPeriShaleOMP);
 #include "pair_peri_shale.h"
 #include "thr_omp.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 // pair_style peri/shale with OpenMP threads (OPENMP package conventions:
@@ -23,6 +25,15 @@ class PairPeriShaleOMP : public PairPeriShale, public ThrOMP {
   PairPeriShaleOMP(class LAMMPS *);
   void compute(int, int) override;
   double memory_usage() override;
+
+ private:
+  // first particle of each thread's share of the bond loop, chosen so that
+  // the threads compute about the same number of bonds (a particle computes
+  // only some of its bonds, and how many depends on where it sits);
+  // recomputed whenever the bond fix refreshes its lists
+  std::vector<int> thr_first;
+  bigint thr_refresh = -1;
+  void split_bonds(int nthreads);
 };
 
 }    // namespace LAMMPS_NS
