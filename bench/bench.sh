@@ -93,13 +93,17 @@ d, reps = sys.argv[1], int(sys.argv[2])
 def per_step(path):
     t, n = re.findall(r'Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps', open(path).read())[-1]
     return float(t) / int(n)
-med = {}
-print('| run | time per step (ms), median [min, max] | speed-up vs serial |')
-print('|---|---|---|')
+med, runs = {}, {}
+print('| run | time per step (ms), median [min, max] | speed-up vs serial (ratio of medians) | speed-up, median [min, max] of the repetitions (each against the serial run just before it) |')
+print('|---|---|---|---|')
 for k, name in (('ser', 'peri/shale serial'), ('mpi', 'peri/shale 2 ranks'), ('omp', 'peri/shale/omp 2 threads')):
     v = [per_step('%s/%s.%d' % (d, k, r)) for r in range(1, reps + 1)]
+    runs[k] = v
     med[k] = statistics.median(v)
-    print('| %s | %.2f [%.2f, %.2f] | %.2f |' % (name, med[k] * 1e3, min(v) * 1e3, max(v) * 1e3, med['ser'] / med[k]))
+    paired = [a / b for a, b in zip(runs['ser'], v)]
+    print('| %s | %.2f [%.2f, %.2f] | %.2f | %.2f [%.2f, %.2f] |' % (
+        name, med[k] * 1e3, min(v) * 1e3, max(v) * 1e3, med['ser'] / med[k],
+        statistics.median(paired), min(paired), max(paired)))
 PY
 rm -rf "$s3"
 fi
