@@ -51,10 +51,14 @@ def parse(path):
     text = open(path).read()
     loops = re.findall(r'Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps with (\d+) atoms', text)
     t, n, atoms = loops[-1]
-    m = re.search(r'bonds \(\d+ per particle: mean ([0-9.]+)', text)
+    m = re.search(r'per particle: mean ([0-9.]+)', text)
     partners = float(m.group(1)) if m else None
     mem = re.findall(r'Per MPI rank memory allocation \(min/avg/max\) = [0-9.]+ \| ([0-9.]+)', text)
+    b = re.search(r'bond lists: ([0-9.eE+-]+) MB on all ranks, ([0-9.]+) bytes per entry', text)
+    global bond_bytes
+    if b and bond_bytes is None: bond_bytes = (float(b.group(1)), float(b.group(2)))
     return float(t) / int(n), int(atoms), partners, float(mem[-1]) if mem else None
+bond_bytes = None
 rows = []
 partners = None
 for k, c in enumerate(configs):
@@ -72,6 +76,9 @@ base = rows[0][1]
 for name, med, lo, hi, atoms, mem in rows:
     ns = med / (atoms * partners) * 1e9
     print('| %s | %.2f [%.2f, %.2f] | %.2f | %.2f | %s |' % (name, med * 1e3, lo * 1e3, hi * 1e3, ns, base / med, mem))
+if bond_bytes:
+    print()
+    print('peri/shale bond lists (serial): %.3g MB, %.1f bytes per partner entry' % bond_bytes)
 PY
 fi
 rm -rf "$out"

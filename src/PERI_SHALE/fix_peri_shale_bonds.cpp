@@ -43,11 +43,11 @@ FixPeriShaleBonds::FixPeriShaleBonds(LAMMPS *lmp, int narg, char **arg) :
   restart_peratom = 1;
   maxexchange_dynamic = 1;
   maxexchange = 0;
+  create_attribute = 1;
 
   grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
   atom->add_callback(Atom::RESTART);
-  for (int i = 0; i < atom->nmax; i++) set_arrays(i);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -265,6 +265,7 @@ void FixPeriShaleBonds::build_families()
   int globalmax = 0;
   MPI_Allreduce(&localmax, &globalmax, 1, MPI_INT, MPI_MAX, world);
   reallocate_partners(MAX(globalmax, 1));
+  ensure_rows(nlocal);
 
   bigint nbonds_local = 0;
   int nmin_local = INT_MAX;
@@ -321,12 +322,19 @@ void FixPeriShaleBonds::build_families()
   MPI_Allreduce(&nbonds_local, &nbonds, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   MPI_Allreduce(&nmat_local, &nmat, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   MPI_Allreduce(&nmin_local, &nmin, 1, MPI_INT, MPI_MIN, world);
+  double bytes_local = memory_usage(), bytes = 0.0;
+  MPI_Allreduce(&bytes_local, &bytes, 1, MPI_DOUBLE, MPI_SUM, world);
   if (comm->me == 0) {
     const double mean = nmat ? static_cast<double>(nbonds) / nmat : 0.0;
     utils::logmesg(lmp,
-                   "PERI_SHALE bond families: {} particles, {} bonds ({} per particle: "
+                   "PERI_SHALE bond families: {} particles, {} bonds ({} entries, per particle: "
                    "mean {:.2f}, min {}, max {})\n",
                    nmat, nbonds / 2, nbonds, mean, nmat ? nmin : 0, maxpartner);
+    if (nbonds > 0)
+      utils::logmesg(lmp,
+                     "PERI_SHALE bond lists: {:.3g} MB on all ranks, {:.1f} bytes per entry "
+                     "(16 per slot; each row holds the longest family)\n",
+                     bytes / 1048576.0, bytes / static_cast<double>(nbonds));
     if (!cracks.empty())
       utils::logmesg(lmp, "PERI_SHALE pre-cracks: {} bonds not created ({} fixes)\n", ncut / 2,
                      cracks.size());
@@ -366,6 +374,7 @@ void FixPeriShaleBonds::refresh_local_indices()
   // The kernel loops over those only; the order only changes here, at
   // re-neighboring, when local indices change anyway.
   nrefresh++;
+  ensure_rows(atom->nlocal);
   const int nlocal = atom->nlocal;
   const tagint *tag = atom->tag;
   const double *vfrac = atom->vfrac;
@@ -464,8 +473,11 @@ bigint FixPeriShaleBonds::lost_bonds() const
 
 void FixPeriShaleBonds::reallocate_partners(int newmax)
 {
-  // keep existing entries of the first atom->nmax atoms
-  const int nmax = atom->nmax;
+  // rows for the local atoms (and a little room for arrivals), keeping
+  // their existing entries
+  const int nlocal = atom->nlocal;
+  const int nkeep = MIN(nrows, nlocal);
+  const int nmax = MIN(nlocal + nlocal / 64 + 16, atom->nmax);
   tagint **p = nullptr;
   double **r = nullptr;
   int **jl = nullptr;
@@ -473,7 +485,7 @@ void FixPeriShaleBonds::reallocate_partners(int newmax)
   memory->create(r, nmax, newmax, "peri/shale:r0");
   memory->create(jl, nmax, newmax, "peri/shale:jlocal");
   const int ncopy = MIN(newmax, maxpartner);
-  for (int i = 0; i < nmax; i++) {
+  for (int i = 0; i < nkeep; i++) {
     const int n = MIN(npartner[i], ncopy);
     for (int k = 0; k < n; k++) {
       p[i][k] = partner[i][k];
@@ -488,6 +500,7 @@ void FixPeriShaleBonds::reallocate_partners(int newmax)
   partner = p;
   r0 = r;
   jlocal = jl;
+  nrows = nmax;
   maxpartner = newmax;
 }
 
@@ -495,10 +508,9 @@ void FixPeriShaleBonds::reallocate_partners(int newmax)
 
 void FixPeriShaleBonds::grow_arrays(int nmax)
 {
+  // per-atom numbers for local and ghost slots; the partner rows (the bulk
+  // of the memory) only for local atoms, see ensure_rows()
   memory->grow(npartner, nmax, "peri/shale:npartner");
-  memory->grow(partner, nmax, maxpartner, "peri/shale:partner");
-  memory->grow(r0, nmax, maxpartner, "peri/shale:r0");
-  memory->grow(jlocal, nmax, maxpartner, "peri/shale:jlocal");
   memory->grow(vfamily, nmax, "peri/shale:vfamily");
   memory->grow(nofail, nmax, "peri/shale:nofail");
   memory->grow(vprecut, nmax, "peri/shale:vprecut");
@@ -506,12 +518,34 @@ void FixPeriShaleBonds::grow_arrays(int nmax)
   memory->grow(nbroken, nmax, "peri/shale:nbroken");
   memory->grow(nintact, nmax, "peri/shale:nintact");
   memory->grow(vintact, nmax, "peri/shale:vintact");
+  for (int i = nmax_atoms; i < nmax; i++) set_arrays(i);
+  nmax_atoms = MAX(nmax_atoms, nmax);
+}
+
+/* ----------------------------------------------------------------------
+   partner rows for at least the first n atoms: LAMMPS's per-atom capacity
+   (atom->nmax) also counts ghosts and grows in large chunks, and a row is
+   maxpartner entries long, so rows are grown here, on demand, for local
+   atoms only (never beyond atom->nmax)
+------------------------------------------------------------------------- */
+
+void FixPeriShaleBonds::ensure_rows(int n)
+{
+  if (n <= nrows) return;
+  int want = MAX(n, nrows + nrows / 8 + 64);
+  want = MIN(want, atom->nmax);
+  want = MAX(want, n);
+  memory->grow(partner, want, maxpartner, "peri/shale:partner");
+  memory->grow(r0, want, maxpartner, "peri/shale:r0");
+  memory->grow(jlocal, want, maxpartner, "peri/shale:jlocal");
+  nrows = want;
 }
 
 /* ---------------------------------------------------------------------- */
 
 void FixPeriShaleBonds::copy_arrays(int i, int j, int /*delflag*/)
 {
+  ensure_rows(j + 1);
   npartner[j] = npartner[i];
   for (int k = 0; k < npartner[i]; k++) {
     partner[j][k] = partner[i][k];
@@ -531,6 +565,9 @@ void FixPeriShaleBonds::copy_arrays(int i, int j, int /*delflag*/)
 
 void FixPeriShaleBonds::set_arrays(int i)
 {
+  // (also called for slots above nlocal when the per-atom arrays grow: no
+  // row for those)
+  if (i < atom->nlocal) ensure_rows(i + 1);
   npartner[i] = 0;
   vfamily[i] = 0.0;
   vprecut[i] = 0.0;
@@ -561,6 +598,7 @@ int FixPeriShaleBonds::pack_exchange(int i, double *buf)
 
 int FixPeriShaleBonds::unpack_exchange(int nlocal, double *buf)
 {
+  ensure_rows(nlocal + 1);
   int m = 0;
   npartner[nlocal] = static_cast<int>(buf[m++]);
   vfamily[nlocal] = buf[m++];
@@ -639,6 +677,7 @@ int FixPeriShaleBonds::pack_restart(int i, double *buf)
 
 void FixPeriShaleBonds::unpack_restart(int nlocal, int nth)
 {
+  ensure_rows(nlocal + 1);
   double **extra = atom->extra;
   int m = 0;
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
@@ -677,6 +716,7 @@ double FixPeriShaleBonds::memory_usage()
 {
   const double nmax = atom->nmax;
   double bytes = 5 * nmax * sizeof(int) + 3 * nmax * sizeof(double);
-  bytes += nmax * maxpartner * (sizeof(tagint) + sizeof(double) + sizeof(int));
+  bytes +=
+      static_cast<double>(nrows) * maxpartner * (sizeof(tagint) + sizeof(double) + sizeof(int));
   return bytes;
 }
