@@ -46,6 +46,7 @@ FixPeriShaleBonds::FixPeriShaleBonds(LAMMPS *lmp, int narg, char **arg) :
   create_attribute = 1;
 
   grow_arrays(atom->nmax);
+  ensure_rows(atom->nlocal);
   atom->add_callback(Atom::GROW);
   atom->add_callback(Atom::RESTART);
 }
@@ -500,33 +501,29 @@ void FixPeriShaleBonds::reallocate_partners(int newmax)
   partner = p;
   r0 = r;
   jlocal = jl;
-  nrows = nmax;
   maxpartner = newmax;
+  // the per-particle numbers follow the rows
+  nrows = nkeep;
+  resize_numbers(nmax);
 }
 
 /* ---------------------------------------------------------------------- */
 
 void FixPeriShaleBonds::grow_arrays(int nmax)
 {
-  // per-atom numbers for local and ghost slots; the partner rows (the bulk
-  // of the memory) only for local atoms, see ensure_rows()
-  memory->grow(npartner, nmax, "peri/shale:npartner");
-  memory->grow(vfamily, nmax, "peri/shale:vfamily");
+  // only the no-fail flag is needed for ghosts; everything else lives in
+  // rows for local atoms, see ensure_rows()
   memory->grow(nofail, nmax, "peri/shale:nofail");
-  memory->grow(vprecut, nmax, "peri/shale:vprecut");
-  memory->grow(nown, nmax, "peri/shale:nown");
-  memory->grow(nbroken, nmax, "peri/shale:nbroken");
-  memory->grow(nintact, nmax, "peri/shale:nintact");
-  memory->grow(vintact, nmax, "peri/shale:vintact");
-  for (int i = nmax_atoms; i < nmax; i++) set_arrays(i);
+  for (int i = nmax_atoms; i < nmax; i++) nofail[i] = 0;
   nmax_atoms = MAX(nmax_atoms, nmax);
 }
 
 /* ----------------------------------------------------------------------
-   partner rows for at least the first n atoms: LAMMPS's per-atom capacity
-   (atom->nmax) also counts ghosts and grows in large chunks, and a row is
-   maxpartner entries long, so rows are grown here, on demand, for local
-   atoms only (never beyond atom->nmax)
+   rows (partner lists and per-particle numbers) for at least the first n
+   atoms. LAMMPS's per-atom capacity (atom->nmax) also counts ghosts and
+   grows in large chunks, and a row is maxpartner entries long, so rows are
+   grown here, on demand, for local atoms only (never beyond atom->nmax).
+   New rows start empty.
 ------------------------------------------------------------------------- */
 
 void FixPeriShaleBonds::ensure_rows(int n)
@@ -538,7 +535,32 @@ void FixPeriShaleBonds::ensure_rows(int n)
   memory->grow(partner, want, maxpartner, "peri/shale:partner");
   memory->grow(r0, want, maxpartner, "peri/shale:r0");
   memory->grow(jlocal, want, maxpartner, "peri/shale:jlocal");
-  nrows = want;
+  resize_numbers(want);
+}
+
+// the per-particle numbers of rows [0, n), new ones empty
+void FixPeriShaleBonds::resize_numbers(int n)
+{
+  memory->grow(npartner, n, "peri/shale:npartner");
+  memory->grow(vfamily, n, "peri/shale:vfamily");
+  memory->grow(vprecut, n, "peri/shale:vprecut");
+  memory->grow(nown, n, "peri/shale:nown");
+  memory->grow(nbroken, n, "peri/shale:nbroken");
+  memory->grow(nintact, n, "peri/shale:nintact");
+  memory->grow(vintact, n, "peri/shale:vintact");
+  for (int i = nrows; i < n; i++) clear_row(i);
+  nrows = n;
+}
+
+void FixPeriShaleBonds::clear_row(int i)
+{
+  npartner[i] = 0;
+  vfamily[i] = 0.0;
+  vprecut[i] = 0.0;
+  nown[i] = 0;
+  nbroken[i] = 0;
+  nintact[i] = 0;
+  vintact[i] = 0.0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -565,17 +587,10 @@ void FixPeriShaleBonds::copy_arrays(int i, int j, int /*delflag*/)
 
 void FixPeriShaleBonds::set_arrays(int i)
 {
-  // (also called for slots above nlocal when the per-atom arrays grow: no
-  // row for those)
-  if (i < atom->nlocal) ensure_rows(i + 1);
-  npartner[i] = 0;
-  vfamily[i] = 0.0;
-  vprecut[i] = 0.0;
+  // a new local atom: an empty row (LAMMPS calls this for created atoms)
+  ensure_rows(i + 1);
+  clear_row(i);
   nofail[i] = 0;
-  nown[i] = 0;
-  nbroken[i] = 0;
-  nintact[i] = 0;
-  vintact[i] = 0.0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -714,9 +729,9 @@ int FixPeriShaleBonds::maxsize_restart()
 
 double FixPeriShaleBonds::memory_usage()
 {
-  const double nmax = atom->nmax;
-  double bytes = 5 * nmax * sizeof(int) + 3 * nmax * sizeof(double);
-  bytes +=
-      static_cast<double>(nrows) * maxpartner * (sizeof(tagint) + sizeof(double) + sizeof(int));
+  const double rows = nrows;
+  double bytes = atom->nmax * sizeof(int);                   // no-fail flags
+  bytes += rows * (4 * sizeof(int) + 3 * sizeof(double));    // per-particle numbers
+  bytes += rows * maxpartner * (sizeof(tagint) + sizeof(double) + sizeof(int));    // entries
   return bytes;
 }

@@ -157,8 +157,8 @@ class FixPeriShaleBonds : public Fix {
   int *nintact;       // entries intact with the partner present
   double *vintact;    // volume of those partners
   int nofail_active;
-  int nrows = 0;         // atoms with a partner row (local atoms need one)
-  int nmax_atoms = 0;    // slots of the per-atom numbers initialised so far
+  int nrows = 0;         // atoms with a row (partner list and numbers; local atoms need one)
+  int nmax_atoms = 0;    // no-fail slots initialised so far
   bigint nrefresh = 0;
   double last_dtcrit = 0.0;
   double ref_prd[3] = {0.0, 0.0, 0.0};    // periodic lengths of the reference box
@@ -175,6 +175,8 @@ class FixPeriShaleBonds : public Fix {
   void refresh_local_indices();
   void reallocate_partners(int newmax);
   void ensure_rows(int n);
+  void resize_numbers(int n);
+  void clear_row(int i);
 };
 
 }    // namespace LAMMPS_NS

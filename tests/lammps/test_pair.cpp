@@ -135,6 +135,30 @@ TEST(PairPeriShale, FamiliesExistAtStepZero)
   EXPECT_GT(l.eval("pe"), 0.0);    // forces and energy at step 0 came from bonds
 }
 
+// Memory of the bond lists: 16 bytes per partner slot (tag, reference
+// length, local index) and 40 bytes of per-particle numbers, in rows for the
+// local atoms only (plus a slack of 1/64 + 16 rows), and a 4-byte no-fail
+// flag per atom slot, ghosts included. On a periodic lattice every family
+// has the same 48 partners (no padding). Rows for the ghosts too, as
+// LAMMPS's per-atom arrays have them, would cost more than all of this.
+TEST(PairPeriShale, BondListMemoryPerEntry)
+{
+  Lammps l;
+  l.cmds(plate_2d(40, 40, DX, DELTA, "p p p"));
+  l.cmd("pair_coeff * * " + potential_file() + " longmaxi");
+  l.cmd("run 0");
+  auto *fix = dynamic_cast<LAMMPS_NS::FixPeriShaleBonds *>(
+      l.lmp->modify->get_fix_by_id(LAMMPS_NS::FixPeriShaleBonds::ID));
+  auto *atom = l.lmp->atom;
+  const double nlocal = atom->nlocal, nall = atom->nlocal + atom->nghost;
+  ASSERT_EQ(fix->max_partner(), 48);
+  ASSERT_GT(nall, 1.3 * nlocal);    // the periodic box has many ghosts
+  const double row = 16.0 * 48 + 40.0;
+  const double bound = row * (nlocal + std::floor(nlocal / 64) + 16) + 4.0 * atom->nmax;
+  EXPECT_LE(fix->memory_usage(), bound);
+  EXPECT_LT(fix->memory_usage(), row * nall);
+}
+
 // Homogeneous isotropic stretch of a periodic body: energy density and stress
 // against the classical values. Tolerance: the m = 4 lattice quadrature error
 // of the horizon integral (computed here: 1.5% in 2D, 0.4% in 3D), plus O(s).
