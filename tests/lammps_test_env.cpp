@@ -1,12 +1,16 @@
 // PERI_SHALE tests: a small harness around a LAMMPS instance.
 #include "lammps_test_env.h"
 
+#include "atom.h"
 #include "exceptions.h"
+#include "fix_peri_shale_bonds.h"
 #include "input.h"
+#include "modify.h"
 #include "variable.h"
 
 #include "gtest/gtest.h"
 
+#include <cmath>
 #include <cstdlib>
 
 namespace PeriShaleTest {
@@ -92,6 +96,37 @@ std::vector<std::string> opening_plate(int nx, int ny, double v, const std::stri
   c.emplace_back(buf);
   c.emplace_back("timestep 2.0e-8");
   c.emplace_back("fix 1 all nve");
+  return c;
+}
+
+BondSummaryCheck check_bond_summary(LAMMPS_NS::LAMMPS *lmp)
+{
+  BondSummaryCheck c;
+  auto *atom = lmp->atom;
+  auto *fix = dynamic_cast<LAMMPS_NS::FixPeriShaleBonds *>(
+      lmp->modify->get_fix_by_id(LAMMPS_NS::FixPeriShaleBonds::ID));
+  if (!fix) {
+    c.mismatches = -1;
+    return c;
+  }
+  for (int i = 0; i < atom->nlocal; i++) {
+    int nb = 0, ni = 0;
+    double v = 0.0;
+    for (int k = 0; k < fix->npartner_of()[i]; k++) {
+      const int j = fix->partner_index()[i][k];
+      if (fix->partner_tags()[i][k] <= 0) {
+        nb++;
+      } else if (j >= 0) {
+        ni++;
+        v += atom->vfrac[j];
+      }
+    }
+    int n = -1;
+    const double dv = std::fabs(fix->intact_volume(i, &n) - v) / atom->vfrac[i];
+    if (nb != fix->nbroken_of()[i] || ni != n || dv > 1e-13) c.mismatches++;
+    c.worst_volume = std::max(c.worst_volume, dv);
+    c.broken_entries += nb;
+  }
   return c;
 }
 

@@ -43,6 +43,18 @@ std::vector<std::string> plate_2d(int nx, int ny, double dx, double delta,
 std::vector<std::string> opening_plate(int nx, int ny, double v,
                                        const std::string &pair_extra = "");
 
+// The per-particle bond summary that the kernel keeps up to date (broken
+// entries, intact entries with a present partner, their volume) against a
+// recount of this rank's bond lists: the particles where a count differs or
+// the volume differs by more than 1e-13 of the particle's own volume, the
+// worst volume difference (in particle volumes), and the broken entries.
+struct BondSummaryCheck {
+  long mismatches = 0;
+  double worst_volume = 0.0;
+  long broken_entries = 0;
+};
+BondSummaryCheck check_bond_summary(LAMMPS_NS::LAMMPS *lmp);
+
 // Run `setup`, then expect `bad` to fail with a LAMMPS error whose message
 // contains every one of `needles`. Returns the message.
 std::string expect_error(const std::vector<std::string> &setup, const std::string &bad,

@@ -45,24 +45,10 @@ State gather(Lammps &l, MPI_Comm comm)
       l.lmp->modify->get_fix_by_id(LAMMPS_NS::FixPeriShaleBonds::ID));
   std::vector<double> xs;
   std::vector<long> bonds;
-  long nintact = 0, mismatches = 0;
+  long nintact = 0;
+  const long mismatches = check_bond_summary(l.lmp).mismatches;
   double damage = 0.0;
   for (int i = 0; i < atom->nlocal; i++) {
-    int nb = 0, ni = 0;
-    double v = 0.0;
-    for (int k = 0; k < fix->npartner_of()[i]; k++) {
-      const int j = fix->partner_index()[i][k];
-      if (fix->partner_tags()[i][k] <= 0) {
-        nb++;
-      } else if (j >= 0) {
-        ni++;
-        v += atom->vfrac[j];
-      }
-    }
-    int n = -1;
-    const double vk = fix->intact_volume(i, &n);
-    if (nb != fix->nbroken_of()[i] || ni != n || std::fabs(vk - v) > 1e-13 * atom->vfrac[i])
-      mismatches++;
     damage += fix->damage(i, false);
     xs.insert(xs.end(),
               {(double) atom->tag[i], atom->x[i][0], atom->x[i][1], atom->x[i][2], atom->x0[i][0],

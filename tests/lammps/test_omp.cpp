@@ -123,30 +123,10 @@ TEST(Kernel, BondSummaryMatchesARecount)
     l.cmds(opening_plate(40, 16, 7.0));
     l.cmds({"compute nb all peri/shale/bonds", "thermo_style custom step c_nb[2]", "thermo 100",
             "run 700"});
-    auto *atom = l.lmp->atom;
-    auto *fix = dynamic_cast<LAMMPS_NS::FixPeriShaleBonds *>(
-        l.lmp->modify->get_fix_by_id(LAMMPS_NS::FixPeriShaleBonds::ID));
-    long ends_broken = 0;
-    int wrong_count = 0;
-    double worst = 0.0;
-    for (int i = 0; i < atom->nlocal; i++) {
-      int nb = 0, ni = 0;
-      double v = 0.0;
-      for (int k = 0; k < fix->npartner_of()[i]; k++) {
-        const int j = fix->partner_index()[i][k];
-        if (fix->partner_tags()[i][k] <= 0) {
-          nb++;
-        } else if (j >= 0) {
-          ni++;
-          v += atom->vfrac[j];
-        }
-      }
-      int n = -1;
-      const double vk = fix->intact_volume(i, &n);
-      if (nb != fix->nbroken_of()[i] || ni != n) wrong_count++;
-      worst = std::max(worst, std::fabs(vk - v) / atom->vfrac[i]);
-      ends_broken += nb;
-    }
+    const auto c = check_bond_summary(l.lmp);
+    const long ends_broken = c.broken_entries;
+    const long wrong_count = c.mismatches;
+    const double worst = c.worst_volume;
     EXPECT_GT(ends_broken, 800) << "omp " << omp;    // the plate cracked
     EXPECT_EQ(wrong_count, 0) << "omp " << omp;
     // a sum of at most 48 equal volumes, decremented: a few ulps
