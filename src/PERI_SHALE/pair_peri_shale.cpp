@@ -79,19 +79,24 @@ void PairPeriShale::compute(int eflag, int vflag)
                       double dely, double delz) {
     ev_tally(i, j, nlocal, newton, evdwl, 0.0, fpair, delx, dely, delz);
   };
-  if (evflag)
+  if (contact_flag) update_contact_list();
+  const int inum = contact_flag ? list->inum : 0;
+  if (evflag && global_tally_only()) {
+    GlobalTally sums;
+    bond_kernel<1>(0, atom->nlocal, atom->f, sums, dissipated, lost);
+    if (contact_flag) contact_kernel<1>(0, inum, atom->f, sums);
+    if (eflag_global) eng_vdwl += sums.e;
+    if (vflag_global)
+      for (int k = 0; k < 6; k++) virial[k] += sums.v[k];
+  } else if (evflag) {
     bond_kernel<1>(0, atom->nlocal, atom->f, tally, dissipated, lost);
-  else
+    if (contact_flag) contact_kernel<1>(0, inum, atom->f, tally);
+  } else {
     bond_kernel<0>(0, atom->nlocal, atom->f, tally, dissipated, lost);
+    if (contact_flag) contact_kernel<0>(0, inum, atom->f, tally);
+  }
   bonds->add_dissipated(dissipated);
   if (lost) bonds->add_lost(lost);
-  if (contact_flag) {
-    update_contact_list();
-    if (evflag)
-      contact_kernel<1>(0, list->inum, atom->f, tally);
-    else
-      contact_kernel<0>(0, list->inum, atom->f, tally);
-  }
 }
 
 /* ----------------------------------------------------------------------

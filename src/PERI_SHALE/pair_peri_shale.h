@@ -89,6 +89,28 @@ class PairPeriShale : public Pair {
   // for contact), adding forces to f and calling tally(i, j, nlocal,
   // newton, evdwl, fpair, delx, dely, delz) when EVFLAG; defined in
   // pair_peri_shale_kernel.h
+  // tally of the global energy and virial only (what thermo asks for): the
+  // loops add into these sums, which are added to the pair's totals once;
+  // weights as Pair::ev_tally (half for an end that is a ghost, newton off)
+  struct GlobalTally {
+    double e = 0.0;
+    double v[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    void operator()(int i, int j, int nlocal, int newton, double evdwl, double fpair, double delx,
+                    double dely, double delz)
+    {
+      const double w = newton ? 1.0 : 0.5 * ((i < nlocal ? 1.0 : 0.0) + (j < nlocal ? 1.0 : 0.0));
+      e += w * evdwl;
+      const double wf = w * fpair;
+      v[0] += delx * delx * wf;
+      v[1] += dely * dely * wf;
+      v[2] += delz * delz * wf;
+      v[3] += delx * dely * wf;
+      v[4] += delx * delz * wf;
+      v[5] += dely * delz * wf;
+    }
+  };
+  bool global_tally_only() const { return !eflag_atom && !vflag_atom && !cvflag_atom; }
+
   template <int EVFLAG, class Tally>
   void bond_kernel(int ifrom, int ito, double **f, Tally &tally, double &dissipated, bigint &lost);
   template <int EVFLAG, class Tally>

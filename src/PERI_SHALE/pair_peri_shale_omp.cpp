@@ -58,17 +58,20 @@ void PairPeriShaleOMP::compute(int eflag, int vflag)
       ev_tally_thr(this, i, j, nl, newton, evdwl, 0.0, fpair, delx, dely, delz, thr);
     };
     double **f = thr->get_f();
-    if (evflag)
+    int cfrom = 0, cto = 0;
+    if (contact_flag) loop_setup_thr(cfrom, cto, tid, inum, nthreads);
+    if (evflag && global_tally_only()) {
+      GlobalTally sums;
+      bond_kernel<1>(ifrom, ito, f, sums, dissipated, lost);
+      if (contact_flag) contact_kernel<1>(cfrom, cto, f, sums);
+      e_tally_thr(this, 0, 0, nlocal, 1, sums.e, 0.0, thr);
+      v_tally_thr(this, 0, 0, nlocal, 1, sums.v, thr);
+    } else if (evflag) {
       bond_kernel<1>(ifrom, ito, f, tally, dissipated, lost);
-    else
+      if (contact_flag) contact_kernel<1>(cfrom, cto, f, tally);
+    } else {
       bond_kernel<0>(ifrom, ito, f, tally, dissipated, lost);
-    if (contact_flag) {
-      int cfrom, cto;
-      loop_setup_thr(cfrom, cto, tid, inum, nthreads);
-      if (evflag)
-        contact_kernel<1>(cfrom, cto, f, tally);
-      else
-        contact_kernel<0>(cfrom, cto, f, tally);
+      if (contact_flag) contact_kernel<0>(cfrom, cto, f, tally);
     }
     thr->timer(Timer::PAIR);
     reduce_thr(this, eflag, vflag, thr);

@@ -203,3 +203,47 @@ TEST(Contact, TrimmedListGivesTheForcesOfAnAllPairsLoop)
   EXPECT_GT(scale, 0.0);
   EXPECT_LT(worst, 1e-9 * scale);
 }
+
+// Energy and virial: the fast global-only tally (thermo asks for pe and
+// pressure) against LAMMPS's ev_tally (forced by a per-atom energy and
+// stress compute on the same steps), serial and on 2 threads, on a cracking
+// plate with contact and on a periodic plate (bonds to ghosts, half weights).
+// The sums differ only in the order of additions.
+TEST(Tally, GlobalSumsEqualTheGeneralTally)
+{
+  const std::vector<std::string> periodic = {
+      "pair_coeff * * " + potential_file() + " longmaxi",
+      "displace_atoms all ramp x 0.0 2.0e-6 x 0.0 0.012 units box",
+      "velocity all create 1.0e9 4711 dist gaussian mom yes rot no", "timestep 2.0e-8",
+      "fix 1 all nve"};
+  for (const bool ghosts : {false, true}) {
+    for (const bool omp : {false, true}) {
+      double pe[2], pxx[2], pxy[2];
+      for (const int peratom : {0, 1}) {
+        Lammps l;
+        if (omp) l.cmds({"package omp 2", "suffix omp"});
+        if (ghosts) {
+          l.cmds(plate_2d(24, 20, DX, 4 * DX, "p p p", 1, "contact yes"));
+          l.cmds(periodic);
+        } else {
+          l.cmds(opening_plate(40, 16, 7.0, "contact yes"));
+        }
+        if (peratom)
+          l.cmds({"compute pea all pe/atom", "compute sa all stress/atom NULL pair",
+                  "compute sum all reduce sum c_pea c_sa[1]",
+                  "thermo_style custom step pe pxx pxy c_sum[1] c_sum[2]"});
+        else
+          l.cmds({"thermo_style custom step pe pxx pxy"});
+        l.cmds({"thermo 100", "run 600"});
+        pe[peratom] = l.eval("pe");
+        pxx[peratom] = l.eval("pxx");
+        pxy[peratom] = l.eval("pxy");
+      }
+      const std::string tag = std::string(ghosts ? "periodic" : "opening") + (omp ? " omp" : "");
+      EXPECT_GT(std::fabs(pe[0]), 0.0) << tag;
+      EXPECT_NEAR(pe[0], pe[1], 1e-12 * std::fabs(pe[1])) << tag;
+      EXPECT_NEAR(pxx[0], pxx[1], 1e-12 * std::fabs(pxx[1])) << tag;
+      EXPECT_NEAR(pxy[0], pxy[1], 1e-10 * std::fabs(pxx[1])) << tag;
+    }
+  }
+}
