@@ -4,7 +4,7 @@
 # count, in one invocation, alternating, REPS repetitions each; serial,
 # 2 MPI ranks, 2 OpenMP threads. Prints medians with min and max.
 # usage: bench.sh [REPS=5] [STEPS=300] [HF=2.25]
-# PARTS=slab,s3,callgrind,balance (the default: all) picks the parts to run.
+# PARTS=slab,weak,s3,callgrind,balance (the default: all) picks the parts to run.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 REPS=${1:-5}
@@ -13,7 +13,7 @@ HF=${3:-2.25}
 LMP=${LMP:-../build/lmp}
 MPIRUN=(mpirun --oversubscribe)
 [ "$(id -u)" = 0 ] && MPIRUN+=(--allow-run-as-root)
-PARTS=${PARTS:-slab,s3,callgrind,balance}
+PARTS=${PARTS:-slab,weak,s3,callgrind,balance}
 part() { [[ ",$PARTS," == *",$1,"* ]]; }
 out=$(mktemp -d)
 
@@ -82,6 +82,34 @@ if bond_bytes:
 PY
 fi
 rm -rf "$out"
+
+# weak scaling: the slab on 1 rank against a slab twice as long in x on 2
+# ranks (the same particles per rank); ideal: the same time per step
+if part weak; then
+echo
+echo "Weak scaling, peri/shale: 40 x 40 x 10 cells on 1 rank, 80 x 40 x 10 on 2 ranks; median [min, max] of $REPS"
+wk=$(mktemp -d)
+for rep in $(seq 1 "$REPS"); do
+  OMP_NUM_THREADS=1 $LMP -in in.slab -log "$wk/one.$rep" -screen none -var steps "$STEPS" -var hf "$HF" -var style shale
+  OMP_NUM_THREADS=1 "${MPIRUN[@]}" -np 2 $LMP -in in.slab -log "$wk/two.$rep" -screen none -var steps "$STEPS" -var hf "$HF" -var style shale -var nx 80
+done
+python3 - "$wk" "$REPS" <<'PY'
+import re, statistics, sys
+d, reps = sys.argv[1], int(sys.argv[2])
+def per_step(path):
+    t, n, atoms = re.findall(r'Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps with (\d+) atoms', open(path).read())[-1]
+    return float(t) / int(n), int(atoms)
+print('| run | particles | time per step (ms), median [min, max] | efficiency (1-rank time / this) |')
+print('|---|---|---|---|')
+med = {}
+for k, name in (('one', '1 rank'), ('two', '2 ranks')):
+    v = [per_step('%s/%s.%d' % (d, k, r)) for r in range(1, reps + 1)]
+    t = [x[0] for x in v]
+    med[k] = statistics.median(t)
+    print('| %s | %d | %.2f [%.2f, %.2f] | %.2f |' % (name, v[0][1], med[k] * 1e3, min(t) * 1e3, max(t) * 1e3, med['one'] / med[k]))
+PY
+rm -rf "$wk"
+fi
 
 # the paper's 2d scene S3 (45 000 particles, beta = 30 deg, the first 20 us)
 if part s3; then
