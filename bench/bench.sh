@@ -14,7 +14,17 @@ LMP=${LMP:-../build/lmp}
 MPIRUN=(mpirun --oversubscribe)
 [ "$(id -u)" = 0 ] && MPIRUN+=(--allow-run-as-root)
 PARTS=${PARTS:-slab,weak,s3,callgrind,balance}
+for p in ${PARTS//,/ }; do
+  case $p in
+    slab | weak | s3 | callgrind | balance) ;;
+    *)
+      echo "bench.sh: unknown part '$p' in PARTS (expected slab, weak, s3, callgrind, balance)" >&2
+      exit 2
+      ;;
+  esac
+done
 part() { [[ ",$PARTS," == *",$1,"* ]]; }
+export PYTHONPATH="$PWD${PYTHONPATH:+:$PYTHONPATH}" PYTHONDONTWRITEBYTECODE=1
 out=$(mktemp -d)
 
 # name | launcher | lmp args
@@ -45,19 +55,19 @@ done
 
 python3 - "$out" "$REPS" "$STEPS" "$HF" "${configs[@]}" <<'PY'
 import re, statistics, sys
+from benchlog import per_step
 out, reps, steps, hf = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), sys.argv[4]
 configs = sys.argv[5:]
 def parse(path):
     text = open(path).read()
-    loops = re.findall(r'Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps with (\d+) atoms', text)
-    t, n, atoms = loops[-1]
+    t, atoms = per_step(path)
     m = re.search(r'per particle: mean ([0-9.]+)', text)
     partners = float(m.group(1)) if m else None
     mem = re.findall(r'Per MPI rank memory allocation \(min/avg/max\) = [0-9.]+ \| ([0-9.]+)', text)
     b = re.search(r'bond lists: ([0-9.eE+-]+) MB on all ranks, ([0-9.]+) bytes per entry', text)
     global bond_bytes
     if b and bond_bytes is None: bond_bytes = (float(b.group(1)), float(b.group(2)))
-    return float(t) / int(n), int(atoms), partners, float(mem[-1]) if mem else None
+    return t, atoms, partners, float(mem[-1]) if mem else None
 bond_bytes = None
 rows = []
 partners = None
@@ -94,11 +104,9 @@ for rep in $(seq 1 "$REPS"); do
   OMP_NUM_THREADS=1 "${MPIRUN[@]}" -np 2 $LMP -in in.slab -log "$wk/two.$rep" -screen none -var steps "$STEPS" -var hf "$HF" -var style shale -var nx 80
 done
 python3 - "$wk" "$REPS" <<'PY'
-import re, statistics, sys
+import statistics, sys
+from benchlog import per_step, ms
 d, reps = sys.argv[1], int(sys.argv[2])
-def per_step(path):
-    t, n, atoms = re.findall(r'Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps with (\d+) atoms', open(path).read())[-1]
-    return float(t) / int(n), int(atoms)
 print('| run | particles | time per step (ms), median [min, max] | efficiency (1-rank time / this) |')
 print('|---|---|---|---|')
 med = {}
@@ -106,7 +114,7 @@ for k, name in (('one', '1 rank'), ('two', '2 ranks')):
     v = [per_step('%s/%s.%d' % (d, k, r)) for r in range(1, reps + 1)]
     t = [x[0] for x in v]
     med[k] = statistics.median(t)
-    print('| %s | %d | %.2f [%.2f, %.2f] | %.2f |' % (name, v[0][1], med[k] * 1e3, min(t) * 1e3, max(t) * 1e3, med['one'] / med[k]))
+    print('| %s | %d | %s | %.2f |' % (name, v[0][1], ms(t), med['one'] / med[k]))
 PY
 rm -rf "$wk"
 fi
@@ -123,22 +131,19 @@ for rep in $(seq 1 "$REPS"); do
     OMP_NUM_THREADS=2 "../$LMP" -in in.s3 -log "$s3/omp.$rep" -screen none -var tend 20e-6 -var images 0 -var out "$s3/o" -sf omp -pk omp 2)
 done
 python3 - "$s3" "$REPS" <<'PY'
-import re, statistics, sys
+import statistics, sys
+from benchlog import per_step, ms
 d, reps = sys.argv[1], int(sys.argv[2])
-def per_step(path):
-    t, n = re.findall(r'Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps', open(path).read())[-1]
-    return float(t) / int(n)
 med, runs = {}, {}
 print('| run | time per step (ms), median [min, max] | speed-up vs serial (ratio of medians) | speed-up, median [min, max] of the repetitions (each against the serial run just before it) |')
 print('|---|---|---|---|')
 for k, name in (('ser', 'peri/shale serial'), ('mpi', 'peri/shale 2 ranks'), ('omp', 'peri/shale/omp 2 threads')):
-    v = [per_step('%s/%s.%d' % (d, k, r)) for r in range(1, reps + 1)]
+    v = [per_step('%s/%s.%d' % (d, k, r))[0] for r in range(1, reps + 1)]
     runs[k] = v
     med[k] = statistics.median(v)
     paired = [a / b for a, b in zip(runs['ser'], v)]
-    print('| %s | %.2f [%.2f, %.2f] | %.2f | %.2f [%.2f, %.2f] |' % (
-        name, med[k] * 1e3, min(v) * 1e3, max(v) * 1e3, med['ser'] / med[k],
-        statistics.median(paired), min(paired), max(paired)))
+    print('| %s | %s | %.2f | %.2f [%.2f, %.2f] |' % (
+        name, ms(v), med['ser'] / med[k], statistics.median(paired), min(paired), max(paired)))
 PY
 rm -rf "$s3"
 fi
