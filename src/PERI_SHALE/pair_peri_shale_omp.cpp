@@ -14,6 +14,7 @@
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "pair_peri_shale_kernel.h"
+#include "peri_shale_physics.h"
 #include "suffix.h"
 
 #include "omp_compat.h"
@@ -92,17 +93,7 @@ void PairPeriShaleOMP::split_bonds(int nthreads)
       thr_first[nthreads] == nlocal)
     return;
   thr_refresh = bonds->refresh_count();
-  thr_first.assign(nthreads + 1, nlocal);
-  thr_first[0] = 0;
-  const int *nown = bonds->nown_of();
-  double total = 0.0;
-  for (int i = 0; i < nlocal; i++) total += nown[i] + 1.0;
-  double sum = 0.0;
-  int t = 1;
-  for (int i = 0; i < nlocal && t < nthreads; i++) {
-    while (t < nthreads && sum >= total * t / nthreads) thr_first[t++] = i;
-    sum += nown[i] + 1.0;
-  }
+  thr_first = PeriShale::balanced_ranges(bonds->nown_of(), nlocal, nthreads);
 }
 
 /* ---------------------------------------------------------------------- */

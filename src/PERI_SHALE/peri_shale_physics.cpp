@@ -191,4 +191,19 @@ double partial_volume_weight(double xi, double delta, double dx)
   return (delta + h - xi) / dx;
 }
 
+std::vector<int> balanced_ranges(const int *w, int n, int nparts)
+{
+  std::vector<int> first(nparts + 1, n);
+  first[0] = 0;
+  double total = 0.0;
+  for (int i = 0; i < n; i++) total += w[i] + 1.0;
+  double sum = 0.0;
+  int t = 1;
+  for (int i = 0; i < n && t < nparts; i++) {
+    while (t < nparts && sum >= total * t / nparts) first[t++] = i;
+    sum += w[i] + 1.0;
+  }
+  return first;
+}
+
 }    // namespace PeriShale

@@ -11,6 +11,7 @@
 #define LMP_PERI_SHALE_PHYSICS_H
 
 #include <string>
+#include <vector>
 
 namespace PeriShale {
 
@@ -118,6 +119,12 @@ inline double damage(double v_intact, double v_family)
 // Linear partial-volume weight of a partner at distance xi of a particle
 // with lattice spacing dx: 1 inside delta - dx/2, falls linearly to 1/2 at delta.
 double partial_volume_weight(double xi, double delta, double dx);
+
+// Split items 0..n-1 into nparts contiguous ranges of about equal weight,
+// item i weighing w[i] + 1 (the +1 for per-item work): returns the nparts + 1
+// range starts (first = 0, last = n). Every range's weight differs from the
+// mean by at most the largest item weight. Used to give threads equal bond work.
+std::vector<int> balanced_ranges(const int *w, int n, int nparts);
 
 }    // namespace PeriShale
 

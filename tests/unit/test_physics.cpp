@@ -10,7 +10,9 @@
 
 #include "gtest/gtest.h"
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 #include <stdexcept>
 
 using namespace PeriShale;
@@ -300,4 +302,46 @@ TEST(Material, RandomisedCorruption)
   }
   EXPECT_GT(accepted, 1000);    // many corruptions are still valid lines
   EXPECT_GT(rejected, 10000);
+}
+
+// ---------------------------------------------------------------- threads
+
+// Ranges of equal weight (w + 1 per item): the starts, and each range's
+// weight within the largest item weight of the mean, on even, skewed (the
+// slab's: the lower-tag half computes more bonds), random and tiny inputs.
+TEST(BalancedRanges, EqualShares)
+{
+  auto check = [](const std::vector<int> &w, int nparts) {
+    const int n = static_cast<int>(w.size());
+    const auto first = PeriShale::balanced_ranges(w.data(), n, nparts);
+    ASSERT_EQ(static_cast<int>(first.size()), nparts + 1);
+    EXPECT_EQ(first.front(), 0);
+    EXPECT_EQ(first.back(), n);
+    double total = 0.0, wmax = 0.0;
+    for (int x : w) {
+      total += x + 1.0;
+      wmax = std::max(wmax, x + 1.0);
+    }
+    for (int t = 0; t < nparts; t++) {
+      ASSERT_LE(first[t], first[t + 1]);
+      double part = 0.0;
+      for (int i = first[t]; i < first[t + 1]; i++) part += w[i] + 1.0;
+      EXPECT_LE(std::fabs(part - total / nparts), wmax + 1e-9) << "part " << t << " of " << nparts;
+    }
+  };
+  check(std::vector<int>(10, 0), 2);
+  EXPECT_EQ(PeriShale::balanced_ranges(std::vector<int>(10, 0).data(), 10, 2),
+            (std::vector<int>{0, 5, 10}));
+  std::vector<int> skewed(1000);
+  for (int i = 0; i < 1000; i++) skewed[i] = (i < 500) ? 30 : 22;
+  for (int nparts : {2, 3, 8}) check(skewed, nparts);
+  const auto half = PeriShale::balanced_ranges(skewed.data(), 1000, 2);
+  EXPECT_LT(half[1], 500);    // the heavier first half: the split falls before item 500
+  std::mt19937 gen(7);
+  std::uniform_int_distribution<int> dist(0, 60);
+  std::vector<int> rnd(777);
+  for (auto &x : rnd) x = dist(gen);
+  for (int nparts : {1, 2, 5, 16}) check(rnd, nparts);
+  check(std::vector<int>{5}, 4);    // fewer items than ranges
+  check(std::vector<int>{}, 2);     // none
 }
