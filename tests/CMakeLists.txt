@@ -50,6 +50,14 @@ add_test(NAME mpi.serial_vs_2ranks
   COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${MPI_EXTRA_FLAGS} $<TARGET_FILE:test_mpi>)
 set_tests_properties(mpi.serial_vs_2ranks PROPERTIES ENVIRONMENT "${TEST_ENV}" PROCESSORS 2)
 
+# the same cracks however a run is split, restarted, rebalanced, sorted or
+# renumbered, on 1, 2, 3 and 4 ranks (bitwise)
+add_executable(test_reproducible lammps/test_reproducible.cpp)
+target_link_libraries(test_reproducible PRIVATE peri_shale_testlib)
+add_test(NAME mpi.reproducible_1to4ranks
+  COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 4 ${MPI_EXTRA_FLAGS} $<TARGET_FILE:test_reproducible>)
+set_tests_properties(mpi.reproducible_1to4ranks PROPERTIES ENVIRONMENT "${TEST_ENV}" PROCESSORS 2)
+
 # --- decks run by lmp ---
 set(DECKS ${CMAKE_CURRENT_SOURCE_DIR}/decks)
 add_test(NAME deck.styles_listed COMMAND $<TARGET_FILE:lmp> -h)

@@ -9,8 +9,10 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_peri_shale_crack.h"
+#include "fix_peri_shale_load.h"
 #include "fix_peri_shale_timestep.h"
 #include "force.h"
+#include "input.h"
 #include "memory.h"
 #include "modify.h"
 #include "neigh_list.h"
@@ -19,9 +21,11 @@
 #include "peri_shale_physics.h"
 #include "update.h"
 
+#include <algorithm>
 #include <climits>
 #include <cmath>
 #include <cstring>
+#include <unordered_map>
 #include <vector>
 
 using namespace LAMMPS_NS;
@@ -29,10 +33,12 @@ using namespace FixConst;
 
 /* ---------------------------------------------------------------------- */
 
+static constexpr int RESTART_VERSION = 3;
+
 FixPeriShaleBonds::FixPeriShaleBonds(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), built_flag(0), maxpartner(1), npartner(nullptr), partner(nullptr),
-    r0(nullptr), jlocal(nullptr), vfamily(nullptr), vprecut(nullptr), nofail(nullptr),
-    nown(nullptr), nbroken(nullptr), nintact(nullptr), vintact(nullptr), nofail_active(0),
+    r0(nullptr), jlocal(nullptr), vfamily(nullptr), vprecut(nullptr), tag0(nullptr),
+    nofail(nullptr), nbroken(nullptr), nintact(nullptr), vintact(nullptr), nofail_active(0),
     dissipated_local(0.0), dissipated_restart(0.0), lost_local(0), lost_restart(0), list(nullptr),
     pair(nullptr)
 {
@@ -44,6 +50,7 @@ FixPeriShaleBonds::FixPeriShaleBonds(LAMMPS *lmp, int narg, char **arg) :
   maxexchange_dynamic = 1;
   maxexchange = 0;
   create_attribute = 1;
+  wd_header = 1;
 
   grow_arrays(atom->nmax);
   ensure_rows(atom->nlocal);
@@ -63,8 +70,8 @@ FixPeriShaleBonds::~FixPeriShaleBonds()
   memory->destroy(jlocal);
   memory->destroy(vfamily);
   memory->destroy(nofail);
+  memory->destroy(tag0);
   memory->destroy(vprecut);
-  memory->destroy(nown);
   memory->destroy(nbroken);
   memory->destroy(nintact);
   memory->destroy(vintact);
@@ -86,7 +93,7 @@ FixPeriShaleBonds *FixPeriShaleBonds::find(LAMMPS *lmp, const std::string &who)
 
 int FixPeriShaleBonds::setmask()
 {
-  return POST_NEIGHBOR | MIN_POST_NEIGHBOR;
+  return PRE_EXCHANGE | MIN_PRE_EXCHANGE | POST_NEIGHBOR | MIN_POST_NEIGHBOR | POST_RUN;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -94,9 +101,30 @@ int FixPeriShaleBonds::setmask()
 void FixPeriShaleBonds::init()
 {
   pair = dynamic_cast<PairPeriShale *>(force->pair);
-  if (!pair) error->all(FLERR, "Fix {} requires pair style peri/shale", style);
+  if (!pair) {
+    if (built_flag)
+      error->all(FLERR,
+                 "The bond families of pair style peri/shale exist, but the pair style is now "
+                 "{}; bond states cannot be carried to another pair style (use 'clear' to "
+                 "start a new simulation)",
+                 force->pair_style ? force->pair_style : "none");
+    error->all(FLERR, "Fix {} requires pair style peri/shale", style);
+  }
+  if (built_flag && pair->horizon() != ref_delta)
+    error->all(FLERR,
+               "Pair style peri/shale: the horizon is now {} m, but the bonds were built with "
+               "{} m; the horizon cannot change once bonds exist (redefine pair_style with the "
+               "same horizon, or 'clear' and start again)",
+               pair->horizon(), ref_delta);
+  if (input->command && strcmp(input->command, "rerun") == 0)
+    error->all(FLERR,
+               "rerun cannot be used with pair style peri/shale: bond states follow the "
+               "history of a run, which a dump file does not hold (continue runs from restart "
+               "files; dump the damage with compute peri/shale/damage/atom)");
+  if (update->whichflag == 2 && comm->me == 0)
+    utils::logmesg(lmp, "PERI_SHALE: bonds do not break during minimization\n");
   if (!built_flag) neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL);
-  maxexchange = 2 * maxpartner + 5;
+  maxexchange = 2 * maxpartner + 4;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -107,17 +135,77 @@ void FixPeriShaleBonds::init_list(int, NeighList *ptr)
 }
 
 /* ----------------------------------------------------------------------
-   first setup of a run: build the families once (before the first force
-   call, so step 0 already has them), then refresh local partner indices
+   a particle far from its reference position means the run has blown up:
+   stop before LAMMPS grows a shrink-wrapped box (and its bins) without end
+------------------------------------------------------------------------- */
+
+void FixPeriShaleBonds::setup_pre_exchange()
+{
+  check_runaway();
+}
+
+void FixPeriShaleBonds::pre_exchange()
+{
+  check_runaway();
+}
+
+void FixPeriShaleBonds::check_runaway()
+{
+  if (!built_flag || !pair) return;
+  const double factor = pair->runaway_factor();
+  if (!(factor > 0.0)) return;
+  const double limit = factor * MAX(ref_extent, pair->horizon());
+  double **x = atom->x;
+  double **x0 = atom->x0;
+  const imageint *image = atom->image;
+  const tagint *tag = atom->tag;
+  double worst[2] = {0.0, 0.0}, all[2] = {0.0, 0.0};
+  for (int i = 0; i < atom->nlocal; i++) {
+    double xu[3];
+    domain->unmap(x[i], image[i], xu);
+    const double d2 = (xu[0] - x0[i][0]) * (xu[0] - x0[i][0]) +
+        (xu[1] - x0[i][1]) * (xu[1] - x0[i][1]) + (xu[2] - x0[i][2]) * (xu[2] - x0[i][2]);
+    if (!(d2 <= worst[0])) {    // (a NaN is the worst)
+      worst[0] = std::isfinite(d2) ? d2 : HUGE_VAL;
+      worst[1] = static_cast<double>(tag[i]);
+    }
+  }
+  // the largest displacement and (on ties, the larger) particle ID
+  MPI_Allreduce(&worst[0], &all[0], 1, MPI_DOUBLE, MPI_MAX, world);
+  if (all[0] <= limit * limit) return;
+  double mine = (worst[0] == all[0]) ? worst[1] : -1.0;
+  MPI_Allreduce(&mine, &all[1], 1, MPI_DOUBLE, MPI_MAX, world);
+  error->all(FLERR,
+             "Pair peri/shale: particle {} is {:.4g} m from its reference position, more "
+             "than {} x the size of the body ({:.4g} m): the run has blown up. Check the "
+             "time step against the stable one, the units of the material (si: E in Pa, "
+             "not GPa) and the loads; pair_style keyword 'runaway' sets the limit",
+             static_cast<bigint>(all[1]), std::isfinite(all[0]) ? sqrt(all[0]) : all[0], factor,
+             MAX(ref_extent, pair->horizon()));
+}
+
+/* ----------------------------------------------------------------------
+   setup of a run: build the families once (before the first force call,
+   so step 0 already has them), follow renumbered atoms, refresh local
+   partner indices, check the bonds, the no-fail zones, the time step
 ------------------------------------------------------------------------- */
 
 void FixPeriShaleBonds::setup_post_neighbor()
 {
-  if (!built_flag) build_families();
+  const bool fresh = !built_flag;
+  if (fresh)
+    build_families();
+  else
+    follow_renumbering();
   refresh_local_indices();
-  // no-fail zones are marked anew by the load fixes at every setup
-  for (int i = 0; i < atom->nmax; i++) nofail[i] = 0;
-  nofail_active = 0;
+  if (!fresh) check_consistency();
+  update_reference_timestep(fresh);
+
+  // no-fail zones are a property of the reference configuration: each load
+  // fix marks its zone once (and keeps it across migration and restarts)
+  for (auto *f : modify->get_fix_by_style("^peri/shale/load"))
+    if (auto *load = dynamic_cast<FixPeriShaleLoad *>(f)) load->mark_zone(this);
+  update_nofail();
   check_timestep();
 }
 
@@ -126,44 +214,65 @@ void FixPeriShaleBonds::setup_post_neighbor()
 void FixPeriShaleBonds::post_neighbor()
 {
   refresh_local_indices();
-  if (nofail_active) comm->forward_comm(this);
+  update_nofail();
 }
 
 /* ----------------------------------------------------------------------
-   no-fail zone: bonds with an end on a marked particle never break
+   no-fail flags of local particles from the zones of the load fixes, and
+   of ghosts by communication: bonds with an end on a flagged particle
+   never break
 ------------------------------------------------------------------------- */
 
-void FixPeriShaleBonds::mark_nofail(int i)
+void FixPeriShaleBonds::update_nofail()
 {
-  nofail[i] = 1;
-}
-
-void FixPeriShaleBonds::activate_nofail()
-{
-  int any = 0, local = 0;
-  for (int i = 0; i < atom->nlocal; i++) local |= nofail[i];
-  MPI_Allreduce(&local, &any, 1, MPI_INT, MPI_MAX, world);
-  nofail_active = any;
-  if (nofail_active) comm->forward_comm(this);
+  std::vector<const int *> zones;
+  for (auto *f : modify->get_fix_by_style("^peri/shale/load"))
+    if (auto *load = dynamic_cast<FixPeriShaleLoad *>(f))
+      if (const int *z = load->zone_flags()) zones.push_back(z);
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  int local = 0;
+  for (int i = 0; i < nlocal; i++) {
+    int flag = 0;
+    for (const int *z : zones) flag |= z[i];
+    nofail[i] = flag;
+    local |= flag;
+  }
+  MPI_Allreduce(&local, &nofail_active, 1, MPI_INT, MPI_MAX, world);
+  if (nofail_active) {
+    comm_mode = 0;
+    comm->forward_comm(this);
+  } else {
+    for (int i = nlocal; i < nall; i++) nofail[i] = 0;
+  }
 }
 
 int FixPeriShaleBonds::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
                                          int * /*pbc*/)
 {
-  for (int k = 0; k < n; k++) buf[k] = nofail[list[k]];
+  if (comm_mode == 1) {
+    for (int k = 0; k < n; k++) buf[k] = ubuf(tag0[list[k]]).d;
+  } else {
+    for (int k = 0; k < n; k++) buf[k] = nofail[list[k]];
+  }
   return n;
 }
 
 void FixPeriShaleBonds::unpack_forward_comm(int n, int first, double *buf)
 {
-  for (int k = 0; k < n; k++) nofail[first + k] = static_cast<int>(buf[k]);
+  if (comm_mode == 1) {
+    for (int k = 0; k < n; k++) tag0[first + k] = (tagint) ubuf(buf[k]).i;
+  } else {
+    for (int k = 0; k < n; k++) nofail[first + k] = static_cast<int>(buf[k]);
+  }
 }
 
 /* ----------------------------------------------------------------------
-   stable time step (Silling and Askari 2005) from the intact bonds
+   stable time step (Silling and Askari 2005) from the intact bonds, each
+   particle's sum in the canonical order of its entries
 ------------------------------------------------------------------------- */
 
-double FixPeriShaleBonds::stable_timestep() const
+double FixPeriShaleBonds::current_stable_timestep() const
 {
   const int nlocal = atom->nlocal;
   const int *type = atom->type;
@@ -188,13 +297,43 @@ double FixPeriShaleBonds::stable_timestep() const
   return all;
 }
 
+/* ----------------------------------------------------------------------
+   the reference stable time step: computed when the families are built
+   (every bond intact), kept across runs and restarts, and computed again
+   (from the bonds intact then) only if the bond constants change
+------------------------------------------------------------------------- */
+
+void FixPeriShaleBonds::update_reference_timestep(bool force_new)
+{
+  std::vector<double> now;
+  const int ntypes = atom->ntypes;
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = 1; j <= ntypes; j++) now.push_back(pair->peak_modulus(i, j));
+  now.push_back(pair->horizon());
+  now.push_back(pair->inv_thickness());
+  if (!force_new) {
+    if (now == dt_constants) return;
+    if (dt_constants.empty() && ref_dtcrit > 0.0) {
+      // read from a restart file: the constants are those of the file
+      dt_constants = now;
+      return;
+    }
+  }
+  const bool changed = !force_new && !dt_constants.empty();
+  ref_dtcrit = current_stable_timestep();
+  dt_constants = now;
+  if (changed && comm->me == 0)
+    utils::logmesg(lmp,
+                   "PERI_SHALE: the bond constants changed; stable time step recomputed from "
+                   "the intact bonds\n");
+}
+
 void FixPeriShaleBonds::check_timestep()
 {
-  const double dtcrit = stable_timestep();
-  last_dtcrit = dtcrit;
+  const double dtcrit = ref_dtcrit;
   for (auto *f : modify->get_fix_by_style("^peri/shale/timestep"))
     dynamic_cast<FixPeriShaleTimestep *>(f)->apply(dtcrit);
-  if (!std::isfinite(dtcrit)) return;
+  if (!std::isfinite(dtcrit) || !(dtcrit > 0.0)) return;
   const double dt = update->dt;
   const double safety = pair->timestep_safety();
   if (comm->me == 0)
@@ -221,7 +360,27 @@ void FixPeriShaleBonds::reference_minimum_image(double *d) const
       d[k] -= ref_prd[k] * std::round(d[k] / ref_prd[k]);
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   the families, from the reference positions: every partner within the
+   horizon whose bond no pre-crack cuts, in the canonical order (by the
+   reference vector to the partner)
+------------------------------------------------------------------------- */
+
+namespace {
+struct Candidate {
+  double d[3];
+  double r, v;
+  tagint tag;
+  int state;
+};
+bool canonical_before(const Candidate &a, const Candidate &b)
+{
+  if (a.d[0] != b.d[0]) return a.d[0] < b.d[0];
+  if (a.d[1] != b.d[1]) return a.d[1] < b.d[1];
+  if (a.d[2] != b.d[2]) return a.d[2] < b.d[2];
+  return a.tag < b.tag;
+}
+}    // namespace
 
 void FixPeriShaleBonds::build_families()
 {
@@ -239,84 +398,100 @@ void FixPeriShaleBonds::build_families()
   std::vector<FixPeriShaleCrack *> cracks;
   for (auto *f : modify->get_fix_by_style("^peri/shale/crack"))
     cracks.push_back(dynamic_cast<FixPeriShaleCrack *>(f));
-  bigint ncut_local = 0;
-  std::vector<tagint> cut_tags;
+  std::vector<bigint> cut_by(cracks.size(), 0), cut_by_all(cracks.size(), 0);
 
-  // count partners first, to size the arrays once
+  // candidates of each particle, sorted; duplicates (periodic images of one
+  // partner) dropped
 
+  std::vector<std::vector<Candidate>> cands(nlocal);
   int localmax = 0;
-  std::vector<int> count(nlocal, 0);
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     if (!pair->has_material(type[i])) continue;
     const int *jlist = list->firstneigh[i];
     const int jnum = list->numneigh[i];
+    auto &c = cands[i];
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       if (!pair->has_material(type[j])) continue;
-      double d[3] = {x0[j][0] - x0[i][0], x0[j][1] - x0[i][1], x0[j][2] - x0[i][2]};
-      reference_minimum_image(d);
-      const double r = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-      if (r <= cut && r > 0.0 && bond_state(x0[i], d, cracks) == BOND) count[i]++;
-      // (several periodic images of one partner may be listed: counted in
-      // excess here, de-duplicated below)
+      Candidate cd;
+      for (int d = 0; d < 3; d++) cd.d[d] = x0[j][d] - x0[i][d];
+      reference_minimum_image(cd.d);
+      cd.r = sqrt(cd.d[0] * cd.d[0] + cd.d[1] * cd.d[1] + cd.d[2] * cd.d[2]);
+      if (cd.r > cut || cd.r == 0.0) continue;
+      cd.tag = tag[j];
+      cd.v = vfrac[j];
+      cd.state = BOND;
+      c.push_back(cd);
     }
-    localmax = MAX(localmax, count[i]);
+    std::sort(c.begin(), c.end(), canonical_before);
+    c.erase(std::unique(c.begin(), c.end(),
+                        [](const Candidate &a, const Candidate &b) {
+                          return a.tag == b.tag;
+                        }),
+            c.end());
+    int nb = 0;
+    for (auto &cd : c) {
+      cd.state = bond_state(x0[i], cd.d, cracks, cut_by.data());
+      if (cd.state == BOND) nb++;
+    }
+    localmax = MAX(localmax, nb);
   }
   int globalmax = 0;
   MPI_Allreduce(&localmax, &globalmax, 1, MPI_INT, MPI_MAX, world);
   reallocate_partners(MAX(globalmax, 1));
   ensure_rows(nlocal);
 
-  bigint nbonds_local = 0;
+  bigint nbonds_local = 0, ncut_local = 0;
   int nmin_local = INT_MAX;
   for (int i = 0; i < nlocal; i++) {
     npartner[i] = 0;
     vfamily[i] = 0.0;
     vprecut[i] = 0.0;
-  }
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    if (!pair->has_material(type[i])) continue;
-    const int *jlist = list->firstneigh[i];
-    const int jnum = list->numneigh[i];
-    cut_tags.clear();
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      if (!pair->has_material(type[j])) continue;
-      double d[3] = {x0[j][0] - x0[i][0], x0[j][1] - x0[i][1], x0[j][2] - x0[i][2]};
-      reference_minimum_image(d);
-      const double r = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-      if (r > cut || r == 0.0) continue;
-      // one bond per partner, whichever periodic image the list holds
-      bool seen = false;
-      for (int k = 0; k < npartner[i] && !seen; k++) seen = (partner[i][k] == tag[j]);
-      for (std::size_t k = 0; k < cut_tags.size() && !seen; k++) seen = (cut_tags[k] == tag[j]);
-      if (seen) continue;
-      const int state = bond_state(x0[i], d, cracks);
-      if (state == BOND) {
+    tag0[i] = tag[i];
+    for (const auto &cd : cands[i]) {
+      if (cd.state == BOND) {
         const int k = npartner[i]++;
-        partner[i][k] = tag[j];
-        r0[i][k] = r;
-        vfamily[i] += vfrac[j];
+        partner[i][k] = cd.tag;
+        r0[i][k] = cd.r;
+        vfamily[i] += cd.v;
       } else {
         ncut_local++;
-        cut_tags.push_back(tag[j]);
-        if (state == CUT_COUNTED) {
-          vfamily[i] += vfrac[j];
-          vprecut[i] += vfrac[j];
+        if (cd.state == CUT_COUNTED) {
+          vfamily[i] += cd.v;
+          vprecut[i] += cd.v;
         }
       }
     }
+    if (!pair->has_material(type[i])) continue;
     nbonds_local += npartner[i];
     nmin_local = MIN(nmin_local, npartner[i]);
   }
 
   built_flag = 1;
-  maxexchange = 2 * maxpartner + 5;
+  ref_delta = delta;
+  maxexchange = 2 * maxpartner + 4;
+
+  // the size of the reference body, for the blow-up check
+  double ext[6] = {HUGE_VAL, HUGE_VAL, HUGE_VAL, HUGE_VAL, HUGE_VAL, HUGE_VAL}, extall[6];
+  for (int i = 0; i < nlocal; i++)
+    for (int d = 0; d < 3; d++) {
+      ext[d] = MIN(ext[d], x0[i][d]);
+      ext[3 + d] = MIN(ext[3 + d], -x0[i][d]);
+    }
+  MPI_Allreduce(ext, extall, 6, MPI_DOUBLE, MPI_MIN, world);
+  ref_extent = 0.0;
+  for (int d = 0; d < 3; d++) {
+    const double len = -extall[3 + d] - extall[d];
+    if (std::isfinite(len)) ref_extent += len * len;
+  }
+  ref_extent = sqrt(ref_extent);
 
   bigint nbonds = 0, nmat_local = 0, nmat = 0, ncut = 0;
   MPI_Allreduce(&ncut_local, &ncut, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (!cracks.empty())
+    MPI_Allreduce(cut_by.data(), cut_by_all.data(), static_cast<int>(cracks.size()), MPI_LMP_BIGINT,
+                  MPI_SUM, world);
   int nmin = 0;
   for (int i = 0; i < nlocal; i++)
     if (pair->has_material(type[i])) nmat_local++;
@@ -339,49 +514,158 @@ void FixPeriShaleBonds::build_families()
     if (!cracks.empty())
       utils::logmesg(lmp, "PERI_SHALE pre-cracks: {} bonds not created ({} fixes)\n", ncut / 2,
                      cracks.size());
+    for (std::size_t c = 0; c < cracks.size(); c++)
+      if (cut_by_all[c] == 0)
+        error->warning(FLERR,
+                       "Fix peri/shale/crack {} cuts no bond: its cracks miss the body (they "
+                       "are in box units, reference positions)",
+                       cracks[c]->id);
   }
   if (nbonds == 0 && nmat > 0)
-    error->warning(FLERR,
-                   "Pair peri/shale: no bonds were created; is the horizon {} larger "
-                   "than the particle spacing?",
-                   delta);
+    error->all(FLERR,
+               "Pair peri/shale: no bonds were created; the horizon {} m must be larger than "
+               "the particle spacing",
+               delta);
 }
 
 /* ----------------------------------------------------------------------
    is the bond from reference position xi along d cut by a pre-crack?
+   (counts the bond against every crack fix that cuts it)
 ------------------------------------------------------------------------- */
 
 int FixPeriShaleBonds::bond_state(const double *xi, const double *d,
-                                  const std::vector<FixPeriShaleCrack *> &cracks) const
+                                  const std::vector<FixPeriShaleCrack *> &cracks,
+                                  bigint *cut_by) const
 {
   if (cracks.empty()) return BOND;
   const double q[3] = {xi[0] + d[0], xi[1] + d[1], xi[2] + d[2]};
   int state = BOND;
-  for (const auto *c : cracks)
-    if (c->cuts(xi, q)) {
-      if (c->counts_in_damage()) return CUT_COUNTED;
-      state = CUT_IGNORED;
+  for (std::size_t c = 0; c < cracks.size(); c++)
+    if (cracks[c]->cuts(xi, q)) {
+      cut_by[c]++;
+      if (cracks[c]->counts_in_damage())
+        state = CUT_COUNTED;
+      else if (state == BOND)
+        state = CUT_IGNORED;
     }
   return state;
+}
+
+/* ----------------------------------------------------------------------
+   atom IDs changed since the partner lists were written (delete_atoms
+   with compress yes, reset_atoms id, ...): translate every partner ID, by
+   the old and new IDs of the local and ghost particles. A partner that is
+   gone (deleted) or out of reach becomes a lost, broken entry.
+------------------------------------------------------------------------- */
+
+void FixPeriShaleBonds::follow_renumbering()
+{
+  const int nlocal = atom->nlocal;
+  const tagint *tag = atom->tag;
+  int changed = 0, any = 0;
+  for (int i = 0; i < nlocal; i++)
+    if (tag0[i] != 0 && tag0[i] != tag[i]) changed = 1;
+  MPI_Allreduce(&changed, &any, 1, MPI_INT, MPI_MAX, world);
+  if (!any) {
+    for (int i = 0; i < nlocal; i++) tag0[i] = tag[i];
+    return;
+  }
+
+  comm_mode = 1;
+  comm->forward_comm(this);
+  comm_mode = 0;
+  const int nall = nlocal + atom->nghost;
+  std::unordered_map<tagint, tagint> renamed;
+  renamed.reserve(2 * nall);
+  for (int i = 0; i < nall; i++)
+    if (tag0[i] != 0) renamed[tag0[i]] = tag[i];
+
+  bigint nrenamed = 0, nlost_intact = 0, nlost_broken = 0;
+  for (int i = 0; i < nlocal; i++) {
+    if (tag0[i] != 0 && tag0[i] != tag[i]) nrenamed++;
+    for (int k = 0; k < npartner[i]; k++) {
+      const tagint t = partner[i][k];
+      if (t == LOST_PARTNER) continue;
+      const auto it = renamed.find(t > 0 ? t : -t);
+      if (it != renamed.end()) {
+        partner[i][k] = (t > 0) ? it->second : -it->second;
+      } else {
+        partner[i][k] = LOST_PARTNER;
+        if (t > 0) {
+          nlost_intact++;
+          lost_local++;
+        } else {
+          nlost_broken++;
+        }
+      }
+    }
+  }
+  for (int i = 0; i < nlocal; i++) tag0[i] = tag[i];
+
+  bigint counts[3] = {nrenamed, nlost_intact, nlost_broken}, all[3];
+  MPI_Allreduce(counts, all, 3, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (comm->me == 0)
+    utils::logmesg(lmp,
+                   "PERI_SHALE: atom IDs changed since the bonds were built ({} particles "
+                   "renumbered, e.g. by delete_atoms compress yes or reset_atoms id); the bond "
+                   "families follow the new IDs ({} intact bond ends to particles that no longer "
+                   "exist counted as lost)\n",
+                   all[0], all[1]);
+}
+
+/* ----------------------------------------------------------------------
+   every intact bond's reference length must still be the distance of its
+   two particles' reference positions: anything else means the partner
+   lists and the atoms no longer belong together
+------------------------------------------------------------------------- */
+
+void FixPeriShaleBonds::check_consistency()
+{
+  const int nlocal = atom->nlocal;
+  double **x0 = atom->x0;
+  const tagint *tag = atom->tag;
+  bigint bad = 0, allbad = 0;
+  double example[4] = {0.0, 0.0, 0.0, 0.0};
+  for (int i = 0; i < nlocal; i++)
+    for (int k = 0; k < npartner[i]; k++) {
+      const int j = jlocal[i][k];
+      if (partner[i][k] <= 0 || j < 0) continue;
+      double d[3] = {x0[j][0] - x0[i][0], x0[j][1] - x0[i][1], x0[j][2] - x0[i][2]};
+      reference_minimum_image(d);
+      const double r = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+      if (fabs(r - r0[i][k]) > 1.0e-9 * r0[i][k]) {
+        if (!bad) {
+          example[0] = static_cast<double>(tag[i]);
+          example[1] = static_cast<double>(partner[i][k]);
+          example[2] = r0[i][k];
+          example[3] = r;
+        }
+        bad++;
+      }
+    }
+  MPI_Allreduce(&bad, &allbad, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (!allbad) return;
+  int rank = bad ? comm->me : comm->nprocs, first = 0;
+  MPI_Allreduce(&rank, &first, 1, MPI_INT, MPI_MIN, world);
+  MPI_Bcast(example, 4, MPI_DOUBLE, first, world);
+  error->all(FLERR,
+             "Pair peri/shale: {} bond ends no longer match their particles' reference "
+             "positions (e.g. particles {} and {}: bond length {:.6g} m, reference positions "
+             "{:.6g} m apart); atom IDs or reference positions were changed after the bonds "
+             "were built",
+             allbad, static_cast<bigint>(example[0]), static_cast<bigint>(example[1]), example[2],
+             example[3]);
 }
 
 /* ---------------------------------------------------------------------- */
 
 void FixPeriShaleBonds::refresh_local_indices()
 {
-  // local index of every partner, then each particle's entries reordered
-  // (stably) so that the bonds it computes come first: nown[i] entries,
-  // intact, to a ghost or to a local particle with a larger tag (or lost).
-  // The kernel loops over those only; the order only changes here, at
-  // re-neighboring, when local indices change anyway.
+  // local index of every intact partner (its closest image), then each
+  // particle's summary; the entries keep their canonical order
   nrefresh++;
   ensure_rows(atom->nlocal);
   const int nlocal = atom->nlocal;
-  const tagint *tag = atom->tag;
-  const double *vfrac = atom->vfrac;
-  std::vector<tagint> t2(maxpartner);
-  std::vector<double> r2(maxpartner);
-  std::vector<int> j2(maxpartner);
   for (int i = 0; i < nlocal; i++) {
     const int n = npartner[i];
     for (int k = 0; k < n; k++) {
@@ -394,37 +678,30 @@ void FixPeriShaleBonds::refresh_local_indices()
       if (j >= 0) j = domain->closest_image(i, j);
       jlocal[i][k] = j;
     }
-    int m = 0;
-    for (int pass = 0; pass < 2; pass++) {
-      for (int k = 0; k < n; k++) {
-        const tagint t = partner[i][k];
-        const int j = jlocal[i][k];
-        const bool own = (t > 0) && (j < 0 || j >= nlocal || tag[j] > tag[i]);
-        if (own != (pass == 0)) continue;
-        t2[m] = t;
-        r2[m] = r0[i][k];
-        j2[m] = j;
-        m++;
-      }
-      if (pass == 0) nown[i] = m;
-    }
-    int nb = 0, ni = 0;
-    double vi = 0.0;
-    for (int k = 0; k < n; k++) {
-      partner[i][k] = t2[k];
-      r0[i][k] = r2[k];
-      jlocal[i][k] = j2[k];
-      if (t2[k] <= 0) {
-        nb++;
-      } else if (j2[k] >= 0) {
-        ni++;
-        vi += vfrac[j2[k]];
-      }
-    }
-    nbroken[i] = nb;
-    nintact[i] = ni;
-    vintact[i] = vi;
+    recount_row(i);
   }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixPeriShaleBonds::recount_row(int i)
+{
+  const double *vfrac = atom->vfrac;
+  const tagint *p = partner[i];
+  const int *jl = jlocal[i];
+  int nb = 0, ni = 0;
+  double vi = 0.0;
+  for (int k = 0; k < npartner[i]; k++) {
+    if (p[k] <= 0) {
+      nb++;
+    } else if (jl[k] >= 0) {
+      ni++;
+      vi += vfrac[jl[k]];
+    }
+  }
+  nbroken[i] = nb;
+  nintact[i] = ni;
+  vintact[i] = vi;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -435,21 +712,39 @@ double FixPeriShaleBonds::damage(int i, bool grown_only) const
   return PeriShale::damage(intact_volume(i), vref);
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   after a run: say so when particles have lost every bond
+------------------------------------------------------------------------- */
 
-void FixPeriShaleBonds::break_reverse_copy(int j, tagint itag, double vi)
+void FixPeriShaleBonds::post_run()
 {
-  for (int k = 0; k < npartner[j]; k++)
-    if (partner[j][k] == itag) {
-      // (j's thread may read this entry at the same time under OpenMP; its
-      // local index stays valid until the next re-neighboring)
-#if defined(_OPENMP)
-#pragma omp atomic write
-#endif
-      partner[j][k] = -itag;
-      count_break(j, vi);
-      return;
-    }
+  if (!built_flag) return;
+  bigint nfree = 0, all = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (npartner[i] > 0 && nbroken[i] == npartner[i]) nfree++;
+  MPI_Allreduce(&nfree, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (all > nfree_reported && comm->me == 0)
+    error->warning(FLERR,
+                   "Pair peri/shale: {} of {} particles have lost every bond: the body has "
+                   "fragmented (free particles move on unbonded{})",
+                   all, atom->natoms, pair && pair->contact_enabled() ? ", with contact" : "");
+  nfree_reported = MAX(nfree_reported, all);
+}
+
+/* ----------------------------------------------------------------------
+   write_data writes no bond states: say so, in the log and in the file
+------------------------------------------------------------------------- */
+
+void FixPeriShaleBonds::write_data_header(FILE *fp, int)
+{
+  if (!built_flag) return;
+  fputs("# PERI_SHALE: this file holds no bond states (broken bonds, pre-cracks); "
+        "restart files keep them\n",
+        fp);
+  error->warning(FLERR,
+                 "write_data: the bond states of pair peri/shale (broken bonds, pre-cracks) "
+                 "are not written to data files; a body read back from it is intact, with its "
+                 "current positions as the reference. Use write_restart to keep them");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -511,10 +806,14 @@ void FixPeriShaleBonds::reallocate_partners(int newmax)
 
 void FixPeriShaleBonds::grow_arrays(int nmax)
 {
-  // only the no-fail flag is needed for ghosts; everything else lives in
-  // rows for local atoms, see ensure_rows()
+  // the no-fail flag and the ID the lists know are needed for ghosts too;
+  // everything else lives in rows for local atoms, see ensure_rows()
   memory->grow(nofail, nmax, "peri/shale:nofail");
-  for (int i = nmax_atoms; i < nmax; i++) nofail[i] = 0;
+  memory->grow(tag0, nmax, "peri/shale:tag0");
+  for (int i = nmax_atoms; i < nmax; i++) {
+    nofail[i] = 0;
+    tag0[i] = 0;
+  }
   nmax_atoms = MAX(nmax_atoms, nmax);
 }
 
@@ -544,7 +843,6 @@ void FixPeriShaleBonds::resize_numbers(int n)
   memory->grow(npartner, n, "peri/shale:npartner");
   memory->grow(vfamily, n, "peri/shale:vfamily");
   memory->grow(vprecut, n, "peri/shale:vprecut");
-  memory->grow(nown, n, "peri/shale:nown");
   memory->grow(nbroken, n, "peri/shale:nbroken");
   memory->grow(nintact, n, "peri/shale:nintact");
   memory->grow(vintact, n, "peri/shale:vintact");
@@ -557,7 +855,6 @@ void FixPeriShaleBonds::clear_row(int i)
   npartner[i] = 0;
   vfamily[i] = 0.0;
   vprecut[i] = 0.0;
-  nown[i] = 0;
   nbroken[i] = 0;
   nintact[i] = 0;
   vintact[i] = 0.0;
@@ -576,8 +873,8 @@ void FixPeriShaleBonds::copy_arrays(int i, int j, int /*delflag*/)
   }
   vfamily[j] = vfamily[i];
   vprecut[j] = vprecut[i];
+  tag0[j] = tag0[i];
   nofail[j] = nofail[i];
-  nown[j] = nown[i];
   nbroken[j] = nbroken[i];
   nintact[j] = nintact[i];
   vintact[j] = vintact[i];
@@ -587,10 +884,11 @@ void FixPeriShaleBonds::copy_arrays(int i, int j, int /*delflag*/)
 
 void FixPeriShaleBonds::set_arrays(int i)
 {
-  // a new local atom: an empty row (LAMMPS calls this for created atoms)
+  // a new local atom: an empty row and no identity in any list yet
   ensure_rows(i + 1);
   clear_row(i);
   nofail[i] = 0;
+  tag0[i] = 0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -601,7 +899,7 @@ int FixPeriShaleBonds::pack_exchange(int i, double *buf)
   buf[m++] = npartner[i];
   buf[m++] = vfamily[i];
   buf[m++] = vprecut[i];
-  buf[m++] = nofail[i];
+  buf[m++] = ubuf(tag0[i]).d;
   for (int k = 0; k < npartner[i]; k++) {
     buf[m++] = ubuf(partner[i][k]).d;
     buf[m++] = r0[i][k];
@@ -618,7 +916,8 @@ int FixPeriShaleBonds::unpack_exchange(int nlocal, double *buf)
   npartner[nlocal] = static_cast<int>(buf[m++]);
   vfamily[nlocal] = buf[m++];
   vprecut[nlocal] = buf[m++];
-  nofail[nlocal] = static_cast<int>(buf[m++]);
+  tag0[nlocal] = (tagint) ubuf(buf[m++]).i;
+  nofail[nlocal] = 0;    // (set again after re-neighboring)
   for (int k = 0; k < npartner[nlocal]; k++) {
     partner[nlocal][k] = (tagint) ubuf(buf[m++]).i;
     r0[nlocal][k] = buf[m++];
@@ -628,7 +927,8 @@ int FixPeriShaleBonds::unpack_exchange(int nlocal, double *buf)
 }
 
 /* ----------------------------------------------------------------------
-   global state: built flag, max partners, dissipated energy, lost bonds
+   global state: format, built flag, max partners, dissipated energy, lost
+   bonds, reference box, reference stable time step and body size
 ------------------------------------------------------------------------- */
 
 void FixPeriShaleBonds::write_restart(FILE *fp)
@@ -636,17 +936,20 @@ void FixPeriShaleBonds::write_restart(FILE *fp)
   const double dissipated = dissipated_energy();
   const bigint lost = lost_bonds();
   if (comm->me == 0) {
-    double list[8] = {2.0,
-                      static_cast<double>(built_flag),
-                      static_cast<double>(maxpartner),
-                      dissipated,
-                      ubuf(lost).d,
-                      ref_prd[0],
-                      ref_prd[1],
-                      ref_prd[2]};
-    int size = 8 * sizeof(double);
+    double list[11] = {static_cast<double>(RESTART_VERSION),
+                       static_cast<double>(built_flag),
+                       static_cast<double>(maxpartner),
+                       dissipated,
+                       ubuf(lost).d,
+                       ref_prd[0],
+                       ref_prd[1],
+                       ref_prd[2],
+                       ref_dtcrit,
+                       ref_extent,
+                       ref_delta};
+    int size = 11 * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 8, fp);
+    fwrite(list, sizeof(double), 11, fp);
   }
 }
 
@@ -656,8 +959,12 @@ void FixPeriShaleBonds::restart(char *buf)
 {
   auto *list = (double *) buf;
   const int version = static_cast<int>(list[0]);
-  if (version != 2)
-    error->all(FLERR, "Fix {}: restart file has unknown bond-family format {}", style, version);
+  if (version != RESTART_VERSION)
+    error->all(FLERR,
+               "Fix {}: the restart file has bond-family format {}, this PERI_SHALE reads "
+               "format {} (restart files of earlier versions cannot be continued; start again "
+               "from the input deck)",
+               style, version, RESTART_VERSION);
   built_flag = static_cast<int>(list[1]);
   const int newmax = static_cast<int>(list[2]);
   if (newmax < 1)
@@ -666,10 +973,14 @@ void FixPeriShaleBonds::restart(char *buf)
   dissipated_restart = (comm->me == 0) ? list[3] : 0.0;
   lost_restart = (comm->me == 0) ? (bigint) ubuf(list[4]).i : 0;
   for (int k = 0; k < 3; k++) ref_prd[k] = list[5 + k];
+  ref_dtcrit = list[8];
+  ref_extent = list[9];
+  ref_delta = list[10];
+  dt_constants.clear();
   dissipated_local = 0.0;
   lost_local = 0;
   reallocate_partners(newmax);
-  maxexchange = 2 * maxpartner + 5;
+  maxexchange = 2 * maxpartner + 4;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -677,10 +988,11 @@ void FixPeriShaleBonds::restart(char *buf)
 int FixPeriShaleBonds::pack_restart(int i, double *buf)
 {
   int m = 0;
-  buf[m++] = 2 * npartner[i] + 4;
+  buf[m++] = 2 * npartner[i] + 5;
   buf[m++] = npartner[i];
   buf[m++] = vfamily[i];
   buf[m++] = vprecut[i];
+  buf[m++] = ubuf(tag0[i]).d;
   for (int k = 0; k < npartner[i]; k++) {
     buf[m++] = ubuf(partner[i][k]).d;
     buf[m++] = r0[i][k];
@@ -698,12 +1010,13 @@ void FixPeriShaleBonds::unpack_restart(int nlocal, int nth)
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
   m++;
   const int n = static_cast<int>(extra[nlocal][m++]);
-  if (n > maxpartner)
+  if (n > maxpartner || n < 0)
     error->one(FLERR, "Fix {}: restart atom has {} partners, more than the {} declared", style, n,
                maxpartner);
   npartner[nlocal] = n;
   vfamily[nlocal] = extra[nlocal][m++];
   vprecut[nlocal] = extra[nlocal][m++];
+  tag0[nlocal] = (tagint) ubuf(extra[nlocal][m++]).i;
   for (int k = 0; k < n; k++) {
     partner[nlocal][k] = (tagint) ubuf(extra[nlocal][m++]).i;
     r0[nlocal][k] = extra[nlocal][m++];
@@ -715,14 +1028,14 @@ void FixPeriShaleBonds::unpack_restart(int nlocal, int nth)
 
 int FixPeriShaleBonds::size_restart(int nlocal)
 {
-  return 2 * npartner[nlocal] + 4;
+  return 2 * npartner[nlocal] + 5;
 }
 
 /* ---------------------------------------------------------------------- */
 
 int FixPeriShaleBonds::maxsize_restart()
 {
-  return 2 * maxpartner + 4;
+  return 2 * maxpartner + 5;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -730,8 +1043,8 @@ int FixPeriShaleBonds::maxsize_restart()
 double FixPeriShaleBonds::memory_usage()
 {
   const double rows = nrows;
-  double bytes = atom->nmax * sizeof(int);                   // no-fail flags
-  bytes += rows * (4 * sizeof(int) + 3 * sizeof(double));    // per-particle numbers
+  double bytes = atom->nmax * (sizeof(int) + sizeof(tagint));    // no-fail flags, list IDs
+  bytes += rows * (3 * sizeof(int) + 3 * sizeof(double));        // per-particle numbers
   bytes += rows * maxpartner * (sizeof(tagint) + sizeof(double) + sizeof(int));    // entries
   return bytes;
 }

@@ -12,6 +12,7 @@ FixStyle(PERI_SHALE_BONDS,FixPeriShaleBonds);
 #define LMP_FIX_PERI_SHALE_BONDS_H
 
 #include "fix.h"
+#include "lmptype.h"
 
 #include <string>
 #include <vector>
@@ -27,6 +28,15 @@ namespace LAMMPS_NS {
 // from an occasional full neighbor list; they travel with atoms between
 // ranks and are written to and read from restart files.
 //
+// Reproducibility: a particle's entries are kept in one canonical order, by
+// the reference vector to the partner (independent of atom IDs, of the
+// order of atoms on a rank and of the domain decomposition), and every sum
+// over a family (forces, family and intact volumes, the stable time step)
+// runs in that order. Each end of a bond computes it for itself, so the
+// trajectory does not depend on how a run is split, restarted, rebalanced
+// or distributed. Everything fixed by the reference configuration (no-fail
+// zones, the stable time step) is computed once and carried along.
+//
 // Only pair peri/shale's kernel breaks bonds; everything else reads.
 class FixPeriShaleBonds : public Fix {
  public:
@@ -35,9 +45,13 @@ class FixPeriShaleBonds : public Fix {
   int setmask() override;
   void init() override;
   void init_list(int, class NeighList *) override;
+  void setup_pre_exchange() override;
+  void pre_exchange() override;
+  void min_pre_exchange() override { pre_exchange(); }
   void setup_post_neighbor() override;
   void post_neighbor() override;
   void min_post_neighbor() override { post_neighbor(); }
+  void post_run() override;
 
   void grow_arrays(int) override;
   void copy_arrays(int, int, int) override;
@@ -53,16 +67,14 @@ class FixPeriShaleBonds : public Fix {
   double memory_usage() override;
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;
+  void write_data_header(FILE *, int) override;
 
   // ---- read-only interface for the pair, computes and tests ----
   bool built() const { return built_flag != 0; }
   int max_partner() const { return maxpartner; }
   const int *npartner_of() const { return npartner; }
-  // the first nown[i] entries of particle i are the bonds it computes
-  // (valid from re-neighboring to re-neighboring)
-  const int *nown_of() const { return nown; }
   // number of times the lists were refreshed (changes whenever local
-  // indices, entry order or nown do)
+  // indices do)
   bigint refresh_count() const { return nrefresh; }
   tagint *const *partner_tags() const { return partner; }
   double *const *reference_length() const { return r0; }
@@ -71,7 +83,7 @@ class FixPeriShaleBonds : public Fix {
   // part of family_volume() that pre-cracks removed (counted as damage)
   const double *precut_volume() const { return vprecut; }
   // volume of the intact partners of local particle i, and their number
-  // (kept up to date by the kernel as bonds break: O(1))
+  // (kept up to date by the kernel as bonds break: O(1) to read)
   double intact_volume(int i, int *n = nullptr) const
   {
     if (n) *n = nintact[i];
@@ -91,52 +103,27 @@ class FixPeriShaleBonds : public Fix {
   bigint lost_bonds() const;
   // per-atom no-fail flag (ghosts included while a no-fail zone exists)
   const int *nofail_flags() const { return nofail; }
-  // stable time step of the current intact bonds (all ranks), s
-  double stable_timestep() const;
-  // the value computed at the last setup
-  double last_stable_timestep() const { return last_dtcrit; }
-
-  // ---- used by load fixes to define no-fail zones, at setup ----
-  void mark_nofail(int i);
-  void activate_nofail();
+  // stable time step (all ranks, s) of the reference families: computed
+  // once when the families are built (and again only if the bond constants
+  // change), so every run of a simulation uses the same value
+  double stable_timestep() const { return ref_dtcrit; }
+  double last_stable_timestep() const { return ref_dtcrit; }
+  // the same estimate from the bonds intact now (all ranks, collective)
+  double current_stable_timestep() const;
 
   // ---- used by the pair kernel only ----
   void add_dissipated(double e) { dissipated_local += e; }
   void add_lost(bigint n) { lost_local += n; }
-  // mark the copy of bond (i -> tag) held by local atom j as broken
-  // (vi: volume of particle i)
-  void break_reverse_copy(int j, tagint itag, double vi);
-  // entry of local particle i to a present partner of volume vj broke
-  void count_break(int i, double vj)
-  {
-#if defined(_OPENMP)
-#pragma omp atomic
-#endif
-    nbroken[i]++;
-#if defined(_OPENMP)
-#pragma omp atomic
-#endif
-    nintact[i]--;
-#if defined(_OPENMP)
-#pragma omp atomic
-#endif
-    vintact[i] -= vj;
-  }
-  // entry of local particle i to an absent partner was marked lost
-  void count_lost(int i)
-  {
-#if defined(_OPENMP)
-#pragma omp atomic
-#endif
-    nbroken[i]++;
-  }
+  // local particle i broke (or lost) entries: recount its summary, in the
+  // canonical order (so the value never depends on when it was counted)
+  void recount_row(int i);
   // the pair style this fix serves
-  void set_pair(class PairPeriShale *p)
-  {
-    pair = p;
-  }
+  void set_pair(class PairPeriShale *p) { pair = p; }
 
   static constexpr const char *ID = "PERI_SHALE_BONDS";
+  // tag of a broken entry whose partner can no longer be named (deleted or
+  // renumbered away while out of reach)
+  static constexpr tagint LOST_PARTNER = -MAXTAGINT;
   // the bond fix of pair peri/shale, or an error naming `who` when there is none
   static FixPeriShaleBonds *find(class LAMMPS *lmp, const std::string &who);
 
@@ -149,18 +136,23 @@ class FixPeriShaleBonds : public Fix {
   int **jlocal;        // local index of partner (closest image), -1 if absent
   double *vfamily;     // sum of partner volumes of the reference family
   double *vprecut;     // part of vfamily removed by pre-cracks
-  int *nofail;         // 1: bonds of this particle never break
-  int *nown;           // entries computed by this particle (first in its list)
+  tagint *tag0;        // the particle's own ID as the partner lists know it
+  int *nofail;         // 1: bonds of this particle never break (local + ghost)
   // bond-state summary of each local particle, recounted at re-neighboring
-  // and updated by the kernel when a bond breaks
+  // and whenever one of its bonds breaks
   int *nbroken;       // entries broken or lost
   int *nintact;       // entries intact with the partner present
   double *vintact;    // volume of those partners
   int nofail_active;
+  int comm_mode = 0;     // forward communication: 0 no-fail flags, 1 tag0
   int nrows = 0;         // atoms with a row (partner list and numbers; local atoms need one)
   int nmax_atoms = 0;    // no-fail slots initialised so far
   bigint nrefresh = 0;
-  double last_dtcrit = 0.0;
+  bigint nfree_reported = 0;              // particles without bonds, last warned about
+  double ref_dtcrit = 0.0;                // stable time step of the reference families
+  std::vector<double> dt_constants;       // pair constants ref_dtcrit was computed with
+  double ref_extent = 0.0;                // size of the reference body (m)
+  double ref_delta = 0.0;                 // horizon the families were built with (m)
   double ref_prd[3] = {0.0, 0.0, 0.0};    // periodic lengths of the reference box
   double dissipated_local, dissipated_restart;
   bigint lost_local, lost_restart;
@@ -169,9 +161,14 @@ class FixPeriShaleBonds : public Fix {
 
   enum { BOND, CUT_COUNTED, CUT_IGNORED };
   int bond_state(const double *xi, const double *d,
-                 const std::vector<class FixPeriShaleCrack *> &cracks) const;
+                 const std::vector<class FixPeriShaleCrack *> &cracks, bigint *cut_by) const;
   void check_timestep();
+  void update_reference_timestep(bool force_new);
   void build_families();
+  void follow_renumbering();
+  void check_consistency();
+  void update_nofail();
+  void check_runaway();
   void refresh_local_indices();
   void reallocate_partners(int newmax);
   void ensure_rows(int n);

@@ -18,6 +18,7 @@
 #include "force.h"
 #include "group.h"
 #include "input.h"
+#include "memory.h"
 #include "modify.h"
 #include "pair_peri_shale.h"
 #include "update.h"
@@ -35,7 +36,8 @@ static const char *FACES[6] = {"xlo", "xhi", "ylo", "yhi", "zlo", "zhi"};
 
 FixPeriShaleLoad::FixPeriShaleLoad(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), pressure_flag(0), face(-1), t0(0.0), tramp(0.0), layer(0.0),
-    layer_used(0.0), nofail_flag(0), have_prev(0), work(0.0), force_flag(0), pair(nullptr)
+    layer_used(0.0), nofail_flag(0), zone_marked(0), zone(nullptr), detach_warned(0), have_prev(0),
+    work(0.0), force_flag(0), pair(nullptr)
 {
   if (narg < 4) utils::missing_cmd_args(FLERR, "fix peri/shale/load", error);
   for (int d = 0; d < 3; d++) {
@@ -109,17 +111,35 @@ FixPeriShaleLoad::FixPeriShaleLoad(LAMMPS *lmp, int narg, char **arg) :
   virial_global_flag = virial_peratom_flag = 1;
   restart_global = 1;
   dynamic_group_allow = 0;
+
+  if (nofail_flag) {
+    // the zone is per-atom state that moves with the atoms
+    restart_peratom = 1;
+    maxexchange = 1;
+    create_attribute = 1;
+    FixPeriShaleLoad::grow_arrays(atom->nmax);
+    for (int i = 0; i < atom->nmax; i++) zone[i] = 0;
+    atom->add_callback(Atom::GROW);
+    atom->add_callback(Atom::RESTART);
+  }
 }
 
 /* ---------------------------------------------------------------------- */
 
-FixPeriShaleLoad::~FixPeriShaleLoad() = default;
+FixPeriShaleLoad::~FixPeriShaleLoad()
+{
+  if (nofail_flag) {
+    atom->delete_callback(id, Atom::GROW);
+    atom->delete_callback(id, Atom::RESTART);
+  }
+  memory->destroy(zone);
+}
 
 /* ---------------------------------------------------------------------- */
 
 int FixPeriShaleLoad::setmask()
 {
-  return POST_FORCE | MIN_POST_FORCE;
+  return POST_FORCE | MIN_POST_FORCE | POST_RUN;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -135,45 +155,58 @@ void FixPeriShaleLoad::init()
     if (!input->variable->equalstyle(tvar[d]))
       error->all(FLERR, "Fix {}: variable {} is not equal-style", style, tstr[d]);
   }
-  layer_used = (layer > 0.0) ? layer : pair->grid_spacing();
+  // the layer thickness is fixed at the first run (and kept in restart
+  // files), so a later run without the lattice uses the same load
+  if (layer > 0.0)
+    layer_used = layer;
+  else if (!(layer_used > 0.0))
+    layer_used = pair->grid_spacing();
   if (!(layer_used > 0.0))
     error->all(FLERR, "Fix {}: cannot tell the layer thickness; give 'layer L'", style);
   if (utils::strmatch(update->integrate_style, "^respa"))
     error->all(FLERR, "Fix {} does not support run_style respa", style);
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   no-fail zone: the loaded particles and every partner of their reference
+   families, i.e. all particles within one horizon of the loaded layer.
+   Marked once, when the families first exist (broken bonds count as
+   members too), so that no later setup, rebalancing or restart moves it.
+------------------------------------------------------------------------- */
 
-void FixPeriShaleLoad::mark_nofail_zone()
+void FixPeriShaleLoad::mark_zone(FixPeriShaleBonds *bonds)
 {
-  // no-fail zone: the loaded particles and every partner of theirs, i.e.
-  // all particles within one horizon of the loaded layer
-  if (!nofail_flag) return;
-  auto fixes = modify->get_fix_by_style(FixPeriShaleBonds::ID);
-  auto *bonds = fixes.empty() ? nullptr : dynamic_cast<FixPeriShaleBonds *>(fixes.front());
-  if (!bonds) return;
+  if (!nofail_flag || zone_marked || !bonds->built()) return;
   const int *mask = atom->mask;
   const int *npartner = bonds->npartner_of();
-  int *const *jlocal = bonds->partner_index();
+  tagint *const *partner = bonds->partner_tags();
   const int nlocal = atom->nlocal;
+  const tagint maxtag = atom->map_tag_max;
+  bigint nmarked = 0, all = 0;
   for (int i = 0; i < nlocal; i++) {
     bool mark = (mask[i] & groupbit) != 0;
     for (int k = 0; k < npartner[i] && !mark; k++) {
-      const int j = jlocal[i][k];
+      tagint t = partner[i][k];
+      if (t == FixPeriShaleBonds::LOST_PARTNER) continue;
+      if (t < 0) t = -t;
+      if (t > maxtag) continue;
+      const int j = atom->map(t);
       if (j >= 0 && (mask[j] & groupbit)) mark = true;
     }
-    if (mark) bonds->mark_nofail(i);
+    zone[i] = mark ? 1 : 0;
+    if (mark) nmarked++;
   }
-  bonds->activate_nofail();
+  zone_marked = 1;
+  MPI_Allreduce(&nmarked, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (comm->me == 0)
+    utils::logmesg(lmp, "PERI_SHALE load {}: no-fail zone of {} particles (fixed from now on)\n",
+                   id, all);
 }
 
 /* ---------------------------------------------------------------------- */
 
 void FixPeriShaleLoad::setup(int vflag)
 {
-  // (the bond fix cleared the zones at this setup's post-neighbor stage;
-  // the zone applies from the first step of the run)
-  mark_nofail_zone();
   have_prev = 0;
   apply(vflag, false);
   check_boundary_layer();
@@ -365,10 +398,16 @@ double FixPeriShaleLoad::compute_vector(int n)
 void FixPeriShaleLoad::write_restart(FILE *fp)
 {
   if (comm->me == 0) {
-    double list[5] = {work, bprev[0], bprev[1], bprev[2], static_cast<double>(have_prev)};
-    int size = 5 * sizeof(double);
+    double list[7] = {work,
+                      bprev[0],
+                      bprev[1],
+                      bprev[2],
+                      static_cast<double>(have_prev),
+                      static_cast<double>(zone_marked),
+                      layer_used};
+    int size = 7 * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 5, fp);
+    fwrite(list, sizeof(double), 7, fp);
   }
 }
 
@@ -376,4 +415,89 @@ void FixPeriShaleLoad::restart(char *buf)
 {
   auto *list = (double *) buf;
   work = list[0];
+  // the zone itself comes with the atoms (per-atom restart data)
+  zone_marked = nofail_flag ? static_cast<int>(list[5]) : 0;
+  layer_used = list[6];
+}
+
+/* ----------------------------------------------------------------------
+   per-atom zone flags
+------------------------------------------------------------------------- */
+
+void FixPeriShaleLoad::grow_arrays(int nmax)
+{
+  memory->grow(zone, nmax, "peri/shale/load:zone");
+}
+
+void FixPeriShaleLoad::copy_arrays(int i, int j, int)
+{
+  zone[j] = zone[i];
+}
+
+void FixPeriShaleLoad::set_arrays(int i)
+{
+  zone[i] = 0;
+}
+
+int FixPeriShaleLoad::pack_exchange(int i, double *buf)
+{
+  buf[0] = zone[i];
+  return 1;
+}
+
+int FixPeriShaleLoad::unpack_exchange(int nlocal, double *buf)
+{
+  zone[nlocal] = static_cast<int>(buf[0]);
+  return 1;
+}
+
+int FixPeriShaleLoad::pack_restart(int i, double *buf)
+{
+  buf[0] = 2;
+  buf[1] = zone[i];
+  return 2;
+}
+
+void FixPeriShaleLoad::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  zone[nlocal] = static_cast<int>(extra[nlocal][m + 1]);
+}
+
+double FixPeriShaleLoad::memory_usage()
+{
+  return nofail_flag ? atom->nmax * sizeof(int) : 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   after a run: warn when the loaded layer has come off the body (most of
+   the bonds of its particles broken), once per new state
+------------------------------------------------------------------------- */
+
+void FixPeriShaleLoad::post_run()
+{
+  auto fixes = modify->get_fix_by_style(FixPeriShaleBonds::ID);
+  auto *bonds = fixes.empty() ? nullptr : dynamic_cast<FixPeriShaleBonds *>(fixes.front());
+  if (!bonds || !bonds->built()) return;
+  const int *mask = atom->mask;
+  const int *npartner = bonds->npartner_of();
+  const int *nbroken = bonds->nbroken_of();
+  bigint local[2] = {0, 0}, all[2] = {0, 0};
+  for (int i = 0; i < atom->nlocal; i++)
+    if (mask[i] & groupbit) {
+      local[0] += npartner[i];
+      local[1] += nbroken[i];
+    }
+  MPI_Allreduce(local, all, 2, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (all[0] > 0 && 2 * all[1] > all[0] && all[1] > detach_warned) {
+    if (comm->me == 0)
+      error->warning(FLERR,
+                     "Fix {} {}: {} of the {} bond ends of the loaded particles are broken: "
+                     "the loaded layer has come off the body{}",
+                     style, id, all[1], all[0],
+                     nofail_flag ? "" : " (nofail yes keeps the bonds near the load intact)");
+    detach_warned = all[1];
+  }
 }

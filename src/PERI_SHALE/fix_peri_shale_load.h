@@ -34,6 +34,25 @@ class FixPeriShaleLoad : public Fix {
   double compute_vector(int) override;
   void write_restart(FILE *) override;
   void restart(char *) override;
+  void post_run() override;
+
+  // no-fail zone, per atom (only with nofail yes): marked once, from the
+  // reference families, when they first exist; it then moves with the atoms
+  // and is kept in restart files
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override { return 2; }
+  int maxsize_restart() override { return 2; }
+  double memory_usage() override;
+  // zone flags of the local atoms, nullptr without a zone
+  const int *zone_flags() const { return nofail_flag ? zone : nullptr; }
+  // mark the zone if it is not marked yet (at setup, families built)
+  void mark_zone(class FixPeriShaleBonds *bonds);
 
  private:
   double tvalue[3];       // traction (Pa), constant components
@@ -45,6 +64,9 @@ class FixPeriShaleLoad : public Fix {
   double layer;         // loaded layer thickness (m); 0 = grid spacing
   double layer_used;
   int nofail_flag;
+  int zone_marked;    // the zone has been marked (kept in restart files)
+  int *zone;          // per atom: 1 inside the no-fail zone
+  bigint detach_warned;
 
   double bnow[3], bprev[3];    // body force density at this and the previous step
   int have_prev;
@@ -58,7 +80,6 @@ class FixPeriShaleLoad : public Fix {
   void current_traction(double *t);
   void apply(int vflag, bool accumulate_work);
   void check_boundary_layer();
-  void mark_nofail_zone();
 };
 
 }    // namespace LAMMPS_NS

@@ -21,7 +21,7 @@ using namespace LAMMPS_NS;
 /* ---------------------------------------------------------------------- */
 
 FixPeriShaleTimestep::FixPeriShaleTimestep(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), safety(0.0), dtcrit(0.0)
+    Fix(lmp, narg, arg), safety(0.0), dtcrit(0.0), dt_set(-1.0)
 {
   if (narg != 4) error->all(FLERR, "Fix {} takes one argument: the safety factor", style);
   safety = utils::numeric(FLERR, arg[3], false, lmp);
@@ -52,7 +52,18 @@ void FixPeriShaleTimestep::apply(double dt_crit)
   dtcrit = dt_crit;
   if (!std::isfinite(dt_crit) || dt_crit <= 0.0) return;
   const double dt = safety * dt_crit;
-  if (dt == update->dt) return;
+  if (dt == update->dt) {
+    dt_set = dt;
+    return;
+  }
+  // a time step the user gave with the timestep command, that
+  // this fix did not set itself is replaced: say so
+  if (!update->dt_default && update->dt != dt_set && comm->me == 0)
+    error->warning(FLERR,
+                   "Fix {} {}: the time step {:.6g} s set by the timestep command "
+                   "is replaced by {} x dt_crit = {:.6g} s; unfix {} to use your own",
+                   style, id, update->dt, safety, dt, id);
+  dt_set = dt;
   update->update_time();
   update->dt = dt;
   update->dt_default = 0;

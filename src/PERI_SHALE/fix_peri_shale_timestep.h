@@ -16,7 +16,8 @@ FixStyle(peri/shale/timestep,FixPeriShaleTimestep);
 namespace LAMMPS_NS {
 
 // Sets the time step to a safety factor times the stable time step of the
-// peri/shale bonds, at the setup of every run; reports dt_crit as a scalar.
+// peri/shale bonds (of the reference families, the same for every run of a
+// simulation), at the setup of every run; reports dt_crit as a scalar.
 class FixPeriShaleTimestep : public Fix {
  public:
   FixPeriShaleTimestep(class LAMMPS *, int, char **);
@@ -31,6 +32,7 @@ class FixPeriShaleTimestep : public Fix {
  private:
   double safety;
   double dtcrit;
+  double dt_set;    // the time step this fix set last (-1: none yet)
 };
 
 }    // namespace LAMMPS_NS

@@ -25,6 +25,7 @@
 #include "potential_file_reader.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -40,7 +41,7 @@ PairPeriShale::PairPeriShale(LAMMPS *lmp) :
     rule(PeriShale::InterlayerRule::MIN), thickness_box(1), thick_user(0.0), thick(1.0),
     cpeak(nullptr), scrit(nullptr), s0half_i(nullptr), s0half_j(nullptr), reported(0),
     dt_check(TIMESTEP_WARN), dt_safety(1.0), contact_flag(0), contact_scale(15.0), contact_dx(0.0),
-    bonds(nullptr)
+    runaway(10.0), check_units(1), bonds(nullptr)
 {
   single_enable = 0;
   restartinfo = 1;
@@ -75,9 +76,8 @@ void PairPeriShale::compute(int eflag, int vflag)
   ev_init(eflag, vflag);
   double dissipated = 0.0;
   bigint lost = 0;
-  auto tally = [this](int i, int j, int nlocal, int newton, double evdwl, double fpair, double delx,
-                      double dely, double delz) {
-    ev_tally(i, j, nlocal, newton, evdwl, 0.0, fpair, delx, dely, delz);
+  auto tally = [this](int i, double evdwl, double fpair, double delx, double dely, double delz) {
+    ev_tally_full(i, evdwl, 0.0, fpair, delx, dely, delz);
   };
   if (contact_flag) update_contact_list();
   const int inum = contact_flag ? list->inum : 0;
@@ -117,11 +117,20 @@ void PairPeriShale::update_contact_list()
   double **x = atom->x;
   double **x0 = atom->x0;
   const int *type = atom->type;
+  const tagint *tag = atom->tag;
   const double dmax = 1.35 * contact_dx;
   const double reach = dmax + neighbor->skin;
   const double reachsq = reach * reach;
   const int inum = list->inum;
 
+  // (full list: each particle sums its own contacts, in the canonical order
+  // of the reference vectors to its candidates, as the bonds do)
+  struct Cand {
+    double d[3];
+    tagint tag;
+    int j;
+  };
+  std::vector<Cand> cands;
   contact_first.resize(inum + 1);
   contact_j.clear();
   contact_d.clear();
@@ -130,6 +139,7 @@ void PairPeriShale::update_contact_list()
     const int i = list->ilist[ii];
     const int *jlist = list->firstneigh[i];
     const int jnum = list->numneigh[i];
+    cands.clear();
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       if (cpeak[type[i]][type[j]] <= 0.0) continue;
@@ -137,10 +147,19 @@ void PairPeriShale::update_contact_list()
       const double dely = x[i][1] - x[j][1];
       const double delz = x[i][2] - x[j][2];
       if (delx * delx + dely * dely + delz * delz >= reachsq) continue;
-      double d0[3] = {x0[i][0] - x0[j][0], x0[i][1] - x0[j][1], x0[i][2] - x0[j][2]};
-      bonds->reference_minimum_image(d0);
-      const double r0ref = sqrt(d0[0] * d0[0] + d0[1] * d0[1] + d0[2] * d0[2]);
-      contact_j.push_back(j);
+      Cand c{{x0[j][0] - x0[i][0], x0[j][1] - x0[i][1], x0[j][2] - x0[i][2]}, tag[j], j};
+      bonds->reference_minimum_image(c.d);
+      cands.push_back(c);
+    }
+    std::sort(cands.begin(), cands.end(), [](const Cand &a, const Cand &b) {
+      if (a.d[0] != b.d[0]) return a.d[0] < b.d[0];
+      if (a.d[1] != b.d[1]) return a.d[1] < b.d[1];
+      if (a.d[2] != b.d[2]) return a.d[2] < b.d[2];
+      return a.tag < b.tag;
+    });
+    for (const auto &c : cands) {
+      const double r0ref = sqrt(c.d[0] * c.d[0] + c.d[1] * c.d[1] + c.d[2] * c.d[2]);
+      contact_j.push_back(c.j);
       contact_d.push_back(MIN(0.9 * r0ref, dmax));
     }
   }
@@ -166,6 +185,8 @@ void PairPeriShale::settings(int narg, char **arg)
   dt_safety = 1.0;
   contact_flag = 0;
   contact_scale = 15.0;
+  runaway = 10.0;
+  check_units = 1;
 
   int iarg = 1;
   while (iarg < narg) {
@@ -211,10 +232,17 @@ void PairPeriShale::settings(int narg, char **arg)
       contact_scale = utils::numeric(FLERR, val, false, lmp);
       if (!(contact_scale > 0.0))
         error->all(FLERR, "Pair style peri/shale contact_scale must be > 0, got {}", val);
+    } else if (key == "runaway") {
+      runaway = utils::numeric(FLERR, val, false, lmp);
+      if (runaway < 0.0)
+        error->all(FLERR, "Pair style peri/shale runaway must be >= 0 (0 = no check), got {}", val);
+    } else if (key == "check_units") {
+      check_units = utils::logical(FLERR, val, false, lmp);
     } else {
       error->all(FLERR,
                  "Unknown pair style peri/shale keyword {} (expected model, interlayer, "
-                 "thickness, timestep_check, timestep_safety, contact, contact_scale)",
+                 "thickness, timestep_check, timestep_safety, contact, contact_scale, runaway, "
+                 "check_units)",
                  key);
     }
     iarg += 2;
@@ -446,18 +474,22 @@ void PairPeriShale::init_style()
   bonds->set_pair(this);
 
   if (contact_flag) {
-    neighbor->add_request(this);
-    contact_dx = grid_spacing();
+    neighbor->add_request(this, NeighConst::REQ_FULL);
+    // fixed at the first run (and kept in restart files): the contact
+    // distances must not change when a later run has no lattice
+    if (!(contact_dx > 0.0)) contact_dx = grid_spacing();
     if (!(contact_dx > 0.0))
       error->all(FLERR,
                  "Pair style peri/shale contact needs the particle spacing: define a "
                  "lattice or give the particles a volume");
   }
 
+  if (check_units) check_plausible_materials();
   setup_tables();
   if (!reported) report();
   check_densities();
-  if (!reported) check_volumes();
+  check_volumes();
+  check_resolution();
   reported = 1;
 }
 
@@ -594,11 +626,56 @@ void PairPeriShale::check_volumes()
   if (atom->natoms == 0) return;
   const double v = all / static_cast<double>(atom->natoms);
   const double expect = (domain->dimension == 2) ? dx * dx * thick : dx * dx * dx;
-  if (comm->me == 0 && fabs(v / expect - 1.0) > 0.01)
+  const double ratio = v / expect;
+  if (ratio > 10.0 || ratio < 0.1)
+    error->all(FLERR,
+               "Pair peri/shale: mean particle volume {:.6g} m^3 is {:.3g} times the lattice "
+               "cell {:.6g} m^3 (spacing {:.6g} m{}); set the volume with 'set ... volume' "
+               "(dx^2 times the thickness in 2d, dx^3 in 3d)",
+               v, ratio, expect, dx, domain->dimension == 2 ? " times the thickness" : "");
+  if (reported) return;
+  if (comm->me == 0 && fabs(ratio - 1.0) > 0.01)
     error->warning(FLERR,
                    "Pair peri/shale: mean particle volume {:.6g} m^3 differs from the "
                    "lattice cell {:.6g} m^3 (spacing {:.6g} m{}); check 'set ... volume'",
                    v, expect, dx, domain->dimension == 2 ? " times the thickness" : "");
+}
+
+/* ----------------------------------------------------------------------
+   the horizon must hold a family: m = delta/dx of at least
+   PeriShale::MIN_HORIZON_RATIO (dx from the lattice or the particle volumes)
+------------------------------------------------------------------------- */
+
+void PairPeriShale::check_resolution()
+{
+  const double dx = grid_spacing();
+  if (!(dx > 0.0)) return;
+  const double m = delta / dx;
+  if (m < PeriShale::MIN_HORIZON_RATIO * (1.0 - 1.0e-6))
+    error->all(FLERR,
+               "Pair style peri/shale: horizon {:.6g} m is m = {:.4g} particle spacings (dx = "
+               "{:.6g} m); m must be at least {} (3 to 4 is usual): with fewer, most bonds sit "
+               "near the horizon, where the conical micro-modulus vanishes, and the body is far "
+               "softer than E",
+               delta, m, dx, PeriShale::MIN_HORIZON_RATIO);
+}
+
+/* ----------------------------------------------------------------------
+   materials far outside rock, glass, ceramics and metals in si units are
+   most likely a unit slip (GPa for Pa): an error, unless check_units no
+------------------------------------------------------------------------- */
+
+void PairPeriShale::check_plausible_materials()
+{
+  for (int i = 1; i <= atom->ntypes; i++) {
+    if (!has_material(i)) continue;
+    const std::string why = PeriShale::implausible_in_si(materials[type2mat[i]]);
+    if (!why.empty())
+      error->all(FLERR,
+                 "Pair style peri/shale, type {}: {} (pair_style keyword check_units no "
+                 "accepts it)",
+                 i, why);
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -623,13 +700,20 @@ void PairPeriShale::minimum_image(double *d) const
 double PairPeriShale::grid_spacing() const
 {
   if (domain->lattice && domain->lattice->style != Lattice::NONE) return domain->lattice->xlattice;
-  // mean particle volume (area in 2d) of all atoms
-  double vsum = 0.0;
-  for (int i = 0; i < atom->nlocal; i++) vsum += atom->vfrac[i];
-  double all = 0.0;
-  MPI_Allreduce(&vsum, &all, 1, MPI_DOUBLE, MPI_SUM, world);
-  if (atom->natoms == 0 || all <= 0.0) return 0.0;
-  const double v = all / static_cast<double>(atom->natoms);
+  // from the particle volumes (areas in 2d): exactly the common volume when
+  // all are equal (the same on any number of ranks), else the mean
+  double vmin = HUGE_VAL, vmax = -HUGE_VAL, vsum = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    vmin = MIN(vmin, atom->vfrac[i]);
+    vmax = MAX(vmax, atom->vfrac[i]);
+    vsum += atom->vfrac[i];
+  }
+  double all[3] = {0.0, 0.0, 0.0};
+  MPI_Allreduce(&vmin, &all[0], 1, MPI_DOUBLE, MPI_MIN, world);
+  MPI_Allreduce(&vmax, &all[1], 1, MPI_DOUBLE, MPI_MAX, world);
+  MPI_Allreduce(&vsum, &all[2], 1, MPI_DOUBLE, MPI_SUM, world);
+  if (atom->natoms == 0 || all[2] <= 0.0) return 0.0;
+  const double v = (all[0] == all[1]) ? all[0] : all[2] / static_cast<double>(atom->natoms);
   return (domain->dimension == 2) ? sqrt(v / thick) : cbrt(v);
 }
 
@@ -658,6 +742,9 @@ void PairPeriShale::write_restart_settings(FILE *fp)
   fwrite(&dt_safety, sizeof(double), 1, fp);
   fwrite(&contact_flag, sizeof(int), 1, fp);
   fwrite(&contact_scale, sizeof(double), 1, fp);
+  fwrite(&runaway, sizeof(double), 1, fp);
+  fwrite(&check_units, sizeof(int), 1, fp);
+  fwrite(&contact_dx, sizeof(double), 1, fp);
 }
 
 void PairPeriShale::read_restart_settings(FILE *fp)
@@ -674,6 +761,9 @@ void PairPeriShale::read_restart_settings(FILE *fp)
     utils::sfread(FLERR, &dt_safety, sizeof(double), 1, fp, nullptr, error);
     utils::sfread(FLERR, &contact_flag, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &contact_scale, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &runaway, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &check_units, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &contact_dx, sizeof(double), 1, fp, nullptr, error);
   }
   MPI_Bcast(&delta, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&imodel, 1, MPI_INT, 0, world);
@@ -685,6 +775,9 @@ void PairPeriShale::read_restart_settings(FILE *fp)
   MPI_Bcast(&dt_safety, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&contact_flag, 1, MPI_INT, 0, world);
   MPI_Bcast(&contact_scale, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&runaway, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&check_units, 1, MPI_INT, 0, world);
+  MPI_Bcast(&contact_dx, 1, MPI_DOUBLE, 0, world);
   if (imodel < 0 || imodel > 2 || irule < 0 || irule > 2 || !(delta > 0.0))
     error->all(FLERR, "Pair style peri/shale: corrupt restart settings");
   dim_model = static_cast<Model>(imodel);

@@ -52,6 +52,9 @@ class PairPeriShale : public Pair {
   int timestep_check() const { return dt_check; }
   double timestep_safety() const { return dt_safety; }
   bool contact_enabled() const { return contact_flag != 0; }
+  // a particle farther than this many body sizes from its reference
+  // position stops the run (0: never)
+  double runaway_factor() const { return runaway; }
   // bond energy density w (J/m^6, J/m^4 in 2D) of a bond of types it-jt
   double bond_energy(int itype, int jtype, double r, double r0) const;
   double critical_stretch(int itype, int jtype) const { return scrit[itype][jtype]; }
@@ -81,24 +84,26 @@ class PairPeriShale : public Pair {
   int contact_flag;
   double contact_scale;
   double contact_dx;
+  double runaway;
+  int check_units;
   double dt_crit_cache = 0.0;
 
   class FixPeriShaleBonds *bonds;
 
   // the bond and contact loops over particles [ifrom, ito) (list entries
-  // for contact), adding forces to f and calling tally(i, j, nlocal,
-  // newton, evdwl, fpair, delx, dely, delz) when EVFLAG; defined in
-  // pair_peri_shale_kernel.h
+  // for contact), adding forces to f (row i only) and calling tally(i,
+  // evdwl, fpair, delx, dely, delz) for particle i's half of each pair when
+  // EVFLAG; defined in pair_peri_shale_kernel.h
   // tally of the global energy and virial only (what thermo asks for): the
   // loops add into these sums, which are added to the pair's totals once;
   // weights as Pair::ev_tally (half for an end that is a ghost, newton off)
+  // (each end of a pair tallies its half, as Pair::ev_tally_full does)
   struct GlobalTally {
     double e = 0.0;
     double v[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-    void operator()(int i, int j, int nlocal, int newton, double evdwl, double fpair, double delx,
-                    double dely, double delz)
+    void operator()(int, double evdwl, double fpair, double delx, double dely, double delz)
     {
-      const double w = newton ? 1.0 : 0.5 * ((i < nlocal ? 1.0 : 0.0) + (j < nlocal ? 1.0 : 0.0));
+      const double w = 0.5;
       e += w * evdwl;
       const double wf = w * fpair;
       v[0] += delx * delx * wf;
@@ -133,6 +138,8 @@ class PairPeriShale : public Pair {
   void report();
   void check_densities();
   void check_volumes();
+  void check_resolution();
+  void check_plausible_materials();
 };
 
 }    // namespace LAMMPS_NS

@@ -5,15 +5,18 @@
    the serial style and the OpenMP style (which passes per-thread force
    arrays and tally functions).
 
-   Every bond is stored at both of its particles. A bond whose two particles
-   are both local is computed once (by the particle with the smaller tag) and
-   acts on both; a bond to a ghost is computed on each rank that owns one end,
-   for its own particle only. Both computations use the same arithmetic
-   (x_j - x_i is the exact negative of x_i - x_j), so both ends of a bond
-   always agree on whether it breaks, in serial and in parallel, with newton
-   on or off, and no reverse communication is needed. The bond fix sorts
-   each particle's entries at re-neighboring so that the bonds it computes
-   come first, and the loop visits only those.
+   Every bond is stored at both of its particles, and each particle
+   computes all of its bonds for itself, in the canonical order of its
+   entries (by reference vector, see fix PERI_SHALE_BONDS), and adds the sum
+   to its own force only. The force on a particle is then the same sum of
+   the same terms whatever the order of atoms on a rank, the domain
+   decomposition, the thread split or the way a run was cut into pieces, so
+   the trajectory is bitwise the same in all of them (non-periodic
+   directions; see the pair style's doc page). Both ends of a bond use the
+   same arithmetic (x_j - x_i is the exact negative of x_i - x_j), so they
+   always agree on whether it breaks, and each breaks its own copy; no
+   reverse communication is needed and threads never write another
+   particle's data.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_PAIR_PERI_SHALE_KERNEL_H
@@ -21,9 +24,9 @@
 
 #include "atom.h"
 #include "fix_peri_shale_bonds.h"
-#include "force.h"
 #include "neigh_list.h"
 #include "pair_peri_shale.h"
+#include "update.h"
 
 #include <cmath>
 
@@ -35,51 +38,44 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
 {
   double **x = atom->x;
   const int *type = atom->type;
-  const tagint *tag = atom->tag;
   const double *vfrac = atom->vfrac;
-  const int nlocal = atom->nlocal;
 
-  const int *nown = bonds->nown_of();
+  const int *npartner = bonds->npartner_of();
   tagint *const *partner = bonds->partner_tags();
   double *const *r0 = bonds->reference_length();
   int *const *jlocal = bonds->partner_index();
   const int *nofail = bonds->nofail_flags();
   const double inv_h = inv_thickness();
   const double inv_delta = 1.0 / delta;
+  // bonds do not break while minimize searches for an equilibrium: its
+  // trial configurations are not a history
+  const int freeze = (update->whichflag == 2) ? 1 : 0;
 
-  // only the bonds particle i computes: its first nown[i] entries (intact,
-  // to a ghost or to a local particle with a larger tag, as sorted by the
-  // bond fix at re-neighboring; entries broken since then are skipped)
   for (int i = ifrom; i < ito; i++) {
     const int itype = type[i];
     const double ai = vfrac[i] * inv_h;
-    const tagint itag = tag[i];
     tagint *ipartner = partner[i];
     const int *ij = jlocal[i];
     const double *ir0 = r0[i];
-    const int jnum = nown[i];
+    const int jnum = npartner[i];
+    const int inofail = nofail[i] | freeze;
     const double xi0 = x[i][0], xi1 = x[i][1], xi2 = x[i][2];
     const double *cpeak_i = cpeak[itype];
     const double *scrit_i = scrit[itype];
     double fi0 = 0.0, fi1 = 0.0, fi2 = 0.0;
+    bool changed = false;
 
     for (int k = 0; k < jnum; k++) {
-      tagint jtag;
-      // (another thread may break this copy of a bond it owns: atomic)
-#if defined(_OPENMP)
-#pragma omp atomic read
-#endif
-      jtag = ipartner[k];
+      const tagint jtag = ipartner[k];
       if (jtag <= 0) continue;    // broken
       const int j = ij[k];
       if (j < 0) {
         // partner no longer within reach of this rank: the bond is lost
         ipartner[k] = -jtag;
-        bonds->count_lost(i);
+        changed = true;
         lost++;
         continue;
       }
-      const bool jlocal_atom = j < nlocal;
 
       const double delx = x[j][0] - xi0;
       const double dely = x[j][1] - xi1;
@@ -91,13 +87,13 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
       const double aj = vfrac[j] * inv_h;
       const double c = cpeak_i[jtype] * (1.0 - xi * inv_delta);
 
-      if (dr > scrit_i[jtype] * xi && !(nofail[i] | nofail[j])) {
-        // both parallel halves of the bond break together, at both ends
+      if (dr > scrit_i[jtype] * xi && !(inofail | nofail[j])) {
+        // both parallel halves of the bond break together; the other end
+        // computes the same numbers and breaks its copy in the same step
         const double w = PeriShale::bond_energy(c, PeriShale::bond_stretch(r, xi), xi);
-        dissipated += (jlocal_atom ? 1.0 : 0.5) * w * ai * aj;
+        dissipated += 0.5 * w * ai * aj;
         ipartner[k] = -jtag;
-        bonds->count_break(i, vfrac[j]);
-        if (jlocal_atom) bonds->break_reverse_copy(j, itag, vfrac[i]);
+        changed = true;
         continue;
       }
 
@@ -106,23 +102,20 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
       fi0 += fbond * delx * aj;
       fi1 += fbond * dely * aj;
       fi2 += fbond * delz * aj;
-      if (jlocal_atom) {
-        f[j][0] -= fbond * delx * ai;
-        f[j][1] -= fbond * dely * ai;
-        f[j][2] -= fbond * delz * ai;
-      }
 
       if (EVFLAG) {
         // energy as density (like the kinetic energy under atom_style peri);
-        // virial from the physical pair force (per unit thickness in 2d)
+        // virial from the physical pair force (per unit thickness in 2d);
+        // this end's half of each
         const double evdwl = eflag_either ? 0.5 * PeriShale::bond_energy(c, dr / xi, xi) * (ai + aj)
                                           : 0.0;
-        tally(i, j, nlocal, 0, evdwl, -fbond * ai * aj, -delx, -dely, -delz);
+        tally(i, evdwl, -fbond * ai * aj, -delx, -dely, -delz);
       }
     }
     f[i][0] += fi0;
     f[i][1] += fi1;
     f[i][2] += fi2;
+    if (changed) bonds->recount_row(i);
   }
 }
 
@@ -139,17 +132,19 @@ void PairPeriShale::contact_kernel(int iifrom, int iito, double **f, Tally &tall
   double **x = atom->x;
   const int *type = atom->type;
   const double *vfrac = atom->vfrac;
-  const int nlocal = atom->nlocal;
-  const int newton_pair = force->newton_pair;
   const double inv_h = inv_thickness();
   const double dmax = 1.35 * contact_dx;
   const int *first = contact_first.data();
   const int *cj = contact_j.data();
   const double *cd = contact_d.data();
 
+  // each particle sums its own contacts, in the canonical order of its
+  // candidates, and adds the sum to its force once
   for (int ii = iifrom; ii < iito; ii++) {
     const int i = list->ilist[ii];
     const int itype = type[i];
+    const double ai = vfrac[i] * inv_h;
+    double fi0 = 0.0, fi1 = 0.0, fi2 = 0.0;
     for (int m = first[ii]; m < first[ii + 1]; m++) {
       const int j = cj[m];
       const int jtype = type[j];
@@ -163,20 +158,18 @@ void PairPeriShale::contact_kernel(int iifrom, int iito, double **f, Tally &tall
       if (r >= dij || r <= 0.0) continue;
       const double k = contact_scale * cpeak[itype][jtype] / delta;
       const double fpair = k * (dij - r) / r;    // repulsive, per partner area
-      const double ai = vfrac[i] * inv_h, aj = vfrac[j] * inv_h;
-      f[i][0] += delx * fpair * aj;
-      f[i][1] += dely * fpair * aj;
-      f[i][2] += delz * fpair * aj;
-      if (newton_pair || j < nlocal) {
-        f[j][0] -= delx * fpair * ai;
-        f[j][1] -= dely * fpair * ai;
-        f[j][2] -= delz * fpair * ai;
-      }
+      const double aj = vfrac[j] * inv_h;
+      fi0 += delx * fpair * aj;
+      fi1 += dely * fpair * aj;
+      fi2 += delz * fpair * aj;
       if (EVFLAG) {
         const double evdwl = eflag_either ? 0.25 * k * (dij - r) * (dij - r) * (ai + aj) : 0.0;
-        tally(i, j, nlocal, newton_pair, evdwl, fpair * ai * aj, delx, dely, delz);
+        tally(i, evdwl, fpair * ai * aj, delx, dely, delz);
       }
     }
+    f[i][0] += fi0;
+    f[i][1] += fi1;
+    f[i][2] += fi2;
   }
 }
 

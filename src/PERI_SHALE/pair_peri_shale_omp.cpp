@@ -2,7 +2,8 @@
    PERI_SHALE: bond-based peridynamics for layered rock, a LAMMPS package.
 
    pair_style peri/shale/omp: the bond and contact loops of peri/shale run
-   on OpenMP threads, each with its own force array (OPENMP package).
+   on OpenMP threads (OPENMP package). Each thread writes the forces of its
+   own particles only, so the result is bitwise that of the serial style.
 ------------------------------------------------------------------------- */
 
 #include "pair_peri_shale_omp.h"
@@ -54,9 +55,9 @@ void PairPeriShaleOMP::compute(int eflag, int vflag)
     ThrData *thr = fix->get_thr(tid);
     thr->timer(Timer::START);
     ev_setup_thr(eflag, vflag, nall, eatom, vatom, nullptr, thr);
-    auto tally = [this, thr](int i, int j, int nl, int newton, double evdwl, double fpair,
-                             double delx, double dely, double delz) {
-      ev_tally_thr(this, i, j, nl, newton, evdwl, 0.0, fpair, delx, dely, delz, thr);
+    auto tally = [this, thr](int i, double evdwl, double fpair, double delx, double dely,
+                             double delz) {
+      ev_tally_full_thr(this, i, evdwl, 0.0, fpair, delx, dely, delz, thr);
     };
     double **f = thr->get_f();
     int cfrom = 0, cto = 0;
@@ -83,7 +84,7 @@ void PairPeriShaleOMP::compute(int eflag, int vflag)
 
 /* ----------------------------------------------------------------------
    thread t computes the bonds of particles [thr_first[t], thr_first[t+1]):
-   equal shares of sum_i (nown[i] + 1), the +1 for the per-particle work
+   equal shares of sum_i (npartner[i] + 1), the +1 for the per-particle work
 ------------------------------------------------------------------------- */
 
 void PairPeriShaleOMP::split_bonds(int nthreads)
@@ -93,7 +94,7 @@ void PairPeriShaleOMP::split_bonds(int nthreads)
       thr_first[nthreads] == nlocal)
     return;
   thr_refresh = bonds->refresh_count();
-  thr_first = PeriShale::balanced_ranges(bonds->nown_of(), nlocal, nthreads);
+  thr_first = PeriShale::balanced_ranges(bonds->npartner_of(), nlocal, nthreads);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -65,6 +65,35 @@ void validate_material(const Material &m)
     throw std::invalid_argument("density must be > 0 (kg/m^3), got " + num(m.density));
 }
 
+std::string implausible_in_si(const Material &m)
+{
+  const std::string who = "material " + m.name + ": ";
+  const double e = m.youngs_modulus;
+  if (e < 1.0e6)
+    return who + "E = " + num(e) +
+        " Pa is below 1 MPa; units si take E in Pa (a modulus given in GPa, e.g. 72 for "
+        "glass, is 7.2e10 Pa)";
+  if (e > 1.0e13) return who + "E = " + num(e) + " Pa is above 10 TPa (stiffer than diamond)";
+  const double v = m.fracture_value;
+  if (m.fracture == FractureInput::G0) {
+    if (v < 1.0e-2)
+      return who + "G0 = " + num(v) + " J/m^2 is below 0.01 J/m^2; G0 is in J/m^2 (N/m)";
+    if (v > 1.0e7)
+      return who + "G0 = " + num(v) +
+          " J/m^2 is above 1e7 J/m^2 (a value in J/mm^2 or mJ/m^2 scale slip?)";
+  } else {
+    if (v < 1.0e3)
+      return who + "KIC = " + num(v) +
+          " Pa m^0.5 is below 1e3; KIC is in Pa m^0.5 (a toughness given in MPa m^0.5, e.g. "
+          "0.99, is 0.99e6)";
+    if (v > 1.0e9) return who + "KIC = " + num(v) + " Pa m^0.5 is above 1e9 Pa m^0.5";
+  }
+  if (m.density > 0.0 && (m.density < 10.0 || m.density > 3.0e4))
+    return who + "density = " + num(m.density) +
+        " kg/m^3 is outside 10 to 30000 kg/m^3 (g/cm^3 given as kg/m^3?)";
+  return "";
+}
+
 Material parse_material_line(const std::string &line)
 {
   const auto words = split_words(line);

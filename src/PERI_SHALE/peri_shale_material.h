@@ -49,6 +49,17 @@ Material parse_material_keywords(const std::vector<std::string> &words);
 // Check a material's numbers (positive, finite); throws with a message.
 void validate_material(const Material &m);
 
+// Plausibility in si units for rock, glass, ceramics and metals: an empty
+// string, or what is implausible and the likely unit slip. Bounds:
+// 1 MPa <= E <= 10 TPa, 1e-2 <= G0 <= 1e7 J/m^2, 1e3 <= KIC <= 1e9 Pa m^0.5,
+// 10 <= density <= 3e4 kg/m^3 (when given).
+std::string implausible_in_si(const Material &m);
+
+// Lowest horizon ratio m = delta/dx the package accepts: below it most of a
+// family sits near the horizon, where the conical micro-modulus vanishes, and
+// the lattice is far softer than E.
+constexpr double MIN_HORIZON_RATIO = 2.0;
+
 }    // namespace PeriShale
 
 #endif

@@ -67,8 +67,10 @@ TEST(HardCases, TimestepNearTheEstimate)
 {
   for (double f : {0.9, 1.0, 1.2}) {
     Lammps l;
-    auto c = plate_2d(16, 16, DX, 4 * DX, "p p p");
-    c.emplace_back("pair_coeff 1 1 E 8.58e9 G0 1.0e12");    // unbreakable: instability shows in E
+    // unbreakable (G0 far above any rock: check_units no accepts it), so an
+    // instability shows in the energy
+    auto c = plate_2d(16, 16, DX, 4 * DX, "p p p", 1, "check_units no");
+    c.emplace_back("pair_coeff 1 1 E 8.58e9 G0 1.0e12");
     l.cmds(c);
     l.cmds({"velocity all create 2.0e24 4928 dist gaussian", "fix 1 all nve",
             "fix dt all peri/shale/timestep 1.0", "thermo_style custom step etotal", "run 0",
@@ -93,7 +95,9 @@ TEST(HardCases, TimestepNearTheEstimate)
 TEST(HardCases, FragmentationUnderFiveTimesTheLoad)
 {
   Lammps l;
-  auto c = plate_2d(50, 20, 2 * DX, 8 * DX, "s s p");
+  // (runaway 0: the loaded rows tear off and the traction keeps pushing
+  // them, farther than the blow-up check allows; see Runaway below)
+  auto c = plate_2d(50, 20, 2 * DX, 8 * DX, "s s p", 1, "runaway 0");
   c.emplace_back("pair_coeff * * " + potential_file() + " longmaxi");
   l.cmds(c);
   l.cmds({"fix notch all peri/shale/crack segment -0.001 0.0105 0.025 0.0105",

@@ -348,7 +348,7 @@ TEST(Timestep, StableEstimate)
     Lammps l(MPI_COMM_WORLD, log);
     // an unbreakable rock (huge G0): an instability must show as growing
     // energy, not as bonds that break and stop it
-    auto c = plate_2d(16, 16, DX, DELTA, "p p p");
+    auto c = plate_2d(16, 16, DX, DELTA, "p p p", 1, "check_units no");
     c.emplace_back("pair_coeff 1 1 E 8.58e9 G0 1.0e12");
     l.cmds(c);
     l.cmds({"velocity all create 2.0e24 87287 dist gaussian", "fix 1 all nve",
@@ -491,15 +491,21 @@ TEST(Contact, OffIsTheDefault)
   EXPECT_TRUE(run("") == run("contact no"));
 }
 
-// A forgotten "set ... volume" (create_atoms leaves 1 m^3) is warned about.
+// A forgotten "set ... volume" (create_atoms leaves 1 m^3, 8e9 lattice
+// cells) is an error; volumes a few percent off the cell are warned about.
 TEST(BadInput, VolumeThatDoesNotMatchTheLattice)
 {
+  auto c = plate(10, 10);
+  c.emplace_back("set group all volume 1.0");
+  c.emplace_back("fix 1 all nve");
+  c.emplace_back("timestep 1e-9");
+  expect_error(c, "run 0", {"volume", "8e+09 times the lattice", "set ... volume"});
   const std::string log = scratch_dir() + "/volume_warning.log";
   {
     Lammps l(MPI_COMM_WORLD, log);
-    auto c = plate(10, 10);
-    c.emplace_back("set group all volume 1.0");
-    l.cmds(c);
+    auto c5 = plate(10, 10);
+    c5.emplace_back("set group all volume 1.3125e-10");    // 5% above the cell
+    l.cmds(c5);
     l.cmds({"fix 1 all nve", "timestep 1e-9", "run 0"});
   }
   EXPECT_NE(read_file(log).find("differs from the lattice cell"), std::string::npos);

@@ -1,0 +1,326 @@
+// Same cracks however a run is driven: a notched plate under step tension
+// with a no-fail zone at the loaded rows (the hard case: the load tears bonds
+// near those rows), run straight on 1 rank, and then split into two runs,
+// continued from a restart file, rebalanced (balance, fix balance), with
+// atoms sorted, with a different neighbor skin, with newton off, as run
+// every, renumbered (reset_atoms id) or with a deletion compressed or not,
+// on 1, 2, 3 and 4 ranks. Every variant must give bitwise the same
+// positions, velocities, broken bonds and damage, particle by particle
+// (particles named by lattice site: IDs depend on the decomposition).
+//
+// Started by mpirun -np 4; each variant runs on a sub-communicator.
+
+#include "lammps_test_env.h"
+
+#include "atom.h"
+#include "fix_peri_shale_bonds.h"
+#include "modify.h"
+
+#include "gtest/gtest.h"
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+
+using namespace PeriShaleTest;
+using LAMMPS_NS::tagint;
+
+namespace {
+constexpr double DX = 5.0e-4;
+constexpr int NX = 64, NY = 32;    // 32 mm x 16 mm
+constexpr int NSTEPS = 700;
+int me = 0, nprocs = 1;
+
+using Site = std::pair<long, long>;
+struct State {
+  std::map<Site, std::array<double, 7>> atoms;    // x, v, damage
+  std::set<std::pair<Site, Site>> broken;
+  long lost_entries = 0;
+  bool valid = false;
+};
+
+// the plate, up to (not including) the run
+std::vector<std::string> plate(const std::string &extra_setup = "")
+{
+  char buf[256];
+  std::vector<std::string> c = {"units si", "dimension 2", "boundary s s p", "atom_style peri",
+                                "atom_modify map array"};
+  if (!extra_setup.empty()) c.push_back(extra_setup);
+  snprintf(buf, sizeof(buf), "lattice sq %.17g origin 0.5 0.5 0.0", DX);
+  c.emplace_back(buf);
+  snprintf(buf, sizeof(buf), "region box block 0 %d 0 %d -0.5 0.5", NX, NY);
+  c.emplace_back(buf);
+  c.insert(c.end(), {"create_box 1 box", "create_atoms 1 box", "set group all density 2550"});
+  snprintf(buf, sizeof(buf), "set group all volume %.17g", DX * DX * DX);
+  c.emplace_back(buf);
+  c.emplace_back("pair_style peri/shale 2.0e-3");
+  c.emplace_back("pair_coeff * * " + potential_file() + " longmaxi");
+  // a notch from the left edge to 10 mm, at mid-height
+  c.emplace_back("fix notch all peri/shale/crack segment -1e-3 8e-3 10e-3 8e-3");
+  snprintf(buf, sizeof(buf), "region top block INF INF %.17g INF INF INF units box", NY * DX - DX);
+  c.emplace_back(buf);
+  snprintf(buf, sizeof(buf), "region bot block INF INF INF %.17g INF INF units box", DX);
+  c.emplace_back(buf);
+  c.insert(c.end(), {"group top region top", "group bot region bot"});
+  return c;
+}
+
+// what a restarted deck defines again, and the straight deck too
+std::vector<std::string> run_fixes(const std::string &skin = "2.5e-4")
+{
+  return {"neighbor " + skin + " bin",
+          "fix ptop top peri/shale/load traction 0 8e6 0 nofail yes",
+          "fix pbot bot peri/shale/load traction 0 -8e6 0 nofail yes",
+          "fix dt all peri/shale/timestep 0.8",
+          "fix 1 all nve",
+          "compute nb all peri/shale/bonds",
+          "thermo_style custom step c_nb[2]",
+          "thermo 100"};
+}
+
+State gather(Lammps &l, MPI_Comm comm)
+{
+  auto *atom = l.lmp->atom;
+  auto *fix = dynamic_cast<LAMMPS_NS::FixPeriShaleBonds *>(
+      l.lmp->modify->get_fix_by_id(LAMMPS_NS::FixPeriShaleBonds::ID));
+  std::vector<double> xs;
+  std::vector<long> bonds;
+  for (int i = 0; i < atom->nlocal; i++) {
+    xs.insert(xs.end(),
+              {(double) atom->tag[i], atom->x0[i][0], atom->x0[i][1], atom->x[i][0], atom->x[i][1],
+               atom->x[i][2], atom->v[i][0], atom->v[i][1], atom->v[i][2], fix->damage(i, false)});
+    for (int k = 0; k < fix->npartner_of()[i]; k++) {
+      const tagint t = fix->partner_tags()[i][k];
+      if (t < 0) bonds.insert(bonds.end(), {(long) atom->tag[i], (long) -t});
+    }
+  }
+  int rank, size;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &size);
+  auto gather_vec = [&](auto &local, MPI_Datatype type) {
+    int n = local.size();
+    std::vector<int> counts(size), displs(size);
+    MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
+    int total = 0;
+    for (int r = 0; r < size; r++) {
+      displs[r] = total;
+      total += counts[r];
+    }
+    std::remove_reference_t<decltype(local)> all(rank == 0 ? total : 0);
+    MPI_Gatherv(local.data(), n, type, all.data(), counts.data(), displs.data(), type, 0, comm);
+    return all;
+  };
+  auto allx = gather_vec(xs, MPI_DOUBLE);
+  auto allb = gather_vec(bonds, MPI_LONG);
+  State s;
+  if (rank != 0) return s;
+  std::map<long, Site> site;
+  constexpr int W = 10;
+  for (std::size_t k = 0; k < allx.size(); k += W) {
+    const Site here{std::lround(allx[k + 1] / DX - 0.5), std::lround(allx[k + 2] / DX - 0.5)};
+    site[std::lround(allx[k])] = here;
+    s.atoms[here] = {allx[k + 3], allx[k + 4], allx[k + 5], allx[k + 6],
+                     allx[k + 7], allx[k + 8], allx[k + 9]};
+  }
+  for (std::size_t k = 0; k < allb.size(); k += 2) {
+    if (allb[k + 1] == -(long) LAMMPS_NS::FixPeriShaleBonds::LOST_PARTNER ||
+        !site.count(allb[k + 1])) {
+      s.lost_entries++;
+      continue;
+    }
+    s.broken.insert({site.at(allb[k]), site.at(allb[k + 1])});
+  }
+  s.valid = true;
+  return s;
+}
+
+// run a variant on the first n ranks of the world; its state on world rank 0
+State variant(int n, const std::string &name)
+{
+  MPI_Comm comm;
+  MPI_Comm_split(MPI_COMM_WORLD, me < n ? 0 : MPI_UNDEFINED, me, &comm);
+  State s;
+  if (me >= n) return s;
+  const std::string restart =
+      scratch_dir() + "/reproducible_" + name + "_" + std::to_string(n) + ".restart";
+  const std::string half = std::to_string(NSTEPS / 2);
+  {
+    std::string setup;
+    if (name == "sort") setup = "atom_modify sort 20 1.0e-3";
+    if (name == "newton_off") setup = "newton off";
+    Lammps l(comm);
+    l.cmds(plate(setup));
+    l.cmds(run_fixes(name == "skin" ? "1.0e-3" : "2.5e-4"));
+    if (name == "straight" || name == "sort" || name == "newton_off" || name == "skin") {
+      l.cmd("run " + std::to_string(NSTEPS));
+    } else if (name == "two_runs") {
+      l.cmds({"run " + half, "run " + half});
+    } else if (name == "pre_no") {
+      l.cmds({"run " + half, "run " + half + " pre no post no"});
+    } else if (name == "every") {
+      l.cmd("run " + std::to_string(NSTEPS) + " every 100 \"variable dummy equal 1\"");
+    } else if (name == "balance") {
+      // explicit cuts (2 or 3 ranks along x)
+      l.cmds(
+          {"run " + half, n == 2 ? "balance 1.0 x 0.35" : "balance 1.0 x 0.2 0.45", "run " + half});
+    } else if (name == "balance_shift") {
+      l.cmds({"run " + half, "balance 1.0 shift x 20 1.0", "run " + half});
+    } else if (name == "fix_balance") {
+      // recursive bisection every 50 steps (tiled communication)
+      l.cmds(
+          {"comm_style tiled", "fix bal all balance 50 1.0 rcb", "run " + std::to_string(NSTEPS)});
+    } else if (name == "fix_balance_shift") {
+      l.cmds({"fix bal all balance 50 1.0 shift x 10 1.0", "run " + std::to_string(NSTEPS)});
+    } else if (name == "reset_ids") {
+      l.cmds({"run " + half, "reset_atoms id sort yes", "run " + half});
+    } else if (name == "restart") {
+      l.cmds({"run " + half, "write_restart " + restart});
+    }
+    if (name != "restart") s = gather(l, comm);
+  }
+  if (name == "restart") {
+    Lammps l(comm);
+    l.cmd("read_restart " + restart);
+    l.cmds(run_fixes());
+    l.cmd("run " + half);
+    s = gather(l, comm);
+  }
+  MPI_Comm_free(&comm);
+  return s;
+}
+
+// number of particles (sites) whose position, velocity or damage differs
+// at all, and the largest difference in position
+struct Diff {
+  long atoms = 0;
+  double dx = 0.0;
+};
+Diff compare(const State &a, const State &b)
+{
+  Diff d;
+  for (const auto &kv : a.atoms) {
+    const auto &o = b.atoms.at(kv.first);
+    if (kv.second != o) d.atoms++;
+    for (int k = 0; k < 3; k++) d.dx = std::max(d.dx, std::fabs(kv.second[k] - o[k]));
+  }
+  return d;
+}
+
+// a state worth comparing: cracks grew from the notch, bonds tore, none of
+// them within the no-fail zone of the loaded rows (one horizon)
+void expect_cracked(const State &s)
+{
+  ASSERT_TRUE(s.valid);
+  ASSERT_EQ(s.atoms.size(), static_cast<std::size_t>(NX * NY));
+  EXPECT_GT(s.broken.size(), 400u);
+  for (const auto &b : s.broken) {
+    EXPECT_GT(b.first.second, 4);
+    EXPECT_LT(b.first.second, NY - 5);
+  }
+}
+}    // namespace
+
+TEST(Reproducible, RankCounts)
+{
+  ASSERT_EQ(nprocs, 4) << "run this test under mpirun -np 4";
+  const State ref = variant(1, "straight");
+  if (me == 0) expect_cracked(ref);
+  for (int n = 2; n <= 4; n++) {
+    const State s = variant(n, "straight");
+    if (me != 0) continue;
+    const Diff d = compare(ref, s);
+    EXPECT_EQ(d.atoms, 0) << n << " ranks: largest position difference " << d.dx;
+    EXPECT_EQ(s.broken, ref.broken) << n << " ranks";
+  }
+}
+
+TEST(Reproducible, SplitsOfARun)
+{
+  const State ref = variant(1, "straight");
+  const std::vector<std::pair<std::string, std::vector<int>>> cases = {
+      {"two_runs", {1, 2}}, {"pre_no", {1, 3}},      {"every", {1, 2}}, {"restart", {1, 2, 4}},
+      {"balance", {2, 3}},  {"fix_balance", {2, 4}}, {"sort", {1, 2}},  {"skin", {1, 2}},
+      {"newton_off", {2}},  {"reset_ids", {1, 3}}};
+  for (const auto &c : cases)
+    for (int n : c.second) {
+      const State s = variant(n, c.first);
+      if (me != 0) continue;
+      ASSERT_TRUE(s.valid) << c.first;
+      const Diff d = compare(ref, s);
+      EXPECT_EQ(d.atoms, 0) << c.first << " on " << n << " ranks: largest position difference "
+                            << d.dx;
+      EXPECT_EQ(s.broken, ref.broken) << c.first << " on " << n << " ranks";
+      EXPECT_EQ(s.lost_entries, ref.lost_entries) << c.first << " on " << n << " ranks";
+    }
+}
+
+// delete_atoms renumbers the remaining atoms by default (compress yes): the
+// families follow the new IDs, so a hole drilled between two runs gives the
+// same result with compress yes as with compress no, on 1 and 2 ranks
+TEST(Reproducible, DeleteAtomsCompress)
+{
+  std::map<std::string, State> out;
+  for (int n : {1, 2})
+    for (const std::string compress : {"no", "yes"}) {
+      MPI_Comm comm;
+      MPI_Comm_split(MPI_COMM_WORLD, me < n ? 0 : MPI_UNDEFINED, me, &comm);
+      if (me >= n) continue;
+      Lammps l(comm);
+      l.cmds(plate());
+      l.cmds(run_fixes());
+      l.cmds({"run 200", "region hole sphere 22e-3 8e-3 0 2.1e-3 units box",
+              "delete_atoms region hole compress " + compress, "run 400"});
+      State s = gather(l, comm);
+      if (me == 0) out[compress + std::to_string(n)] = s;
+      MPI_Comm_free(&comm);
+    }
+  if (me != 0) return;
+  const State &ref = out.at("no1");
+  ASSERT_TRUE(ref.valid);
+  // the hole removed particles, and their bonds are gone for the others
+  EXPECT_LT(ref.atoms.size(), static_cast<std::size_t>(NX * NY - 20));
+  EXPECT_GT(ref.lost_entries, 100);
+  for (const auto &key : {"yes1", "no2", "yes2"}) {
+    const State &s = out.at(key);
+    const Diff d = compare(ref, s);
+    EXPECT_EQ(d.atoms, 0) << key << ": largest position difference " << d.dx;
+    EXPECT_EQ(s.broken, ref.broken) << key;
+    EXPECT_EQ(s.lost_entries, ref.lost_entries) << key;
+  }
+}
+
+// balance and fix balance with the shift style convert every position to a
+// box fraction and back (LAMMPS does so for any pair style), which moves
+// particles by up to an ulp: the run then agrees to round-off, not bitwise.
+TEST(Reproducible, BalanceShiftRoundsPositions)
+{
+  const State ref = variant(1, "straight");
+  for (const std::string name : {"balance_shift", "fix_balance_shift"})
+    for (int n : {2, 3}) {
+      const State s = variant(n, name);
+      if (me != 0) continue;
+      ASSERT_TRUE(s.valid);
+      const Diff d = compare(ref, s);
+      EXPECT_LT(d.dx, 1.0e-12) << name << " on " << n << " ranks";
+      EXPECT_EQ(s.broken, ref.broken) << name << " on " << n << " ranks";
+      printf("# %s on %d ranks: largest position difference %.3g m\n", name.c_str(), n, d.dx);
+    }
+}
+
+int main(int argc, char **argv)
+{
+  MPI_Init(&argc, &argv);
+  MPI_Comm_rank(MPI_COMM_WORLD, &me);
+  MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
+  ::testing::InitGoogleTest(&argc, argv);
+  if (me != 0) {
+    auto &listeners = ::testing::UnitTest::GetInstance()->listeners();
+    delete listeners.Release(listeners.default_result_printer());
+  }
+  int rc = RUN_ALL_TESTS();
+  MPI_Allreduce(MPI_IN_PLACE, &rc, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  MPI_Finalize();
+  return rc;
+}
