@@ -470,6 +470,7 @@ void FixPeriShaleBonds::build_families()
 
   built_flag = 1;
   ref_delta = delta;
+  ref_thick = pair->thickness();
   maxexchange = 2 * maxpartner + 4;
 
   // the size of the reference body, for the blow-up check
@@ -936,7 +937,7 @@ void FixPeriShaleBonds::write_restart(FILE *fp)
   const double dissipated = dissipated_energy();
   const bigint lost = lost_bonds();
   if (comm->me == 0) {
-    double list[11] = {static_cast<double>(RESTART_VERSION),
+    double list[12] = {static_cast<double>(RESTART_VERSION),
                        static_cast<double>(built_flag),
                        static_cast<double>(maxpartner),
                        dissipated,
@@ -946,10 +947,11 @@ void FixPeriShaleBonds::write_restart(FILE *fp)
                        ref_prd[2],
                        ref_dtcrit,
                        ref_extent,
-                       ref_delta};
-    int size = 11 * sizeof(double);
+                       ref_delta,
+                       ref_thick};
+    int size = 12 * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 11, fp);
+    fwrite(list, sizeof(double), 12, fp);
   }
 }
 
@@ -976,6 +978,7 @@ void FixPeriShaleBonds::restart(char *buf)
   ref_dtcrit = list[8];
   ref_extent = list[9];
   ref_delta = list[10];
+  ref_thick = list[11];
   dt_constants.clear();
   dissipated_local = 0.0;
   lost_local = 0;

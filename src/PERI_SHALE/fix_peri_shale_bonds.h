@@ -108,6 +108,8 @@ class FixPeriShaleBonds : public Fix {
   // change), so every run of a simulation uses the same value
   double stable_timestep() const { return ref_dtcrit; }
   double last_stable_timestep() const { return ref_dtcrit; }
+  // 2d thickness (m) when the families were built (0 before)
+  double reference_thickness() const { return ref_thick; }
   // the same estimate from the bonds intact now (all ranks, collective)
   double current_stable_timestep() const;
 
@@ -153,6 +155,7 @@ class FixPeriShaleBonds : public Fix {
   std::vector<double> dt_constants;       // pair constants ref_dtcrit was computed with
   double ref_extent = 0.0;                // size of the reference body (m)
   double ref_delta = 0.0;                 // horizon the families were built with (m)
+  double ref_thick = 0.0;                 // 2d thickness they were built with (m)
   double ref_prd[3] = {0.0, 0.0, 0.0};    // periodic lengths of the reference box
   double dissipated_local, dissipated_restart;
   bigint lost_local, lost_restart;

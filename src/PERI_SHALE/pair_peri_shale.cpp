@@ -473,6 +473,20 @@ void PairPeriShale::init_style()
   if (!bonds) error->all(FLERR, "Pair style peri/shale could not create its bond fix");
   bonds->set_pair(this);
 
+  // the 2d thickness turns particle volumes into areas: once bonds exist it
+  // stays what it was when they were built (a change_box in z must not
+  // silently change the stiffness)
+  if (domain->dimension == 2 && bonds->built() && bonds->reference_thickness() > 0.0 &&
+      thick != bonds->reference_thickness()) {
+    if (comm->me == 0)
+      error->warning(FLERR,
+                     "Pair style peri/shale: the 2d thickness would now be {:.6g} m; the "
+                     "bonds keep the thickness {:.6g} m they were built with (particle areas "
+                     "are volume / thickness)",
+                     thick, bonds->reference_thickness());
+    thick = bonds->reference_thickness();
+  }
+
   if (contact_flag) {
     neighbor->add_request(this, NeighConst::REQ_FULL);
     // fixed at the first run (and kept in restart files): the contact

@@ -1,0 +1,372 @@
+// Every LAMMPS command a user may put between runs either works with the
+// same results as without it, or stops (or warns) with a clear message; and
+// physically implausible input stops or warns instead of running into
+// nonsense. The table of commands is in docs/pair_peri_shale.rst; the
+// splits, restarts, rebalancing, sorting and renumbering are in
+// test_reproducible (on 1 to 4 ranks).
+
+#include "lammps_test_env.h"
+
+#include "atom.h"
+#include "exceptions.h"
+#include "fix_peri_shale_bonds.h"
+#include "min.h"
+#include "modify.h"
+#include "update.h"
+
+#include "gtest/gtest.h"
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+using namespace PeriShaleTest;
+using LAMMPS_NS::tagint;
+
+namespace {
+constexpr double DX = 5.0e-4;
+
+std::string read_file(const std::string &path)
+{
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+LAMMPS_NS::FixPeriShaleBonds *bonds_of(Lammps &l)
+{
+  return dynamic_cast<LAMMPS_NS::FixPeriShaleBonds *>(
+      l.lmp->modify->get_fix_by_id(LAMMPS_NS::FixPeriShaleBonds::ID));
+}
+
+// positions, velocities by tag, and broken bonds (tag pairs)
+struct State {
+  std::map<tagint, std::array<double, 6>> atoms;
+  std::set<std::pair<tagint, tagint>> broken;
+};
+State snapshot(Lammps &l)
+{
+  State s;
+  auto *atom = l.lmp->atom;
+  auto *fix = bonds_of(l);
+  for (int i = 0; i < atom->nlocal; i++) {
+    s.atoms[atom->tag[i]] = {atom->x[i][0], atom->x[i][1], atom->x[i][2],
+                             atom->v[i][0], atom->v[i][1], atom->v[i][2]};
+    for (int k = 0; k < fix->npartner_of()[i]; k++)
+      if (fix->partner_tags()[i][k] < 0)
+        s.broken.insert({atom->tag[i], -fix->partner_tags()[i][k]});
+  }
+  return s;
+}
+
+// a cracking plate driven by opening velocities (no load fix): commands up
+// to fix nve, from the test harness
+std::vector<std::string> cracking(const std::string &pair_extra = "")
+{
+  return opening_plate(30, 16, 6.0, pair_extra);
+}
+
+// straight run of 2 x 150 steps (as two runs: bitwise the same as one run,
+// see test_reproducible)
+State straight()
+{
+  Lammps l;
+  l.cmds(cracking());
+  l.cmds({"run 150", "run 150"});
+  return snapshot(l);
+}
+
+// a plate under step tension on its top row, for the load and unit checks
+std::vector<std::string> loaded(const std::string &material, const std::string &pair_extra = "")
+{
+  auto c = plate_2d(20, 10, DX, 4 * DX, "s s p", 1, pair_extra);
+  c.emplace_back(material);
+  c.insert(c.end(),
+           {"region top block INF INF 9.5 INF INF INF", "group top region top",
+            "region bot block INF INF INF 0.5 INF INF", "group bot region bot",
+            "fix ptop top peri/shale/load traction 0 8e6 0",
+            "fix pbot bot peri/shale/load traction 0 -8e6 0", "fix dt all peri/shale/timestep 0.8",
+            "fix 1 all nve"});
+  return c;
+}
+}    // namespace
+
+// ---------------------------------------------------------------------------
+// commands between runs
+// ---------------------------------------------------------------------------
+
+// pair_style and pair_coeff given again with the same horizon and material:
+// the families stay and the run continues bitwise as without it
+TEST(Commands, PairStyleRedefinedWithTheSameHorizon)
+{
+  const State ref = straight();
+  Lammps l;
+  l.cmds(cracking());
+  l.cmds({"run 150", "pair_style peri/shale 2.0e-3",
+          "pair_coeff * * " + potential_file() + " longmaxi", "run 150"});
+  const State s = snapshot(l);
+  ASSERT_GT(ref.broken.size(), 50u);
+  EXPECT_EQ(s.atoms, ref.atoms);
+  EXPECT_EQ(s.broken, ref.broken);
+}
+
+TEST(Commands, PairStyleWithAnotherHorizonOrStyleIsAnError)
+{
+  auto c = cracking();
+  c.emplace_back("run 10");
+  c.emplace_back("pair_style peri/shale 2.5e-3");
+  c.emplace_back("pair_coeff * * " + potential_file() + " longmaxi");
+  expect_error(c, "run 10", {"horizon", "0.0025", "0.002", "cannot change"});
+  auto d = cracking();
+  d.emplace_back("run 10");
+  d.emplace_back("pair_style lj/cut 1.0e-3");
+  d.emplace_back("pair_coeff * * 1.0 1.0e-4");
+  expect_error(d, "run 10", {"bond families", "lj/cut", "clear"});
+}
+
+// new materials between runs act on the existing bonds, and the stable time
+// step follows them: E x 4 halves it (dt ~ E^-1/2)
+TEST(Commands, PairCoeffBetweenRunsRecomputesTheTimeStep)
+{
+  Lammps l;
+  l.cmds(cracking());
+  l.cmds({"fix dt all peri/shale/timestep 0.5", "run 0"});
+  const double dt1 = l.eval("f_dt[1]");
+  l.cmds({"run 0"});
+  EXPECT_EQ(l.eval("f_dt[1]"), dt1);    // unchanged by a second run
+  l.cmds({"pair_coeff * * " + potential_file() + " shale_ply1", "run 0"});
+  // (40.84 / 8.58 GPa, the same density)
+  EXPECT_NEAR(l.eval("f_dt[1]") / dt1, std::sqrt(8.58 / 40.84), 1e-12);
+}
+
+TEST(Commands, RerunIsAnError)
+{
+  const std::string dump = scratch_dir() + "/rerun.dump";
+  auto c = cracking();
+  c.emplace_back("run 0");
+  c.emplace_back("write_dump all atom " + dump);
+  expect_error(c, "rerun " + dump + " dump x y", {"rerun", "peri/shale", "restart"});
+}
+
+// write_data says that bond states are not in the file (log and file)
+TEST(Commands, WriteDataWarnsThatBondStatesAreNotKept)
+{
+  const std::string log = scratch_dir() + "/write_data.log";
+  const std::string data = scratch_dir() + "/write_data.data";
+  {
+    Lammps l(MPI_COMM_WORLD, log);
+    l.cmds(cracking());
+    l.cmds({"run 150", "write_data " + data});
+  }
+  EXPECT_NE(read_file(log).find("not written to data files"), std::string::npos);
+  EXPECT_NE(read_file(log).find("write_restart"), std::string::npos);
+  EXPECT_NE(read_file(data).find("# PERI_SHALE: this file holds no bond states"),
+            std::string::npos);
+  // the file reads back (the comment is harmless) as an intact body
+  Lammps l;
+  l.cmds({"units si", "dimension 2", "boundary s s p", "atom_style peri", "atom_modify map array",
+          "read_data " + data, "pair_style peri/shale 2.0e-3",
+          "pair_coeff * * " + potential_file() + " longmaxi", "compute nb all peri/shale/bonds",
+          "thermo_style custom step c_nb[2]", "run 0"});
+  EXPECT_EQ(l.eval("c_nb[2]"), 0.0);
+  EXPECT_EQ(l.lmp->atom->natoms, 31 * 17);
+}
+
+TEST(Commands, ReplicateAfterBondsIsAnError)
+{
+  auto c = cracking();
+  c.emplace_back("run 0");
+  expect_error(c, "replicate 2 1 1", {"replicate", "per-atom"});
+}
+
+// clear ends the simulation: the same deck again gives the same result
+TEST(Commands, ClearStartsAfresh)
+{
+  const State ref = straight();
+  Lammps l;
+  l.cmds(cracking());
+  l.cmds({"run 100", "clear"});
+  l.cmds(cracking());
+  l.cmds({"run 150", "run 150"});
+  EXPECT_EQ(snapshot(l).atoms, ref.atoms);
+}
+
+// displace_atoms moves the current positions (the reference stays): a
+// rigid translation between runs leaves the crack unchanged
+TEST(Commands, DisplaceAtomsRigidTranslation)
+{
+  const State ref = straight();
+  Lammps l;
+  l.cmds(cracking());
+  l.cmds({"run 150", "displace_atoms all move 3.0e-3 -1.0e-3 0 units box", "run 150"});
+  const State s = snapshot(l);
+  EXPECT_EQ(s.broken, ref.broken);
+  double worst = 0.0;
+  for (const auto &kv : ref.atoms) {
+    const auto &o = s.atoms.at(kv.first);
+    worst = std::max(worst, std::fabs(o[0] - 3.0e-3 - kv.second[0]));
+    worst = std::max(worst, std::fabs(o[1] + 1.0e-3 - kv.second[1]));
+  }
+  // round-off of the shifted coordinates (ulp of 2e-2 m ~ 3e-18 m), grown
+  // over 150 steps of a cracking run
+  EXPECT_LT(worst, 1.0e-12);
+}
+
+// change_box between runs: the bonds live in the reference configuration
+// (x0 and the box they were built in), so a new box changes nothing. (In 2d
+// LAMMPS refuses to change z, the thickness; the pair style would keep the
+// thickness the bonds were built with.)
+TEST(Commands, ChangeBoxBetweenRuns)
+{
+  const State ref = straight();
+  Lammps l;
+  l.cmds(cracking());
+  l.cmds({"run 150", "change_box all boundary f f p", "change_box all x final -0.01 0.03 units box",
+          "change_box all y final -0.01 0.02 units box", "run 150"});
+  const State s = snapshot(l);
+  EXPECT_EQ(s.atoms, ref.atoms);
+  EXPECT_EQ(s.broken, ref.broken);
+}
+
+// create_atoms after the bonds exist: the new particle (between lattice
+// sites) has no bonds and, without contact, no forces; the others run on
+// exactly as before
+TEST(Commands, CreatedAtomsHaveNoBonds)
+{
+  const State ref = straight();
+  Lammps l;
+  l.cmds(cracking());
+  l.cmds({"run 150", "create_atoms 1 single 7.25e-3 2.25e-3 0 units box",
+          "set atom 528 volume 1.25e-10", "set atom 528 density 2550", "run 150"});
+  auto *atom = l.lmp->atom;
+  ASSERT_EQ(atom->natoms, 31 * 17 + 1);
+  const int i = atom->map(31 * 17 + 1);
+  ASSERT_GE(i, 0);
+  EXPECT_EQ(bonds_of(l)->npartner_of()[i], 0);
+  State s = snapshot(l);
+  s.atoms.erase(31 * 17 + 1);
+  EXPECT_EQ(s.atoms, ref.atoms);
+  EXPECT_EQ(s.broken, ref.broken);
+}
+
+// minimize: bonds do not break while it searches (its trial states are no
+// history); the body relaxes back to zero bond energy
+TEST(Commands, MinimizeDoesNotBreakBonds)
+{
+  auto setup = [](Lammps &l) {
+    auto c = plate_2d(16, 16, DX, 4 * DX, "s s p");
+    c.emplace_back("pair_coeff * * " + potential_file() + " longmaxi");
+    l.cmds(c);
+    // 8% of the spacing at random: far beyond the critical stretch (0.34%)
+    l.cmds({"compute nb all peri/shale/bonds", "thermo_style custom step pe c_nb[2]",
+            "fix 1 all nve", "timestep 1e-9", "run 0",
+            "displace_atoms all random 4e-5 4e-5 0 8761 units box"});
+  };
+  {
+    Lammps l;
+    setup(l);
+    l.cmd("run 1");
+    EXPECT_GT(l.eval("c_nb[2]"), 100.0);    // a run breaks them
+  }
+  Lammps l;
+  setup(l);
+  // (min_modify dmax: the default 0.1 is in box units, metres here)
+  l.cmds({"min_modify dmax 1.0e-6", "minimize 0 1e-12 2000 20000"});
+  const double pe0 = l.lmp->update->minimize->einitial;
+  EXPECT_GT(pe0, 0.0);
+  EXPECT_EQ(l.eval("c_nb[2]"), 0.0);
+  EXPECT_LT(l.eval("pe"), 1e-6 * pe0);
+}
+
+// the bonds and the atoms must belong together: a reference position
+// changed behind the package's back is an error naming the particles
+TEST(Commands, InconsistentBondsAreAnError)
+{
+  Lammps l;
+  l.cmds(cracking());
+  l.cmd("run 10");
+  auto *atom = l.lmp->atom;
+  const int i = atom->map(100);
+  atom->x0[i][0] += 1.0e-4;
+  std::string msg;
+  try {
+    l.cmd("run 10");
+  } catch (LAMMPS_NS::LAMMPSException &e) {
+    msg = e.what();
+  }
+  EXPECT_NE(msg.find("no longer match"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("particles"), std::string::npos) << msg;
+}
+
+// ---------------------------------------------------------------------------
+// implausible input
+// ---------------------------------------------------------------------------
+
+TEST(Implausible, YoungsModulusInGPa)
+{
+  expect_error(loaded("pair_coeff 1 1 E 72 G0 3.8"), "run 0", {"E = 72", "GPa", "check_units"});
+  expect_error(loaded("pair_coeff 1 1 E 8.58e9 KIC 0.99"), "run 0", {"KIC = 0.99", "MPa m^0.5"});
+  expect_error(loaded("pair_coeff 1 1 E 8.58e9 G0 114 density 2.55"), "run 0",
+               {"density = 2.55", "g/cm^3"});
+}
+
+// with the unit check off, a modulus in GPa makes particles fly: the run
+// stops with a message (it used to hang in neighbor binning)
+TEST(Implausible, BlownUpRunStops)
+{
+  auto c = loaded("pair_coeff 1 1 E 72 G0 3.8", "check_units no");
+  expect_error(c, "run 3000", {"blown up", "reference position", "GPa"});
+}
+
+TEST(Implausible, HorizonTooSmall)
+{
+  for (double m : {0.8, 1.0, 1.2, 1.9}) {
+    auto c = plate_2d(12, 12, DX, m * DX, "s s p");
+    c.emplace_back("pair_coeff * * " + potential_file() + " longmaxi");
+    c.emplace_back("fix 1 all nve");
+    char mtext[32];
+    snprintf(mtext, sizeof(mtext), "m = %g", m);
+    expect_error(c, "run 0", {"horizon", mtext, "at least 2"});
+  }
+}
+
+// a pre-crack outside the body, an explicit time step that the time step
+// fix replaces, a loaded layer that comes off, a body in pieces: warnings
+TEST(Implausible, Warnings)
+{
+  const std::string log = scratch_dir() + "/implausible.log";
+  {
+    Lammps l(MPI_COMM_WORLD, log);
+    auto c = plate_2d(50, 20, 2 * DX, 8 * DX, "s s p", 1, "runaway 0");
+    c.emplace_back("pair_coeff * * " + potential_file() + " longmaxi");
+    l.cmds(c);
+    l.cmds({"fix miss all peri/shale/crack segment 1.0 1.0 1.1 1.0",
+            "region top block INF INF 19.5 INF INF INF", "group top region top",
+            "region bot block INF INF INF 0.5 INF INF", "group bot region bot",
+            "fix ptop top peri/shale/load traction 0 42.5e6 0",
+            "fix pbot bot peri/shale/load traction 0 -42.5e6 0", "timestep 1e-8",
+            "fix dt all peri/shale/timestep 0.8", "fix 1 all nve", "run 1500"});
+  }
+  const std::string text = read_file(log);
+  EXPECT_NE(text.find("Fix peri/shale/crack miss cuts no bond"), std::string::npos);
+  EXPECT_NE(text.find("the time step 1e-08 s set by the timestep command is replaced"),
+            std::string::npos);
+  EXPECT_NE(text.find("the loaded layer has come off the body"), std::string::npos);
+  // a body blown apart by a huge initial velocity
+  const std::string log2 = scratch_dir() + "/fragmented.log";
+  {
+    Lammps l(MPI_COMM_WORLD, log2);
+    auto c = plate_2d(10, 10, DX, 4 * DX, "s s p", 1, "runaway 0");
+    c.emplace_back("pair_coeff * * " + potential_file() + " longmaxi");
+    l.cmds(c);
+    l.cmds({"velocity all create 1.0e31 4928 dist gaussian", "fix dt all peri/shale/timestep 0.8",
+            "fix 1 all nve", "run 200"});
+  }
+  EXPECT_NE(read_file(log2).find("have lost every bond: the body has fragmented"),
+            std::string::npos);
+}
