@@ -37,10 +37,10 @@ static constexpr int RESTART_VERSION = 3;
 
 FixPeriShaleBonds::FixPeriShaleBonds(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), built_flag(0), maxpartner(1), npartner(nullptr), partner(nullptr),
-    r0(nullptr), jlocal(nullptr), vfamily(nullptr), vprecut(nullptr), tag0(nullptr),
-    nofail(nullptr), nbroken(nullptr), nintact(nullptr), vintact(nullptr), nofail_active(0),
-    dissipated_local(0.0), dissipated_restart(0.0), lost_local(0), lost_restart(0), list(nullptr),
-    pair(nullptr)
+    r0(nullptr), kbond(nullptr), rbreak(nullptr), jlocal(nullptr), vfamily(nullptr),
+    vprecut(nullptr), tag0(nullptr), nofail(nullptr), nbroken(nullptr), nintact(nullptr),
+    vintact(nullptr), nofail_active(0), dissipated_local(0.0), dissipated_restart(0.0),
+    lost_local(0), lost_restart(0), list(nullptr), pair(nullptr)
 {
   if (narg != 3)
     error->all(FLERR, "Fix {} is internal to pair peri/shale and takes no arguments", style);
@@ -67,6 +67,8 @@ FixPeriShaleBonds::~FixPeriShaleBonds()
   memory->destroy(npartner);
   memory->destroy(partner);
   memory->destroy(r0);
+  memory->destroy(kbond);
+  memory->destroy(rbreak);
   memory->destroy(jlocal);
   memory->destroy(vfamily);
   memory->destroy(nofail);
@@ -206,6 +208,7 @@ void FixPeriShaleBonds::setup_post_neighbor()
   for (auto *f : modify->get_fix_by_style("^peri/shale/load"))
     if (auto *load = dynamic_cast<FixPeriShaleLoad *>(f)) load->mark_zone(this);
   update_nofail();
+  update_bond_constants();
   check_timestep();
 }
 
@@ -215,6 +218,37 @@ void FixPeriShaleBonds::post_neighbor()
 {
   refresh_local_indices();
   update_nofail();
+  update_bond_constants();
+}
+
+/* ----------------------------------------------------------------------
+   per-entry constants of the kernel, from the types, volumes and no-fail
+   flags of both ends (the same numbers at both ends of a bond)
+------------------------------------------------------------------------- */
+
+void FixPeriShaleBonds::update_bond_constants()
+{
+  const int nlocal = atom->nlocal;
+  const int *type = atom->type;
+  const double *vfrac = atom->vfrac;
+  const double inv_h = pair->inv_thickness();
+  const double delta = pair->horizon();
+  for (int i = 0; i < nlocal; i++) {
+    const int itype = type[i];
+    for (int k = 0; k < npartner[i]; k++) {
+      const int j = jlocal[i][k];
+      if (j < 0) {
+        kbond[i][k] = 0.0;
+        rbreak[i][k] = HUGE_VAL;
+        continue;
+      }
+      const double xi = r0[i][k];
+      const double c = pair->peak_modulus(itype, type[j]) * (1.0 - xi / delta);
+      kbond[i][k] = c * (vfrac[j] * inv_h) / xi;
+      rbreak[i][k] = (nofail[i] | nofail[j]) ? HUGE_VAL
+                                             : xi + pair->critical_stretch(itype, type[j]) * xi;
+    }
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -510,7 +544,7 @@ void FixPeriShaleBonds::build_families()
     if (nbonds > 0)
       utils::logmesg(lmp,
                      "PERI_SHALE bond lists: {:.3g} MB on all ranks, {:.1f} bytes per entry "
-                     "(16 per slot; each row holds the longest family)\n",
+                     "(32 per slot; each row holds the longest family)\n",
                      bytes / 1048576.0, bytes / static_cast<double>(nbonds));
     if (!cracks.empty())
       utils::logmesg(lmp, "PERI_SHALE pre-cracks: {} bonds not created ({} fixes)\n", ncut / 2,
@@ -664,6 +698,8 @@ void FixPeriShaleBonds::refresh_local_indices()
 {
   // local index of every intact partner (its closest image), then each
   // particle's summary; the entries keep their canonical order
+  // An intact partner that is no longer within reach of this rank (not
+  // even as a ghost) makes the bond lost: counted, and broken from now on.
   nrefresh++;
   ensure_rows(atom->nlocal);
   const int nlocal = atom->nlocal;
@@ -678,6 +714,10 @@ void FixPeriShaleBonds::refresh_local_indices()
       int j = atom->map(t);
       if (j >= 0) j = domain->closest_image(i, j);
       jlocal[i][k] = j;
+      if (j < 0) {
+        partner[i][k] = -t;
+        lost_local++;
+      }
     }
     recount_row(i);
   }
@@ -780,6 +820,10 @@ void FixPeriShaleBonds::reallocate_partners(int newmax)
   int **jl = nullptr;
   memory->create(p, nmax, newmax, "peri/shale:partner");
   memory->create(r, nmax, newmax, "peri/shale:r0");
+  memory->destroy(kbond);
+  memory->destroy(rbreak);
+  memory->create(kbond, nmax, newmax, "peri/shale:kbond");
+  memory->create(rbreak, nmax, newmax, "peri/shale:rbreak");
   memory->create(jl, nmax, newmax, "peri/shale:jlocal");
   const int ncopy = MIN(newmax, maxpartner);
   for (int i = 0; i < nkeep; i++) {
@@ -834,6 +878,8 @@ void FixPeriShaleBonds::ensure_rows(int n)
   want = MAX(want, n);
   memory->grow(partner, want, maxpartner, "peri/shale:partner");
   memory->grow(r0, want, maxpartner, "peri/shale:r0");
+  memory->grow(kbond, want, maxpartner, "peri/shale:kbond");
+  memory->grow(rbreak, want, maxpartner, "peri/shale:rbreak");
   memory->grow(jlocal, want, maxpartner, "peri/shale:jlocal");
   resize_numbers(want);
 }
@@ -870,6 +916,8 @@ void FixPeriShaleBonds::copy_arrays(int i, int j, int /*delflag*/)
   for (int k = 0; k < npartner[i]; k++) {
     partner[j][k] = partner[i][k];
     r0[j][k] = r0[i][k];
+    kbond[j][k] = kbond[i][k];
+    rbreak[j][k] = rbreak[i][k];
     jlocal[j][k] = jlocal[i][k];
   }
   vfamily[j] = vfamily[i];
@@ -1048,6 +1096,6 @@ double FixPeriShaleBonds::memory_usage()
   const double rows = nrows;
   double bytes = atom->nmax * (sizeof(int) + sizeof(tagint));    // no-fail flags, list IDs
   bytes += rows * (3 * sizeof(int) + 3 * sizeof(double));        // per-particle numbers
-  bytes += rows * maxpartner * (sizeof(tagint) + sizeof(double) + sizeof(int));    // entries
+  bytes += rows * maxpartner * (sizeof(tagint) + 3 * sizeof(double) + sizeof(int));    // entries
   return bytes;
 }

@@ -34,82 +34,71 @@ namespace LAMMPS_NS {
 
 template <int EVFLAG, class Tally>
 void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, double &dissipated,
-                                bigint &lost)
+                                bigint & /*lost*/)
 {
-  double **x = atom->x;
+  const double *const xx = atom->x[0];    // (LAMMPS's x is one contiguous block)
   const int *type = atom->type;
   const double *vfrac = atom->vfrac;
 
   const int *npartner = bonds->npartner_of();
   tagint *const *partner = bonds->partner_tags();
   double *const *r0 = bonds->reference_length();
+  double *const *kbond = bonds->bond_stiffness();
+  double *const *rbreak = bonds->break_length();
   int *const *jlocal = bonds->partner_index();
-  const int *nofail = bonds->nofail_flags();
   const double inv_h = inv_thickness();
   const double inv_delta = 1.0 / delta;
   // bonds do not break while minimize searches for an equilibrium: its
   // trial configurations are not a history
-  const int freeze = (update->whichflag == 2) ? 1 : 0;
+  const bool freeze = (update->whichflag == 2);
 
   for (int i = ifrom; i < ito; i++) {
-    const int itype = type[i];
-    const double ai = vfrac[i] * inv_h;
-    tagint *ipartner = partner[i];
-    const int *ij = jlocal[i];
+    int *ij = jlocal[i];
     const double *ir0 = r0[i];
+    const double *ik = kbond[i];
+    const double *ibreak = rbreak[i];
     const int jnum = npartner[i];
-    const int inofail = nofail[i] | freeze;
-    const double xi0 = x[i][0], xi1 = x[i][1], xi2 = x[i][2];
-    const double *cpeak_i = cpeak[itype];
-    const double *scrit_i = scrit[itype];
+    const double xi0 = xx[3 * i], xi1 = xx[3 * i + 1], xi2 = xx[3 * i + 2];
     double fi0 = 0.0, fi1 = 0.0, fi2 = 0.0;
     bool changed = false;
 
     for (int k = 0; k < jnum; k++) {
-      const tagint jtag = ipartner[k];
-      if (jtag <= 0) continue;    // broken
       const int j = ij[k];
-      if (j < 0) {
-        // partner no longer within reach of this rank: the bond is lost
-        ipartner[k] = -jtag;
-        changed = true;
-        lost++;
-        continue;
-      }
-
-      const double delx = x[j][0] - xi0;
-      const double dely = x[j][1] - xi1;
-      const double delz = x[j][2] - xi2;
+      if (j < 0) continue;    // broken or lost
+      const double delx = xx[3 * j] - xi0;
+      const double dely = xx[3 * j + 1] - xi1;
+      const double delz = xx[3 * j + 2] - xi2;
       const double r = sqrt(delx * delx + dely * dely + delz * delz);
       const double xi = ir0[k];
-      const double dr = r - xi;    // stretch s = dr / xi, divided only where needed
-      const int jtype = type[j];
-      const double aj = vfrac[j] * inv_h;
-      const double c = cpeak_i[jtype] * (1.0 - xi * inv_delta);
 
-      if (dr > scrit_i[jtype] * xi && !(inofail | nofail[j])) {
+      if (r > ibreak[k] && !freeze) {
         // both parallel halves of the bond break together; the other end
         // computes the same numbers and breaks its copy in the same step
+        const double ai = vfrac[i] * inv_h, aj = vfrac[j] * inv_h;
+        const double c = cpeak[type[i]][type[j]] * (1.0 - xi * inv_delta);
         const double w = PeriShale::bond_energy(c, PeriShale::bond_stretch(r, xi), xi);
         dissipated += 0.5 * w * ai * aj;
-        ipartner[k] = -jtag;
+        partner[i][k] = -partner[i][k];
+        ij[k] = -1;
         changed = true;
         continue;
       }
 
-      // force density per partner area: c s / r
-      const double fbond = (r > 0.0) ? c * dr / (xi * r) : 0.0;
-      fi0 += fbond * delx * aj;
-      fi1 += fbond * dely * aj;
-      fi2 += fbond * delz * aj;
+      // force density: c (r - xi)/xi A_j along the bond = K (r - xi)/r del
+      const double fk = (r > 0.0) ? ik[k] * (r - xi) / r : 0.0;
+      fi0 += fk * delx;
+      fi1 += fk * dely;
+      fi2 += fk * delz;
 
       if (EVFLAG) {
         // energy as density (like the kinetic energy under atom_style peri);
         // virial from the physical pair force (per unit thickness in 2d);
         // this end's half of each
-        const double evdwl = eflag_either ? 0.5 * PeriShale::bond_energy(c, dr / xi, xi) * (ai + aj)
-                                          : 0.0;
-        tally(i, evdwl, -fbond * ai * aj, -delx, -dely, -delz);
+        const double ai = vfrac[i] * inv_h, aj = vfrac[j] * inv_h;
+        const double c = cpeak[type[i]][type[j]] * (1.0 - xi * inv_delta);
+        const double evdwl =
+            eflag_either ? 0.5 * PeriShale::bond_energy(c, (r - xi) / xi, xi) * (ai + aj) : 0.0;
+        tally(i, evdwl, -fk * ai, -delx, -dely, -delz);
       }
     }
     f[i][0] += fi0;
