@@ -10,6 +10,8 @@
 #include "atom.h"
 #include "exceptions.h"
 #include "fix_peri_shale_bonds.h"
+#include "fix_peri_shale_load.h"
+#include "group.h"
 #include "min.h"
 #include "modify.h"
 #include "update.h"
@@ -369,4 +371,72 @@ TEST(Implausible, Warnings)
   }
   EXPECT_NE(read_file(log2).find("have lost every bond: the body has fragmented"),
             std::string::npos);
+}
+
+// read_data ... add and fix deposit after the bonds exist: new particles
+// have no bonds and (without contact) no forces; the others are unchanged
+TEST(Commands, ReadDataAddAndDepositHaveNoBonds)
+{
+  const State ref = straight();
+  const std::string data = scratch_dir() + "/one_atom.data";
+  {
+    std::ofstream out(data);
+    out << "one extra particle\n\n1 atoms\n1 atom types\n\n"
+        << "-0.001 0.016 xlo xhi\n-0.001 0.009 ylo yhi\n-2.5e-4 2.5e-4 zlo zhi\n\n"
+        << "Atoms # peri\n\n1 1 1.25e-10 2550 7.25e-3 2.25e-3 0\n";
+  }
+  Lammps l;
+  l.cmds(cracking());
+  l.cmds({"run 150", "read_data " + data + " add append",
+          "region drop block 2e-3 4e-3 2e-3 4e-3 -1e-4 1e-4 units box",
+          "fix dep all deposit 1 1 50 4711 region drop near 1e-4 units box", "run 150"});
+  auto *atom = l.lmp->atom;
+  ASSERT_EQ(atom->natoms, 31 * 17 + 2);
+  for (tagint t : {31 * 17 + 1, 31 * 17 + 2}) {
+    const int i = atom->map(t);
+    ASSERT_GE(i, 0);
+    EXPECT_EQ(bonds_of(l)->npartner_of()[i], 0) << t;
+  }
+  State s = snapshot(l);
+  s.atoms.erase(31 * 17 + 1);
+  s.atoms.erase(31 * 17 + 2);
+  EXPECT_EQ(s.atoms, ref.atoms);
+  EXPECT_EQ(s.broken, ref.broken);
+}
+
+// a load fix with a no-fail zone defined after bonds broke: its zone is
+// marked from the reference families (broken bonds count as members), i.e.
+// every particle within one horizon of the group in the reference
+// configuration, and it stays when the group changes later
+TEST(Commands, NoFailZoneDefinedLater)
+{
+  Lammps l;
+  l.cmds(cracking());
+  l.cmds({"run 300", "region top block INF INF 15.5 INF INF INF", "group top region top",
+          "fix load top peri/shale/load traction 0 1e6 0 nofail yes", "run 0"});
+  auto *atom = l.lmp->atom;
+  auto *load = l.lmp->modify->get_fix_by_id("load");
+  ASSERT_NE(load, nullptr);
+  const int *zone = dynamic_cast<LAMMPS_NS::FixPeriShaleLoad *>(load)->zone_flags();
+  ASSERT_NE(zone, nullptr);
+  const int topbit = l.lmp->group->bitmask[l.lmp->group->find("top")];
+  long expect = 0, marked = 0, wrong = 0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    bool in = false;
+    for (int j = 0; j < atom->nlocal && !in; j++) {
+      if (!(atom->mask[j] & topbit)) continue;
+      const double d = std::hypot(atom->x0[i][0] - atom->x0[j][0], atom->x0[i][1] - atom->x0[j][1]);
+      in = d <= 4 * DX * (1 + 1e-10);
+    }
+    expect += in;
+    marked += zone[i];
+    wrong += (zone[i] != 0) != in;
+  }
+  EXPECT_EQ(wrong, 0);
+  EXPECT_EQ(marked, 5 * 31);    // the top row and the four below it
+  // the group grows; the zone does not
+  l.cmds({"region more block INF INF 10.5 INF INF INF", "group top region more", "run 0"});
+  long after = 0;
+  for (int i = 0; i < atom->nlocal; i++) after += zone[i];
+  EXPECT_EQ(after, marked);
 }

@@ -159,11 +159,10 @@ TEST(Mpi, SerialAgainstTwoRanks)
   }
   EXPECT_GT(ser.damage_sum, 10.0);
 
-  // positions: the force on an atom is summed in another order on 2 ranks,
-  // so they differ by round-off that grows slowly over 1000 steps; bound it
-  // far below the lattice spacing (5e-4 m) and the crack opening (~1e-5 m)
-  EXPECT_LT(max_position_difference(ser, par_on), 1e-13);
-  EXPECT_LT(max_position_difference(ser, par_off), 1e-13);
+  // positions: every particle sums its bonds in the same canonical order on
+  // any number of ranks, so they are bitwise the same
+  EXPECT_EQ(max_position_difference(ser, par_on), 0.0);
+  EXPECT_EQ(max_position_difference(ser, par_off), 0.0);
   // newton on/off: the kernel is the same, and so are the results
   EXPECT_EQ(max_position_difference(par_on, par_off), 0.0);
 }

@@ -64,14 +64,17 @@ TEST(Omp, SameResultsAsTheSerialKernel)
     for (const auto &kv : ser.x)
       for (int d = 0; d < 3; d++)
         maxdiff = std::max(maxdiff, std::fabs(kv.second[d] - thr.x.at(kv.first)[d]));
-    EXPECT_LT(maxdiff, 1e-13) << extra;
-    EXPECT_NEAR(thr.pe / ser.pe, 1.0, 1e-9) << extra;
+    // each particle sums its own bonds in the same order on any thread:
+    // bitwise the same (the energy is a sum over threads, to round-off)
+    EXPECT_EQ(maxdiff, 0.0) << extra;
+    EXPECT_NEAR(thr.pe / ser.pe, 1.0, 1e-12) << extra;
   }
 }
 
-// The kernel (each local bond computed once, tag-ordered) against the
-// straightforward one written here: every intact bond from both ends, with
-// atom->map() per bond, on a cracking plate. Forces agree to round-off.
+// The kernel (per-entry constants precomputed at re-neighboring) against
+// the straightforward one written here: every intact bond from the type
+// tables, with atom->map() per bond, on a cracking plate. Forces agree to
+// round-off.
 TEST(Kernel, SameForcesAsTheStraightforwardLoop)
 {
   Lammps l;
@@ -129,8 +132,8 @@ TEST(Kernel, BondSummaryMatchesARecount)
     const double worst = c.worst_volume;
     EXPECT_GT(ends_broken, 800) << "omp " << omp;    // the plate cracked
     EXPECT_EQ(wrong_count, 0) << "omp " << omp;
-    // a sum of at most 48 equal volumes, decremented: a few ulps
-    EXPECT_LT(worst, 1e-13) << "omp " << omp;
+    // recounted in the canonical order whenever a bond breaks: exact
+    EXPECT_EQ(worst, 0.0) << "omp " << omp;
     EXPECT_DOUBLE_EQ(l.eval("c_nb[2]"), 0.5 * ends_broken) << "omp " << omp;
   }
 }
