@@ -66,8 +66,7 @@ set(PERI_SHALE_PURE_SOURCES ${PERI_SHALE_DIR}/peri_shale_physics.cpp
                             ${PERI_SHALE_DIR}/peri_shale_material.cpp
                             ${PERI_SHALE_DIR}/peri_shale_geometry.cpp
                             ${PERI_SHALE_DIR}/peri_shale_cracks.cpp
-                            ${PERI_SHALE_DIR}/peri_shale_strain.cpp
-                            ${PERI_SHALE_DIR}/peri_shale_bond_row.cpp)
+                            ${PERI_SHALE_DIR}/peri_shale_strain.cpp)
 
 target_sources(lammps PRIVATE ${PERI_SHALE_SOURCES} ${PERI_SHALE_OMP_SOURCES})
 target_include_directories(lammps PRIVATE ${PERI_SHALE_DIR} ${PROJECT_SOURCE_DIR}/src)

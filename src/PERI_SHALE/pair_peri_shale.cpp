@@ -187,7 +187,6 @@ void PairPeriShale::settings(int narg, char **arg)
   contact_scale = 15.0;
   runaway = 10.0;
   check_units = 1;
-  kernel_name = "auto";
 
   int iarg = 1;
   while (iarg < narg) {
@@ -239,19 +238,11 @@ void PairPeriShale::settings(int narg, char **arg)
         error->all(FLERR, "Pair style peri/shale runaway must be >= 0 (0 = no check), got {}", val);
     } else if (key == "check_units") {
       check_units = utils::logical(FLERR, val, false, lmp);
-    } else if (key == "kernel") {
-      if (val != "auto" && val != "generic" && val != "avx2" && val != "avx512")
-        error->all(FLERR,
-                   "Pair style peri/shale kernel must be auto, generic, avx2 or avx512, got {}",
-                   val);
-      if (val != "auto" && !PeriShale::bond_row_by_name(val.c_str()))
-        error->all(FLERR, "Pair style peri/shale kernel {}: this CPU cannot run it", val);
-      kernel_name = val;
     } else {
       error->all(FLERR,
                  "Unknown pair style peri/shale keyword {} (expected model, interlayer, "
                  "thickness, timestep_check, timestep_safety, contact, contact_scale, runaway, "
-                 "check_units, kernel)",
+                 "check_units)",
                  key);
     }
     iarg += 2;
@@ -508,15 +499,6 @@ void PairPeriShale::init_style()
   }
 
   if (check_units) check_plausible_materials();
-  // the bond loop for this CPU (every variant gives bitwise the same result)
-  if (kernel_name == "auto" || kernel_name.empty()) {
-    bond_row = PeriShale::bond_row_best(&bond_row_name);
-  } else {
-    bond_row = PeriShale::bond_row_by_name(kernel_name.c_str());
-    bond_row_name = kernel_name.c_str();
-    if (!bond_row)
-      error->all(FLERR, "Pair style peri/shale kernel {}: this CPU cannot run it", kernel_name);
-  }
   setup_tables();
   if (!reported) report();
   check_densities();
@@ -567,7 +549,7 @@ void PairPeriShale::report()
       PeriShale::interlayer_rule_name(rule));
   if (domain->dimension == 2)
     mesg += fmt::format(", thickness {:.6g} m ({})", thick, thickness_box ? "z box length" : "set");
-  mesg += fmt::format(", contact {}, bond loop {}", contact_flag ? "on" : "off", bond_row_name);
+  mesg += fmt::format(", contact {}", contact_flag ? "on" : "off");
   mesg += "\n";
   if (dx > 0.0)
     mesg +=

@@ -12,11 +12,9 @@ PairStyle(peri/shale,PairPeriShale);
 #define LMP_PAIR_PERI_SHALE_H
 
 #include "pair.h"
-#include "peri_shale_bond_row.h"
 #include "peri_shale_material.h"
 #include "peri_shale_physics.h"
 
-#include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -88,9 +86,6 @@ class PairPeriShale : public Pair {
   double contact_dx;
   double runaway;
   int check_units;
-  std::string kernel_name;                    // auto, generic, avx2, avx512
-  PeriShale::BondRowFn bond_row = nullptr;    // the bond loop of one particle
-  const char *bond_row_name = "generic";
   double dt_crit_cache = 0.0;
 
   class FixPeriShaleBonds *bonds;

@@ -26,7 +26,6 @@
 #include "fix_peri_shale_bonds.h"
 #include "neigh_list.h"
 #include "pair_peri_shale.h"
-#include "peri_shale_bond_row.h"
 #include "update.h"
 
 #include <cmath>
@@ -49,62 +48,63 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
   int *const *jlocal = bonds->partner_index();
   const double inv_h = inv_thickness();
   const double inv_delta = 1.0 / delta;
-  const PeriShale::BondRowFn row = bond_row;
   // bonds do not break while minimize searches for an equilibrium: its
   // trial configurations are not a history
   const bool freeze = (update->whichflag == 2);
 
   for (int i = ifrom; i < ito; i++) {
     int *ij = jlocal[i];
-    double fi[3];
-    if (row(npartner[i], ij, r0[i], kbond[i], rbreak[i], xx, xx + 3 * i, i, fi) && !freeze) {
-      // break every entry stretched too far (both parallel halves of an
-      // inter-layer bond together; the other end computes the same numbers
-      // and breaks its copy in the same step), then sum again
-      for (int k = 0; k < npartner[i]; k++) {
-        const int j = ij[k];
-        if (j < 0) continue;
-        const double delx = xx[3 * j] - xx[3 * i];
-        const double dely = xx[3 * j + 1] - xx[3 * i + 1];
-        const double delz = xx[3 * j + 2] - xx[3 * i + 2];
-        const double r = sqrt(delx * delx + dely * dely + delz * delz);
-        if (!(r > rbreak[i][k])) continue;
-        const double xi = r0[i][k];
+    const double *ir0 = r0[i];
+    const double *ik = kbond[i];
+    const double *ibreak = rbreak[i];
+    const int jnum = npartner[i];
+    const double xi0 = xx[3 * i], xi1 = xx[3 * i + 1], xi2 = xx[3 * i + 2];
+    double fi0 = 0.0, fi1 = 0.0, fi2 = 0.0;
+    bool changed = false;
+
+    for (int k = 0; k < jnum; k++) {
+      const int j = ij[k];
+      if (j < 0) continue;    // broken or lost
+      const double delx = xx[3 * j] - xi0;
+      const double dely = xx[3 * j + 1] - xi1;
+      const double delz = xx[3 * j + 2] - xi2;
+      const double r = sqrt(delx * delx + dely * dely + delz * delz);
+      const double xi = ir0[k];
+
+      if (r > ibreak[k] && !freeze) {
+        // both parallel halves of the bond break together; the other end
+        // computes the same numbers and breaks its copy in the same step
         const double ai = vfrac[i] * inv_h, aj = vfrac[j] * inv_h;
         const double c = cpeak[type[i]][type[j]] * (1.0 - xi * inv_delta);
         const double w = PeriShale::bond_energy(c, PeriShale::bond_stretch(r, xi), xi);
         dissipated += 0.5 * w * ai * aj;
         partner[i][k] = -partner[i][k];
         ij[k] = -1;
+        changed = true;
+        continue;
       }
-      bonds->recount_row(i);
-      row(npartner[i], ij, r0[i], kbond[i], rbreak[i], xx, xx + 3 * i, i, fi);
-    }
-    f[i][0] += fi[0];
-    f[i][1] += fi[1];
-    f[i][2] += fi[2];
 
-    if (EVFLAG) {
-      // energy as density (like the kinetic energy under atom_style peri);
-      // virial from the physical pair force (per unit thickness in 2d);
-      // this end's half of each
-      const double ai = vfrac[i] * inv_h;
-      for (int k = 0; k < npartner[i]; k++) {
-        const int j = ij[k];
-        if (j < 0) continue;
-        const double delx = xx[3 * j] - xx[3 * i];
-        const double dely = xx[3 * j + 1] - xx[3 * i + 1];
-        const double delz = xx[3 * j + 2] - xx[3 * i + 2];
-        const double r = sqrt(delx * delx + dely * dely + delz * delz);
-        const double xi = r0[i][k];
-        const double fk = kbond[i][k] * (r - xi) / (r > 0.0 ? r : 1.0);
-        const double aj = vfrac[j] * inv_h;
+      // force density: c (r - xi)/xi A_j along the bond = K (r - xi)/r del
+      const double fk = (r > 0.0) ? ik[k] * (r - xi) / r : 0.0;
+      fi0 += fk * delx;
+      fi1 += fk * dely;
+      fi2 += fk * delz;
+
+      if (EVFLAG) {
+        // energy as density (like the kinetic energy under atom_style peri);
+        // virial from the physical pair force (per unit thickness in 2d);
+        // this end's half of each
+        const double ai = vfrac[i] * inv_h, aj = vfrac[j] * inv_h;
         const double c = cpeak[type[i]][type[j]] * (1.0 - xi * inv_delta);
         const double evdwl =
             eflag_either ? 0.5 * PeriShale::bond_energy(c, (r - xi) / xi, xi) * (ai + aj) : 0.0;
         tally(i, evdwl, -fk * ai, -delx, -dely, -delz);
       }
     }
+    f[i][0] += fi0;
+    f[i][1] += fi1;
+    f[i][2] += fi2;
+    if (changed) bonds->recount_row(i);
   }
 }
 
