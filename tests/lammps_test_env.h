@@ -55,6 +55,27 @@ struct BondSummaryCheck {
 };
 BondSummaryCheck check_bond_summary(LAMMPS_NS::LAMMPS *lmp);
 
+// Gather the vectors of all ranks of `comm` on its rank 0 (in rank order);
+// the other ranks get an empty vector.
+template <class T>
+std::vector<T> gather_to_root(const std::vector<T> &local, MPI_Datatype type, MPI_Comm comm)
+{
+  int rank, size;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &size);
+  int n = static_cast<int>(local.size());
+  std::vector<int> counts(size), displs(size);
+  MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
+  int total = 0;
+  for (int r = 0; r < size; r++) {
+    displs[r] = total;
+    total += counts[r];
+  }
+  std::vector<T> all(rank == 0 ? total : 0);
+  MPI_Gatherv(local.data(), n, type, all.data(), counts.data(), displs.data(), type, 0, comm);
+  return all;
+}
+
 // Run `setup`, then expect `bad` to fail with a LAMMPS error whose message
 // contains every one of `needles`. Returns the message.
 std::string expect_error(const std::vector<std::string> &setup, const std::string &bad,

@@ -96,24 +96,10 @@ State gather(Lammps &l, MPI_Comm comm)
       if (t < 0) bonds.insert(bonds.end(), {(long) atom->tag[i], (long) -t});
     }
   }
-  int rank, size;
+  int rank;
   MPI_Comm_rank(comm, &rank);
-  MPI_Comm_size(comm, &size);
-  auto gather_vec = [&](auto &local, MPI_Datatype type) {
-    int n = local.size();
-    std::vector<int> counts(size), displs(size);
-    MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
-    int total = 0;
-    for (int r = 0; r < size; r++) {
-      displs[r] = total;
-      total += counts[r];
-    }
-    std::remove_reference_t<decltype(local)> all(rank == 0 ? total : 0);
-    MPI_Gatherv(local.data(), n, type, all.data(), counts.data(), displs.data(), type, 0, comm);
-    return all;
-  };
-  auto allx = gather_vec(xs, MPI_DOUBLE);
-  auto allb = gather_vec(bonds, MPI_LONG);
+  auto allx = gather_to_root(xs, MPI_DOUBLE, comm);
+  auto allb = gather_to_root(bonds, MPI_LONG, comm);
   State s;
   if (rank != 0) return s;
   std::map<long, Site> site;
