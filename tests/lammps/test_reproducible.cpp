@@ -139,7 +139,14 @@ State variant(int n, const std::string &name)
     Lammps l(comm);
     l.cmds(plate(setup));
     l.cmds(run_fixes(name == "skin" ? "1.0e-3" : "2.5e-4"));
-    if (name == "straight" || name == "sort" || name == "newton_off" || name == "skin") {
+    if (name == "thermo") {
+      // energy and virial (global and per atom) tallied every 7 steps
+      l.cmds({"compute pea all pe/atom", "compute spa all stress/atom NULL",
+              "compute sum all reduce sum c_pea c_spa[1]",
+              "thermo_style custom step pe press c_sum[1] c_sum[2]", "thermo 7"});
+    }
+    if (name == "straight" || name == "sort" || name == "newton_off" || name == "skin" ||
+        name == "thermo") {
       l.cmd("run " + std::to_string(NSTEPS));
     } else if (name == "two_runs") {
       l.cmds({"run " + half, "run " + half});
