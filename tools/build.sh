@@ -4,7 +4,9 @@
 # tests. Re-running it only rebuilds what changed.
 #
 # Environment: PERI_SHALE_BUILD (build folder, default ./build),
-#              LAMMPS_SOURCE_DIR (use this LAMMPS tree instead of fetching one).
+#              LAMMPS_SOURCE_DIR (use this LAMMPS tree instead of fetching one),
+#              PERI_SHALE_TARGETS (build only these targets, e.g. "lmp";
+#              default: everything, tests and the plain LAMMPS included).
 # Extra arguments are passed to cmake's configure step.
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -26,5 +28,11 @@ if [ -n "${LAMMPS_SOURCE_DIR:-}" ]; then
 fi
 cmake "${args[@]}" "$@" > "$BUILD.configure.log" 2>&1 || { cat "$BUILD.configure.log"; exit 1; }
 grep -E "^-- PERI_SHALE" "$BUILD.configure.log" || true
-cmake --build "$BUILD" -j"$(nproc)"
-echo "build: lmp, peri_shaleplugin.so and the tests are in $BUILD"
+if [ -n "${PERI_SHALE_TARGETS:-}" ]; then
+  # shellcheck disable=SC2086
+  cmake --build "$BUILD" -j"$(nproc)" --target $PERI_SHALE_TARGETS
+  echo "build: $PERI_SHALE_TARGETS in $BUILD"
+else
+  cmake --build "$BUILD" -j"$(nproc)"
+  echo "build: lmp, peri_shaleplugin.so and the tests are in $BUILD"
+fi
