@@ -440,3 +440,15 @@ TEST(Commands, NoFailZoneDefinedLater)
   for (int i = 0; i < atom->nlocal; i++) after += zone[i];
   EXPECT_EQ(after, marked);
 }
+
+// particles farther apart than the horizon (here the volumes suggest a much
+// finer grid, so the m check cannot see it): no bond at all is an error
+TEST(Implausible, NoBondsAtAll)
+{
+  auto c = plate_2d(10, 10, DX, 0.8 * DX, "s s p");
+  c.emplace_back("pair_coeff * * " + potential_file() + " longmaxi");
+  c.emplace_back("lattice none 1.0");
+  c.emplace_back("set group all volume 1.0e-14");
+  c.emplace_back("fix 1 all nve");
+  expect_error(c, "run 0", {"no bonds were created", "horizon 0.0004"});
+}
