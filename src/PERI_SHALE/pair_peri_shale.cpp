@@ -39,9 +39,9 @@ using PeriShale::Model;
 PairPeriShale::PairPeriShale(LAMMPS *lmp) :
     Pair(lmp), delta(0.0), dim_model(Model::PLANE_STRESS), model_set(0),
     rule(PeriShale::InterlayerRule::MIN), thickness_box(1), thick_user(0.0), thick(1.0),
-    cpeak(nullptr), scrit(nullptr), s0half_i(nullptr), s0half_j(nullptr), reported(0),
-    dt_check(TIMESTEP_WARN), dt_safety(1.0), contact_flag(0), contact_scale(15.0), contact_dx(0.0),
-    runaway(10.0), check_units(1), bonds(nullptr)
+    cpeak(nullptr), scrit(nullptr), s0half_i(nullptr), s0half_j(nullptr), g0_iface(nullptr),
+    e_iface(nullptr), reported(0), dt_check(TIMESTEP_WARN), dt_safety(1.0), contact_flag(0),
+    contact_scale(15.0), contact_dx(0.0), runaway(10.0), check_units(1), bonds(nullptr)
 {
   single_enable = 0;
   restartinfo = 1;
@@ -63,6 +63,8 @@ PairPeriShale::~PairPeriShale()
     memory->destroy(scrit);
     memory->destroy(s0half_i);
     memory->destroy(s0half_j);
+    memory->destroy(g0_iface);
+    memory->destroy(e_iface);
   }
 }
 
@@ -269,10 +271,13 @@ void PairPeriShale::allocate()
   memory->create(scrit, n, n, "pair:scrit");
   memory->create(s0half_i, n, n, "pair:s0half_i");
   memory->create(s0half_j, n, n, "pair:s0half_j");
+  memory->create(g0_iface, n, n, "pair:g0_iface");
+  memory->create(e_iface, n, n, "pair:e_iface");
   for (int i = 0; i < n; i++)
     for (int j = 0; j < n; j++) {
       setflag[i][j] = 0;
       cpeak[i][j] = scrit[i][j] = s0half_i[i][j] = s0half_j[i][j] = 0.0;
+      g0_iface[i][j] = e_iface[i][j] = 0.0;
     }
   type2mat.assign(n, -1);
 }
@@ -287,6 +292,10 @@ void PairPeriShale::coeff(int narg, char **arg)
   if (narg < 3) utils::missing_cmd_args(FLERR, "pair_coeff peri/shale", error);
   if (!allocated) allocate();
   const int ntypes = atom->ntypes;
+  if (strcmp(arg[2], "interface") == 0) {
+    coeff_interface(narg, arg);
+    return;
+  }
 
   if (strcmp(arg[2], "E") == 0) {
     int ilo, ihi, jlo, jhi;
@@ -318,6 +327,54 @@ void PairPeriShale::coeff(int narg, char **arg)
     read_file(arg[2], narg - 3, arg + 3);
   }
   reported = 0;
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I J interface G0 value [E value]   (I != J)
+   a bedding plane: the bonds between types I and J break at the stretch
+   that makes the plane's fracture energy G0 (and, with E, have the
+   micro-modulus of that Young's modulus instead of the mean of the plies')
+------------------------------------------------------------------------- */
+
+void PairPeriShale::coeff_interface(int narg, char **arg)
+{
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+  double g0 = 0.0, e = 0.0;
+  for (int iarg = 3; iarg < narg; iarg += 2) {
+    if (iarg + 1 >= narg)
+      utils::missing_cmd_args(FLERR, fmt::format("pair_coeff peri/shale interface {}", arg[iarg]),
+                              error);
+    const std::string key = arg[iarg];
+    double *target = nullptr;
+    if (key == "G0")
+      target = &g0;
+    else if (key == "E")
+      target = &e;
+    else
+      error->all(FLERR, "pair_coeff peri/shale interface: unknown keyword {} (expected G0, E)",
+                 key);
+    *target = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+    if (!(*target > 0.0))
+      error->all(FLERR, "pair_coeff peri/shale interface {} must be > 0, got {}", key,
+                 arg[iarg + 1]);
+  }
+  if (!(g0 > 0.0))
+    error->all(FLERR, "pair_coeff peri/shale interface between types {} and {} needs G0 value",
+               arg[0], arg[1]);
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++)
+    for (int j = jlo; j <= jhi; j++) {
+      if (i == j) continue;
+      g0_iface[i][j] = g0_iface[j][i] = g0;
+      e_iface[i][j] = e_iface[j][i] = e;
+      count++;
+    }
+  if (!count)
+    error->all(FLERR,
+               "pair_coeff peri/shale interface {} {}: an interface joins two different types",
+               arg[0], arg[1]);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -527,6 +584,14 @@ void PairPeriShale::setup_tables()
       scrit[i][j] = b.sc;
       s0half_i[i][j] = b.s0_i;
       s0half_j[i][j] = b.s0_j;
+      if (g0_iface[i][j] > 0.0) {
+        // a bedding plane: its own stiffness (or the plies' mean) and the
+        // stretch that makes breaking the bonds across it cost its G0
+        if (e_iface[i][j] > 0.0)
+          cpeak[i][j] = PeriShale::conical_c0(dim_model, e_iface[i][j], delta);
+        scrit[i][j] =
+            PeriShale::plane_critical_stretch(dim_model, cpeak[i][j], g0_iface[i][j], delta);
+      }
     }
 }
 
@@ -573,6 +638,15 @@ void PairPeriShale::report()
   for (int i = 1; i <= ntypes; i++)
     for (int j = i + 1; j <= ntypes; j++) {
       if (!has_material(i) || !has_material(j)) continue;
+      if (g0_iface[i][j] > 0.0) {
+        mesg += fmt::format("  types {}-{} interface: G0 = {:.6g} J/m^2, c0 = {:.6g} ({}), breaks "
+                            "at s = {:.6g}\n",
+                            i, j, g0_iface[i][j], cpeak[i][j],
+                            e_iface[i][j] > 0.0 ? fmt::format("E = {:.6g} Pa", e_iface[i][j])
+                                                : std::string("mean of the two types"),
+                            scrit[i][j]);
+        continue;
+      }
       if (type2mat[i] == type2mat[j]) continue;
       mesg += fmt::format(
           "  types {}-{} inter-layer: c0 = {:.6g} (halves {:.6g} + {:.6g}), "
@@ -681,6 +755,20 @@ void PairPeriShale::check_resolution()
 
 void PairPeriShale::check_plausible_materials()
 {
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i + 1; j <= atom->ntypes; j++) {
+      if (!(g0_iface[i][j] > 0.0)) continue;
+      if (g0_iface[i][j] < 1.0e-2 || g0_iface[i][j] > 1.0e7)
+        error->all(FLERR,
+                   "Pair style peri/shale, interface {}-{}: G0 = {} J/m^2 is outside 0.01 to "
+                   "1e7 J/m^2 (pair_style keyword check_units no accepts it)",
+                   i, j, g0_iface[i][j]);
+      if (e_iface[i][j] > 0.0 && (e_iface[i][j] < 1.0e6 || e_iface[i][j] > 1.0e13))
+        error->all(FLERR,
+                   "Pair style peri/shale, interface {}-{}: E = {} Pa is outside 1 MPa to 10 TPa "
+                   "(si units take E in Pa; pair_style keyword check_units no accepts it)",
+                   i, j, e_iface[i][j]);
+    }
   for (int i = 1; i <= atom->ntypes; i++) {
     if (!has_material(i)) continue;
     const std::string why = PeriShale::implausible_in_si(materials[type2mat[i]]);
@@ -812,6 +900,10 @@ void PairPeriShale::write_restart(FILE *fp)
     fwrite(v, sizeof(double), 4, fp);
   }
   for (int i = 1; i <= atom->ntypes; i++) fwrite(&type2mat[i], sizeof(int), 1, fp);
+  for (int i = 1; i <= atom->ntypes; i++) {
+    fwrite(&g0_iface[i][1], sizeof(double), atom->ntypes, fp);
+    fwrite(&e_iface[i][1], sizeof(double), atom->ntypes, fp);
+  }
 }
 
 void PairPeriShale::read_restart(FILE *fp)
@@ -855,6 +947,14 @@ void PairPeriShale::read_restart(FILE *fp)
     if (type2mat[i] >= n || type2mat[i] < -1)
       error->all(FLERR, "Pair style peri/shale: corrupt restart type map");
   }
+  for (int i = 1; i <= atom->ntypes; i++) {
+    if (me == 0) {
+      utils::sfread(FLERR, &g0_iface[i][1], sizeof(double), atom->ntypes, fp, nullptr, error);
+      utils::sfread(FLERR, &e_iface[i][1], sizeof(double), atom->ntypes, fp, nullptr, error);
+    }
+    MPI_Bcast(&g0_iface[i][1], atom->ntypes, MPI_DOUBLE, 0, world);
+    MPI_Bcast(&e_iface[i][1], atom->ntypes, MPI_DOUBLE, 0, world);
+  }
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = 1; j <= atom->ntypes; j++)
       setflag[i][j] = (type2mat[i] >= 0 && type2mat[j] >= 0) ? 1 : 0;
@@ -884,6 +984,6 @@ void *PairPeriShale::extract(const char *str, int &dim)
 double PairPeriShale::memory_usage()
 {
   const double n = atom->ntypes + 1;
-  return 6.0 * n * n * sizeof(double) + contact_first.capacity() * sizeof(int) +
+  return 8.0 * n * n * sizeof(double) + contact_first.capacity() * sizeof(int) +
       contact_j.capacity() * sizeof(int) + contact_d.capacity() * sizeof(double);
 }

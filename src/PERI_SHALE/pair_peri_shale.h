@@ -78,6 +78,9 @@ class PairPeriShale : public Pair {
   double **cpeak;               // c0 of a bond between two types
   double **scrit;               // breaking stretch of that bond
   double **s0half_i, **s0half_j;
+  // bedding planes: bonds between two types given their own fracture energy
+  // (and optionally Young's modulus) with pair_coeff I J interface; 0 = none
+  double **g0_iface, **e_iface;
   int reported;
   int dt_check;
   double dt_safety;
@@ -134,6 +137,7 @@ class PairPeriShale : public Pair {
   void allocate();
   void read_file(const std::string &file, int narg, char **arg);
   void set_type_material(int ilo, int ihi, const PeriShale::Material &m);
+  void coeff_interface(int narg, char **arg);
   void setup_tables();
   void report();
   void check_densities();

@@ -101,6 +101,11 @@ double critical_stretch(Model model, double youngs_modulus, double g0, double de
   return std::sqrt(20.0 * g0 / (c0 * d4));
 }
 
+double plane_critical_stretch(Model model, double c0, double g0, double delta)
+{
+  return std::sqrt(g0 / fracture_energy_of_bonds(model, c0, 1.0, delta));
+}
+
 double fracture_energy_from_toughness(Model model, double youngs_modulus, double kic)
 {
   const double g = kic * kic / youngs_modulus;

@@ -48,6 +48,13 @@ double fracture_energy_from_toughness(Model model, double youngs_modulus, double
 // 2D: G0 = s0^2 c0 delta^4 / 20;  3D: G0 = pi s0^2 c0 delta^5 / 60.
 double fracture_energy_of_bonds(Model model, double c0, double s0, double delta);
 
+// Critical stretch that makes breaking every bond across a plane (a line in
+// 2D) between two half-spaces take g0 (J/m^2), for bonds of peak
+// micro-modulus c0 (the inverse of fracture_energy_of_bonds()). With the
+// calibrated c0 of a material it is critical_stretch(); for a bedding plane
+// (pair_coeff I J interface) c0 is the bond's and g0 the plane's.
+double plane_critical_stretch(Model model, double c0, double g0, double delta);
+
 // Classical strain-energy density under an isotropic stretch s, and the
 // bond-based one for the conical kernel (exact integral over the horizon):
 // the calibration sets them equal.

@@ -11,9 +11,11 @@
 #include "exceptions.h"
 #include "fix_peri_shale_bonds.h"
 #include "fix_peri_shale_load.h"
+#include "force.h"
 #include "group.h"
 #include "min.h"
 #include "modify.h"
+#include "pair_peri_shale.h"
 #include "update.h"
 
 #include "gtest/gtest.h"
@@ -451,4 +453,30 @@ TEST(Implausible, NoBondsAtAll)
   c.emplace_back("set group all volume 1.0e-14");
   c.emplace_back("fix 1 all nve");
   expect_error(c, "run 0", {"no bonds were created", "horizon 0.0004"});
+}
+
+// a bedding plane's constants are kept in restart files
+TEST(Commands, InterfaceSurvivesARestart)
+{
+  const std::string file = scratch_dir() + "/interface.restart";
+  double sc = 0.0, c0 = 0.0;
+  {
+    Lammps l;
+    auto c = plate_2d(12, 12, DX, 4 * DX, "s s p", 2);
+    c.insert(c.end(),
+             {"region up block INF INF 6.5 INF INF INF", "set region up type 2",
+              "pair_coeff * * " + potential_file() + " shale_ply1 shale_ply2",
+              "pair_coeff 1 2 interface G0 7.5 E 6e9", "fix 1 all nve", "run 0",
+              "write_restart " + file});
+    l.cmds(c);
+    auto *pair = dynamic_cast<LAMMPS_NS::PairPeriShale *>(l.lmp->force->pair);
+    sc = pair->critical_stretch(1, 2);
+    c0 = pair->peak_modulus(1, 2);
+  }
+  Lammps l;
+  l.cmds({"read_restart " + file, "fix 1 all nve", "run 0"});
+  auto *pair = dynamic_cast<LAMMPS_NS::PairPeriShale *>(l.lmp->force->pair);
+  EXPECT_EQ(pair->critical_stretch(1, 2), sc);
+  EXPECT_EQ(pair->peak_modulus(1, 2), c0);
+  EXPECT_GT(sc, 0.0);
 }

@@ -259,6 +259,71 @@ TEST(PairPeriShale, FractureEnergyOfACut)
   EXPECT_NEAR(g0_per_length / g0, 1.0, quad_err + 1e-9);
 }
 
+// A bedding plane (pair_coeff 1 2 interface G0 g): breaking every bond
+// across it costs g per unit length, up to the same lattice quadrature
+// error as a cut through one material (the same bonds, the same conical
+// kernel, one micro-modulus); the plies' own bonds keep their constants.
+TEST(PairPeriShale, InterfaceFractureEnergyOfACut)
+{
+  const double g_iface = 10.0;
+  for (const std::string e_part : {"", " E 5.0e9"}) {
+    Lammps l;
+    auto c = plate_2d(20, 20, DX, DELTA, "p p p", 2);
+    c.insert(c.end(),
+             {"region up block INF INF 10.5 INF INF INF", "set region up type 2",
+              "pair_coeff * * " + potential_file() + " shale_ply1 shale_ply2",
+              "pair_coeff 1 2 interface G0 10.0" + e_part, "run 0"});
+    l.cmds(c);
+    auto *pair = pair_of(l);
+    auto *fix = bonds_of(l);
+    auto *atom = l.lmp->atom;
+    const double c0 = e_part.empty() ? 0.5 *
+            (PeriShale::conical_c0(Model::PLANE_STRESS, 40.84e9, DELTA) +
+             PeriShale::conical_c0(Model::PLANE_STRESS, 17.12e9, DELTA))
+                                     : PeriShale::conical_c0(Model::PLANE_STRESS, 5.0e9, DELTA);
+    EXPECT_NEAR(pair->peak_modulus(1, 2) / c0, 1.0, 1e-14);
+    // the plies' own bonds: their single-material constants
+    EXPECT_EQ(
+        pair->critical_stretch(1, 1),
+        PeriShale::critical_stretch(Model::PLANE_STRESS, 40.84e9, KIC * KIC / 40.84e9, DELTA));
+    EXPECT_EQ(
+        pair->critical_stretch(2, 2),
+        PeriShale::critical_stretch(Model::PLANE_STRESS, 17.12e9, KIC * KIC / 17.12e9, DELTA));
+    const double sc = pair->critical_stretch(1, 2);
+    const double ycut = 10.5 * DX;
+    std::map<LAMMPS_NS::tagint, int> index;
+    for (int i = 0; i < atom->nlocal; i++) index[atom->tag[i]] = i;
+    double energy = 0.0;
+    for (int i = 0; i < atom->nlocal; i++) {
+      if (atom->x0[i][1] > ycut) continue;
+      ASSERT_EQ(atom->type[i], 1);
+      for (int k = 0; k < fix->npartner_of()[i]; k++) {
+        const int j = index.at(fix->partner_tags()[i][k]);
+        double d[3] = {atom->x0[j][0] - atom->x0[i][0], atom->x0[j][1] - atom->x0[i][1], 0.0};
+        pair->minimum_image(d);
+        if (atom->x0[i][1] + d[1] <= ycut || d[1] <= 0.0) continue;
+        ASSERT_EQ(atom->type[j], 2);
+        const double xi = fix->reference_length()[i][k];
+        const double a = atom->vfrac[i] / pair->thickness();
+        energy += pair->bond_energy(1, 2, xi * (1 + sc), xi) * a * a;
+      }
+    }
+    const double g_per_length = energy / (20 * DX);
+    double lattice = 0.0;
+    for (int yi = -5; yi <= 0; yi++)
+      for (int xj = -5; xj <= 5; xj++)
+        for (int yj = 1; yj <= 6; yj++) {
+          const double xi = DX * std::hypot(xj, yj - yi);
+          if (xi > DELTA * (1 + 1e-10)) continue;
+          lattice += 0.5 * c0 * (1 - xi / DELTA) * sc * sc * xi * DX * DX * DX;
+        }
+    EXPECT_NEAR(g_per_length / lattice, 1.0, 1e-9) << e_part;
+    const double quad_err = std::fabs(lattice / g_iface - 1.0);
+    EXPECT_LT(quad_err, 0.03) << e_part;
+    EXPECT_NEAR(g_per_length / g_iface, 1.0, quad_err + 1e-9) << e_part;
+  }
+}
+
 // Inter-layer bonds: a single bond between two particles of different plies.
 TEST(PairPeriShale, InterlayerBondBreaksTogetherAtTheRuleStretch)
 {

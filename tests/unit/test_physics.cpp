@@ -124,6 +124,23 @@ TEST(Physics, FractureEnergyCalibrationByQuadrature)
   }
 }
 
+// The critical stretch of a plane (bedding interface) inverts the bond
+// fracture energy for any c0, and is the material's s0 for its own c0.
+TEST(Physics, PlaneCriticalStretch)
+{
+  for (Model m : {Model::PLANE_STRESS, Model::PLANE_STRAIN, Model::THREE_D}) {
+    const double delta = 2e-3;
+    for (double c0 : {1e15, 3.7e18, 2e21}) {
+      const double s = PeriShale::plane_critical_stretch(m, c0, 12.5, delta);
+      EXPECT_NEAR(PeriShale::fracture_energy_of_bonds(m, c0, s, delta) / 12.5, 1.0, 1e-14);
+    }
+    const double c0 = PeriShale::conical_c0(m, 8.58e9, delta);
+    EXPECT_NEAR(PeriShale::plane_critical_stretch(m, c0, 114.2, delta) /
+                    PeriShale::critical_stretch(m, 8.58e9, 114.2, delta),
+                1.0, 1e-14);
+  }
+}
+
 TEST(Physics, ToughnessConversion)
 {
   // paper Table 1: Longmaxi shale G0 = 114.2 J/m^2 in plane stress
