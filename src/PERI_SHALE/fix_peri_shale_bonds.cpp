@@ -306,29 +306,52 @@ void FixPeriShaleBonds::unpack_forward_comm(int n, int first, double *buf)
    particle's sum in the canonical order of its entries
 ------------------------------------------------------------------------- */
 
-double FixPeriShaleBonds::current_stable_timestep() const
+double FixPeriShaleBonds::current_stable_timestep(bool directional) const
 {
   const int nlocal = atom->nlocal;
   const int *type = atom->type;
   const double *vfrac = atom->vfrac;
   const double *rmass = atom->rmass;
+  double **x = atom->x;
   const double inv_h = pair->inv_thickness();
   const double delta = pair->horizon();
   double dtmin = HUGE_VAL;
   for (int i = 0; i < nlocal; i++) {
     double sum = 0.0;
+    double t[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
     for (int k = 0; k < npartner[i]; k++) {
       const int j = jlocal[i][k];
       if (partner[i][k] <= 0 || j < 0) continue;
       const double xi = r0[i][k];
       const double c = PeriShale::conical_kernel(pair->peak_modulus(type[i], type[j]), xi, delta);
-      sum += vfrac[j] * inv_h * c / xi;
+      const double kb = vfrac[j] * inv_h * c / xi;
+      sum += kb;
+      if (directional) {
+        double e[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
+        const double r = sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+        if (!(r > 0.0)) continue;
+        for (double &v : e) v /= r;
+        t[0] += kb * e[0] * e[0];
+        t[1] += kb * e[1] * e[1];
+        t[2] += kb * e[2] * e[2];
+        t[3] += kb * e[0] * e[1];
+        t[4] += kb * e[0] * e[2];
+        t[5] += kb * e[1] * e[2];
+      }
     }
-    if (sum > 0.0) dtmin = MIN(dtmin, PeriShale::stable_time_step(rmass[i], sum));
+    if (!(sum > 0.0)) continue;
+    const double dt = directional ? PeriShale::stable_time_step_directional(rmass[i], t)
+                                  : PeriShale::stable_time_step(rmass[i], sum);
+    dtmin = MIN(dtmin, dt);
   }
   double all = HUGE_VAL;
   MPI_Allreduce(&dtmin, &all, 1, MPI_DOUBLE, MPI_MIN, world);
   return all;
+}
+
+double FixPeriShaleBonds::stable_timestep() const
+{
+  return (pair && pair->timestep_directional()) ? ref_dtcrit_dir : ref_dtcrit;
 }
 
 /* ----------------------------------------------------------------------
@@ -354,7 +377,8 @@ void FixPeriShaleBonds::update_reference_timestep(bool force_new)
     }
   }
   const bool changed = !force_new && !dt_constants.empty();
-  ref_dtcrit = current_stable_timestep();
+  ref_dtcrit = current_stable_timestep(false);
+  ref_dtcrit_dir = current_stable_timestep(true);
   dt_constants = now;
   if (changed && comm->me == 0)
     utils::logmesg(lmp,
@@ -364,7 +388,7 @@ void FixPeriShaleBonds::update_reference_timestep(bool force_new)
 
 void FixPeriShaleBonds::check_timestep()
 {
-  const double dtcrit = ref_dtcrit;
+  const double dtcrit = stable_timestep();
   for (auto *f : modify->get_fix_by_style("^peri/shale/timestep"))
     dynamic_cast<FixPeriShaleTimestep *>(f)->apply(dtcrit);
   if (!std::isfinite(dtcrit) || !(dtcrit > 0.0)) return;
@@ -372,9 +396,10 @@ void FixPeriShaleBonds::check_timestep()
   const double safety = pair->timestep_safety();
   if (comm->me == 0)
     utils::logmesg(lmp,
-                   "PERI_SHALE stable time step: dt_crit = {:.6g} s; timestep {:.6g} s = "
-                   "{:.4g} dt_crit\n",
-                   dtcrit, dt, dt / dtcrit);
+                   "PERI_SHALE stable time step: dt_crit = {:.6g} s ({}; Silling-Askari {:.6g} s, "
+                   "directional bound {:.6g} s); timestep {:.6g} s = {:.4g} dt_crit\n",
+                   dtcrit, pair->timestep_directional() ? "directional bound" : "Silling-Askari",
+                   ref_dtcrit, ref_dtcrit_dir, dt, dt / dtcrit);
   if (dt > safety * dtcrit) {
     const auto mesg = fmt::format("Pair peri/shale: timestep {:.6g} s exceeds {} x the stable "
                                   "time step {:.6g} s (Silling and Askari); the run is unstable",
@@ -985,7 +1010,7 @@ void FixPeriShaleBonds::write_restart(FILE *fp)
   const double dissipated = dissipated_energy();
   const bigint lost = lost_bonds();
   if (comm->me == 0) {
-    double list[12] = {static_cast<double>(RESTART_VERSION),
+    double list[13] = {static_cast<double>(RESTART_VERSION),
                        static_cast<double>(built_flag),
                        static_cast<double>(maxpartner),
                        dissipated,
@@ -996,10 +1021,11 @@ void FixPeriShaleBonds::write_restart(FILE *fp)
                        ref_dtcrit,
                        ref_extent,
                        ref_delta,
-                       ref_thick};
-    int size = 12 * sizeof(double);
+                       ref_thick,
+                       ref_dtcrit_dir};
+    int size = 13 * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 12, fp);
+    fwrite(list, sizeof(double), 13, fp);
   }
 }
 
@@ -1027,6 +1053,7 @@ void FixPeriShaleBonds::restart(char *buf)
   ref_extent = list[9];
   ref_delta = list[10];
   ref_thick = list[11];
+  ref_dtcrit_dir = list[12];
   dt_constants.clear();
   dissipated_local = 0.0;
   lost_local = 0;

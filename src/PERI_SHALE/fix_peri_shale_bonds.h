@@ -112,12 +112,17 @@ class FixPeriShaleBonds : public Fix {
   // stable time step (all ranks, s) of the reference families: computed
   // once when the families are built (and again only if the bond constants
   // change), so every run of a simulation uses the same value
-  double stable_timestep() const { return ref_dtcrit; }
-  double last_stable_timestep() const { return ref_dtcrit; }
+  // (the estimate the pair style's timestep_estimate selects: Silling and
+  // Askari's, or the directional bound)
+  double stable_timestep() const;
+  double last_stable_timestep() const { return stable_timestep(); }
+  // both reference estimates (s)
+  double silling_askari_timestep() const { return ref_dtcrit; }
+  double directional_timestep() const { return ref_dtcrit_dir; }
   // 2d thickness (m) when the families were built (0 before)
   double reference_thickness() const { return ref_thick; }
   // the same estimate from the bonds intact now (all ranks, collective)
-  double current_stable_timestep() const;
+  double current_stable_timestep(bool directional) const;
 
   // ---- used by the pair kernel only ----
   void add_dissipated(double e) { dissipated_local += e; }
@@ -161,6 +166,7 @@ class FixPeriShaleBonds : public Fix {
   bigint nfree_reported = 0;              // particles without bonds, last warned about
   double ref_dtcrit = 0.0;                // stable time step of the reference families
   std::vector<double> dt_constants;       // pair constants ref_dtcrit was computed with
+  double ref_dtcrit_dir = 0.0;            // the directional bound of the same families
   double ref_extent = 0.0;                // size of the reference body (m)
   double ref_delta = 0.0;                 // horizon the families were built with (m)
   double ref_thick = 0.0;                 // 2d thickness they were built with (m)

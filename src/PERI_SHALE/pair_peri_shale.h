@@ -51,6 +51,8 @@ class PairPeriShale : public Pair {
   enum { TIMESTEP_NO, TIMESTEP_WARN, TIMESTEP_ERROR };
   int timestep_check() const { return dt_check; }
   double timestep_safety() const { return dt_safety; }
+  // dt_crit from the directional bound instead of Silling and Askari's
+  bool timestep_directional() const { return dt_directional != 0; }
   bool contact_enabled() const { return contact_flag != 0; }
   // a particle farther than this many body sizes from its reference
   // position stops the run (0: never)
@@ -84,6 +86,7 @@ class PairPeriShale : public Pair {
   int reported;
   int dt_check;
   double dt_safety;
+  int dt_directional;
   int contact_flag;
   double contact_scale;
   double contact_dx;

@@ -4,6 +4,8 @@
 
 #include "peri_shale_physics.h"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 
@@ -186,6 +188,17 @@ double stable_time_step(double density, double stiffness_sum)
 {
   if (stiffness_sum <= 0.0) return HUGE_VAL;
   return std::sqrt(2.0 * density / stiffness_sum);
+}
+
+double stable_time_step_directional(double density, const double *t6)
+{
+  Eigen::Matrix3d t;
+  t << t6[0], t6[3], t6[4], t6[3], t6[1], t6[5], t6[4], t6[5], t6[2];
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+  solver.computeDirect(t, Eigen::EigenvaluesOnly);
+  const double lmax = solver.eigenvalues().maxCoeff();
+  if (!(lmax > 0.0)) return HUGE_VAL;
+  return std::sqrt(2.0 * density / lmax);
 }
 
 double partial_volume_weight(double xi, double delta, double dx)

@@ -116,6 +116,16 @@ BondConstants bond_constants(Model model, const BondMaterial &mi, const BondMate
 // sum in the denominator (units 1/s^2 * kg/m^3).
 double stable_time_step(double density, double stiffness_sum);
 
+// A tighter bound of the same kind that uses the bonds' directions: with
+// T = sum_j V_j c(xi_j)/xi_j e_j e_j^T (e_j the bond's unit vector; the
+// symmetric 3x3 matrix given as xx, yy, zz, xy, xz, yz), every mode of the
+// linearised bond network satisfies omega^2 <= max_i 2 lambda_max(T_i)/rho_i
+// (from (e.(u_i - u_j))^2 <= 2 (e.u_i)^2 + 2 (e.u_j)^2), so velocity Verlet is
+// stable below sqrt(2 rho / lambda_max(T)). Since lambda_max(T) <= trace(T),
+// it is never below stable_time_step(); for isotropic families it is
+// sqrt(2) (2d) or sqrt(3) (3d) times it.
+double stable_time_step_directional(double density, const double *t6);
+
 // Damage phi = 1 - (intact partner volume) / (reference family volume),
 // 0 for a particle without a family.
 inline double damage(double v_intact, double v_family)

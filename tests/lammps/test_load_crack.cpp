@@ -416,6 +416,44 @@ TEST(Timestep, StableEstimate)
   EXPECT_NE(read_file(log_bad).find("WARNING: Pair peri/shale: timestep"), std::string::npos);
 }
 
+// The directional bound (pair_style keyword timestep_estimate directional):
+// on the periodic m = 4 lattice every family is isotropic, so it is exactly
+// sqrt(2) times Silling and Askari's estimate, below the true limit (1.70 x,
+// test above); a run at 0.99 of it stays bounded over 4000 steps, in 3d the
+// factor is sqrt(3).
+TEST(Timestep, DirectionalBound)
+{
+  Lammps l;
+  auto c = plate_2d(16, 16, DX, DELTA, "p p p", 1, "check_units no timestep_estimate directional");
+  c.emplace_back("pair_coeff 1 1 E 8.58e9 G0 1.0e12");
+  l.cmds(c);
+  l.cmds({"velocity all create 2.0e24 87287 dist gaussian", "fix 1 all nve",
+          "fix dt all peri/shale/timestep 0.99", "thermo_style custom step etotal f_dt[1]",
+          "run 0"});
+  auto *bonds = bonds_of(l);
+  EXPECT_NEAR(bonds->directional_timestep() / bonds->silling_askari_timestep(), std::sqrt(2.0),
+              1e-10);
+  EXPECT_EQ(l.eval("f_dt[1]"), bonds->directional_timestep());
+  const double e0 = l.eval("etotal");
+  double worst = 0.0;
+  for (int k = 0; k < 40; k++) {
+    l.cmd("run 100");
+    worst = std::max(worst, std::fabs(l.eval("etotal") / e0 - 1.0));
+  }
+  // bounded: the energy error of velocity Verlet at 0.82 of its limit is
+  // large but does not grow (as at 1.5 x the estimate in the test above)
+  EXPECT_LT(worst, 2.0);
+
+  Lammps l3;
+  l3.cmds({"units si", "dimension 3", "boundary p p p", "atom_style peri", "atom_modify map array",
+           "lattice sc 5e-4", "region box block 0 10 0 10 0 10", "create_box 1 box",
+           "create_atoms 1 box", "set group all density 2550", "set group all volume 1.25e-10",
+           "pair_style peri/shale 2.0e-3 timestep_estimate directional",
+           "pair_coeff 1 1 E 8.58e9 G0 100", "fix 1 all nve", "run 0"});
+  auto *b3 = bonds_of(l3);
+  EXPECT_NEAR(b3->directional_timestep() / b3->silling_askari_timestep(), std::sqrt(3.0), 1e-10);
+}
+
 TEST(Timestep, ErrorWhenAsked)
 {
   auto c = plate(10, 10, "s s p", "timestep_check error");

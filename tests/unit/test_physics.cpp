@@ -141,6 +141,46 @@ TEST(Physics, PlaneCriticalStretch)
   }
 }
 
+// The directional stable time step: sqrt(2) (2d) or sqrt(3) (3d) times
+// Silling and Askari's for isotropic families, the same for bonds along one
+// direction, and never below it.
+TEST(Physics, DirectionalStableTimeStep)
+{
+  const double rho = 2550.0, a = 3.0e16;
+  const double iso2[6] = {a, a, 0.0, 0.0, 0.0, 0.0};
+  const double iso3[6] = {a, a, a, 0.0, 0.0, 0.0};
+  const double line[6] = {0.25 * a,
+                          0.25 * a,
+                          0.5 * a,
+                          0.25 * a,
+                          0.25 * a * std::sqrt(2.0),
+                          0.25 * a * std::sqrt(2.0)};    // e = (1/2, 1/2, 1/sqrt2)
+  EXPECT_NEAR(stable_time_step_directional(rho, iso2) / stable_time_step(rho, 2 * a),
+              std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(stable_time_step_directional(rho, iso3) / stable_time_step(rho, 3 * a),
+              std::sqrt(3.0), 1e-12);
+  EXPECT_NEAR(stable_time_step_directional(rho, line) / stable_time_step(rho, a), 1.0, 1e-12);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int rep = 0; rep < 100; rep++) {
+    double t[6] = {0, 0, 0, 0, 0, 0}, tr = 0.0;
+    for (int b = 0; b < 10; b++) {
+      double e[3] = {u(rng), u(rng), u(rng)};
+      const double n = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+      const double k = a * (1.0 + u(rng));
+      for (double &c : e) c /= n;
+      t[0] += k * e[0] * e[0];
+      t[1] += k * e[1] * e[1];
+      t[2] += k * e[2] * e[2];
+      t[3] += k * e[0] * e[1];
+      t[4] += k * e[0] * e[2];
+      t[5] += k * e[1] * e[2];
+      tr += k;
+    }
+    EXPECT_GE(stable_time_step_directional(rho, t), stable_time_step(rho, tr) * (1 - 1e-12));
+  }
+}
+
 TEST(Physics, ToughnessConversion)
 {
   // paper Table 1: Longmaxi shale G0 = 114.2 J/m^2 in plane stress
