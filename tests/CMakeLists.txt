@@ -117,6 +117,21 @@ set_tests_properties(deck.s2_short PROPERTIES
   PASS_REGULAR_EXPRESSION "CHECK load force -800000.000000 N/m.*CHECK energy balance ok"
   FAIL_REGULAR_EXPRESSION "FAIL;ERROR")
 
+# --- the minimal decks of the README: they run, their energy balance holds
+# (residual below 5%, as in the scenes' self-checks), and their dumps carry
+# the columns OVITO and ParaView read by name ---
+foreach(d 2d 3d)
+  add_test(NAME deck.minimal_${d}
+    COMMAND sh -c "rm -f minimal_${d}.*.dump && '$<TARGET_FILE:lmp>' -in in.minimal_${d} -log none && head -9 minimal_${d}.0.dump"
+    WORKING_DIRECTORY ${EXAMPLES}/minimal)
+endforeach()
+set_tests_properties(deck.minimal_2d PROPERTIES
+  PASS_REGULAR_EXPRESSION "CHECK minimal 2d: [1-9][0-9]* broken bonds, energy residual 0\\.0[0-4].*ITEM: ATOMS id type x y z damage ux uy uz sxx syy sxy mises"
+  FAIL_REGULAR_EXPRESSION "ERROR")
+set_tests_properties(deck.minimal_3d PROPERTIES
+  PASS_REGULAR_EXPRESSION "CHECK minimal 3d: [1-9][0-9]* broken bonds, energy residual 0\\.0[0-4].*ITEM: ATOMS id type x y z damage ux uy uz szz mises"
+  FAIL_REGULAR_EXPRESSION "ERROR")
+
 # --- valgrind memcheck on a small 2d run through every command ---
 find_program(VALGRIND valgrind)
 if(VALGRIND)
