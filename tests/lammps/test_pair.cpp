@@ -211,6 +211,48 @@ TEST(PairPeriShale, HomogeneousStretch)
   }
 }
 
+// 2d plane strain against 3d (both nu = 1/4): an in-plane isotropic stretch
+// with no strain in z of a 3d periodic box, and the same stretch of the 2d
+// plane-strain plate, against classical plane strain, W = 2 (lambda + mu) s^2
+// = 1.6 E s^2. Each model equals its own lattice sum to 1e-9; each lattice
+// sum differs from the continuum by its quadrature error at m = 4 (computed
+// here), so the two models agree within the sum of the two errors.
+TEST(PairPeriShale, PlaneStrainAgainstThreeD)
+{
+  const double s = 1.0e-4;
+  const double w_classical = 1.6 * E_LM * s * s;
+  double w[2] = {0.0, 0.0}, err[2] = {0.0, 0.0};
+  for (int d = 0; d < 2; d++) {
+    const bool three = (d == 1);
+    Lammps l;
+    l.cmds(three ? box_3d(12, DX, DELTA, "model 3d")
+                 : plate_2d(20, 20, DX, DELTA, "p p p", 1, "model plane_strain"));
+    l.cmds({"pair_coeff * * " + potential_file() + " longmaxi", "thermo_style custom step pe",
+            "run 0"});
+    char buf[128];
+    snprintf(buf, sizeof(buf), "change_box all x scale %.17g y scale %.17g remap", 1 + s, 1 + s);
+    l.cmd(buf);
+    l.cmd("run 0");
+    const Model model = three ? Model::THREE_D : Model::PLANE_STRAIN;
+    const double c0 = PeriShale::conical_c0(model, E_LM, DELTA);
+    const double vol = three ? DX * DX * DX : DX * DX;
+    const double w_lattice =
+        0.5 * family_sum(three ? 3 : 2, DX, DELTA, [&](double x, double y, double z, double xi) {
+          const double r = std::sqrt((1 + s) * (1 + s) * (x * x + y * y) + z * z);
+          const double sb = (r - xi) / xi;
+          return 0.5 * c0 * (1 - xi / DELTA) * sb * sb * xi * vol;
+        });
+    w[d] = l.eval("pe") / static_cast<double>(l.lmp->atom->natoms);
+    EXPECT_NEAR(w[d] / w_lattice, 1.0, 1e-9) << (three ? "3d" : "plane strain");
+    err[d] = std::fabs(w_lattice / w_classical - 1.0);
+    EXPECT_LT(err[d], 0.02);
+  }
+  std::printf("# plane strain %.6g, 3d %.6g J/m^3 (classical %.6g); quadrature errors %.4f, "
+              "%.4f\n",
+              w[0], w[1], w_classical, err[0], err[1]);
+  EXPECT_NEAR(w[1] / w[0], 1.0, err[0] + err[1] + 1e-3);
+}
+
 // The G0 calibration: the energy of all bonds crossing a straight line, each
 // at the critical stretch, per unit line length, equals G0 within the m = 4
 // lattice quadrature error of the crossing integral (2.7%, computed here).
