@@ -498,6 +498,13 @@ void PairPeriShale::read_file(const std::string &file, int nnames, char **names)
 
 void PairPeriShale::init_style()
 {
+  // the bond fix, the loads and the computes work with the pair style
+  // itself; as a sub-style of pair_style hybrid they would not find it
+  if (force->pair != this)
+    error->all(FLERR,
+               "Pair style peri/shale cannot be a sub-style of pair_style {}; use it as the "
+               "only pair style (it has its own contact force: keyword contact)",
+               force->pair_style);
   if (!atom->peri_flag || !atom->vfrac_flag || !atom->rmass_flag)
     error->all(FLERR, "Pair style peri/shale requires atom style peri, but atom style is {}",
                atom->get_style());

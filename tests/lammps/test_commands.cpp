@@ -148,6 +148,18 @@ TEST(Commands, PairCoeffBetweenRunsRecomputesTheTimeStep)
   EXPECT_NEAR(l.eval("f_dt[1]") / dt1, std::sqrt(8.58 / 40.84), 1e-12);
 }
 
+// peri/shale under pair_style hybrid/overlay: refused with a clear message
+TEST(Commands, HybridIsRefused)
+{
+  auto c = plate_2d(10, 10, DX, 4 * DX, "s s p");
+  c.back() = "pair_style hybrid/overlay peri/shale 2.0e-3 lj/cut 1.0e-3";
+  c.emplace_back("pair_coeff * * peri/shale " + potential_file() + " longmaxi");
+  c.emplace_back("pair_coeff * * lj/cut 1.0e-30 1.0e-4");
+  c.emplace_back("fix 1 all nve");
+  c.emplace_back("timestep 1e-8");
+  expect_error(c, "run 0", {"peri/shale", "sub-style", "hybrid/overlay"});
+}
+
 TEST(Commands, RerunIsAnError)
 {
   const std::string dump = scratch_dir() + "/rerun.dump";
