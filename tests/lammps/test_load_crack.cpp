@@ -186,6 +186,55 @@ TEST(Load, PlaneWaveArrivalTime)
   EXPECT_LT(cl, c);    // the lattice is slightly softer than the continuum
 }
 
+// A step load in 2d plane strain and in a 3d column periodic in x and z
+// (both nu = 1/4): the uniaxial-strain wave runs at the classical
+// sqrt(M / rho), M = E (1 - nu) / ((1 + nu)(1 - 2 nu)) = 1.2 E, in both
+// models, measured between two probes 30 spacings apart (half-amplitude
+// crossings; 3% as for the plane-stress wave above), and the two speeds
+// agree within the same 3%.
+TEST(Load, PlaneStrainAndThreeDWaveSpeeds)
+{
+  const double c = std::sqrt(1.2 * E_LM / RHO), sigma = 1.0e6;
+  double speed[2] = {0.0, 0.0};
+  for (int d = 0; d < 2; d++) {
+    Lammps l;
+    if (d == 0) {
+      l.cmds(plate(12, 60, "p s p", "model plane_strain"));
+    } else {
+      l.cmds({"units si", "dimension 3", "boundary p s p", "atom_style peri",
+              "atom_modify map array", "lattice sc 5e-4", "region box block 0 9 0 60 0 9",
+              "create_box 1 box", "create_atoms 1 box", "set group all density 2550",
+              "set group all volume 1.25e-10", "pair_style peri/shale 2.0e-3 model 3d",
+              "pair_coeff * * " + potential_file() + " longmaxi"});
+    }
+    l.cmds({"region bot block INF INF INF 0.5 INF INF", "group bot region bot",
+            "region p1 block INF INF 14.5 15.5 INF INF", "group p1 region p1",
+            "region p2 block INF INF 44.5 45.5 INF INF", "group p2 region p2",
+            "fix push bot peri/shale/load traction 0 1.0e6 0", "fix 1 all nve",
+            "fix dt all peri/shale/timestep 0.8", "compute v1 p1 reduce ave vy",
+            "compute v2 p2 reduce ave vy", "thermo_style custom step c_v1 c_v2", "thermo 2",
+            "run 0"});
+    const double vinc = sigma / (RHO * c);
+    double tprev = 0.0, vprev[2] = {0.0, 0.0}, tarrive[2] = {-1.0, -1.0};
+    for (int k = 0; k < 600 && tarrive[1] < 0; k++) {
+      l.cmd("run 2");
+      const double t = l.eval("time"), v[2] = {l.eval("c_v1"), l.eval("c_v2")};
+      for (int p = 0; p < 2; p++)
+        if (tarrive[p] < 0 && v[p] >= 0.5 * vinc)
+          tarrive[p] = tprev + (t - tprev) * (0.5 * vinc - vprev[p]) / (v[p] - vprev[p]);
+      tprev = t;
+      vprev[0] = v[0];
+      vprev[1] = v[1];
+    }
+    ASSERT_GT(tarrive[1], 0.0) << "the wave never reached the far probe, model " << d;
+    speed[d] = 30 * DX / (tarrive[1] - tarrive[0]);
+    EXPECT_NEAR(speed[d] / c, 1.0, 0.03) << (d ? "3d" : "plane strain");
+  }
+  std::printf("# uniaxial-strain wave speed: plane strain %.1f m/s, 3d %.1f m/s, classical %.1f\n",
+              speed[0], speed[1], c);
+  EXPECT_NEAR(speed[1] / speed[0], 1.0, 0.03);
+}
+
 // ------------------------------------------------------------------ cracks
 
 // Bonds removed by crack segments equal an independent count: a straight
