@@ -37,10 +37,10 @@ static constexpr int RESTART_VERSION = 3;
 
 FixPeriShaleBonds::FixPeriShaleBonds(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), built_flag(0), maxpartner(1), npartner(nullptr), partner(nullptr),
-    r0(nullptr), kbond(nullptr), rbreak(nullptr), jlocal(nullptr), vfamily(nullptr),
-    vprecut(nullptr), tag0(nullptr), nofail(nullptr), nbroken(nullptr), nintact(nullptr),
-    vintact(nullptr), nofail_active(0), dissipated_local(0.0), dissipated_restart(0.0),
-    lost_local(0), lost_restart(0), list(nullptr), pair(nullptr)
+    r0(nullptr), kbond(nullptr), jlocal(nullptr), vfamily(nullptr), vprecut(nullptr), tag0(nullptr),
+    nofail(nullptr), nbroken(nullptr), nintact(nullptr), vintact(nullptr), nofail_active(0),
+    dissipated_local(0.0), dissipated_restart(0.0), lost_local(0), lost_restart(0), list(nullptr),
+    pair(nullptr)
 {
   if (narg != 3)
     error->all(FLERR, "Fix {} is internal to pair peri/shale and takes no arguments", style);
@@ -68,7 +68,6 @@ FixPeriShaleBonds::~FixPeriShaleBonds()
   memory->destroy(partner);
   memory->destroy(r0);
   memory->destroy(kbond);
-  memory->destroy(rbreak);
   memory->destroy(jlocal);
   memory->destroy(vfamily);
   memory->destroy(nofail);
@@ -222,8 +221,9 @@ void FixPeriShaleBonds::post_neighbor()
 }
 
 /* ----------------------------------------------------------------------
-   per-entry constants of the kernel, from the types, volumes and no-fail
-   flags of both ends (the same numbers at both ends of a bond)
+   per-entry stiffness of the kernel, from the types and volumes of both
+   ends (the breaking length is computed in the kernel: storing it cost 8
+   bytes per entry for no measurable speed)
 ------------------------------------------------------------------------- */
 
 void FixPeriShaleBonds::update_bond_constants()
@@ -239,14 +239,11 @@ void FixPeriShaleBonds::update_bond_constants()
       const int j = jlocal[i][k];
       if (j < 0) {
         kbond[i][k] = 0.0;
-        rbreak[i][k] = HUGE_VAL;
         continue;
       }
       const double xi = r0[i][k];
       const double c = pair->peak_modulus(itype, type[j]) * (1.0 - xi / delta);
       kbond[i][k] = c * (vfrac[j] * inv_h) / xi;
-      rbreak[i][k] = (nofail[i] | nofail[j]) ? HUGE_VAL
-                                             : xi + pair->critical_stretch(itype, type[j]) * xi;
     }
   }
 }
@@ -569,8 +566,9 @@ void FixPeriShaleBonds::build_families()
     if (nbonds > 0)
       utils::logmesg(lmp,
                      "PERI_SHALE bond lists: {:.3g} MB on all ranks, {:.1f} bytes per entry "
-                     "(32 per slot; each row holds the longest family)\n",
-                     bytes / 1048576.0, bytes / static_cast<double>(nbonds));
+                     "({} per slot; each row holds the longest family)\n",
+                     bytes / 1048576.0, bytes / static_cast<double>(nbonds),
+                     sizeof(tagint) + 2 * sizeof(double) + sizeof(int));
     if (!cracks.empty())
       utils::logmesg(lmp, "PERI_SHALE pre-cracks: {} bonds not created ({} fixes)\n", ncut / 2,
                      cracks.size());
@@ -846,9 +844,7 @@ void FixPeriShaleBonds::reallocate_partners(int newmax)
   memory->create(p, nmax, newmax, "peri/shale:partner");
   memory->create(r, nmax, newmax, "peri/shale:r0");
   memory->destroy(kbond);
-  memory->destroy(rbreak);
   memory->create(kbond, nmax, newmax, "peri/shale:kbond");
-  memory->create(rbreak, nmax, newmax, "peri/shale:rbreak");
   memory->create(jl, nmax, newmax, "peri/shale:jlocal");
   const int ncopy = MIN(newmax, maxpartner);
   for (int i = 0; i < nkeep; i++) {
@@ -904,7 +900,6 @@ void FixPeriShaleBonds::ensure_rows(int n)
   memory->grow(partner, want, maxpartner, "peri/shale:partner");
   memory->grow(r0, want, maxpartner, "peri/shale:r0");
   memory->grow(kbond, want, maxpartner, "peri/shale:kbond");
-  memory->grow(rbreak, want, maxpartner, "peri/shale:rbreak");
   memory->grow(jlocal, want, maxpartner, "peri/shale:jlocal");
   resize_numbers(want);
 }
@@ -942,7 +937,6 @@ void FixPeriShaleBonds::copy_arrays(int i, int j, int /*delflag*/)
     partner[j][k] = partner[i][k];
     r0[j][k] = r0[i][k];
     kbond[j][k] = kbond[i][k];
-    rbreak[j][k] = rbreak[i][k];
     jlocal[j][k] = jlocal[i][k];
   }
   vfamily[j] = vfamily[i];
@@ -1123,6 +1117,6 @@ double FixPeriShaleBonds::memory_usage()
   const double rows = nrows;
   double bytes = atom->nmax * (sizeof(int) + sizeof(tagint));    // no-fail flags, list IDs
   bytes += rows * (3 * sizeof(int) + 3 * sizeof(double));        // per-particle numbers
-  bytes += rows * maxpartner * (sizeof(tagint) + 3 * sizeof(double) + sizeof(int));    // entries
+  bytes += rows * maxpartner * (sizeof(tagint) + 2 * sizeof(double) + sizeof(int));    // entries
   return bytes;
 }

@@ -80,10 +80,8 @@ class FixPeriShaleBonds : public Fix {
   double *const *reference_length() const { return r0; }
   // per entry, for the kernel (valid from re-neighboring to re-neighboring):
   // K = c(xi) A_j / xi, the force density per unit of (r - xi)/r along the
-  // bond, and the length beyond which the bond breaks, xi (1 + s_c) (HUGE
-  // in a no-fail zone). Broken and lost entries have partner index -1.
+  // bond. Broken and lost entries have partner index -1.
   double *const *bond_stiffness() const { return kbond; }
-  double *const *break_length() const { return rbreak; }
   int *const *partner_index() const { return jlocal; }
   const double *family_volume() const { return vfamily; }
   // part of family_volume() that pre-cracks removed (counted as damage)
@@ -147,7 +145,6 @@ class FixPeriShaleBonds : public Fix {
   tagint **partner;    // > 0 intact, < 0 broken (|tag| = partner)
   double **r0;         // reference bond length
   double **kbond;      // c A_j / xi of the entry (see bond_stiffness())
-  double **rbreak;     // breaking length of the entry
   int **jlocal;        // local index of partner (closest image), -1 if absent
   double *vfamily;     // sum of partner volumes of the reference family
   double *vprecut;     // part of vfamily removed by pre-cracks

@@ -44,7 +44,7 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
   tagint *const *partner = bonds->partner_tags();
   double *const *r0 = bonds->reference_length();
   double *const *kbond = bonds->bond_stiffness();
-  double *const *rbreak = bonds->break_length();
+  const int *nofail = bonds->nofail_flags();
   int *const *jlocal = bonds->partner_index();
   const double inv_h = inv_thickness();
   const double inv_delta = 1.0 / delta;
@@ -56,8 +56,9 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
     int *ij = jlocal[i];
     const double *ir0 = r0[i];
     const double *ik = kbond[i];
-    const double *ibreak = rbreak[i];
     const int jnum = npartner[i];
+    const double *scrit_i = scrit[type[i]];
+    const int inofail = nofail[i];
     const double xi0 = xx[3 * i], xi1 = xx[3 * i + 1], xi2 = xx[3 * i + 2];
     double fi0 = 0.0, fi1 = 0.0, fi2 = 0.0;
     bool changed = false;
@@ -71,7 +72,8 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
       const double r = sqrt(delx * delx + dely * dely + delz * delz);
       const double xi = ir0[k];
 
-      if (r > ibreak[k] && !freeze) {
+      const int jt = type[j];
+      if (r > ir0[k] + scrit_i[jt] * ir0[k] && !(inofail | nofail[j]) && !freeze) {
         // both parallel halves of the bond break together; the other end
         // computes the same numbers and breaks its copy in the same step
         const double ai = vfrac[i] * inv_h, aj = vfrac[j] * inv_h;

@@ -135,11 +135,11 @@ TEST(PairPeriShale, FamiliesExistAtStepZero)
   EXPECT_GT(l.eval("pe"), 0.0);    // forces and energy at step 0 came from bonds
 }
 
-// Memory of the bond lists: 32 bytes per partner slot (tag, reference
-// length, the kernel's stiffness and breaking length, local index) and 36
+// Memory of the bond lists: 24 bytes per partner slot (4-byte tag, reference
+// length, the kernel's stiffness, local index) and 36
 // bytes of per-particle numbers, in rows for the local atoms only (plus a
-// slack of 1/64 + 16 rows), and a 4-byte no-fail flag and an 8-byte ID (to
-// follow renumbering) per atom slot, ghosts included. On a periodic lattice every family
+// slack of 1/64 + 16 rows), and a 4-byte no-fail flag and an ID (to
+// follow renumbering; 4 bytes, counted as 8 here) per atom slot, ghosts included. On a periodic lattice every family
 // has the same 48 partners (no padding). Rows for the ghosts too, as
 // LAMMPS's per-atom arrays have them, would cost more than all of this.
 TEST(PairPeriShale, BondListMemoryPerEntry)
@@ -154,7 +154,7 @@ TEST(PairPeriShale, BondListMemoryPerEntry)
   const double nlocal = atom->nlocal, nall = atom->nlocal + atom->nghost;
   ASSERT_EQ(fix->max_partner(), 48);
   ASSERT_GT(nall, 1.3 * nlocal);    // the periodic box has many ghosts
-  const double row = 32.0 * 48 + 36.0;
+  const double row = 24.0 * 48 + 36.0;
   const double bound = row * (nlocal + std::floor(nlocal / 64) + 16) + 12.0 * atom->nmax;
   EXPECT_LE(fix->memory_usage(), bound);
   EXPECT_LT(fix->memory_usage(), row * nall);
