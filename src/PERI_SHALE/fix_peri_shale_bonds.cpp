@@ -459,14 +459,16 @@ void FixPeriShaleBonds::build_families()
   // candidates of each particle, sorted; duplicates (periodic images of one
   // partner) dropped
 
-  std::vector<std::vector<Candidate>> cands(nlocal);
+  // (all particles' candidates in one array, particle i's from first[i])
+  std::vector<Candidate> cands, row;
+  std::vector<std::size_t> first(nlocal + 1, 0), count(nlocal, 0);
   int localmax = 0;
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     if (!pair->has_material(type[i])) continue;
     const int *jlist = list->firstneigh[i];
     const int jnum = list->numneigh[i];
-    auto &c = cands[i];
+    row.clear();
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       if (!pair->has_material(type[j])) continue;
@@ -478,19 +480,19 @@ void FixPeriShaleBonds::build_families()
       cd.tag = tag[j];
       cd.v = vfrac[j];
       cd.state = BOND;
-      c.push_back(cd);
+      row.push_back(cd);
     }
-    std::sort(c.begin(), c.end(), canonical_before);
-    c.erase(std::unique(c.begin(), c.end(),
-                        [](const Candidate &a, const Candidate &b) {
-                          return a.tag == b.tag;
-                        }),
-            c.end());
+    std::sort(row.begin(), row.end(), canonical_before);
+    first[i] = cands.size();
     int nb = 0;
-    for (auto &cd : c) {
+    for (std::size_t k = 0; k < row.size(); k++) {
+      if (k > 0 && row[k].tag == row[k - 1].tag) continue;    // another image of the same partner
+      Candidate cd = row[k];
       cd.state = bond_state(x0[i], cd.d, cracks, cut_by.data());
       if (cd.state == BOND) nb++;
+      cands.push_back(cd);
     }
+    count[i] = cands.size() - first[i];
     localmax = MAX(localmax, nb);
   }
   int globalmax = 0;
@@ -505,7 +507,8 @@ void FixPeriShaleBonds::build_families()
     vfamily[i] = 0.0;
     vprecut[i] = 0.0;
     tag0[i] = tag[i];
-    for (const auto &cd : cands[i]) {
+    for (std::size_t m = first[i]; m < first[i] + count[i]; m++) {
+      const Candidate &cd = cands[m];
       if (cd.state == BOND) {
         const int k = npartner[i]++;
         partner[i][k] = cd.tag;

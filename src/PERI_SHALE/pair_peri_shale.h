@@ -123,7 +123,7 @@ class PairPeriShale : public Pair {
   bool global_tally_only() const { return !eflag_atom && !vflag_atom && !cvflag_atom; }
 
   template <int EVFLAG, class Tally>
-  void bond_kernel(int ifrom, int ito, double **f, Tally &tally, double &dissipated, bigint &lost);
+  void bond_kernel(int ifrom, int ito, double **f, Tally &tally, double &dissipated);
   template <int EVFLAG, class Tally>
   void contact_kernel(int iifrom, int iito, double **f, Tally &tally);
 

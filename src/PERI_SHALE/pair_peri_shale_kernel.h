@@ -33,8 +33,7 @@
 namespace LAMMPS_NS {
 
 template <int EVFLAG, class Tally>
-void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, double &dissipated,
-                                bigint & /*lost*/)
+void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, double &dissipated)
 {
   const double *const xx = atom->x[0];    // (LAMMPS's x is one contiguous block)
   const int *type = atom->type;
