@@ -44,7 +44,7 @@ set_tests_properties(lammps.omp_2threads PROPERTIES
   ENVIRONMENT "LAMMPS_POTENTIALS=${PERI_SHALE_POTENTIALS};OMP_NUM_THREADS=2" PROCESSORS 2)
 
 # serial against 2 MPI ranks inside one program
-add_executable(test_mpi lammps/test_mpi.cpp)
+add_executable(test_mpi lammps/test_mpi.cpp lammps_test_mpi_main.cpp)
 target_link_libraries(test_mpi PRIVATE peri_shale_testlib)
 add_test(NAME mpi.serial_vs_2ranks
   COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${MPI_EXTRA_FLAGS} $<TARGET_FILE:test_mpi>)
@@ -52,7 +52,7 @@ set_tests_properties(mpi.serial_vs_2ranks PROPERTIES ENVIRONMENT "${TEST_ENV}" P
 
 # the same cracks however a run is split, restarted, rebalanced, sorted or
 # renumbered, on 1, 2, 3 and 4 ranks (bitwise)
-add_executable(test_reproducible lammps/test_reproducible.cpp)
+add_executable(test_reproducible lammps/test_reproducible.cpp lammps_test_mpi_main.cpp)
 target_link_libraries(test_reproducible PRIVATE peri_shale_testlib)
 add_test(NAME mpi.reproducible_1to4ranks
   COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 4 ${MPI_EXTRA_FLAGS} $<TARGET_FILE:test_reproducible>)

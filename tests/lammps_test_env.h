@@ -10,6 +10,10 @@
 
 namespace PeriShaleTest {
 
+// rank and size of MPI_COMM_WORLD, set by lammps_test_mpi_main.cpp (the
+// main() of the programs started by mpirun)
+extern int mpi_me, mpi_nprocs;
+
 // path of the package's material file
 std::string potential_file();
 // a writable scratch directory for the tests

@@ -127,6 +127,25 @@ TEST(Load, VariableHistory)
   EXPECT_NEAR(l.eval("f_up[2]") / (1.0e6 * 21 * DX), 1.0, 1e-9);    // t = T/4
 }
 
+// Times (s) at which the mean vy of the probes c_v1 and c_v2 first reaches
+// half of vinc (linear interpolation between samples 2 steps apart); -1
+// for a probe the wave did not reach within nmax samples.
+void arrival_times(Lammps &l, double vinc, int nmax, double *tarrive)
+{
+  double tprev = 0.0, vprev[2] = {0.0, 0.0};
+  tarrive[0] = tarrive[1] = -1.0;
+  for (int k = 0; k < nmax && tarrive[1] < 0; k++) {
+    l.cmd("run 2");
+    const double t = l.eval("time"), v[2] = {l.eval("c_v1"), l.eval("c_v2")};
+    for (int p = 0; p < 2; p++)
+      if (tarrive[p] < 0 && v[p] >= 0.5 * vinc)
+        tarrive[p] = tprev + (t - tprev) * (0.5 * vinc - vprev[p]) / (v[p] - vprev[p]);
+    tprev = t;
+    vprev[0] = v[0];
+    vprev[1] = v[1];
+  }
+}
+
 // A step load sends a plane wave up a laterally periodic plate (plane
 // stress, uniaxial strain). Classical speed c = sqrt(E / (rho (1 - nu^2))),
 // nu = 1/3. The prediction for the discrete PD body, derived here: the
@@ -167,18 +186,8 @@ TEST(Load, PlaneWaveArrivalTime)
           "fix push bot peri/shale/load traction 0 1.0e6 0", "fix 1 all nve", "timestep 2e-8",
           "compute v1 p1 reduce ave vy", "compute v2 p2 reduce ave vy",
           "thermo_style custom step c_v1 c_v2", "thermo 2", "run 0"});
-  const double vinc = sigma / (RHO * c);    // particle velocity behind the front
-  double tprev = 0.0, vprev[2] = {0.0, 0.0}, tarrive[2] = {-1.0, -1.0};
-  for (int k = 0; k < 800 && tarrive[1] < 0; k++) {
-    l.cmd("run 2");
-    const double t = l.eval("time"), v[2] = {l.eval("c_v1"), l.eval("c_v2")};
-    for (int p = 0; p < 2; p++)
-      if (tarrive[p] < 0 && v[p] >= 0.5 * vinc)
-        tarrive[p] = tprev + (t - tprev) * (0.5 * vinc - vprev[p]) / (v[p] - vprev[p]);
-    tprev = t;
-    vprev[0] = v[0];
-    vprev[1] = v[1];
-  }
+  double tarrive[2];
+  arrival_times(l, sigma / (RHO * c), 800, tarrive);    // half the velocity behind the front
   ASSERT_GT(tarrive[1], 0.0) << "the wave never reached the far probe";
   const double dt_meas = tarrive[1] - tarrive[0];
   EXPECT_NEAR(dt_meas / (predicted(90 * DX) - predicted(30 * DX)), 1.0, 0.015);
@@ -214,18 +223,8 @@ TEST(Load, PlaneStrainAndThreeDWaveSpeeds)
             "fix dt all peri/shale/timestep 0.8", "compute v1 p1 reduce ave vy",
             "compute v2 p2 reduce ave vy", "thermo_style custom step c_v1 c_v2", "thermo 2",
             "run 0"});
-    const double vinc = sigma / (RHO * c);
-    double tprev = 0.0, vprev[2] = {0.0, 0.0}, tarrive[2] = {-1.0, -1.0};
-    for (int k = 0; k < 600 && tarrive[1] < 0; k++) {
-      l.cmd("run 2");
-      const double t = l.eval("time"), v[2] = {l.eval("c_v1"), l.eval("c_v2")};
-      for (int p = 0; p < 2; p++)
-        if (tarrive[p] < 0 && v[p] >= 0.5 * vinc)
-          tarrive[p] = tprev + (t - tprev) * (0.5 * vinc - vprev[p]) / (v[p] - vprev[p]);
-      tprev = t;
-      vprev[0] = v[0];
-      vprev[1] = v[1];
-    }
+    double tarrive[2];
+    arrival_times(l, sigma / (RHO * c), 600, tarrive);
     ASSERT_GT(tarrive[1], 0.0) << "the wave never reached the far probe, model " << d;
     speed[d] = 30 * DX / (tarrive[1] - tarrive[0]);
     EXPECT_NEAR(speed[d] / c, 1.0, 0.03) << (d ? "3d" : "plane strain");

@@ -21,7 +21,7 @@ using LAMMPS_NS::tagint;
 
 namespace {
 constexpr double DX = 5.0e-4;
-int me = 0, nprocs = 1;
+const int &me = mpi_me, &nprocs = mpi_nprocs;
 
 // Atom IDs from create_atoms depend on the decomposition, so particles are
 // named by their lattice indices (reference position / dx) instead.
@@ -149,20 +149,4 @@ TEST(Mpi, SerialAgainstTwoRanks)
   EXPECT_EQ(max_position_difference(ser, par_off), 0.0);
   // newton on/off: the kernel is the same, and so are the results
   EXPECT_EQ(max_position_difference(par_on, par_off), 0.0);
-}
-
-int main(int argc, char **argv)
-{
-  MPI_Init(&argc, &argv);
-  MPI_Comm_rank(MPI_COMM_WORLD, &me);
-  MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
-  ::testing::InitGoogleTest(&argc, argv);
-  if (me != 0) {
-    auto &listeners = ::testing::UnitTest::GetInstance()->listeners();
-    delete listeners.Release(listeners.default_result_printer());
-  }
-  int rc = RUN_ALL_TESTS();
-  MPI_Allreduce(MPI_IN_PLACE, &rc, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
-  MPI_Finalize();
-  return rc;
 }

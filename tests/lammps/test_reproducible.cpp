@@ -31,7 +31,7 @@ namespace {
 constexpr double DX = 5.0e-4;
 constexpr int NX = 64, NY = 32;    // 32 mm x 16 mm
 constexpr int NSTEPS = 700;
-int me = 0, nprocs = 1;
+const int &me = mpi_me, &nprocs = mpi_nprocs;
 
 using Site = std::pair<long, long>;
 struct State {
@@ -300,20 +300,4 @@ TEST(Reproducible, BalanceShiftRoundsPositions)
       EXPECT_EQ(s.broken, ref.broken) << name << " on " << n << " ranks";
       printf("# %s on %d ranks: largest position difference %.3g m\n", name.c_str(), n, d.dx);
     }
-}
-
-int main(int argc, char **argv)
-{
-  MPI_Init(&argc, &argv);
-  MPI_Comm_rank(MPI_COMM_WORLD, &me);
-  MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
-  ::testing::InitGoogleTest(&argc, argv);
-  if (me != 0) {
-    auto &listeners = ::testing::UnitTest::GetInstance()->listeners();
-    delete listeners.Release(listeners.default_result_printer());
-  }
-  int rc = RUN_ALL_TESTS();
-  MPI_Allreduce(MPI_IN_PLACE, &rc, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
-  MPI_Finalize();
-  return rc;
 }
