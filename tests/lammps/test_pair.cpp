@@ -71,6 +71,22 @@ template <class F> double family_sum(int dim, double dx, double delta, F f)
   return s;
 }
 
+// energy per unit length of the bonds of an ideal square lattice (m = 4)
+// that cross a line between two rows, each at the stretch sc, for a bond
+// micro-modulus c0: the lattice form of G = sc^2 c0 delta^4 / 20
+double crossing_lattice_energy(double c0, double sc)
+{
+  double e = 0.0;
+  for (int yi = -5; yi <= 0; yi++)
+    for (int xj = -5; xj <= 5; xj++)
+      for (int yj = 1; yj <= 6; yj++) {
+        const double xi = DX * std::hypot(xj, yj - yi);
+        if (xi > DELTA * (1 + 1e-10)) continue;
+        e += 0.5 * c0 * (1 - xi / DELTA) * sc * sc * xi * DX * DX * DX;
+      }
+  return e;
+}
+
 struct ModelCase {
   const char *word;
   Model model;
@@ -287,14 +303,7 @@ TEST(PairPeriShale, FractureEnergyOfACut)
   const double g0 = KIC * KIC / E_LM;
   const double c0 = PeriShale::conical_c0(Model::PLANE_STRESS, E_LM, DELTA);
   // the same sum over an ideal lattice, independent of the style's families
-  double lattice = 0.0;
-  for (int yi = -5; yi <= 0; yi++)
-    for (int xj = -5; xj <= 5; xj++)
-      for (int yj = 1; yj <= 6; yj++) {
-        const double xi = DX * std::hypot(xj, yj - yi);
-        if (xi > DELTA * (1 + 1e-10)) continue;
-        lattice += 0.5 * c0 * (1 - xi / DELTA) * s0 * s0 * xi * DX * DX * DX * DX / DX;
-      }
+  const double lattice = crossing_lattice_energy(c0, s0);
   EXPECT_NEAR(g0_per_length / lattice, 1.0, 1e-9);
   const double quad_err = std::fabs(lattice / g0 - 1.0);
   EXPECT_LT(quad_err, 0.03);
@@ -351,14 +360,7 @@ TEST(PairPeriShale, InterfaceFractureEnergyOfACut)
       }
     }
     const double g_per_length = energy / (20 * DX);
-    double lattice = 0.0;
-    for (int yi = -5; yi <= 0; yi++)
-      for (int xj = -5; xj <= 5; xj++)
-        for (int yj = 1; yj <= 6; yj++) {
-          const double xi = DX * std::hypot(xj, yj - yi);
-          if (xi > DELTA * (1 + 1e-10)) continue;
-          lattice += 0.5 * c0 * (1 - xi / DELTA) * sc * sc * xi * DX * DX * DX;
-        }
+    const double lattice = crossing_lattice_energy(c0, sc);
     EXPECT_NEAR(g_per_length / lattice, 1.0, 1e-9) << e_part;
     const double quad_err = std::fabs(lattice / g_iface - 1.0);
     EXPECT_LT(quad_err, 0.03) << e_part;
