@@ -78,6 +78,7 @@ void PairPeriShale::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   double dissipated = 0.0;
+  bigint lost = 0;
   auto tally = [this](int i, double evdwl, double fpair, double delx, double dely, double delz) {
     ev_tally_full(i, evdwl, 0.0, fpair, delx, dely, delz);
   };
@@ -85,19 +86,20 @@ void PairPeriShale::compute(int eflag, int vflag)
   const int inum = contact_flag ? list->inum : 0;
   if (evflag && global_tally_only()) {
     GlobalTally sums;
-    bond_kernel<1>(0, atom->nlocal, atom->f, sums, dissipated);
+    bond_kernel<1>(0, atom->nlocal, atom->f, sums, dissipated, lost);
     if (contact_flag) contact_kernel<1>(0, inum, atom->f, sums);
     if (eflag_global) eng_vdwl += sums.e;
     if (vflag_global)
       for (int k = 0; k < 6; k++) virial[k] += sums.v[k];
   } else if (evflag) {
-    bond_kernel<1>(0, atom->nlocal, atom->f, tally, dissipated);
+    bond_kernel<1>(0, atom->nlocal, atom->f, tally, dissipated, lost);
     if (contact_flag) contact_kernel<1>(0, inum, atom->f, tally);
   } else {
-    bond_kernel<0>(0, atom->nlocal, atom->f, tally, dissipated);
+    bond_kernel<0>(0, atom->nlocal, atom->f, tally, dissipated, lost);
     if (contact_flag) contact_kernel<0>(0, inum, atom->f, tally);
   }
   bonds->add_dissipated(dissipated);
+  if (lost) bonds->add_lost(lost);
 }
 
 /* ----------------------------------------------------------------------
@@ -794,6 +796,13 @@ void PairPeriShale::check_plausible_materials()
                  "accepts it)",
                  i, why);
   }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairPeriShale::bond_reach() const
+{
+  return delta + neighbor->skin;
 }
 
 /* ---------------------------------------------------------------------- */

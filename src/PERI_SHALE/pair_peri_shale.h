@@ -57,6 +57,9 @@ class PairPeriShale : public Pair {
   // a particle farther than this many body sizes from its reference
   // position stops the run (0: never)
   double runaway_factor() const { return runaway; }
+  // an intact bond longer than this is lost: the horizon plus the neighbor
+  // skin, the reach within which every rank is sure to see the partner
+  double bond_reach() const;
   // bond energy density w (J/m^6, J/m^4 in 2D) of a bond of types it-jt
   double bond_energy(int itype, int jtype, double r, double r0) const;
   double critical_stretch(int itype, int jtype) const { return scrit[itype][jtype]; }
@@ -123,7 +126,7 @@ class PairPeriShale : public Pair {
   bool global_tally_only() const { return !eflag_atom && !vflag_atom && !cvflag_atom; }
 
   template <int EVFLAG, class Tally>
-  void bond_kernel(int ifrom, int ito, double **f, Tally &tally, double &dissipated);
+  void bond_kernel(int ifrom, int ito, double **f, Tally &tally, double &dissipated, bigint &lost);
   template <int EVFLAG, class Tally>
   void contact_kernel(int iifrom, int iito, double **f, Tally &tally);
 

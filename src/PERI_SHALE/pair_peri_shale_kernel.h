@@ -33,7 +33,8 @@
 namespace LAMMPS_NS {
 
 template <int EVFLAG, class Tally>
-void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, double &dissipated)
+void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, double &dissipated,
+                                bigint &lost)
 {
   const double *const xx = atom->x[0];    // (LAMMPS's x is one contiguous block)
   const int *type = atom->type;
@@ -50,6 +51,7 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
   // bonds do not break while minimize searches for an equilibrium: its
   // trial configurations are not a history
   const bool freeze = (update->whichflag == 2);
+  const double reach = bond_reach();
 
   for (int i = ifrom; i < ito; i++) {
     int *ij = jlocal[i];
@@ -71,6 +73,16 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
       const double r = sqrt(delx * delx + dely * dely + delz * delz);
       const double xi = ir0[k];
 
+      if (r > reach) {
+        // stretched beyond the reach that every decomposition guarantees
+        // (a bond of a no-fail zone, or of a material that never breaks):
+        // lost, so that no run sees a partner that another one cannot
+        partner[i][k] = -partner[i][k];
+        ij[k] = -1;
+        changed = true;
+        lost++;
+        continue;
+      }
       const int jt = type[j];
       if (r > ir0[k] + scrit_i[jt] * ir0[k] && !(inofail | nofail[j]) && !freeze) {
         // both parallel halves of the bond break together; the other end

@@ -40,11 +40,12 @@ void PairPeriShaleOMP::compute(int eflag, int vflag)
   const int nlocal = atom->nlocal;
   const int inum = contact_flag ? list->inum : 0;
   double dissipated = 0.0;
+  bigint lost = 0;
   if (contact_flag) update_contact_list();
   split_bonds(nthreads);
 
 #if defined(_OPENMP)
-#pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(eflag, vflag) reduction(+ : dissipated)
+#pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(eflag, vflag) reduction(+ : dissipated, lost)
 #endif
   {
     int ifrom, ito, tid;
@@ -63,21 +64,22 @@ void PairPeriShaleOMP::compute(int eflag, int vflag)
     if (contact_flag) loop_setup_thr(cfrom, cto, tid, inum, nthreads);
     if (evflag && global_tally_only()) {
       GlobalTally sums;
-      bond_kernel<1>(ifrom, ito, f, sums, dissipated);
+      bond_kernel<1>(ifrom, ito, f, sums, dissipated, lost);
       if (contact_flag) contact_kernel<1>(cfrom, cto, f, sums);
       e_tally_thr(this, 0, 0, nlocal, 1, sums.e, 0.0, thr);
       v_tally_thr(this, 0, 0, nlocal, 1, sums.v, thr);
     } else if (evflag) {
-      bond_kernel<1>(ifrom, ito, f, tally, dissipated);
+      bond_kernel<1>(ifrom, ito, f, tally, dissipated, lost);
       if (contact_flag) contact_kernel<1>(cfrom, cto, f, tally);
     } else {
-      bond_kernel<0>(ifrom, ito, f, tally, dissipated);
+      bond_kernel<0>(ifrom, ito, f, tally, dissipated, lost);
       if (contact_flag) contact_kernel<0>(cfrom, cto, f, tally);
     }
     thr->timer(Timer::PAIR);
     reduce_thr(this, eflag, vflag, thr);
   }
   bonds->add_dissipated(dissipated);
+  if (lost) bonds->add_lost(lost);
 }
 
 /* ----------------------------------------------------------------------

@@ -208,9 +208,11 @@ void expect_cracked(const State &s)
   ASSERT_TRUE(s.valid);
   ASSERT_EQ(s.atoms.size(), static_cast<std::size_t>(NX * NY));
   EXPECT_GT(s.broken.size(), 400u);
+  // (the zone's outer rows, 4 and NY - 5, may hold lost entries: bonds to
+  // particles torn off beyond the horizon plus the skin)
   for (const auto &b : s.broken) {
-    EXPECT_GT(b.first.second, 4);
-    EXPECT_LT(b.first.second, NY - 5);
+    EXPECT_GT(b.first.second, 3);
+    EXPECT_LT(b.first.second, NY - 4);
   }
 }
 }    // namespace
@@ -229,13 +231,72 @@ TEST(Reproducible, RankCounts)
   }
 }
 
+// Compression with contact: a notched plate squeezed by 40 MPa, crack
+// faces and fragments pressed together (the contact force sums each
+// particle's pairs in the canonical order, from a full neighbor list),
+// with a restart in the middle: bitwise the same on 1, 2 and 3 ranks.
+TEST(Reproducible, ContactUnderCompression)
+{
+  auto run = [](int n, bool restart) {
+    MPI_Comm comm;
+    MPI_Comm_split(MPI_COMM_WORLD, me < n ? 0 : MPI_UNDEFINED, me, &comm);
+    State s;
+    if (me >= n) return s;
+    const std::string file = scratch_dir() + "/contact_" + std::to_string(n) + ".restart";
+    auto fixes = [] {
+      return std::vector<std::string>{"neighbor 2.5e-4 bin",
+                                      "fix ptop top peri/shale/load traction 0 -40e6 0 nofail yes",
+                                      "fix pbot bot peri/shale/load traction 0 40e6 0 nofail yes",
+                                      "fix dt all peri/shale/timestep 0.8", "fix 1 all nve"};
+    };
+    {
+      Lammps l(comm);
+      auto c = plate();
+      for (auto &line : c)
+        if (line.rfind("pair_style", 0) == 0) line += " contact yes";
+      l.cmds(c);
+      l.cmds(fixes());
+      l.cmd("run " + std::to_string(NSTEPS / 2));
+      if (restart) {
+        l.cmd("write_restart " + file);
+      } else {
+        l.cmd("run " + std::to_string(NSTEPS / 2));
+        s = gather(l, comm);
+      }
+    }
+    if (restart) {
+      Lammps l(comm);
+      l.cmd("read_restart " + file);
+      l.cmds(fixes());
+      l.cmd("run " + std::to_string(NSTEPS / 2));
+      s = gather(l, comm);
+    }
+    MPI_Comm_free(&comm);
+    return s;
+  };
+  const State ref = run(1, false);
+  if (me == 0) {
+    ASSERT_TRUE(ref.valid);
+    EXPECT_GT(ref.broken.size(), 200u);
+  }
+  for (int n : {2, 3})
+    for (bool restart : {false, true}) {
+      const State s = run(n, restart);
+      if (me != 0) continue;
+      const Diff d = compare(ref, s);
+      EXPECT_EQ(d.atoms, 0) << n << " ranks, restart " << restart << ": largest difference "
+                            << d.dx;
+      EXPECT_EQ(s.broken, ref.broken) << n << " ranks, restart " << restart;
+    }
+}
+
 TEST(Reproducible, SplitsOfARun)
 {
   const State ref = variant(1, "straight");
   const std::vector<std::pair<std::string, std::vector<int>>> cases = {
-      {"two_runs", {1, 2}}, {"pre_no", {1, 3}},      {"every", {1, 2}}, {"restart", {1, 2, 4}},
-      {"balance", {2, 3}},  {"fix_balance", {2, 4}}, {"sort", {1, 2}},  {"skin", {1, 2}},
-      {"newton_off", {2}},  {"reset_ids", {1, 3}}};
+      {"two_runs", {1, 2}},  {"pre_no", {1, 3}},      {"every", {1, 2}}, {"restart", {1, 2, 4}},
+      {"balance", {2, 3}},   {"fix_balance", {2, 4}}, {"sort", {1, 2}},  {"newton_off", {2}},
+      {"reset_ids", {1, 3}}, {"thermo", {1, 2}}};
   for (const auto &c : cases)
     for (int n : c.second) {
       const State s = variant(n, c.first);
