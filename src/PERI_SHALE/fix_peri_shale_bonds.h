@@ -117,6 +117,11 @@ class FixPeriShaleBonds : public Fix {
   // both reference estimates (s)
   double silling_askari_timestep() const { return ref_dtcrit; }
   double directional_timestep() const { return ref_dtcrit_dir; }
+  // the network limit (s) once computed (timestep_estimate network), else 0
+  double network_limit_timestep() const { return ref_dtcrit_net; }
+  // the stability limit of velocity Verlet on the intact bonds now (all
+  // ranks, collective; bitwise the same on any decomposition)
+  double network_timestep(int *iterations = nullptr);
   // 2d thickness (m) when the families were built (0 before)
   double reference_thickness() const { return ref_thick; }
   // the same estimate from the bonds intact now (all ranks, collective)
@@ -156,7 +161,8 @@ class FixPeriShaleBonds : public Fix {
   int *nintact;       // entries intact with the partner present
   double *vintact;    // volume of those partners
   int nofail_active;
-  int comm_mode = 0;     // forward communication: 0 no-fail flags, 1 tag0
+  int comm_mode = 0;    // forward communication: 0 no-fail flags, 1 tag0, 2 Lanczos vector
+  std::vector<double> lanczos;    // Lanczos vector of local and ghost atoms (while estimating)
   int nrows = 0;         // atoms with a row (partner list and numbers; local atoms need one)
   int nmax_atoms = 0;    // no-fail slots initialised so far
   bigint nrefresh = 0;
@@ -164,6 +170,7 @@ class FixPeriShaleBonds : public Fix {
   double ref_dtcrit = 0.0;                // stable time step of the reference families
   std::vector<double> dt_constants;       // pair constants ref_dtcrit was computed with
   double ref_dtcrit_dir = 0.0;            // the directional bound of the same families
+  double ref_dtcrit_net = 0.0;            // their network limit (0: not computed)
   double ref_extent = 0.0;                // size of the reference body (m)
   double ref_delta = 0.0;                 // horizon the families were built with (m)
   double ref_thick = 0.0;                 // 2d thickness they were built with (m)

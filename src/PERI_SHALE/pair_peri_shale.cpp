@@ -40,9 +40,9 @@ PairPeriShale::PairPeriShale(LAMMPS *lmp) :
     Pair(lmp), delta(0.0), dim_model(Model::PLANE_STRESS), model_set(0),
     rule(PeriShale::InterlayerRule::MIN), thickness_box(1), thick_user(0.0), thick(1.0),
     cpeak(nullptr), scrit(nullptr), s0half_i(nullptr), s0half_j(nullptr), g0_iface(nullptr),
-    e_iface(nullptr), reported(0), dt_check(TIMESTEP_WARN), dt_safety(1.0), dt_directional(0),
-    contact_flag(0), contact_scale(15.0), contact_dx(0.0), runaway(10.0), check_units(1),
-    bonds(nullptr)
+    e_iface(nullptr), reported(0), dt_check(TIMESTEP_WARN), dt_safety(1.0),
+    dt_estimate(TIMESTEP_SILLING), contact_flag(0), contact_scale(15.0), contact_dx(0.0),
+    runaway(10.0), check_units(1), bonds(nullptr)
 {
   single_enable = 0;
   restartinfo = 1;
@@ -186,7 +186,7 @@ void PairPeriShale::settings(int narg, char **arg)
   thick_user = 0.0;
   dt_check = TIMESTEP_WARN;
   dt_safety = 1.0;
-  dt_directional = 0;
+  dt_estimate = TIMESTEP_SILLING;
   contact_flag = 0;
   contact_scale = 15.0;
   runaway = 10.0;
@@ -232,12 +232,15 @@ void PairPeriShale::settings(int narg, char **arg)
         error->all(FLERR, "Pair style peri/shale timestep_safety must be > 0, got {}", val);
     } else if (key == "timestep_estimate") {
       if (val == "silling")
-        dt_directional = 0;
+        dt_estimate = TIMESTEP_SILLING;
       else if (val == "directional")
-        dt_directional = 1;
+        dt_estimate = TIMESTEP_DIRECTIONAL;
+      else if (val == "network")
+        dt_estimate = TIMESTEP_NETWORK;
       else
         error->all(FLERR,
-                   "Pair style peri/shale timestep_estimate must be silling or directional, got {}",
+                   "Pair style peri/shale timestep_estimate must be silling, directional or "
+                   "network, got {}",
                    val);
     } else if (key == "contact") {
       contact_flag = utils::logical(FLERR, val, false, lmp);
@@ -872,7 +875,7 @@ void PairPeriShale::write_restart_settings(FILE *fp)
   fwrite(&runaway, sizeof(double), 1, fp);
   fwrite(&check_units, sizeof(int), 1, fp);
   fwrite(&contact_dx, sizeof(double), 1, fp);
-  fwrite(&dt_directional, sizeof(int), 1, fp);
+  fwrite(&dt_estimate, sizeof(int), 1, fp);
 }
 
 void PairPeriShale::read_restart_settings(FILE *fp)
@@ -892,7 +895,7 @@ void PairPeriShale::read_restart_settings(FILE *fp)
     utils::sfread(FLERR, &runaway, sizeof(double), 1, fp, nullptr, error);
     utils::sfread(FLERR, &check_units, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &contact_dx, sizeof(double), 1, fp, nullptr, error);
-    utils::sfread(FLERR, &dt_directional, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &dt_estimate, sizeof(int), 1, fp, nullptr, error);
   }
   MPI_Bcast(&delta, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&imodel, 1, MPI_INT, 0, world);
@@ -907,7 +910,7 @@ void PairPeriShale::read_restart_settings(FILE *fp)
   MPI_Bcast(&runaway, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&check_units, 1, MPI_INT, 0, world);
   MPI_Bcast(&contact_dx, 1, MPI_DOUBLE, 0, world);
-  MPI_Bcast(&dt_directional, 1, MPI_INT, 0, world);
+  MPI_Bcast(&dt_estimate, 1, MPI_INT, 0, world);
   if (imodel < 0 || imodel > 2 || irule < 0 || irule > 2 || !(delta > 0.0))
     error->all(FLERR, "Pair style peri/shale: corrupt restart settings");
   dim_model = static_cast<Model>(imodel);

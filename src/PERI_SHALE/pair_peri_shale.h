@@ -51,9 +51,19 @@ class PairPeriShale : public Pair {
   enum { TIMESTEP_NO, TIMESTEP_WARN, TIMESTEP_ERROR };
   int timestep_check() const { return dt_check; }
   double timestep_safety() const { return dt_safety; }
-  // dt_crit from the directional bound instead of Silling and Askari's
-  bool timestep_directional() const { return dt_directional != 0; }
+  // which estimate dt_crit is (timestep_estimate): Silling and Askari's,
+  // the directional bound, or the limit of the bond network (Lanczos)
+  enum { TIMESTEP_SILLING, TIMESTEP_DIRECTIONAL, TIMESTEP_NETWORK };
+  int timestep_estimate() const { return dt_estimate; }
   bool contact_enabled() const { return contact_flag != 0; }
+  // contact: the largest contact distance (m) and the radial stiffness
+  // k c0 / delta of a closed contact between types i and j (force density
+  // per unit partner area and length; 0 with contact off)
+  double contact_reach() const { return 1.35 * contact_dx; }
+  double contact_stiffness(int itype, int jtype) const
+  {
+    return contact_flag ? contact_scale * cpeak[itype][jtype] / delta : 0.0;
+  }
   // a particle farther than this many body sizes from its reference
   // position stops the run (0: never)
   double runaway_factor() const { return runaway; }
@@ -89,7 +99,7 @@ class PairPeriShale : public Pair {
   int reported;
   int dt_check;
   double dt_safety;
-  int dt_directional;
+  int dt_estimate;
   int contact_flag;
   double contact_scale;
   double contact_dx;

@@ -126,6 +126,31 @@ double stable_time_step(double density, double stiffness_sum);
 // sqrt(2) (2d) or sqrt(3) (3d) times it.
 double stable_time_step_directional(double density, const double *t6);
 
+// The true stability limit of velocity Verlet on a linear network,
+// 2 / omega_max, from the largest eigenvalue omega_max^2 (1/s^2) of its
+// dynamical matrix; HUGE_VAL for a network without stiffness.
+double velocity_verlet_limit(double lambda_max);
+
+// Largest eigenvalue of the symmetric tridiagonal matrix with diagonal
+// alpha[0..n-1] and off-diagonal beta[0..n-2] (the Lanczos matrix), by
+// Eigen's tridiagonal QR. 0 for an empty matrix.
+double tridiagonal_max_eigenvalue(const std::vector<double> &alpha,
+                                  const std::vector<double> &beta);
+
+// Fixed-point accumulation of doubles: each term is rounded once to a
+// multiple of 2^-shift and summed as a 64-bit integer, so the sum is the
+// same whatever the order of the terms and however they are split between
+// ranks (integer addition is associative), unlike a floating-point sum.
+// fixed_point_shift(max |term|, number of terms) picks the finest scale
+// that cannot overflow; with it the sum is exact to n 2^-shift.
+int fixed_point_shift(double max_abs_term, double nterms);
+long long to_fixed_point(double term, int shift);
+double from_fixed_point(long long sum, int shift);
+
+// A reproducible pseudo-random number in [-1, 1) from 64 bits of input
+// (splitmix64): the same on every rank and every machine.
+double hash_uniform(unsigned long long key);
+
 // Damage phi = 1 - (intact partner volume) / (reference family volume),
 // 0 for a particle without a family.
 inline double damage(double v_intact, double v_family)

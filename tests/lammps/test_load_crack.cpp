@@ -374,6 +374,38 @@ TEST(Load, NoFailZone)
 
 // ------------------------------------------------------------------ time step
 
+// 2 / omega_max of the infinite m = 4 square lattice in plane stress (E_LM,
+// RHO): the largest eigenvalue of the 2x2 dynamical matrix
+// D(k) = sum_j V k_j (1 - cos k.xi) e e^T / rho over the Brillouin zone, with
+// k_j = c(xi)/xi, plus contact_scale c0 / delta for the nearest and diagonal
+// neighbours when contact_scale > 0 (closed contacts)
+static double lattice_verlet_limit_2d(double contact_scale = 0.0)
+{
+  const double c0 = PeriShale::conical_c0(PeriShale::Model::PLANE_STRESS, E_LM, DELTA);
+  const int R = 4;
+  double wmax2 = 0.0;
+  const int nk = 80;
+  for (int ka = 0; ka <= nk; ka++)
+    for (int kb = 0; kb <= nk; kb++) {
+      const double kx = PI * ka / nk / DX, ky = PI * kb / nk / DX;
+      double xx = 0.0, xy = 0.0, yy = 0.0;
+      for (int a = -R; a <= R; a++)
+        for (int b = -R; b <= R; b++) {
+          const double xi = DX * std::sqrt(a * a + b * b);
+          if (xi == 0.0 || xi > DELTA * (1 + 1e-10)) continue;
+          double kj = c0 * (1 - xi / DELTA) / xi;
+          if (xi < 1.5 * DX) kj += contact_scale * c0 / DELTA;
+          const double w = DX * DX * kj * (1 - std::cos(kx * a * DX + ky * b * DX)) / (xi * xi);
+          xx += w * a * a * DX * DX;
+          xy += w * a * b * DX * DX;
+          yy += w * b * b * DX * DX;
+        }
+      const double tr = xx + yy, det = xx * yy - xy * xy;
+      wmax2 = std::max(wmax2, (0.5 * tr + std::sqrt(std::max(0.25 * tr * tr - det, 0.0))) / RHO);
+    }
+  return 2.0 / std::sqrt(wmax2);
+}
+
 // The reported critical time step matches the formula evaluated here. The
 // estimate bounds the highest lattice frequency from above, so the true
 // limit of velocity Verlet, 2 / omega_max, lies above it (1.70 x at m = 4,
@@ -426,26 +458,7 @@ TEST(Timestep, StableEstimate)
   // The true limit of velocity Verlet on this lattice, 2 / omega_max, from
   // the largest eigenvalue of the dynamical matrix over the Brillouin zone:
   // the estimate is conservative by a factor 1.70 at m = 4.
-  double wmax2 = 0.0;
-  const int nk = 80;
-  for (int ka = 0; ka <= nk; ka++)
-    for (int kb = 0; kb <= nk; kb++) {
-      const double kx = PI * ka / nk / DX, ky = PI * kb / nk / DX;
-      double xx = 0.0, xy = 0.0, yy = 0.0;
-      for (int a = -R; a <= R; a++)
-        for (int b = -R; b <= R; b++) {
-          const double xi = DX * std::sqrt(a * a + b * b);
-          if (xi == 0.0 || xi > DELTA * (1 + 1e-10)) continue;
-          const double w = DX * DX * c0 * (1 - xi / DELTA) / xi *
-              (1 - std::cos(kx * a * DX + ky * b * DX)) / (xi * xi);
-          xx += w * a * a * DX * DX;
-          xy += w * a * b * DX * DX;
-          yy += w * b * b * DX * DX;
-        }
-      const double tr = xx + yy, det = xx * yy - xy * xy;
-      wmax2 = std::max(wmax2, (0.5 * tr + std::sqrt(std::max(0.25 * tr * tr - det, 0.0))) / RHO);
-    }
-  const double ratio_true = 2.0 / std::sqrt(wmax2) / dtcrit;
+  const double ratio_true = lattice_verlet_limit_2d() / dtcrit;
   EXPECT_NEAR(ratio_true, 1.70, 0.01);
 
   const std::string log_ok = scratch_dir() + "/dt_ok.log",
@@ -500,6 +513,67 @@ TEST(Timestep, DirectionalBound)
            "pair_coeff 1 1 E 8.58e9 G0 100", "fix 1 all nve", "run 0"});
   auto *b3 = bonds_of(l3);
   EXPECT_NEAR(b3->directional_timestep() / b3->silling_askari_timestep(), std::sqrt(3.0), 1e-10);
+}
+
+// The network limit (timestep_estimate network): the Lanczos estimate of
+// 2 / omega_max of the actual bond network. On the periodic 16 x 16 lattice
+// it matches the Brillouin-zone value of the infinite lattice (the 16-periodic
+// modes include the zone corner and edges where the maximum lies) to the
+// Lanczos tolerance (0.1 %, from above); velocity Verlet at 0.9 of it stays
+// bounded over 4000 steps and blows up at 1.05 of it. Bonds breaking only
+// lower the network's stiffness, so the limit of the reference network
+// stays valid as a crack grows.
+TEST(Timestep, NetworkLimit)
+{
+  const double limit = lattice_verlet_limit_2d();
+  auto energy_error = [&](double factor, double *dtnet) {
+    Lammps l;
+    auto c = plate_2d(16, 16, DX, DELTA, "p p p", 1, "check_units no timestep_estimate network");
+    c.emplace_back("pair_coeff 1 1 E 8.58e9 G0 1.0e12");
+    l.cmds(c);
+    l.cmds({"velocity all create 2.0e24 87287 dist gaussian", "fix 1 all nve",
+            "fix dt all peri/shale/timestep 1.0", "thermo_style custom step etotal f_dt[1]",
+            "run 0"});
+    auto *bonds = bonds_of(l);
+    *dtnet = bonds->network_limit_timestep();
+    EXPECT_EQ(l.eval("f_dt[1]"), *dtnet);
+    char buf[64];
+    snprintf(buf, sizeof(buf), "timestep %.17g", factor * (*dtnet));
+    l.cmds({"unfix dt", "thermo_style custom step etotal", buf, "run 0"});
+    const double e0 = l.eval("etotal");
+    double worst = 0.0;
+    for (int k = 0; k < 40; k++) {
+      try {
+        l.cmd("run 100");
+      } catch (LAMMPS_NS::LAMMPSException &) {
+        return HUGE_VAL;
+      }
+      const double e = l.eval("etotal") / e0;
+      if (!std::isfinite(e)) return HUGE_VAL;
+      worst = std::max(worst, std::fabs(e - 1.0));
+    }
+    return worst;
+  };
+  double dtnet = 0.0;
+  const double stable = energy_error(0.9, &dtnet);
+  EXPECT_GE(dtnet / limit, 1.0 - 1e-12);
+  EXPECT_LT(dtnet / limit, 1.001);
+  EXPECT_LT(stable, 2.0);
+  EXPECT_GT(energy_error(1.05, &dtnet), 1e6);
+
+  // with contact on, closed contacts of the nearest and diagonal neighbours
+  // count too (contact_scale 15: the limit falls to 0.41 x the bonds')
+  Lammps l;
+  auto c = plate_2d(16, 16, DX, DELTA, "p p p", 1,
+                    "check_units no timestep_estimate network contact yes");
+  c.emplace_back("pair_coeff 1 1 E 8.58e9 G0 1.0e12");
+  l.cmds(c);
+  l.cmds({"fix 1 all nve", "run 0"});
+  const double with_contact = bonds_of(l)->network_limit_timestep();
+  const double expected = lattice_verlet_limit_2d(15.0);
+  EXPECT_GE(with_contact / expected, 1.0 - 1e-12);
+  EXPECT_LT(with_contact / expected, 1.001);
+  EXPECT_NEAR(with_contact / limit, 0.41, 0.01);
 }
 
 TEST(Timestep, ErrorWhenAsked)

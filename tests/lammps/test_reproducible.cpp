@@ -15,6 +15,7 @@
 #include "atom.h"
 #include "fix_peri_shale_bonds.h"
 #include "modify.h"
+#include "update.h"
 
 #include "gtest/gtest.h"
 
@@ -42,7 +43,8 @@ struct State {
 };
 
 // the plate, up to (not including) the run
-std::vector<std::string> plate(const std::string &extra_setup = "")
+std::vector<std::string> plate(const std::string &extra_setup = "",
+                               const std::string &pair_options = "")
 {
   char buf[256];
   std::vector<std::string> c = {"units si", "dimension 2", "boundary s s p", "atom_style peri",
@@ -55,7 +57,7 @@ std::vector<std::string> plate(const std::string &extra_setup = "")
   c.insert(c.end(), {"create_box 1 box", "create_atoms 1 box", "set group all density 2550"});
   snprintf(buf, sizeof(buf), "set group all volume %.17g", DX * DX * DX);
   c.emplace_back(buf);
-  c.emplace_back("pair_style peri/shale 2.0e-3");
+  c.emplace_back("pair_style peri/shale 2.0e-3" + pair_options);
   c.emplace_back("pair_coeff * * " + potential_file() + " longmaxi");
   // a notch from the left edge to 10 mm, at mid-height
   c.emplace_back("fix notch all peri/shale/crack segment -1e-3 8e-3 10e-3 8e-3");
@@ -229,6 +231,43 @@ TEST(Reproducible, RankCounts)
     EXPECT_EQ(d.atoms, 0) << n << " ranks: largest position difference " << d.dx;
     EXPECT_EQ(s.broken, ref.broken) << n << " ranks";
   }
+}
+
+// The network limit of the time step (timestep_estimate network): a Lanczos
+// iteration whose inner products are fixed-point sums and whose start vector
+// hashes positions, so it is bitwise the same on 1 to 4 ranks, and 2 ranks
+// with tiled communication.
+TEST(Reproducible, NetworkTimestep)
+{
+  ASSERT_EQ(nprocs, 4) << "run this test under mpirun -np 4";
+  auto limit = [](int n, bool tiled) {
+    MPI_Comm comm;
+    MPI_Comm_split(MPI_COMM_WORLD, me < n ? 0 : MPI_UNDEFINED, me, &comm);
+    double dt = 0.0;
+    if (me >= n) return dt;
+    {
+      Lammps l(comm);
+      l.cmds(plate(tiled ? "comm_style tiled" : "", " timestep_estimate network"));
+      if (tiled) l.cmd("balance 1.0 rcb");
+      l.cmds(run_fixes());
+      l.cmd("run 0");
+      auto *fix = dynamic_cast<LAMMPS_NS::FixPeriShaleBonds *>(
+          l.lmp->modify->get_fix_by_id(LAMMPS_NS::FixPeriShaleBonds::ID));
+      dt = fix->network_limit_timestep();
+      EXPECT_EQ(l.lmp->update->dt, 0.8 * dt);
+    }
+    MPI_Comm_free(&comm);
+    return dt;
+  };
+  const double ref = limit(1, false);
+  // a free plate with a notch: above the directional bound
+  if (me == 0) EXPECT_GT(ref, 1.0e-7);
+  for (int n = 2; n <= 4; n++) {
+    const double dt = limit(n, false);
+    if (me == 0) EXPECT_EQ(dt, ref) << n << " ranks";
+  }
+  const double tiled = limit(2, true);
+  if (me == 0) EXPECT_EQ(tiled, ref) << "2 ranks, tiled";
 }
 
 // Compression with contact: a notched plate squeezed by 40 MPa, crack

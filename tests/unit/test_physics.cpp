@@ -402,3 +402,73 @@ TEST(BalancedRanges, EqualShares)
   check(std::vector<int>{5}, 4);    // fewer items than ranges
   check(std::vector<int>{}, 2);     // none
 }
+
+// Fixed-point sums: the same bits whatever the order or the split of the
+// terms, and exact to n 2^-shift against a long-double sum.
+TEST(Physics, FixedPointSumIsOrderFree)
+{
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> t(100000);
+  double tmax = 0.0;
+  for (double &v : t) {
+    v = u(rng) * std::exp(8.0 * u(rng)) * 1.0e-9;
+    tmax = std::max(tmax, std::fabs(v));
+  }
+  const int shift = fixed_point_shift(tmax, static_cast<double>(t.size()));
+  long long forward = 0, backward = 0, halves[2] = {0, 0};
+  long double exact = 0.0L;
+  for (std::size_t k = 0; k < t.size(); k++) {
+    forward += to_fixed_point(t[k], shift);
+    backward += to_fixed_point(t[t.size() - 1 - k], shift);
+    halves[k % 2] += to_fixed_point(t[k], shift);
+    exact += t[k];
+  }
+  EXPECT_EQ(forward, backward);
+  EXPECT_EQ(forward, halves[0] + halves[1]);
+  EXPECT_NEAR(from_fixed_point(forward, shift), static_cast<double>(exact),
+              t.size() * std::ldexp(1.0, -shift));
+  // the scale keeps the largest possible sum below 2^62
+  EXPECT_LT(t.size() * tmax * std::ldexp(1.0, shift), std::ldexp(1.0, 62));
+  EXPECT_GT(t.size() * tmax * std::ldexp(1.0, shift), std::ldexp(1.0, 59));
+  EXPECT_EQ(fixed_point_shift(0.0, 10.0), 0);
+}
+
+// The Lanczos matrix's largest eigenvalue against the closed form of the
+// tridiagonal Toeplitz matrix (a on the diagonal, b beside it):
+// a + 2 |b| cos(pi / (n + 1)).
+TEST(Physics, TridiagonalMaxEigenvalue)
+{
+  for (int n : {1, 2, 7, 50}) {
+    const double a = 3.0, b = -1.25;
+    std::vector<double> alpha(n, a), beta(n - 1, b);
+    EXPECT_NEAR(tridiagonal_max_eigenvalue(alpha, beta),
+                a + 2.0 * std::fabs(b) * std::cos(PI / (n + 1)), 1e-12)
+        << n;
+  }
+  EXPECT_EQ(tridiagonal_max_eigenvalue({}, {}), 0.0);
+  // velocity Verlet on one oscillator is stable below 2 / omega
+  EXPECT_DOUBLE_EQ(velocity_verlet_limit(4.0e14), 1.0e-7);
+  EXPECT_EQ(velocity_verlet_limit(0.0), HUGE_VAL);
+}
+
+// The start vector's hash: reproducible, in [-1, 1), mean 0, variance 1/3.
+TEST(Physics, HashUniform)
+{
+  double sum = 0.0, sq = 0.0, lo = 1.0, hi = -1.0;
+  const int n = 200000;
+  for (int k = 0; k < n; k++) {
+    const double v = hash_uniform(static_cast<unsigned long long>(k));
+    sum += v;
+    sq += v * v;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  EXPECT_EQ(hash_uniform(12345ULL), hash_uniform(12345ULL));
+  EXPECT_NE(hash_uniform(12345ULL), hash_uniform(12346ULL));
+  EXPECT_GE(lo, -1.0);
+  EXPECT_LT(hi, 1.0);
+  // mean and variance within 5 standard errors
+  EXPECT_NEAR(sum / n, 0.0, 5.0 * std::sqrt(1.0 / 3.0 / n));
+  EXPECT_NEAR(sq / n, 1.0 / 3.0, 5.0 * std::sqrt(4.0 / 45.0 / n));
+}
