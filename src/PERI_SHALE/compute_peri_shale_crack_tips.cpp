@@ -83,8 +83,8 @@ ComputePeriShaleCrackTips::~ComputePeriShaleCrackTips()
 
 void ComputePeriShaleCrackTips::init()
 {
-  auto *pair = dynamic_cast<PairPeriShale *>(force->pair);
   bonds = FixPeriShaleBonds::find(lmp, fmt::format("Compute {}", style));
+  auto *pair = PairPeriShale::find(lmp, fmt::format("Compute {}", style));
   link = (link_user > 0.0) ? link_user : 2.0 * pair->grid_spacing();
   branch = (branch_user > 0.0) ? branch_user : 4.0 * pair->horizon();
   if (!(link > 0.0)) error->all(FLERR, "Compute {}: give the link distance", style);

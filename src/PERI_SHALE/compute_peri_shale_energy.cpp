@@ -54,8 +54,7 @@ ComputePeriShaleEnergy::~ComputePeriShaleEnergy()
 
 void ComputePeriShaleEnergy::init()
 {
-  pair = dynamic_cast<PairPeriShale *>(force->pair);
-  if (!pair) error->all(FLERR, "Compute {} requires pair style peri/shale", style);
+  pair = PairPeriShale::find(lmp, fmt::format("Compute {}", style));
   bonds = FixPeriShaleBonds::find(lmp, fmt::format("Compute {}", style));
   for (const auto &id : work_fix_ids) {
     Fix *f = modify->get_fix_by_id(id);

@@ -38,8 +38,8 @@ ComputePeriShaleStrainAtom::~ComputePeriShaleStrainAtom()
 
 void ComputePeriShaleStrainAtom::init()
 {
-  pair = dynamic_cast<PairPeriShale *>(force->pair);
   bonds = FixPeriShaleBonds::find(lmp, fmt::format("Compute {}", style));
+  pair = PairPeriShale::find(lmp, fmt::format("Compute {}", style));
 }
 
 /* ----------------------------------------------------------------------

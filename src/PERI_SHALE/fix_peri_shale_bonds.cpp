@@ -86,7 +86,7 @@ FixPeriShaleBonds *FixPeriShaleBonds::find(LAMMPS *lmp, const std::string &who)
   FixPeriShaleBonds *bonds = nullptr;
   for (auto *f : lmp->modify->get_fix_by_style(ID))
     if (!bonds) bonds = dynamic_cast<FixPeriShaleBonds *>(f);
-  if (!bonds || !dynamic_cast<PairPeriShale *>(lmp->force->pair))
+  if (!bonds || !PairPeriShale::lookup(lmp))
     lmp->error->all(FLERR, "{} requires pair style peri/shale", who);
   return bonds;
 }
@@ -102,7 +102,7 @@ int FixPeriShaleBonds::setmask()
 
 void FixPeriShaleBonds::init()
 {
-  pair = dynamic_cast<PairPeriShale *>(force->pair);
+  pair = PairPeriShale::lookup(lmp);
   if (!pair) {
     if (built_flag)
       error->all(FLERR,

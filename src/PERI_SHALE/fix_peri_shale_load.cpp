@@ -146,8 +146,7 @@ int FixPeriShaleLoad::setmask()
 
 void FixPeriShaleLoad::init()
 {
-  pair = dynamic_cast<PairPeriShale *>(force->pair);
-  if (!pair) error->all(FLERR, "Fix {} requires pair style peri/shale", style);
+  pair = PairPeriShale::find(lmp, fmt::format("Fix {}", style));
   for (int d = 0; d < 3; d++) {
     if (tstr[d].empty()) continue;
     tvar[d] = input->variable->find(tstr[d].c_str());

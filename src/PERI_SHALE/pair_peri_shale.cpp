@@ -74,6 +74,23 @@ PairPeriShale::~PairPeriShale()
    the templates of pair_peri_shale_kernel.h, shared with peri/shale/omp
 ------------------------------------------------------------------------- */
 
+PairPeriShale *PairPeriShale::lookup(LAMMPS *lmp)
+{
+  // (as a sub-style of pair_style hybrid the style refuses to run, see
+  // init_style, so the top-level pair is the one)
+  Pair *p = lmp->force->pair_match("^peri/shale", 0);
+  return (p && p == lmp->force->pair) ? dynamic_cast<PairPeriShale *>(p) : nullptr;
+}
+
+PairPeriShale *PairPeriShale::find(LAMMPS *lmp, const std::string &who)
+{
+  PairPeriShale *p = lookup(lmp);
+  if (!p) lmp->error->all(FLERR, "{} requires pair style peri/shale", who);
+  return p;
+}
+
+/* ---------------------------------------------------------------------- */
+
 void PairPeriShale::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);

@@ -15,6 +15,7 @@ PairStyle(peri/shale,PairPeriShale);
 #include "peri_shale_material.h"
 #include "peri_shale_physics.h"
 
+#include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -24,6 +25,11 @@ namespace LAMMPS_NS {
 // and inter-layer bonds made of two parallel bonds that break together.
 class PairPeriShale : public Pair {
  public:
+  // the pair style peri/shale (or peri/shale/omp) of this LAMMPS instance,
+  // found with force->pair_match; nullptr if there is none
+  static PairPeriShale *lookup(class LAMMPS *lmp);
+  // the same, or an error "<who> requires pair style peri/shale"
+  static PairPeriShale *find(class LAMMPS *lmp, const std::string &who);
   PairPeriShale(class LAMMPS *);
   ~PairPeriShale() override;
   void compute(int, int) override;
