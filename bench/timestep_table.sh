@@ -85,8 +85,12 @@ for c in choices:
     t1 = first(rs, lambda r: r[1] > 0)
     t2 = first(rs, lambda r: r[4] > 0)
     t140 = first(rs, lambda r: r[1] > 0 and r[3] >= 0.140)
+    # broken bonds at the end of the run (the deck's closing line; the tip
+    # history's last sample is up to 1 us earlier)
+    text = open('%s/log.%s_1' % (out, name)).read()
+    broken = int(re.findall(r'S3 done: .* (\d+) broken bonds at t', text)[-1])
     print('| %s | %s | %.4g | %d | %.1f | %.1f / %.1f | %.1f | %s | %.2f%% |' % (
         est, fac, dt, steps, wall(name), t1 * 1e6, t2 * 1e6, t140 * 1e6,
-        '{:,}'.format(int(rs[-1][7])).replace(',', ' '), 100 * res))
+        '{:,}'.format(broken).replace(',', ' '), 100 * res))
 PY
 rm -rf "$out"
