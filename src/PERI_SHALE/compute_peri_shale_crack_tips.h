@@ -13,11 +13,15 @@ ComputeStyle(peri/shale/crack/tips,ComputePeriShaleCrackTips);
 
 #include "compute.h"
 
+#include <array>
+#include <vector>
+
 namespace LAMMPS_NS {
 
 // Cracks of a peri/shale body: particles of the group whose damage grown
 // during the run exceeds a threshold, grouped into cracks; per crack its
-// size, two tips and span (global array); global vector of totals.
+// size, two tips and span (global array); global vector of totals; every
+// branch's tip with its speed (local array, on rank 0).
 class ComputePeriShaleCrackTips : public Compute {
  public:
   ComputePeriShaleCrackTips(class LAMMPS *, int, char **);
@@ -25,12 +29,24 @@ class ComputePeriShaleCrackTips : public Compute {
   void init() override;
   void compute_vector() override;
   void compute_array() override;
+  void compute_local() override;
+  double memory_usage() override;
 
  private:
   double threshold, link_user, link, branch_user, branch;
-  double first_branch;    // time (s) a crack was first seen branched, -1 before
-  int maxcracks;
+  double spur_user, spur, track_user, track;
+  double tip_radius;         // a tip is the centroid of the front within this (one horizon)
+  double first_branch;       // time (s) a crack was first seen branched, -1 before
+  double first_third_tip;    // time (s) a crack first had a third tip, -1 before
+  int maxcracks, maxtips;
   double **table;
+  double **tiptable;    // local array (rank 0): one row per branch tip
+  int ntips;
+  // each tip's track: its positions at the evaluations within the speed
+  // window (time, x, y, z; oldest first), matched from evaluation to
+  // evaluation (rank 0)
+  double window;
+  std::vector<std::vector<std::array<double, 4>>> tracks;
   bigint last;
   class FixPeriShaleBonds *bonds;
   void find();

@@ -8,7 +8,9 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <queue>
 #include <tuple>
+#include <utility>
 
 namespace PeriShale {
 
@@ -26,7 +28,155 @@ namespace {
   {
     return std::make_tuple(a.y(), a.x(), a.z()) > std::make_tuple(b.y(), b.x(), b.z());
   }
+
+  // links of each point to the points closer than link (cells of size link)
+  std::vector<std::vector<std::pair<int, double>>>
+  links_of(const std::vector<Eigen::Vector3d> &points, double link)
+  {
+    const int n = static_cast<int>(points.size());
+    using Cell = std::tuple<long, long, long>;
+    std::map<Cell, std::vector<int>> cells;
+    auto cell_of = [link](const Eigen::Vector3d &p) {
+      return Cell{std::lround(std::floor(p.x() / link)), std::lround(std::floor(p.y() / link)),
+                  std::lround(std::floor(p.z() / link))};
+    };
+    for (int i = 0; i < n; i++) cells[cell_of(points[i])].push_back(i);
+    std::vector<std::vector<std::pair<int, double>>> adj(n);
+    const double link2 = link * link;
+    for (int i = 0; i < n; i++) {
+      const auto c = cell_of(points[i]);
+      for (long dx = -1; dx <= 1; dx++)
+        for (long dy = -1; dy <= 1; dy++)
+          for (long dz = -1; dz <= 1; dz++) {
+            auto it =
+                cells.find(Cell{std::get<0>(c) + dx, std::get<1>(c) + dy, std::get<2>(c) + dz});
+            if (it == cells.end()) continue;
+            for (int j : it->second) {
+              if (j == i) continue;
+              const double d2 = (points[i] - points[j]).squaredNorm();
+              if (d2 <= link2) adj[i].emplace_back(j, std::sqrt(d2));
+            }
+          }
+    }
+    return adj;
+  }
+
+  // distances along the links from a set of sources (Dijkstra), with the
+  // predecessor of each point on its shortest path
+  void distances_from(const std::vector<std::vector<std::pair<int, double>>> &adj,
+                      const std::vector<int> &sources, std::vector<double> &dist,
+                      std::vector<int> &pred)
+  {
+    const int n = static_cast<int>(adj.size());
+    dist.assign(n, HUGE_VAL);
+    pred.assign(n, -1);
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+    for (int s : sources) {
+      dist[s] = 0.0;
+      queue.emplace(0.0, s);
+    }
+    while (!queue.empty()) {
+      const auto [d, i] = queue.top();
+      queue.pop();
+      if (d > dist[i]) continue;
+      for (const auto &[j, w] : adj[i])
+        if (d + w < dist[j]) {
+          dist[j] = d + w;
+          pred[j] = i;
+          queue.emplace(dist[j], j);
+        }
+    }
+  }
+
+  // the reachable point farthest from the sources (lowest index on ties)
+  int farthest_point(const std::vector<double> &dist)
+  {
+    int best = -1;
+    for (int i = 0; i < static_cast<int>(dist.size()); i++)
+      if (dist[i] < HUGE_VAL && (best < 0 || dist[i] > dist[best])) best = i;
+    return best;
+  }
 }    // namespace
+
+std::vector<CrackTip> crack_branch_tips(const std::vector<Eigen::Vector3d> &points, double link,
+                                        double min_branch, int max_tips, double tip_radius)
+{
+  std::vector<CrackTip> tips;
+  const int n = static_cast<int>(points.size());
+  if (n == 0 || max_tips < 1) return tips;
+  const auto adj = links_of(points, link);
+  std::vector<double> dist;
+  std::vector<int> pred;
+  // a tip's position: the centroid of the front around its farthest point
+  auto front = [&](int f) -> Eigen::Vector3d {
+    if (!(tip_radius > 0.0)) return points[f];
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    int count = 0;
+    for (int i = 0; i < n; i++)
+      if (dist[i] >= dist[f] - tip_radius && (points[i] - points[f]).norm() <= tip_radius) {
+        sum += points[i];
+        count++;
+      }
+    return sum / count;
+  };
+  // the longest path: farthest from point 0, then farthest from that one
+  distances_from(adj, {0}, dist, pred);
+  const int a = farthest_point(dist);
+  distances_from(adj, {a}, dist, pred);
+  const int b = farthest_point(dist);
+  const double main_length = dist[b];
+  const Eigen::Vector3d xb = front(b);
+  std::vector<double> dist_a = dist;
+  {
+    std::vector<int> pred_b;
+    distances_from(adj, {b}, dist, pred_b);
+  }
+  const Eigen::Vector3d xa = front(a);
+  dist.swap(dist_a);
+  std::vector<char> on_path(n, 0);
+  std::vector<int> path;
+  for (int i = b; i >= 0; i = pred[i]) {
+    on_path[i] = 1;
+    path.push_back(i);
+  }
+  CrackTip ta{xa, main_length}, tb{xb, main_length};
+  if (tip_before(tb.x, ta.x)) std::swap(ta, tb);
+  tips.push_back(ta);
+  if (b != a && max_tips > 1) tips.push_back(tb);
+  // branches: the point farthest along the crack from every path so far
+  while (static_cast<int>(tips.size()) < max_tips) {
+    distances_from(adj, path, dist, pred);
+    const int f = farthest_point(dist);
+    if (f < 0 || !(dist[f] > min_branch)) break;
+    tips.push_back(CrackTip{front(f), dist[f]});
+    for (int i = f; i >= 0 && !on_path[i]; i = pred[i]) {
+      on_path[i] = 1;
+      path.push_back(i);
+    }
+  }
+  return tips;
+}
+
+std::vector<int> match_tips(const std::vector<Eigen::Vector3d> &before,
+                            const std::vector<Eigen::Vector3d> &now, double max_distance)
+{
+  std::vector<int> match(now.size(), -1);
+  std::vector<std::tuple<double, int, int>> pairs;
+  for (int i = 0; i < static_cast<int>(now.size()); i++)
+    for (int j = 0; j < static_cast<int>(before.size()); j++) {
+      const double d = (now[i] - before[j]).norm();
+      if (d < max_distance) pairs.emplace_back(d, i, j);
+    }
+  std::sort(pairs.begin(), pairs.end());
+  std::vector<char> used_now(now.size(), 0), used_before(before.size(), 0);
+  for (const auto &[d, i, j] : pairs) {
+    if (used_now[i] || used_before[j]) continue;
+    used_now[i] = used_before[j] = 1;
+    match[i] = j;
+  }
+  return match;
+}
 
 std::vector<Crack> find_cracks(const std::vector<Eigen::Vector3d> &points, double link)
 {
@@ -84,6 +234,7 @@ std::vector<Crack> find_cracks(const std::vector<Eigen::Vector3d> &points, doubl
     const int b = farthest(points[a]);
     Crack c;
     c.npoints = static_cast<int>(idx.size());
+    c.members = idx;
     c.tip1 = points[a];
     c.tip2 = points[b];
     if (tip_before(c.tip2, c.tip1)) std::swap(c.tip1, c.tip2);

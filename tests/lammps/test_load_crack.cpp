@@ -4,12 +4,14 @@
 #include "lammps_test_env.h"
 
 #include "atom.h"
+#include "compute.h"
 #include "exceptions.h"
 #include "fix_peri_shale_bonds.h"
 #include "force.h"
 #include "modify.h"
 #include "pair_peri_shale.h"
 #include "peri_shale_physics.h"
+#include "update.h"
 
 #include "gtest/gtest.h"
 
@@ -589,6 +591,80 @@ TEST(Timestep, ErrorWhenAsked)
 // Two blocks with no bonds between them driven into each other: with
 // contact on, no two particles of different blocks come closer than half a
 // lattice spacing; without it they pass through each other.
+// ------------------------------------------------------------------ crack tips
+
+// Branch tips of a crack growing from a notch (plate 32 x 16 mm, 8 MPa step
+// tension, no-fail rows): compute peri/shale/crack/tips reports the crack's
+// two ends as tips, the moving one within a horizon of the crack front (the
+// largest x of the damaged particles, vector 5), the other at the notch
+// tip, standing still; the moving tip's speed over a 2 us window equals the
+// front's advance over those 2 us to within one lattice spacing per window
+// (the tip is a centroid half a horizon behind the front, so the two move
+// alike but not identically).
+TEST(CrackTips, TipsAndSpeedOfAGrowingCrack)
+{
+  Lammps l;
+  l.cmds({"units si",
+          "dimension 2",
+          "boundary s s p",
+          "atom_style peri",
+          "atom_modify map array",
+          "lattice sq 5e-4 origin 0.5 0.5 0.0",
+          "region box block 0 64 0 32 -0.5 0.5",
+          "create_box 1 box",
+          "create_atoms 1 box",
+          "set group all density 2550",
+          "set group all volume 1.25e-10",
+          "pair_style peri/shale 2.0e-3",
+          "pair_coeff * * " + potential_file() + " longmaxi",
+          "fix notch all peri/shale/crack segment -1e-3 8e-3 10e-3 8e-3",
+          "region top block INF INF 15.5e-3 INF INF INF units box",
+          "region bot block INF INF INF 0.5e-3 INF INF units box",
+          "group top region top",
+          "group bot region bot",
+          "fix ptop top peri/shale/load traction 0 8e6 0 nofail yes",
+          "fix pbot bot peri/shale/load traction 0 -8e6 0 nofail yes",
+          "fix dt all peri/shale/timestep 0.8",
+          "fix 1 all nve",
+          "compute tips all peri/shale/crack/tips window 2e-6",
+          "thermo_style custom step c_tips[1]",
+          "run 0"});
+  auto *compute = l.lmp->modify->get_compute_by_id("tips");
+  const double dt = l.lmp->update->dt;
+  const int every = static_cast<int>(std::lround(1.0e-6 / dt));
+  std::vector<double> front_t, front_x;
+  double speed = -1.0, tipx = 0.0, left = 0.0, leftspeed = -1.0;
+  int ntips = 0;
+  for (int k = 0; k < 30; k++) {
+    l.cmd("run " + std::to_string(every));
+    compute->compute_vector();
+    compute->compute_local();
+    front_t.push_back(l.lmp->update->atime +
+                      (l.lmp->update->ntimestep - l.lmp->update->atimestep) * dt);
+    front_x.push_back(compute->vector[4]);
+    ntips = compute->size_local_rows;
+    if (ntips >= 2 && compute->vector[0] == 1.0) {
+      // the row with the larger x is the moving tip
+      double **t = compute->array_local;
+      const int a = (t[0][1] > t[1][1]) ? 0 : 1;
+      tipx = t[a][1];
+      speed = t[a][4];
+      left = t[1 - a][1];
+      leftspeed = t[1 - a][4];
+    }
+  }
+  ASSERT_GE(ntips, 2);
+  ASSERT_GT(front_x.back(), 14e-3);    // the crack grew 4 mm or more
+  EXPECT_EQ(compute->vector[10], ntips);
+  EXPECT_NEAR(tipx, front_x.back(), 2.0e-3);
+  EXPECT_NEAR(left, 10.0e-3, 2.0e-3);    // at the notch tip
+  EXPECT_LT(leftspeed, 50.0);
+  const int n = static_cast<int>(front_x.size());
+  const double advance = (front_x[n - 1] - front_x[n - 3]) / (front_t[n - 1] - front_t[n - 3]);
+  EXPECT_NEAR(speed, advance, 5.0e-4 / (front_t[n - 1] - front_t[n - 3]));
+  EXPECT_GT(speed, 100.0);
+}
+
 TEST(Contact, BlocksDoNotInterpenetrate)
 {
   auto min_gap = [](bool contact) {

@@ -65,3 +65,65 @@ TEST(Cracks, WidthTellsABranchedCrack)
   for (int k = 0; k <= 20; k++) line.emplace_back(0.5 * k, 0.25 * k, 0.0);
   EXPECT_NEAR(find_cracks(line, 1.0)[0].width, 0.0, 1e-12);
 }
+
+// Branch tips along the crack: a straight band 3 points wide has its two
+// ends as tips and no branch (its half-width, 1, is below the spur length);
+// a Y (a stem and two arms at +-30 deg, bands 3 points wide) has three tips,
+// each within one spacing of an arm's end, the arms' lengths measured along
+// the crack to within two spacings.
+TEST(Cracks, BranchTips)
+{
+  std::vector<Eigen::Vector3d> band;
+  for (int i = 0; i <= 100; i++)
+    for (int j = -1; j <= 1; j++) band.emplace_back(i, j, 0.0);
+  const auto straight = PeriShale::crack_branch_tips(band, 1.5, 3.0, 10);
+  ASSERT_EQ(straight.size(), 2u);
+  EXPECT_NEAR(straight[0].x.x() + straight[1].x.x(), 100.0, 1e-12);    // one at each end
+  EXPECT_NEAR(std::fabs(straight[0].x.x() - straight[1].x.x()), 100.0, 1e-12);
+  EXPECT_NEAR(straight[0].length, 100.0, 3.0);
+
+  std::vector<Eigen::Vector3d> y;
+  const double L = 40.0, a = 30.0 * 3.14159265358979323846 / 180.0;
+  for (int i = 0; i <= 50; i++)
+    for (int j = -1; j <= 1; j++) y.emplace_back(i, j, 0.0);
+  for (int s : {-1, 1})
+    for (int i = 1; i <= L; i++)
+      for (int j = -1; j <= 1; j++) {
+        const double t = i, n = j;
+        y.emplace_back(50.0 + t * std::cos(a) - s * n * std::sin(a),
+                       s * t * std::sin(a) + n * std::cos(a), 0.0);
+      }
+  const auto tips = PeriShale::crack_branch_tips(y, 1.5, 3.0, 10);
+  ASSERT_EQ(tips.size(), 3u);
+  const Eigen::Vector3d ends[3] = {{0.0, 0.0, 0.0},
+                                   {50.0 + L * std::cos(a), L * std::sin(a), 0.0},
+                                   {50.0 + L * std::cos(a), -L * std::sin(a), 0.0}};
+  for (const auto &e : ends) {
+    double best = HUGE_VAL;
+    for (const auto &t : tips) best = std::min(best, (t.x - e).norm());
+    EXPECT_LT(best, 1.5) << e.transpose();
+  }
+  // the main path runs from the stem's end into one arm (90 long); the
+  // other arm is the branch, 40 long from the junction
+  EXPECT_NEAR(tips[0].length, 50.0 + L, 3.0);
+  EXPECT_NEAR(tips[2].length, L, 3.0);
+  // max_tips caps the list
+  EXPECT_EQ(PeriShale::crack_branch_tips(y, 1.5, 3.0, 2).size(), 2u);
+  EXPECT_TRUE(PeriShale::crack_branch_tips({}, 1.5, 3.0, 10).empty());
+}
+
+// Tip tracking: each tip paired with the nearest earlier one (closest pairs
+// first), whatever the order; a tip with no earlier tip within reach is new,
+// and an earlier tip continues in one tip at most.
+TEST(Cracks, MatchTips)
+{
+  const std::vector<Eigen::Vector3d> before = {{0, 0, 0}, {10, 0, 0}};
+  const std::vector<Eigen::Vector3d> now = {{12, 0, 0}, {0, 1, 0}, {50, 0, 0}, {0, -1.5, 0}};
+  const auto m = PeriShale::match_tips(before, now, 5.0);
+  ASSERT_EQ(m.size(), 4u);
+  EXPECT_EQ(m[0], 1);
+  EXPECT_EQ(m[1], 0);
+  EXPECT_EQ(m[2], -1);    // too far: new
+  EXPECT_EQ(m[3], -1);    // its nearest earlier tip is taken by a closer one
+  EXPECT_TRUE(PeriShale::match_tips({}, now, 5.0) == std::vector<int>(4, -1));
+}
