@@ -97,6 +97,14 @@ add_test(NAME deck.s1_short
 set_tests_properties(deck.s1_short PROPERTIES
   PASS_REGULAR_EXPRESSION "CHECK load force 850000.000000 N/m.*CHECK energy balance ok"
   FAIL_REGULAR_EXPRESSION "FAIL;ERROR")
+# the 3d slab of S1 (9 layers, periodic in z): load 8.5 MPa x 100 mm x 18 mm
+add_test(NAME deck.s1_slab_short
+  COMMAND $<TARGET_FILE:lmp> -in in.s1_slab -log none -var dx 2e-3 -var tend 20e-6 -var images 0
+    -var out ctest_s1_slab
+  WORKING_DIRECTORY ${EXAMPLES}/S1_notched_plate)
+set_tests_properties(deck.s1_slab_short PROPERTIES
+  PASS_REGULAR_EXPRESSION "CHECK load force 15300.000000 N.*CHECK energy balance ok"
+  FAIL_REGULAR_EXPRESSION "FAIL;ERROR")
 add_test(NAME deck.s3_short
   COMMAND $<TARGET_FILE:lmp> -in in.s3 -log none -var dx 1.5e-3 -var tend 30e-6 -var images 0
     -var out short_np1

@@ -192,4 +192,85 @@ for f, name in (('0.5', 's1_dx0.5_m4_safety0.5'), ('0.8', 's1_dx0.5_m4'), ('1.0'
     w('| %s | %.2f | %.1f | %s |' % (f, front * 1e3, tb * 1e6, timings[name]))
 w('\nContact (`pair_style ... contact yes`) costs time without changing a tension result')
 w('(bit-identical when off, see `Contact.OffIsTheDefault`); its cost is in docs/performance.md.')
+
+# 7. S1 in 2d plane strain against a 3d slab periodic in z
+def s1_final(name):
+    text = open(os.path.join(runs, 'log.' + name)).read()
+    m = re.findall(r'done: .*crack front x = ([-0-9.eE+]+) m, first branching at ([-0-9.eE+]+) s, '
+                   r'(\d+) broken', text)[-1]
+    s0 = float(re.findall(r's0 = ([0-9.eE+-]+)', text)[-1])
+    res = float(re.findall(r'residual ([0-9.eE+-]+)\)', text)[-1])
+    atoms, bonds = loop_info(name)
+    return float(m[0]), float(m[1]), int(m[2]), s0, res, atoms, bonds
+
+def last_tips(name):
+    rows, cur = [], None
+    lines = open(os.path.join(runs, name + '_branch_tips.local')).read().splitlines()
+    k = 0
+    while k < len(lines):
+        if lines[k].startswith('ITEM: ENTRIES'):
+            cur = []
+            k += 1
+            while k < len(lines) and not lines[k].startswith('ITEM:'):
+                cur.append(list(map(float, lines[k].split())))
+                k += 1
+            rows = cur
+            continue
+        k += 1
+    return rows
+
+def first_damage(name):
+    for l in open(os.path.join(runs, name + '_tips.dat')):
+        if l.startswith('#'):
+            continue
+        v = l.split()
+        if float(v[2]) > 0:
+            return float(v[0])
+    return float('nan')
+
+if os.path.exists(os.path.join(runs, 'log.s1_slab')) and os.path.exists(os.path.join(runs, 'log.s1_pstrain')):
+    w('## 7. S1 in 2d plane strain against a 3d slab\n')
+    w('The same plate, notch, loads and no-fail rows (examples/S1_notched_plate: `in.s1 -var model')
+    w('plane_strain` and `in.s1_slab`, a slab of 9 particle layers, periodic in z: a 3d body in')
+    w('plane strain), both with nu = 1/4, dx = 0.5 mm, m = 4, the same K_IC. Elastic energy and')
+    w('wave speeds of the two models agree to their lattice quadrature difference (tests')
+    w('`PairPeriShale.PlaneStrainAgainstThreeD`, `PlaneStrainAndThreeDWaveSpeeds`); the cracks:\n')
+    w('| model | particles | bonds | s0 | first damage (us) | branch tips at 60 us (x, +-y from the notch line, mm) | notch-end tip x (mm) | first branching (us) | edge crack at x = 100 mm | energy residual | wall time (s) |')
+    w('|---|---|---|---|---|---|---|---|---|---|---|')
+    got = {}
+    for label, name in (('2d plane strain', 's1_pstrain'), ('3d slab', 's1_slab')):
+        front, tb, broken, s0, res, atoms, bonds = s1_final(name)
+        tips = last_tips(name)
+        main = [t for t in tips if t[0] == 1]
+        # the two ends of crack 1's longest path are its first two tips; the
+        # notch end is the crack-1 tip with the smallest x
+        b = main[:2]
+        notch = min(t[1] for t in main)
+        edge = any(t[0] > 1 and t[1] > 0.09 for t in tips)
+        got[name] = (b[0][1], tb)
+        w('| %s | %d | %d | %.3g | %.1f | %.1f, %.1f | %.1f | %.1f | %s | %.2f%% | %s |' % (
+            label, atoms, bonds, s0, first_damage(name) * 1e6, b[0][1] * 1e3,
+            abs(b[0][2] - 0.02) * 1e3, notch * 1e3, tb * 1e6, 'yes' if edge else 'no', 100 * res,
+            timings.get(name, '-')))
+    w('')
+    w('![2d plane strain at 60 us](verification_s1_pstrain_60us.png)')
+    w('![3d slab at 60 us](verification_s1_slab_60us.png)\n')
+    dxt = abs(got['s1_slab'][0] - got['s1_pstrain'][0]) * 1e3
+    dtb = (got['s1_slab'][1] - got['s1_pstrain'][1]) * 1e6
+    w('The crack from the notch runs and branches alike in both: the branch tips at 60 us are')
+    w('%.1f mm apart (%.1f lattice spacings), the width criterion flags the branching %.1f us' % (
+        dxt, dxt / 0.5, abs(dtb)))
+    w('%s in 3d. What' % ('later' if dtb > 0 else 'earlier'))
+    w('differs: for the same fracture energy the 3d calibration (the energy of the bonds that')
+    w('cross a plane, against those that cross a line in 2d; the table of the pair style page)')
+    w('gives a critical stretch 22% lower than plane strain (column s0), so the 3d slab is')
+    w('weaker in tension: where the tension waves from the two loaded edges meet,')
+    w('at mid-height on the free right edge, its bonds break and a second crack runs in from')
+    w('x = 100 mm from about 22 us; in plane strain the same superposed wave stays below s0. A')
+    w('bond-based model calibrated to G0 fixes the strength only through s0 and the horizon;')
+    w('comparing 2d and 3d runs of one material therefore needs the same s0, not only the same')
+    w('G0, wherever the strength matters. In 3d a crack is a surface, so the branch tips of')
+    w('`compute peri/shale/crack/tips` include points along its front and edges through the')
+    w('thickness (many short spurs in this slab); the two ends of the longest path, used here,')
+    w('are the tips.\n')
 print('\n'.join(out))

@@ -44,14 +44,27 @@ s1 s1_dx0.333_m4 -var dx 0.33333333333e-3 -var m 4
 s1 s1_dx0.4_m5 -var dx 0.4e-3 -var m 5
 s1 s1_dx0.25_m8 -var dx 0.25e-3 -var m 8
 s1 s1_dx0.25_m4 -var dx 0.25e-3 -var m 4
-for f in 0.5 1.0; do
-  sed "s/peri\/shale\/timestep 0.8/peri\/shale\/timestep $f/" $S1/in.s1 > $S1/in.s1_safety
-  name=s1_dx0.5_m4_safety$f
+for f in 0.5 1.0; do s1 s1_dx0.5_m4_safety$f -var dtfac $f; done
+
+# S1 in 2d plane strain against a 3d slab periodic in z (9 layers, 144 000
+# particles; on 2 MPI ranks when mpirun is there), with the damage at 60 us
+MPIRUN=()
+if command -v mpirun > /dev/null; then
+  MPIRUN=(mpirun --oversubscribe -np 2)
+  [ "$(id -u)" = 0 ] && MPIRUN+=(--allow-run-as-root)
+fi
+for v in pstrain slab; do
+  deck=in.s1
+  args=(-var model plane_strain)
+  [ $v = slab ] && deck=in.s1_slab && args=()
   t0=$(date +%s.%N)
-  (cd $S1 && "../../build/lmp" -in in.s1_safety -log "log.verif_$name" -var images 0 -var out "verif_$name" > /dev/null)
-  cp "$S1/verif_${name}_tips.dat" "$OUT/${name}_tips.dat"
-  printf "%s %.2f\n" "$name" "$(echo "$(date +%s.%N) - $t0" | bc)" >> "$OUT/timings.txt"
-  rm -f $S1/in.s1_safety
+  (cd $S1 && "${MPIRUN[@]}" "../../build/lmp" -in $deck -log "log.verif_s1_$v" -var out "verif_s1_$v" \
+     "${args[@]}" > /dev/null)
+  printf "s1_%s %.2f\n" $v "$(echo "$(date +%s.%N) - $t0" | bc)" >> "$OUT/timings.txt"
+  cp "$S1/log.verif_s1_$v" "$OUT/log.s1_$v"
+  cp "$S1/verif_s1_${v}_tips.dat" "$OUT/s1_${v}_tips.dat"
+  cp "$S1/verif_s1_${v}_branch_tips.local" "$OUT/s1_${v}_branch_tips.local"
+  cp "$S1/verif_s1_${v}_60us.png" "../verification_s1_${v}_60us.png"
 done
 python3 report.py "$OUT" > ../verification.md
 echo "wrote docs/verification.md"
