@@ -38,6 +38,11 @@ set(BUILD_OMP ON CACHE BOOL "" FORCE)
 set(PKG_PERI ON CACHE BOOL "" FORCE)
 set(PKG_PLUGIN ON CACHE BOOL "" FORCE)
 set(PKG_OPENMP ON CACHE BOOL "" FORCE)
+# LAMMPS's fix harness (tests/force-styles) defines a molecular force field
+# (harmonic bonds and angles, atom style full) before the fix under test
+if(PERI_SHALE_TESTS)
+  set(PKG_MOLECULE ON CACHE BOOL "" FORCE)
+endif()
 set(WITH_PNG ON CACHE BOOL "" FORCE)
 set(WITH_JPEG ON CACHE BOOL "" FORCE)
 set(WITH_GZIP ON CACHE BOOL "" FORCE)

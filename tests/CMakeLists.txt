@@ -178,3 +178,40 @@ if(CLANG_FORMAT)
     ENVIRONMENT "LAMMPS_SOURCE_DIR=${LAMMPS_SOURCE_DIR}"
     PASS_REGULAR_EXPRESSION "all files follow")
 endif()
+
+# --- LAMMPS's own force-style harness (unittest/force-styles of the LAMMPS
+# source in use): test_pair_style with YAML files for peri/shale, built from
+# LAMMPS's harness sources against this liblammps, Debian's googletest and
+# libyaml; the reference values in the YAML files come from `test_pair_style
+# -g` (see tests/force-styles/README) ---
+set(HARNESS ${LAMMPS_SOURCE_DIR}/unittest/force-styles)
+find_path(YAML_INCLUDE_DIR yaml.h)
+find_library(YAML_LIBRARY yaml)
+if(EXISTS ${HARNESS}/test_pair_style.cpp AND YAML_INCLUDE_DIR AND YAML_LIBRARY)
+  set(FORCE_STYLE_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/force-styles)
+  add_library(peri_shale_style_tests STATIC ${HARNESS}/yaml_writer.cpp ${HARNESS}/error_stats.cpp
+    ${HARNESS}/test_config_reader.cpp ${HARNESS}/test_main.cpp)
+  target_compile_definitions(peri_shale_style_tests PRIVATE TEST_INPUT_FOLDER=${FORCE_STYLE_TESTS})
+  target_include_directories(peri_shale_style_tests PUBLIC ${HARNESS} ${LAMMPS_SOURCE_DIR}
+    ${YAML_INCLUDE_DIR})
+  target_link_libraries(peri_shale_style_tests PUBLIC GTest::gmock lammps ${YAML_LIBRARY})
+  add_executable(test_pair_style ${HARNESS}/test_pair_style.cpp)
+  target_link_libraries(test_pair_style PRIVATE peri_shale_style_tests)
+  add_executable(test_fix_timestep ${HARNESS}/test_fix_timestep.cpp)
+  target_link_libraries(test_fix_timestep PRIVATE peri_shale_style_tests)
+  file(GLOB FIX_YAML CONFIGURE_DEPENDS ${FORCE_STYLE_TESTS}/fix-timestep-*.yaml)
+  foreach(y ${FIX_YAML})
+    string(REGEX REPLACE "^.*fix-timestep-(.*)\\.yaml" "harness.fix_\\1" tname ${y})
+    add_test(NAME ${tname} COMMAND test_fix_timestep ${y})
+    set_tests_properties(${tname} PROPERTIES ENVIRONMENT "${TEST_ENV};OMP_PROC_BIND=false")
+  endforeach()
+  file(GLOB PAIR_YAML CONFIGURE_DEPENDS ${FORCE_STYLE_TESTS}/atomic-pair-*.yaml)
+  foreach(y ${PAIR_YAML})
+    string(REGEX REPLACE "^.*atomic-pair-(.*)\\.yaml" "harness.pair_\\1" tname ${y})
+    add_test(NAME ${tname} COMMAND test_pair_style ${y})
+    set_tests_properties(${tname} PROPERTIES ENVIRONMENT "${TEST_ENV};OMP_PROC_BIND=false")
+  endforeach()
+else()
+  message(STATUS "PERI_SHALE: LAMMPS's force-style harness not built (needs "
+                 "${HARNESS} and libyaml)")
+endif()

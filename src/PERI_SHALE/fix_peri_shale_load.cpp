@@ -21,6 +21,7 @@
 #include "memory.h"
 #include "modify.h"
 #include "pair_peri_shale.h"
+#include "respa.h"
 #include "update.h"
 #include "variable.h"
 
@@ -103,6 +104,7 @@ FixPeriShaleLoad::FixPeriShaleLoad(LAMMPS *lmp, int narg, char **arg) :
 
   scalar_flag = 1;
   vector_flag = 1;
+  respa_level_support = 1;
   size_vector = 4;
   global_freq = 1;
   extscalar = 0;
@@ -139,7 +141,7 @@ FixPeriShaleLoad::~FixPeriShaleLoad()
 
 int FixPeriShaleLoad::setmask()
 {
-  return POST_FORCE | MIN_POST_FORCE | POST_RUN;
+  return POST_FORCE | POST_FORCE_RESPA | MIN_POST_FORCE | POST_RUN;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -162,8 +164,12 @@ void FixPeriShaleLoad::init()
     layer_used = pair->grid_spacing();
   if (!(layer_used > 0.0))
     error->all(FLERR, "Fix {}: cannot tell the layer thickness; give 'layer L'", style);
-  if (utils::strmatch(update->integrate_style, "^respa"))
-    error->all(FLERR, "Fix {} does not support run_style respa", style);
+  // run_style respa: the load acts at the outermost level, with the pair
+  // style (peridynamics has no fast forces to sub-cycle)
+  if (utils::strmatch(update->integrate_style, "^respa")) {
+    ilevel_respa = dynamic_cast<Respa *>(update->integrate)->nlevels - 1;
+    if (respa_level >= 0) ilevel_respa = MIN(respa_level, ilevel_respa);
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -207,8 +213,20 @@ void FixPeriShaleLoad::mark_zone(FixPeriShaleBonds *bonds)
 void FixPeriShaleLoad::setup(int vflag)
 {
   have_prev = 0;
-  apply(vflag, false);
+  if (utils::strmatch(update->integrate_style, "^respa")) {
+    auto *respa = dynamic_cast<Respa *>(update->integrate);
+    respa->copy_flevel_f(ilevel_respa);
+    apply(vflag, false);
+    respa->copy_f_flevel(ilevel_respa);
+  } else {
+    apply(vflag, false);
+  }
   check_boundary_layer();
+}
+
+void FixPeriShaleLoad::post_force_respa(int vflag, int ilevel, int /*iloop*/)
+{
+  if (ilevel == ilevel_respa) apply(vflag, true);
 }
 
 void FixPeriShaleLoad::min_setup(int vflag)

@@ -29,6 +29,7 @@ class FixPeriShaleLoad : public Fix {
   void setup(int) override;
   void min_setup(int) override;
   void post_force(int) override;
+  void post_force_respa(int, int, int) override;
   void min_post_force(int) override;
   double compute_scalar() override;
   double compute_vector(int) override;
@@ -55,6 +56,7 @@ class FixPeriShaleLoad : public Fix {
   void mark_zone(class FixPeriShaleBonds *bonds);
 
  private:
+  int ilevel_respa = 0;
   double tvalue[3];       // traction (Pa), constant components
   std::string tstr[3];    // or equal-style variable names
   int tvar[3];

@@ -41,8 +41,6 @@ void FixPeriShaleTimestep::init()
 {
   if (modify->get_fix_by_style(FixPeriShaleBonds::ID).empty())
     error->all(FLERR, "Fix {} requires pair style peri/shale", style);
-  if (utils::strmatch(update->integrate_style, "^respa"))
-    error->all(FLERR, "Fix {} does not support run_style respa", style);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -67,6 +65,8 @@ void FixPeriShaleTimestep::apply(double dt_crit)
   update->update_time();
   update->dt = dt;
   update->dt_default = 0;
+  // (run_style respa: its levels' steps follow the new outer step)
+  update->integrate->reset_dt();
   if (force->pair) force->pair->reset_dt();
   for (auto &ifix : modify->get_fix_list()) ifix->reset_dt();
   output->reset_dt();

@@ -233,6 +233,41 @@ TEST(Commands, DisplaceAtomsRigidTranslation)
   EXPECT_LT(worst, 1.0e-12);
 }
 
+// run_style respa: the pair style and the loads act at the outermost level
+// (peridynamics has no fast forces to sub-cycle), so with two levels and
+// one inner step the trajectory is velocity Verlet's: the same broken bonds
+// and positions to round-off, for the opening plate and for the plate under
+// step tension with fix peri/shale/timestep (which resets the levels' steps).
+TEST(Commands, RespaIsVelocityVerlet)
+{
+  const State ref = straight();
+  Lammps l;
+  l.cmds(cracking());
+  l.cmds({"run_style respa 2 1", "run 150", "run 150"});
+  const State s = snapshot(l);
+  EXPECT_EQ(s.broken, ref.broken);
+  EXPECT_GT(ref.broken.size(), 50u);
+  double worst = 0.0;
+  for (const auto &kv : ref.atoms)
+    worst = std::max(worst, std::fabs(s.atoms.at(kv.first)[1] - kv.second[1]));
+  EXPECT_LT(worst, 1.0e-12);
+
+  auto loaded_run = [](bool respa) {
+    Lammps m;
+    m.cmds(loaded("pair_coeff * * " + potential_file() + " longmaxi"));
+    if (respa) m.cmd("run_style respa 2 1");
+    m.cmds({"thermo_style custom step f_ptop[2]", "run 200"});
+    return std::make_pair(snapshot(m), m.eval("f_ptop[2]"));
+  };
+  const auto v = loaded_run(false), r = loaded_run(true);
+  EXPECT_EQ(r.first.broken, v.first.broken);
+  EXPECT_DOUBLE_EQ(r.second, v.second);
+  double w2 = 0.0;
+  for (const auto &kv : v.first.atoms)
+    w2 = std::max(w2, std::fabs(r.first.atoms.at(kv.first)[1] - kv.second[1]));
+  EXPECT_LT(w2, 1.0e-12);
+}
+
 // change_box between runs: the bonds live in the reference configuration
 // (x0 and the box they were built in), so a new box changes nothing. (In 2d
 // LAMMPS refuses to change z, the thickness; the pair style would keep the
