@@ -6,7 +6,7 @@ set -euo pipefail
 PKGS=(g++ cmake make ccache pkg-config dpkg-dev
       openmpi-bin libopenmpi-dev libeigen3-dev
       libpng-dev libjpeg-dev zlib1g-dev gzip
-      libgtest-dev googletest
+      libgtest-dev googletest libyaml-dev
       gnuplot-nox python3 xz-utils valgrind bc)
 
 missing=()
