@@ -12,7 +12,7 @@
 
 using namespace LAMMPS_NS;
 
-static constexpr int NVALUES = 5;
+static constexpr int NVALUES = 6;
 
 /* ---------------------------------------------------------------------- */
 
@@ -65,4 +65,7 @@ void ComputePeriShaleBonds::compute_vector()
   vector[2] = intact + broken;
   vector[3] = (intact + broken > 0.0) ? broken / (intact + broken) : 0.0;
   vector[4] = static_cast<double>(bonds->lost_bonds());
+  // (the same value as compute peri/shale/energy's third, without its
+  // pass over every bond: what a frequent crack log should use)
+  vector[5] = bonds->dissipated_energy();
 }
