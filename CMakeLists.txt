@@ -115,12 +115,24 @@ if(PERI_SHALE_PLAIN_LAMMPS AND PERI_SHALE_TESTS)
       -DPKG_PERI=ON -DPKG_PLUGIN=ON -DBUILD_MPI=ON -DBUILD_OMP=OFF
       -DWITH_PNG=OFF -DWITH_JPEG=OFF -DWITH_GZIP=OFF -DWITH_FFMPEG=OFF
       -DBUILD_TOOLS=OFF -DDOWNLOAD_POTENTIALS=OFF -DLAMMPS_MACHINE=plain
-      -DCMAKE_BUILD_TYPE=Release
+      -DBUILD_SHARED_LIBS=ON -DCMAKE_BUILD_TYPE=Release
       -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
       -DCMAKE_CXX_COMPILER_LAUNCHER=${CCACHE_PROGRAM}
     INSTALL_COMMAND ""
-    BUILD_BYPRODUCTS ${CMAKE_BINARY_DIR}/lammps_plain/lmp_plain)
+    BUILD_BYPRODUCTS ${CMAKE_BINARY_DIR}/lammps_plain/lmp_plain
+      ${CMAKE_BINARY_DIR}/lammps_plain/liblammps_plain.so)
   set(LMP_PLAIN ${CMAKE_BINARY_DIR}/lammps_plain/lmp_plain)
+  # LAMMPS's Python module over this shared LAMMPS (which loads the package
+  # as a plugin): build/python/lammps, the module of the LAMMPS source in
+  # use with liblammps_plain.so beside it, so PYTHONPATH=build/python is all
+  # a script needs (examples/S3_two_ply/sweep.py)
+  add_custom_target(peri_shale_python ALL
+    COMMAND ${CMAKE_COMMAND} -E copy_directory ${LAMMPS_SOURCE_DIR}/python/lammps
+      ${CMAKE_BINARY_DIR}/python/lammps
+    COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_BINARY_DIR}/lammps_plain/liblammps_plain.so
+      ${CMAKE_BINARY_DIR}/python/lammps/
+    DEPENDS lammps_plain
+    COMMENT "PERI_SHALE: LAMMPS's Python module in build/python")
 endif()
 
 if(PERI_SHALE_TESTS)

@@ -86,6 +86,20 @@ if(PERI_SHALE_PLUGIN AND TARGET lammps_plain)
       -var pot ${PERI_SHALE_POTENTIALS}/shale.peri_shale)
   set_tests_properties(plugin.plain_lammps_lacks_style PROPERTIES
     PASS_REGULAR_EXPRESSION "Unrecognized pair style 'peri/shale'")
+  # the Python workflow: examples/S3_two_ply/sweep.py through LAMMPS's Python
+  # module (build/python) and the plugin, short version (Debian's python3
+  # with numpy and matplotlib)
+  find_program(PERI_SHALE_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  if(NOT PERI_SHALE_PYTHON)
+    find_program(PERI_SHALE_PYTHON python3)
+  endif()
+  add_test(NAME python.s3_sweep_short
+    COMMAND ${PERI_SHALE_PYTHON} ${PROJECT_SOURCE_DIR}/examples/S3_two_ply/sweep.py --short
+      --out ${CMAKE_CURRENT_BINARY_DIR}/s3_sweep_short.png)
+  set_tests_properties(python.s3_sweep_short PROPERTIES
+    ENVIRONMENT "PERI_SHALE_BUILD=${CMAKE_BINARY_DIR};OMP_NUM_THREADS=1"
+    PASS_REGULAR_EXPRESSION "CHECK sweep: 2 runs, ok"
+    FAIL_REGULAR_EXPRESSION "FAIL;Traceback")
 endif()
 
 # --- the example decks, shortened (coarse grid, a few microseconds) ---

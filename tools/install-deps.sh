@@ -7,7 +7,7 @@ PKGS=(g++ cmake make ccache pkg-config dpkg-dev
       openmpi-bin libopenmpi-dev libeigen3-dev
       libpng-dev libjpeg-dev zlib1g-dev gzip
       libgtest-dev googletest libyaml-dev
-      gnuplot-nox python3 xz-utils valgrind bc)
+      gnuplot-nox python3 python3-numpy python3-matplotlib xz-utils valgrind bc)
 
 missing=()
 for p in "${PKGS[@]}"; do
