@@ -184,29 +184,14 @@ std::vector<Crack> find_cracks(const std::vector<Eigen::Vector3d> &points, doubl
   std::vector<int> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
 
-  // hash points into cells of size link; link within neighbouring cells
-  using Cell = std::tuple<long, long, long>;
-  std::map<Cell, std::vector<int>> cells;
-  auto cell_of = [link](const Eigen::Vector3d &p) {
-    return Cell{std::lround(std::floor(p.x() / link)), std::lround(std::floor(p.y() / link)),
-                std::lround(std::floor(p.z() / link))};
-  };
-  for (int i = 0; i < n; i++) cells[cell_of(points[i])].push_back(i);
-  const double link2 = link * link;
-  for (int i = 0; i < n; i++) {
-    const auto c = cell_of(points[i]);
-    for (long dx = -1; dx <= 1; dx++)
-      for (long dy = -1; dy <= 1; dy++)
-        for (long dz = -1; dz <= 1; dz++) {
-          auto it = cells.find(Cell{std::get<0>(c) + dx, std::get<1>(c) + dy, std::get<2>(c) + dz});
-          if (it == cells.end()) continue;
-          for (int j : it->second) {
-            if (j <= i || (points[i] - points[j]).squaredNorm() > link2) continue;
-            const int ri = find_root(parent, i), rj = find_root(parent, j);
-            if (ri != rj) parent[std::max(ri, rj)] = std::min(ri, rj);
-          }
-        }
-  }
+  // points closer than link are in the same crack
+  const auto adj = links_of(points, link);
+  for (int i = 0; i < n; i++)
+    for (const auto &[j, d] : adj[i]) {
+      if (j <= i) continue;
+      const int ri = find_root(parent, i), rj = find_root(parent, j);
+      if (ri != rj) parent[std::max(ri, rj)] = std::min(ri, rj);
+    }
 
   std::map<int, std::vector<int>> members;
   for (int i = 0; i < n; i++) members[find_root(parent, i)].push_back(i);

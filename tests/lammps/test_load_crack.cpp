@@ -408,6 +408,42 @@ static double lattice_verlet_limit_2d(double contact_scale = 0.0)
   return 2.0 / std::sqrt(wmax2);
 }
 
+// An unbreakable periodic m = 4 lattice (huge G0: an instability must show
+// as growing energy, not as bonds that break and stop it) with random
+// velocities, fix nve and fix peri/shale/timestep 1.0, after `run 0`
+static void unbreakable_lattice(Lammps &l, const std::string &pair_extra)
+{
+  auto c = plate_2d(16, 16, DX, DELTA, "p p p", 1, "check_units no" + pair_extra);
+  c.emplace_back("pair_coeff 1 1 E 8.58e9 G0 1.0e12");
+  l.cmds(c);
+  l.cmds({"velocity all create 2.0e24 87287 dist gaussian", "fix 1 all nve",
+          "fix dt all peri/shale/timestep 1.0", "thermo_style custom step etotal f_dt[1]",
+          "run 0"});
+}
+
+// the largest |E/E0 - 1| over nblocks runs of `every` steps from now (with
+// the time step `factor` x dt, the fix peri/shale/timestep removed), or
+// HUGE_VAL once the run blows up
+static double worst_energy_error(Lammps &l, double dt, int nblocks, int every)
+{
+  char buf[64];
+  snprintf(buf, sizeof(buf), "timestep %.17g", dt);
+  l.cmds({"unfix dt", "thermo_style custom step etotal", buf, "run 0"});
+  const double e0 = l.eval("etotal");
+  double worst = 0.0;
+  for (int k = 0; k < nblocks; k++) {
+    try {
+      l.cmd("run " + std::to_string(every));
+    } catch (LAMMPS_NS::LAMMPSException &) {
+      return HUGE_VAL;    // atoms flew out of the box: blown up
+    }
+    const double e = l.eval("etotal") / e0;
+    if (!std::isfinite(e)) return HUGE_VAL;
+    worst = std::max(worst, std::fabs(e - 1.0));
+  }
+  return worst;
+}
+
 // The reported critical time step matches the formula evaluated here. The
 // estimate bounds the highest lattice frequency from above, so the true
 // limit of velocity Verlet, 2 / omega_max, lies above it (1.70 x at m = 4,
@@ -428,34 +464,10 @@ TEST(Timestep, StableEstimate)
 
   auto energy_growth = [&](double factor, const std::string &log) {
     Lammps l(MPI_COMM_WORLD, log);
-    // an unbreakable rock (huge G0): an instability must show as growing
-    // energy, not as bonds that break and stop it
-    auto c = plate_2d(16, 16, DX, DELTA, "p p p", 1, "check_units no");
-    c.emplace_back("pair_coeff 1 1 E 8.58e9 G0 1.0e12");
-    l.cmds(c);
-    l.cmds({"velocity all create 2.0e24 87287 dist gaussian", "fix 1 all nve",
-            "fix dt all peri/shale/timestep 1.0", "thermo_style custom step etotal f_dt", "run 0"});
-    EXPECT_NEAR(l.eval("f_dt") / dtcrit, 1.0, 1e-12);
-    l.cmd("unfix dt");
-    l.cmd("thermo_style custom step etotal");
-    char buf[64];
-    snprintf(buf, sizeof(buf), "timestep %.17g", factor * dtcrit);
-    l.cmd(buf);
-    l.cmd("run 0");
+    unbreakable_lattice(l, "");
+    EXPECT_NEAR(l.eval("f_dt[1]") / dtcrit, 1.0, 1e-12);
     // the largest |E/E0 - 1| over 1000 steps, sampled every 50
-    const double e0 = l.eval("etotal");
-    double worst = 0.0;
-    for (int k = 0; k < 20; k++) {
-      try {
-        l.cmd("run 50");
-      } catch (LAMMPS_NS::LAMMPSException &) {
-        return HUGE_VAL;    // atoms flew out of the box: blown up
-      }
-      const double e = l.eval("etotal") / e0;
-      if (!std::isfinite(e)) return HUGE_VAL;
-      worst = std::max(worst, std::fabs(e - 1.0));
-    }
-    return worst;
+    return worst_energy_error(l, factor * dtcrit, 20, 50);
   };
   // The true limit of velocity Verlet on this lattice, 2 / omega_max, from
   // the largest eigenvalue of the dynamical matrix over the Brillouin zone:
@@ -487,22 +499,12 @@ TEST(Timestep, StableEstimate)
 TEST(Timestep, DirectionalBound)
 {
   Lammps l;
-  auto c = plate_2d(16, 16, DX, DELTA, "p p p", 1, "check_units no timestep_estimate directional");
-  c.emplace_back("pair_coeff 1 1 E 8.58e9 G0 1.0e12");
-  l.cmds(c);
-  l.cmds({"velocity all create 2.0e24 87287 dist gaussian", "fix 1 all nve",
-          "fix dt all peri/shale/timestep 0.99", "thermo_style custom step etotal f_dt[1]",
-          "run 0"});
+  unbreakable_lattice(l, " timestep_estimate directional");
   auto *bonds = bonds_of(l);
   EXPECT_NEAR(bonds->directional_timestep() / bonds->silling_askari_timestep(), std::sqrt(2.0),
               1e-10);
   EXPECT_EQ(l.eval("f_dt[1]"), bonds->directional_timestep());
-  const double e0 = l.eval("etotal");
-  double worst = 0.0;
-  for (int k = 0; k < 40; k++) {
-    l.cmd("run 100");
-    worst = std::max(worst, std::fabs(l.eval("etotal") / e0 - 1.0));
-  }
+  const double worst = worst_energy_error(l, 0.99 * bonds->directional_timestep(), 40, 100);
   // bounded: the energy error of velocity Verlet at 0.82 of its limit is
   // large but does not grow (as at 1.5 x the estimate in the test above)
   EXPECT_LT(worst, 2.0);
@@ -530,31 +532,10 @@ TEST(Timestep, NetworkLimit)
   const double limit = lattice_verlet_limit_2d();
   auto energy_error = [&](double factor, double *dtnet) {
     Lammps l;
-    auto c = plate_2d(16, 16, DX, DELTA, "p p p", 1, "check_units no timestep_estimate network");
-    c.emplace_back("pair_coeff 1 1 E 8.58e9 G0 1.0e12");
-    l.cmds(c);
-    l.cmds({"velocity all create 2.0e24 87287 dist gaussian", "fix 1 all nve",
-            "fix dt all peri/shale/timestep 1.0", "thermo_style custom step etotal f_dt[1]",
-            "run 0"});
-    auto *bonds = bonds_of(l);
-    *dtnet = bonds->network_limit_timestep();
+    unbreakable_lattice(l, " timestep_estimate network");
+    *dtnet = bonds_of(l)->network_limit_timestep();
     EXPECT_EQ(l.eval("f_dt[1]"), *dtnet);
-    char buf[64];
-    snprintf(buf, sizeof(buf), "timestep %.17g", factor * (*dtnet));
-    l.cmds({"unfix dt", "thermo_style custom step etotal", buf, "run 0"});
-    const double e0 = l.eval("etotal");
-    double worst = 0.0;
-    for (int k = 0; k < 40; k++) {
-      try {
-        l.cmd("run 100");
-      } catch (LAMMPS_NS::LAMMPSException &) {
-        return HUGE_VAL;
-      }
-      const double e = l.eval("etotal") / e0;
-      if (!std::isfinite(e)) return HUGE_VAL;
-      worst = std::max(worst, std::fabs(e - 1.0));
-    }
-    return worst;
+    return worst_energy_error(l, factor * (*dtnet), 40, 100);
   };
   double dtnet = 0.0;
   const double stable = energy_error(0.9, &dtnet);
