@@ -396,7 +396,6 @@ double FixPeriShaleBonds::network_timestep(int *iterations)
   const double *rmass = atom->rmass;
   double **x = atom->x;
   const double inv_h = pair->inv_thickness();
-  const double delta = pair->horizon();
   const int ndim = (domain->dimension == 2) ? 2 : 3;
   constexpr int MAXITER = 200;
   constexpr double TOL = 2.0e-5;
