@@ -1,0 +1,63 @@
+#!/bin/bash
+# The paper's scenes with two versions side by side: each version's own
+# decks (examples/ of its tree) run with its own build, alternating, in one
+# invocation. Prints, per scene, whether the crack-tip histories are
+# identical (every number of every row) and each version's median loop time.
+# A feature that a scene does not use must leave both unchanged.
+# usage: scenes_unchanged.sh OLD_TREE NEW_TREE [REPS=3]
+#   (each tree with its lmp in TREE/build/lmp; e.g. an older commit checked
+#   out with `git worktree add` and built with PERI_SHALE_BUILD=TREE/build)
+set -euo pipefail
+OLD=$(realpath "$1")
+NEW=$(realpath "$2")
+REPS=${3:-3}
+out=$(mktemp -d)
+export OMP_NUM_THREADS=1
+
+run() {    # tree tag scene rep
+  local tree=$1 tag=$2 scene=$3 rep=$4 dir deck args=()
+  case $scene in
+    s1) dir=S1_notched_plate deck=in.s1 ;;
+    s2) dir=S2_sandstone deck=in.s2 ;;
+    s3) dir=S3_two_ply deck=in.s3 args=(-var beta 30) ;;
+  esac
+  (cd "$tree/examples/$dir" && "$tree/build/lmp" -in $deck -log "$out/log.$tag.$scene.$rep" \
+     -screen none -var images 0 -var out "$out/$tag.$scene.$rep" "${args[@]}")
+}
+
+for rep in $(seq "$REPS"); do
+  for scene in s1 s2 s3; do
+    run "$OLD" old $scene "$rep"
+    run "$NEW" new $scene "$rep"
+  done
+done
+
+python3 - "$out" "$REPS" <<'PY'
+import re, statistics, sys
+out, reps = sys.argv[1], int(sys.argv[2])
+
+def loop(tag, scene, rep):
+    text = open('%s/log.%s.%s.%d' % (out, tag, scene, rep)).read()
+    return sum(float(t) for t in re.findall(r'Loop time of ([0-9.eE+-]+) on', text))
+
+def rows(tag, scene, rep):
+    return [l.split() for l in open('%s/%s.%s.%d_tips.dat' % (out, tag, scene, rep))
+            if l.strip() and not l.startswith('#')]
+
+print('| scene | crack-tip history | rows | old loop time (s) | new loop time (s) | new / old |')
+print('|---|---|---|---|---|---|')
+for scene in ('s1', 's2', 's3'):
+    a, b = rows('old', scene, 1), rows('new', scene, 1)
+    same = 'identical'
+    if len(a) != len(b):
+        same = 'differs (%d rows against %d)' % (len(a), len(b))
+    else:
+        for k, (ra, rb) in enumerate(zip(a, b)):
+            if [float(v) for v in ra] != [float(v) for v in rb]:
+                same = 'differs from row %d (t = %s)' % (k + 1, ra[0])
+                break
+    to = statistics.median(loop('old', scene, r) for r in range(1, reps + 1))
+    tn = statistics.median(loop('new', scene, r) for r in range(1, reps + 1))
+    print('| %s | %s | %d | %.2f | %.2f | %.3f |' % (scene, same, len(b), to, tn, tn / to))
+PY
+rm -rf "$out"
