@@ -141,7 +141,7 @@ class PairPeriShale : public Pair {
   };
   bool global_tally_only() const { return !eflag_atom && !vflag_atom && !cvflag_atom; }
 
-  template <int EVFLAG, class Tally>
+  template <int EVFLAG, int TWOD, class Tally>
   void bond_kernel(int ifrom, int ito, double **f, Tally &tally, double &dissipated, bigint &lost);
   template <int EVFLAG, class Tally>
   void contact_kernel(int iifrom, int iito, double **f, Tally &tally);

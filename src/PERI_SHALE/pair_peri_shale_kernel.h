@@ -32,7 +32,7 @@
 
 namespace LAMMPS_NS {
 
-template <int EVFLAG, class Tally>
+template <int EVFLAG, int TWOD, class Tally>
 void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, double &dissipated,
                                 bigint &lost)
 {
@@ -69,7 +69,8 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
       if (j < 0) continue;    // broken or lost
       const double delx = xx[3 * j] - xi0;
       const double dely = xx[3 * j + 1] - xi1;
-      const double delz = xx[3 * j + 2] - xi2;
+      // (in 2d LAMMPS keeps every z at 0: the same r, bit for bit)
+      const double delz = TWOD ? 0.0 : xx[3 * j + 2] - xi2;
       const double r = sqrt(delx * delx + dely * dely + delz * delz);
       const double xi = ir0[k];
 

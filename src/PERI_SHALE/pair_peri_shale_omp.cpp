@@ -10,6 +10,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "domain.h"
 #include "fix_peri_shale_bonds.h"
 #include "force.h"
 #include "neigh_list.h"
@@ -39,13 +40,14 @@ void PairPeriShaleOMP::compute(int eflag, int vflag)
   const int nthreads = comm->nthreads;
   const int nlocal = atom->nlocal;
   const int inum = contact_flag ? list->inum : 0;
+  const bool twod = (domain->dimension == 2);
   double dissipated = 0.0;
   bigint lost = 0;
   if (contact_flag) update_contact_list();
   split_bonds(nthreads);
 
 #if defined(_OPENMP)
-#pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(eflag, vflag) reduction(+ : dissipated, lost)
+#pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(eflag, vflag, twod) reduction(+ : dissipated, lost)
 #endif
   {
     int ifrom, ito, tid;
@@ -64,15 +66,24 @@ void PairPeriShaleOMP::compute(int eflag, int vflag)
     if (contact_flag) loop_setup_thr(cfrom, cto, tid, inum, nthreads);
     if (evflag && global_tally_only()) {
       GlobalTally sums;
-      bond_kernel<1>(ifrom, ito, f, sums, dissipated, lost);
+      if (twod)
+        bond_kernel<1, 1>(ifrom, ito, f, sums, dissipated, lost);
+      else
+        bond_kernel<1, 0>(ifrom, ito, f, sums, dissipated, lost);
       if (contact_flag) contact_kernel<1>(cfrom, cto, f, sums);
       e_tally_thr(this, 0, 0, nlocal, 1, sums.e, 0.0, thr);
       v_tally_thr(this, 0, 0, nlocal, 1, sums.v, thr);
     } else if (evflag) {
-      bond_kernel<1>(ifrom, ito, f, tally, dissipated, lost);
+      if (twod)
+        bond_kernel<1, 1>(ifrom, ito, f, tally, dissipated, lost);
+      else
+        bond_kernel<1, 0>(ifrom, ito, f, tally, dissipated, lost);
       if (contact_flag) contact_kernel<1>(cfrom, cto, f, tally);
     } else {
-      bond_kernel<0>(ifrom, ito, f, tally, dissipated, lost);
+      if (twod)
+        bond_kernel<0, 1>(ifrom, ito, f, tally, dissipated, lost);
+      else
+        bond_kernel<0, 0>(ifrom, ito, f, tally, dissipated, lost);
       if (contact_flag) contact_kernel<0>(cfrom, cto, f, tally);
     }
     thr->timer(Timer::PAIR);
