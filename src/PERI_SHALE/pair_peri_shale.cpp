@@ -537,6 +537,19 @@ void PairPeriShale::init_style()
   if (!atom->peri_flag || !atom->vfrac_flag || !atom->rmass_flag)
     error->all(FLERR, "Pair style peri/shale requires atom style peri, but atom style is {}",
                atom->get_style());
+  // in 2d the bond loop leaves z out (LAMMPS keeps z at 0 there; a
+  // particle moved off the plane, e.g. by 'set atom ... z', is an error)
+  if (domain->dimension == 2) {
+    tagint off = 0, alloff = 0;
+    for (int i = 0; i < atom->nlocal && !off; i++)
+      if (atom->x[i][2] != 0.0) off = atom->tag[i];
+    MPI_Allreduce(&off, &alloff, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+    if (alloff)
+      error->all(FLERR,
+                 "Pair style peri/shale: particle {} has z != 0 in a 2d run (2d particles lie "
+                 "in the plane z = 0)",
+                 alloff);
+  }
   if (atom->map_style == Atom::MAP_NONE)
     error->all(FLERR,
                "Pair style peri/shale requires an atom map: use 'atom_modify map array' "

@@ -285,3 +285,14 @@ TEST(BadInput, Catalogue)
     expect_error(c, row.command, row.needles);
   }
 }
+
+// In 2d the bond loop leaves z out: a particle moved off the plane z = 0
+// (set atom ... z) is an error naming it, not a silently wrong force.
+TEST(BadInput, ParticleOffThePlaneIn2d)
+{
+  auto c = plate();
+  c.emplace_back("pair_coeff * * " + potential_file() + " longmaxi");
+  c.emplace_back("set atom 5 z 1.0e-4");
+  c.emplace_back("fix 1 all nve");
+  expect_error(c, "run 0", {"peri/shale", "particle 5", "z != 0", "2d"});
+}
