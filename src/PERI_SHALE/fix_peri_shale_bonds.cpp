@@ -10,7 +10,6 @@
 #include "error.h"
 #include "fix_peri_shale_crack.h"
 #include "fix_peri_shale_load.h"
-#include "fix_peri_shale_timestep.h"
 #include "force.h"
 #include "input.h"
 #include "memory.h"
@@ -19,7 +18,6 @@
 #include "neighbor.h"
 #include "pair_peri_shale.h"
 #include "peri_shale_physics.h"
-#include "platform.h"
 #include "update.h"
 
 #include <algorithm>
@@ -201,7 +199,8 @@ void FixPeriShaleBonds::setup_post_neighbor()
     follow_renumbering();
   refresh_local_indices();
   if (!fresh) check_consistency();
-  update_reference_timestep(fresh);
+  // (the reference time steps: the pair style's setup(), next)
+  fresh_setup = fresh ? 1 : 0;
 
   // no-fail zones are a property of the reference configuration: each load
   // fix marks its zone once (and keeps it across migration and restarts)
@@ -209,7 +208,6 @@ void FixPeriShaleBonds::setup_post_neighbor()
     if (auto *load = dynamic_cast<FixPeriShaleLoad *>(f)) load->mark_zone(this);
   update_nofail();
   update_bond_constants();
-  check_timestep();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -285,7 +283,7 @@ int FixPeriShaleBonds::pack_forward_comm(int n, int *list, double *buf, int /*pb
   if (comm_mode == 2) {
     int m = 0;
     for (int k = 0; k < n; k++)
-      for (int d = 0; d < 3; d++) buf[m++] = lanczos[3 * list[k] + d];
+      for (int d = 0; d < 3; d++) buf[m++] = (*commvec)[3 * list[k] + d];
     return m;
   }
   if (comm_mode == 1) {
@@ -301,7 +299,7 @@ void FixPeriShaleBonds::unpack_forward_comm(int n, int first, double *buf)
   if (comm_mode == 2) {
     int m = 0;
     for (int k = 0; k < n; k++)
-      for (int d = 0; d < 3; d++) lanczos[3 * (first + k) + d] = buf[m++];
+      for (int d = 0; d < 3; d++) (*commvec)[3 * (first + k) + d] = buf[m++];
     return;
   }
   if (comm_mode == 1) {
@@ -312,268 +310,19 @@ void FixPeriShaleBonds::unpack_forward_comm(int n, int first, double *buf)
 }
 
 /* ----------------------------------------------------------------------
-   stable time step (Silling and Askari 2005) from the intact bonds, each
-   particle's sum in the canonical order of its entries
+   forward communication of a 3-vector per atom for the pair style (the
+   Lanczos iteration of its network time step)
 ------------------------------------------------------------------------- */
 
-double FixPeriShaleBonds::current_stable_timestep(bool directional) const
+void FixPeriShaleBonds::forward_comm_vector3(std::vector<double> &v)
 {
-  const int nlocal = atom->nlocal;
-  const int *type = atom->type;
-  const double *vfrac = atom->vfrac;
-  const double *rmass = atom->rmass;
-  double **x = atom->x;
-  const double inv_h = pair->inv_thickness();
-  const double delta = pair->horizon();
-  double dtmin = HUGE_VAL;
-  for (int i = 0; i < nlocal; i++) {
-    double sum = 0.0;
-    double t[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-    for (int k = 0; k < npartner[i]; k++) {
-      const int j = jlocal[i][k];
-      if (partner[i][k] <= 0 || j < 0) continue;
-      const double xi = r0[i][k];
-      const double c = PeriShale::conical_kernel(pair->peak_modulus(type[i], type[j]), xi, delta);
-      const double kb = vfrac[j] * inv_h * c / xi;
-      sum += kb;
-      if (directional) {
-        double e[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
-        const double r = sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
-        if (!(r > 0.0)) continue;
-        for (double &v : e) v /= r;
-        t[0] += kb * e[0] * e[0];
-        t[1] += kb * e[1] * e[1];
-        t[2] += kb * e[2] * e[2];
-        t[3] += kb * e[0] * e[1];
-        t[4] += kb * e[0] * e[2];
-        t[5] += kb * e[1] * e[2];
-      }
-    }
-    if (!(sum > 0.0)) continue;
-    const double dt = directional ? PeriShale::stable_time_step_directional(rmass[i], t)
-                                  : PeriShale::stable_time_step(rmass[i], sum);
-    dtmin = MIN(dtmin, dt);
-  }
-  double all = HUGE_VAL;
-  MPI_Allreduce(&dtmin, &all, 1, MPI_DOUBLE, MPI_MIN, world);
-  return all;
-}
-
-double FixPeriShaleBonds::stable_timestep() const
-{
-  if (!pair) return ref_dtcrit;
-  switch (pair->timestep_estimate()) {
-    case PairPeriShale::TIMESTEP_DIRECTIONAL:
-      return ref_dtcrit_dir;
-    case PairPeriShale::TIMESTEP_NETWORK:
-      return ref_dtcrit_net;
-    default:
-      return ref_dtcrit;
-  }
-}
-
-/* ----------------------------------------------------------------------
-   the stability limit of velocity Verlet on the bond network itself,
-   2 / omega_max, with omega_max^2 the largest eigenvalue of the linearised
-   equations of motion rho_i u_i'' = -sum_j K_ij e e^T (u_i - u_j) (K the
-   kernel's entry stiffness, plus closed contacts with contact on; e the
-   bond direction), from a Lanczos iteration
-   in the mass inner product. The start vector is a hash of each particle's
-   position, every matrix-vector product sums a particle's entries in the
-   canonical order, and the inner products are fixed-point sums, so the
-   estimate is bitwise the same on any number of ranks. The Lanczos value
-   approaches omega_max^2 from below; it stops when an iteration changes it
-   by less than 2e-5 (relative), some 40 iterations on a uniform lattice,
-   where the limit is then overestimated by less than 0.1 %.
-------------------------------------------------------------------------- */
-
-double FixPeriShaleBonds::network_timestep(int *iterations)
-{
-  const int nlocal = atom->nlocal;
-  const int nall = nlocal + atom->nghost;
-  const int *type = atom->type;
-  const double *vfrac = atom->vfrac;
-  const double *rmass = atom->rmass;
-  double **x = atom->x;
-  const double inv_h = pair->inv_thickness();
-  const int ndim = (domain->dimension == 2) ? 2 : 3;
-  constexpr int MAXITER = 200;
-  constexpr double TOL = 2.0e-5;
-
-  bigint nall_global = 0, nlocal_big = nlocal;
-  MPI_Allreduce(&nlocal_big, &nall_global, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  const double nterms = static_cast<double>(nall_global);
-
-  std::vector<double> mass(nlocal);
-  for (int i = 0; i < nlocal; i++) mass[i] = rmass[i] * vfrac[i] * inv_h;
-  // <a, b> in the mass inner product, as a fixed-point sum (order-free)
-  auto dot = [&](const std::vector<double> &a, const std::vector<double> &b) {
-    std::vector<double> t(nlocal);
-    double tmax = 0.0, all = 0.0;
-    for (int i = 0; i < nlocal; i++) {
-      t[i] = mass[i] *
-          (a[3 * i] * b[3 * i] + a[3 * i + 1] * b[3 * i + 1] + a[3 * i + 2] * b[3 * i + 2]);
-      tmax = MAX(tmax, fabs(t[i]));
-    }
-    MPI_Allreduce(&tmax, &all, 1, MPI_DOUBLE, MPI_MAX, world);
-    const int shift = PeriShale::fixed_point_shift(all, nterms);
-    long long sum = 0, total = 0;
-    for (int i = 0; i < nlocal; i++) sum += PeriShale::to_fixed_point(t[i], shift);
-    MPI_Allreduce(&sum, &total, 1, MPI_LONG_LONG, MPI_SUM, world);
-    return PeriShale::from_fixed_point(total, shift);
-  };
-
-  lanczos.assign(3 * static_cast<size_t>(nall), 0.0);
-  std::vector<double> q(3 * nlocal, 0.0), qprev(3 * nlocal, 0.0), w(3 * nlocal, 0.0);
-  for (int i = 0; i < nlocal; i++)
-    for (int d = 0; d < ndim; d++) {
-      unsigned long long key = 0x51ed270b27a3c1f5ULL * (d + 1);
-      for (int k = 0; k < ndim; k++) {
-        unsigned long long bits = 0;
-        memcpy(&bits, &x[i][k], sizeof(bits));
-        key = (key ^ bits) * 0x100000001b3ULL;
-      }
-      q[3 * i + d] = PeriShale::hash_uniform(key);
-    }
-  double norm = sqrt(dot(q, q));
-  if (!(norm > 0.0)) return HUGE_VAL;
-  for (double &v : q) v /= norm;
-
-  // with contact on, every pair whose contact distance is 0.9 of its bond
-  // length (the nearest and diagonal neighbours of a lattice) counts with a
-  // closed contact too: the radial stiffness of the penalty, added to the
-  // bond's (a bound: contacts close across crack faces, where the bonds are
-  // broken, or under a compression of 10 %)
-  const double contact_xi = pair->contact_enabled() ? pair->contact_reach() / 0.9 : -1.0;
-  std::vector<double> alpha, beta;
-  double theta = 0.0;
-  int it = 0;
-  for (it = 1; it <= MAXITER; it++) {
-    // w = A q - beta q_prev, with A q from each particle's entries in order
-    std::copy(q.begin(), q.end(), lanczos.begin());
-    comm_mode = 2;
-    comm->forward_comm(this, 3);
-    comm_mode = 0;
-    for (int i = 0; i < nlocal; i++) {
-      double acc[3] = {0.0, 0.0, 0.0};
-      const double *qi = &lanczos[3 * i];
-      for (int k = 0; k < npartner[i]; k++) {
-        const int j = jlocal[i][k];
-        if (partner[i][k] <= 0 || j < 0) continue;
-        double e[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
-        const double rsq = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
-        if (!(rsq > 0.0)) continue;
-        const double *qj = &lanczos[3 * j];
-        double kb = kbond[i][k];
-        if (r0[i][k] <= contact_xi)
-          kb += pair->contact_stiffness(type[i], type[j]) * vfrac[j] * inv_h;
-        const double s =
-            kb * ((qi[0] - qj[0]) * e[0] + (qi[1] - qj[1]) * e[1] + (qi[2] - qj[2]) * e[2]) / rsq;
-        acc[0] += s * e[0];
-        acc[1] += s * e[1];
-        acc[2] += s * e[2];
-      }
-      const double b = beta.empty() ? 0.0 : beta.back();
-      for (int d = 0; d < 3; d++) w[3 * i + d] = acc[d] / rmass[i] - b * qprev[3 * i + d];
-    }
-    const double a = dot(w, q);
-    for (int n = 0; n < 3 * nlocal; n++) w[n] -= a * q[n];
-    alpha.push_back(a);
-    const double previous = theta;
-    theta = PeriShale::tridiagonal_max_eigenvalue(alpha, beta);
-    const double b = sqrt(MAX(dot(w, w), 0.0));
-    if (it > 1 && theta - previous <= TOL * theta) break;
-    if (!(b > 1.0e-12 * theta)) break;    // an invariant subspace: exact
-    beta.push_back(b);
-    qprev.swap(q);
-    for (int n = 0; n < 3 * nlocal; n++) q[n] = w[n] / b;
-  }
-  lanczos.clear();
-  lanczos.shrink_to_fit();
-  if (iterations) *iterations = MIN(it, MAXITER);
-  return PeriShale::velocity_verlet_limit(theta);
-}
-
-static const char *estimate_name(int estimate)
-{
-  switch (estimate) {
-    case PairPeriShale::TIMESTEP_DIRECTIONAL:
-      return "directional bound";
-    case PairPeriShale::TIMESTEP_NETWORK:
-      return "network limit";
-    default:
-      return "Silling-Askari";
-  }
-}
-
-/* ----------------------------------------------------------------------
-   the reference stable time step: computed when the families are built
-   (every bond intact), kept across runs and restarts, and computed again
-   (from the bonds intact then) only if the bond constants change
-------------------------------------------------------------------------- */
-
-void FixPeriShaleBonds::update_reference_timestep(bool force_new)
-{
-  std::vector<double> now;
-  const int ntypes = atom->ntypes;
-  for (int i = 1; i <= ntypes; i++)
-    for (int j = 1; j <= ntypes; j++) now.push_back(pair->peak_modulus(i, j));
-  now.push_back(pair->horizon());
-  now.push_back(pair->inv_thickness());
-  if (!force_new) {
-    if (now == dt_constants) return;
-    if (dt_constants.empty() && ref_dtcrit > 0.0) {
-      // read from a restart file: the constants are those of the file
-      dt_constants = now;
-      return;
-    }
-  }
-  const bool changed = !force_new && !dt_constants.empty();
-  ref_dtcrit = current_stable_timestep(false);
-  ref_dtcrit_dir = current_stable_timestep(true);
-  ref_dtcrit_net = 0.0;
-  dt_constants = now;
-  if (changed && comm->me == 0)
-    utils::logmesg(lmp,
-                   "PERI_SHALE: the bond constants changed; stable time step recomputed from "
-                   "the intact bonds\n");
-}
-
-void FixPeriShaleBonds::check_timestep()
-{
-  if (pair->timestep_estimate() == PairPeriShale::TIMESTEP_NETWORK && !(ref_dtcrit_net > 0.0)) {
-    // only when asked for (it costs some tens of force evaluations)
-    int iterations = 0;
-    const bool reference = !(dissipated_energy() > 0.0) && lost_bonds() == 0;
-    const double t0 = platform::walltime();
-    ref_dtcrit_net = network_timestep(&iterations);
-    if (comm->me == 0)
-      utils::logmesg(lmp,
-                     "PERI_SHALE: stability limit of the bond network 2/omega_max = {:.6g} s "
-                     "({} Lanczos iterations, {:.3g} s{})\n",
-                     ref_dtcrit_net, iterations, platform::walltime() - t0,
-                     reference ? "" : ", from the bonds intact now");
-  }
-  const double dtcrit = stable_timestep();
-  for (auto *f : modify->get_fix_by_style("^peri/shale/timestep"))
-    dynamic_cast<FixPeriShaleTimestep *>(f)->apply(dtcrit);
-  if (!std::isfinite(dtcrit) || !(dtcrit > 0.0)) return;
-  const double dt = update->dt;
-  const double safety = pair->timestep_safety();
-  if (comm->me == 0)
-    utils::logmesg(lmp,
-                   "PERI_SHALE stable time step: dt_crit = {:.6g} s ({}; Silling-Askari {:.6g} s, "
-                   "directional bound {:.6g} s); timestep {:.6g} s = {:.4g} dt_crit\n",
-                   dtcrit, estimate_name(pair->timestep_estimate()), ref_dtcrit, ref_dtcrit_dir, dt,
-                   dt / dtcrit);
-  if (dt > safety * dtcrit) {
-    const auto mesg = fmt::format("Pair peri/shale: timestep {:.6g} s exceeds {} x the stable "
-                                  "time step {:.6g} s ({}); the run is unstable",
-                                  dt, safety, dtcrit, estimate_name(pair->timestep_estimate()));
-    if (pair->timestep_check() == PairPeriShale::TIMESTEP_ERROR) error->all(FLERR, mesg);
-    if (pair->timestep_check() == PairPeriShale::TIMESTEP_WARN && comm->me == 0)
-      error->warning(FLERR, mesg);
-  }
+  if (v.size() < 3 * static_cast<size_t>(atom->nlocal + atom->nghost))
+    error->all(FLERR, "Fix {}: vector too short for forward communication", style);
+  commvec = &v;
+  comm_mode = 2;
+  comm->forward_comm(this, 3);
+  comm_mode = 0;
+  commvec = nullptr;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -107,25 +107,35 @@ class FixPeriShaleBonds : public Fix {
   bigint lost_bonds() const;
   // per-atom no-fail flag (ghosts included while a no-fail zone exists)
   const int *nofail_flags() const { return nofail; }
-  // stable time step (all ranks, s) of the reference families: computed
-  // once when the families are built (and again only if the bond constants
-  // change), so every run of a simulation uses the same value
-  // (the estimate the pair style's timestep_estimate selects: Silling and
-  // Askari's, or the directional bound)
-  double stable_timestep() const;
-  double last_stable_timestep() const { return stable_timestep(); }
-  // both reference estimates (s)
+  // the reference stable time steps (s), stored here and in restart files;
+  // the pair style computes them (its time-step policy: when, which
+  // estimate, the check) and the constants they were computed with
+  struct ReferenceTimesteps {
+    double silling = 0.0, directional = 0.0, network = 0.0;    // network: 0 = not computed
+    std::vector<double> constants;    // empty after a restart file: those of the file
+  };
+  ReferenceTimesteps reference_timesteps() const
+  {
+    return {ref_dtcrit, ref_dtcrit_dir, ref_dtcrit_net, dt_constants};
+  }
+  void set_reference_timesteps(const ReferenceTimesteps &r)
+  {
+    ref_dtcrit = r.silling;
+    ref_dtcrit_dir = r.directional;
+    ref_dtcrit_net = r.network;
+    dt_constants = r.constants;
+  }
   double silling_askari_timestep() const { return ref_dtcrit; }
   double directional_timestep() const { return ref_dtcrit_dir; }
   // the network limit (s) once computed (timestep_estimate network), else 0
   double network_limit_timestep() const { return ref_dtcrit_net; }
-  // the stability limit of velocity Verlet on the intact bonds now (all
-  // ranks, collective; bitwise the same on any decomposition)
-  double network_timestep(int *iterations = nullptr);
+  // the families were built at the setup of this run
+  bool built_at_this_setup() const { return fresh_setup != 0; }
+  // forward communication of a 3-vector per atom (v: 3 per local and ghost
+  // atom; the ghosts' values are filled in), for the pair's Lanczos iteration
+  void forward_comm_vector3(std::vector<double> &v);
   // 2d thickness (m) when the families were built (0 before)
   double reference_thickness() const { return ref_thick; }
-  // the same estimate from the bonds intact now (all ranks, collective)
-  double current_stable_timestep(bool directional) const;
 
   // ---- used by the pair kernel only ----
   void add_dissipated(double e) { dissipated_local += e; }
@@ -161,8 +171,9 @@ class FixPeriShaleBonds : public Fix {
   int *nintact;       // entries intact with the partner present
   double *vintact;    // volume of those partners
   int nofail_active;
-  int comm_mode = 0;    // forward communication: 0 no-fail flags, 1 tag0, 2 Lanczos vector
-  std::vector<double> lanczos;    // Lanczos vector of local and ghost atoms (while estimating)
+  int comm_mode = 0;    // forward communication: 0 no-fail flags, 1 tag0, 2 a 3-vector
+  std::vector<double> *commvec = nullptr;    // the 3-vector being communicated
+  int fresh_setup = 0;                       // families built at this run's setup
   int nrows = 0;         // atoms with a row (partner list and numbers; local atoms need one)
   int nmax_atoms = 0;    // no-fail slots initialised so far
   bigint nrefresh = 0;
@@ -183,8 +194,6 @@ class FixPeriShaleBonds : public Fix {
   enum { BOND, CUT_COUNTED, CUT_IGNORED };
   int bond_state(const double *xi, const double *d,
                  const std::vector<class FixPeriShaleCrack *> &cracks, bigint *cut_by) const;
-  void check_timestep();
-  void update_reference_timestep(bool force_new);
   void build_families();
   void follow_renumbering();
   void check_consistency();

@@ -1038,7 +1038,7 @@ void *PairPeriShale::extract(const char *str, int &dim)
   if (strcmp(str, "horizon") == 0) return (void *) &delta;
   if (strcmp(str, "thickness") == 0) return (void *) &thick;
   if (strcmp(str, "dt_crit") == 0 && bonds) {
-    dt_crit_cache = bonds->last_stable_timestep();
+    dt_crit_cache = stable_timestep();
     return (void *) &dt_crit_cache;
   }
   dim = 2;

@@ -61,6 +61,18 @@ class PairPeriShale : public Pair {
   // the directional bound, or the limit of the bond network (Lanczos)
   enum { TIMESTEP_SILLING, TIMESTEP_DIRECTIONAL, TIMESTEP_NETWORK };
   int timestep_estimate() const { return dt_estimate; }
+  // the time-step policy (pair_peri_shale_timestep.cpp): at the setup of
+  // every run the reference stable time steps (computed once, stored in the
+  // bond fix), the check of the time step and fix peri/shale/timestep
+  void setup() override;
+  // the stable time step of the estimate in use (s; 0 before the families)
+  double stable_timestep() const;
+  // Silling and Askari's or the directional estimate from the bonds intact
+  // now (all ranks, collective)
+  double family_timestep(bool directional) const;
+  // the stability limit of velocity Verlet on the intact bonds now (all
+  // ranks, collective; bitwise the same on any decomposition)
+  double network_timestep(int *iterations = nullptr);
   bool contact_enabled() const { return contact_flag != 0; }
   // contact: the largest contact distance (m) and the radial stiffness
   // k c0 / delta of a closed contact between types i and j (force density
@@ -155,6 +167,8 @@ class PairPeriShale : public Pair {
   std::vector<double> contact_d;
   bigint contact_ncalls = -1;
   void update_contact_list();
+  void update_reference_timestep(bool force_new);
+  void check_timestep();
 
   void allocate();
   void read_file(const std::string &file, int narg, char **arg);

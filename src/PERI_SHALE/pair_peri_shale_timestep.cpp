@@ -1,0 +1,315 @@
+/* ----------------------------------------------------------------------
+   PERI_SHALE: bond-based peridynamics for layered rock, a LAMMPS package.
+
+   The time-step policy of pair peri/shale: the reference stable time
+   steps (Silling and Askari's, the directional bound, the network limit),
+   when they are computed, the check of the time step in use and fix
+   peri/shale/timestep. The bond fix stores the values (and writes them to
+   restart files) and communicates for the Lanczos iteration; the policy
+   lives here.
+------------------------------------------------------------------------- */
+
+#include "pair_peri_shale.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_peri_shale_bonds.h"
+#include "fix_peri_shale_timestep.h"
+#include "modify.h"
+#include "peri_shale_physics.h"
+#include "platform.h"
+#include "update.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+using namespace LAMMPS_NS;
+
+/* ----------------------------------------------------------------------
+   at the setup of every run, after the bond fix has built or refreshed the
+   families (setup_post_neighbor) and before the first force call
+------------------------------------------------------------------------- */
+
+void PairPeriShale::setup()
+{
+  if (!bonds || !bonds->built()) return;
+  update_reference_timestep(bonds->built_at_this_setup());
+  check_timestep();
+}
+
+/* ----------------------------------------------------------------------
+   stable time step (Silling and Askari 2005) from the intact bonds, each
+   particle's sum in the canonical order of its entries
+------------------------------------------------------------------------- */
+
+double PairPeriShale::family_timestep(bool directional) const
+{
+  const int *npartner = bonds->npartner_of();
+  int *const *jlocal = bonds->partner_index();
+  tagint *const *partner = bonds->partner_tags();
+  double *const *r0 = bonds->reference_length();
+  const int nlocal = atom->nlocal;
+  const int *type = atom->type;
+  const double *vfrac = atom->vfrac;
+  const double *rmass = atom->rmass;
+  double **x = atom->x;
+  const double inv_h = inv_thickness();
+  const double delta = horizon();
+  double dtmin = HUGE_VAL;
+  for (int i = 0; i < nlocal; i++) {
+    double sum = 0.0;
+    double t[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    for (int k = 0; k < npartner[i]; k++) {
+      const int j = jlocal[i][k];
+      if (partner[i][k] <= 0 || j < 0) continue;
+      const double xi = r0[i][k];
+      const double c = PeriShale::conical_kernel(peak_modulus(type[i], type[j]), xi, delta);
+      const double kb = vfrac[j] * inv_h * c / xi;
+      sum += kb;
+      if (directional) {
+        double e[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
+        const double r = sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+        if (!(r > 0.0)) continue;
+        for (double &v : e) v /= r;
+        t[0] += kb * e[0] * e[0];
+        t[1] += kb * e[1] * e[1];
+        t[2] += kb * e[2] * e[2];
+        t[3] += kb * e[0] * e[1];
+        t[4] += kb * e[0] * e[2];
+        t[5] += kb * e[1] * e[2];
+      }
+    }
+    if (!(sum > 0.0)) continue;
+    const double dt = directional ? PeriShale::stable_time_step_directional(rmass[i], t)
+                                  : PeriShale::stable_time_step(rmass[i], sum);
+    dtmin = MIN(dtmin, dt);
+  }
+  double all = HUGE_VAL;
+  MPI_Allreduce(&dtmin, &all, 1, MPI_DOUBLE, MPI_MIN, world);
+  return all;
+}
+
+double PairPeriShale::stable_timestep() const
+{
+  if (!bonds) return 0.0;
+  switch (dt_estimate) {
+    case TIMESTEP_DIRECTIONAL:
+      return bonds->directional_timestep();
+    case TIMESTEP_NETWORK:
+      return bonds->network_limit_timestep();
+    default:
+      return bonds->silling_askari_timestep();
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the stability limit of velocity Verlet on the bond network itself,
+   2 / omega_max, with omega_max^2 the largest eigenvalue of the linearised
+   equations of motion rho_i u_i'' = -sum_j K_ij e e^T (u_i - u_j) (K the
+   kernel's entry stiffness, plus closed contacts with contact on; e the
+   bond direction), from a Lanczos iteration
+   in the mass inner product. The start vector is a hash of each particle's
+   position, every matrix-vector product sums a particle's entries in the
+   canonical order, and the inner products are fixed-point sums, so the
+   estimate is bitwise the same on any number of ranks. The Lanczos value
+   approaches omega_max^2 from below; it stops when an iteration changes it
+   by less than 2e-5 (relative), some 40 iterations on a uniform lattice,
+   where the limit is then overestimated by less than 0.1 %.
+------------------------------------------------------------------------- */
+
+double PairPeriShale::network_timestep(int *iterations)
+{
+  const int *npartner = bonds->npartner_of();
+  int *const *jlocal = bonds->partner_index();
+  tagint *const *partner = bonds->partner_tags();
+  double *const *kbond = bonds->bond_stiffness();
+  double *const *r0 = bonds->reference_length();
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const int *type = atom->type;
+  const double *vfrac = atom->vfrac;
+  const double *rmass = atom->rmass;
+  double **x = atom->x;
+  const double inv_h = inv_thickness();
+  const int ndim = (domain->dimension == 2) ? 2 : 3;
+  constexpr int MAXITER = 200;
+  constexpr double TOL = 2.0e-5;
+
+  bigint nall_global = 0, nlocal_big = nlocal;
+  MPI_Allreduce(&nlocal_big, &nall_global, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  const double nterms = static_cast<double>(nall_global);
+
+  std::vector<double> mass(nlocal);
+  for (int i = 0; i < nlocal; i++) mass[i] = rmass[i] * vfrac[i] * inv_h;
+  // <a, b> in the mass inner product, as a fixed-point sum (order-free)
+  auto dot = [&](const std::vector<double> &a, const std::vector<double> &b) {
+    std::vector<double> t(nlocal);
+    double tmax = 0.0, all = 0.0;
+    for (int i = 0; i < nlocal; i++) {
+      t[i] = mass[i] *
+          (a[3 * i] * b[3 * i] + a[3 * i + 1] * b[3 * i + 1] + a[3 * i + 2] * b[3 * i + 2]);
+      tmax = MAX(tmax, fabs(t[i]));
+    }
+    MPI_Allreduce(&tmax, &all, 1, MPI_DOUBLE, MPI_MAX, world);
+    const int shift = PeriShale::fixed_point_shift(all, nterms);
+    long long sum = 0, total = 0;
+    for (int i = 0; i < nlocal; i++) sum += PeriShale::to_fixed_point(t[i], shift);
+    MPI_Allreduce(&sum, &total, 1, MPI_LONG_LONG, MPI_SUM, world);
+    return PeriShale::from_fixed_point(total, shift);
+  };
+
+  std::vector<double> lanczos(3 * static_cast<size_t>(nall), 0.0);
+  std::vector<double> q(3 * nlocal, 0.0), qprev(3 * nlocal, 0.0), w(3 * nlocal, 0.0);
+  for (int i = 0; i < nlocal; i++)
+    for (int d = 0; d < ndim; d++) {
+      unsigned long long key = 0x51ed270b27a3c1f5ULL * (d + 1);
+      for (int k = 0; k < ndim; k++) {
+        unsigned long long bits = 0;
+        memcpy(&bits, &x[i][k], sizeof(bits));
+        key = (key ^ bits) * 0x100000001b3ULL;
+      }
+      q[3 * i + d] = PeriShale::hash_uniform(key);
+    }
+  double norm = sqrt(dot(q, q));
+  if (!(norm > 0.0)) return HUGE_VAL;
+  for (double &v : q) v /= norm;
+
+  // with contact on, every pair whose contact distance is 0.9 of its bond
+  // length (the nearest and diagonal neighbours of a lattice) counts with a
+  // closed contact too: the radial stiffness of the penalty, added to the
+  // bond's (a bound: contacts close across crack faces, where the bonds are
+  // broken, or under a compression of 10 %)
+  const double contact_xi = contact_enabled() ? contact_reach() / 0.9 : -1.0;
+  std::vector<double> alpha, beta;
+  double theta = 0.0;
+  int it = 0;
+  for (it = 1; it <= MAXITER; it++) {
+    // w = A q - beta q_prev, with A q from each particle's entries in order
+    std::copy(q.begin(), q.end(), lanczos.begin());
+    bonds->forward_comm_vector3(lanczos);
+    for (int i = 0; i < nlocal; i++) {
+      double acc[3] = {0.0, 0.0, 0.0};
+      const double *qi = &lanczos[3 * i];
+      for (int k = 0; k < npartner[i]; k++) {
+        const int j = jlocal[i][k];
+        if (partner[i][k] <= 0 || j < 0) continue;
+        double e[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
+        const double rsq = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
+        if (!(rsq > 0.0)) continue;
+        const double *qj = &lanczos[3 * j];
+        double kb = kbond[i][k];
+        if (r0[i][k] <= contact_xi) kb += contact_stiffness(type[i], type[j]) * vfrac[j] * inv_h;
+        const double s =
+            kb * ((qi[0] - qj[0]) * e[0] + (qi[1] - qj[1]) * e[1] + (qi[2] - qj[2]) * e[2]) / rsq;
+        acc[0] += s * e[0];
+        acc[1] += s * e[1];
+        acc[2] += s * e[2];
+      }
+      const double b = beta.empty() ? 0.0 : beta.back();
+      for (int d = 0; d < 3; d++) w[3 * i + d] = acc[d] / rmass[i] - b * qprev[3 * i + d];
+    }
+    const double a = dot(w, q);
+    for (int n = 0; n < 3 * nlocal; n++) w[n] -= a * q[n];
+    alpha.push_back(a);
+    const double previous = theta;
+    theta = PeriShale::tridiagonal_max_eigenvalue(alpha, beta);
+    const double b = sqrt(MAX(dot(w, w), 0.0));
+    if (it > 1 && theta - previous <= TOL * theta) break;
+    if (!(b > 1.0e-12 * theta)) break;    // an invariant subspace: exact
+    beta.push_back(b);
+    qprev.swap(q);
+    for (int n = 0; n < 3 * nlocal; n++) q[n] = w[n] / b;
+  }
+  if (iterations) *iterations = MIN(it, MAXITER);
+  return PeriShale::velocity_verlet_limit(theta);
+}
+
+static const char *estimate_name(int estimate)
+{
+  switch (estimate) {
+    case PairPeriShale::TIMESTEP_DIRECTIONAL:
+      return "directional bound";
+    case PairPeriShale::TIMESTEP_NETWORK:
+      return "network limit";
+    default:
+      return "Silling-Askari";
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the reference stable time step: computed when the families are built
+   (every bond intact), kept across runs and restarts, and computed again
+   (from the bonds intact then) only if the bond constants change
+------------------------------------------------------------------------- */
+
+void PairPeriShale::update_reference_timestep(bool force_new)
+{
+  auto ref = bonds->reference_timesteps();
+  std::vector<double> now;
+  const int ntypes = atom->ntypes;
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = 1; j <= ntypes; j++) now.push_back(peak_modulus(i, j));
+  now.push_back(horizon());
+  now.push_back(inv_thickness());
+  if (!force_new) {
+    if (now == ref.constants) return;
+    if (ref.constants.empty() && ref.silling > 0.0) {
+      // read from a restart file: the constants are those of the file
+      ref.constants = now;
+      bonds->set_reference_timesteps(ref);
+      return;
+    }
+  }
+  const bool changed = !force_new && !ref.constants.empty();
+  ref.silling = family_timestep(false);
+  ref.directional = family_timestep(true);
+  ref.network = 0.0;
+  ref.constants = now;
+  bonds->set_reference_timesteps(ref);
+  if (changed && comm->me == 0)
+    utils::logmesg(lmp,
+                   "PERI_SHALE: the bond constants changed; stable time step recomputed from "
+                   "the intact bonds\n");
+}
+
+void PairPeriShale::check_timestep()
+{
+  auto ref = bonds->reference_timesteps();
+  if (dt_estimate == TIMESTEP_NETWORK && !(ref.network > 0.0)) {
+    // only when asked for (it costs some tens of force evaluations)
+    int iterations = 0;
+    const bool reference = !(bonds->dissipated_energy() > 0.0) && bonds->lost_bonds() == 0;
+    const double t0 = platform::walltime();
+    ref.network = network_timestep(&iterations);
+    bonds->set_reference_timesteps(ref);
+    if (comm->me == 0)
+      utils::logmesg(lmp,
+                     "PERI_SHALE: stability limit of the bond network 2/omega_max = {:.6g} s "
+                     "({} Lanczos iterations, {:.3g} s{})\n",
+                     ref.network, iterations, platform::walltime() - t0,
+                     reference ? "" : ", from the bonds intact now");
+  }
+  const double dtcrit = stable_timestep();
+  for (auto *f : modify->get_fix_by_style("^peri/shale/timestep"))
+    dynamic_cast<FixPeriShaleTimestep *>(f)->apply(dtcrit);
+  if (!std::isfinite(dtcrit) || !(dtcrit > 0.0)) return;
+  const double dt = update->dt;
+  const double safety = dt_safety;
+  if (comm->me == 0)
+    utils::logmesg(lmp,
+                   "PERI_SHALE stable time step: dt_crit = {:.6g} s ({}; Silling-Askari {:.6g} s, "
+                   "directional bound {:.6g} s); timestep {:.6g} s = {:.4g} dt_crit\n",
+                   dtcrit, estimate_name(dt_estimate), ref.silling, ref.directional, dt,
+                   dt / dtcrit);
+  if (dt > safety * dtcrit) {
+    const auto mesg = fmt::format("Pair peri/shale: timestep {:.6g} s exceeds {} x the stable "
+                                  "time step {:.6g} s ({}); the run is unstable",
+                                  dt, safety, dtcrit, estimate_name(dt_estimate));
+    if (dt_check == TIMESTEP_ERROR) error->all(FLERR, mesg);
+    if (dt_check == TIMESTEP_WARN && comm->me == 0) error->warning(FLERR, mesg);
+  }
+}
