@@ -416,21 +416,7 @@ void PairPeriShale::read_file(const std::string &file, int nnames, char **names)
   int n = found.size();
   MPI_Bcast(&n, 1, MPI_INT, 0, world);
   if (comm->me != 0) found.resize(n);
-  for (auto &m : found) {
-    int len = m.name.size();
-    MPI_Bcast(&len, 1, MPI_INT, 0, world);
-    std::vector<char> buf(m.name.begin(), m.name.end());
-    buf.resize(len);
-    MPI_Bcast(buf.data(), len, MPI_CHAR, 0, world);
-    m.name.assign(buf.begin(), buf.end());
-    double v[4] = {m.youngs_modulus, m.fracture_value, m.density,
-                   m.fracture == PeriShale::FractureInput::KIC ? 1.0 : 0.0};
-    MPI_Bcast(v, 4, MPI_DOUBLE, 0, world);
-    m.youngs_modulus = v[0];
-    m.fracture_value = v[1];
-    m.density = v[2];
-    m.fracture = (v[3] > 0.5) ? PeriShale::FractureInput::KIC : PeriShale::FractureInput::G0;
-  }
+  for (auto &m : found) bcast_material(m);
 
   for (int i = 0; i < nnames; i++) {
     const int itype = i + 1;
@@ -889,6 +875,26 @@ void PairPeriShale::read_restart_settings(FILE *fp)
   rule = static_cast<PeriShale::InterlayerRule>(irule);
 }
 
+/* ----------------------------------------------------------------------
+   one material from rank 0 to every rank (name, then its record)
+------------------------------------------------------------------------- */
+
+void PairPeriShale::bcast_material(PeriShale::Material &m)
+{
+  int len = m.name.size();
+  MPI_Bcast(&len, 1, MPI_INT, 0, world);
+  std::vector<char> buf(m.name.begin(), m.name.end());
+  buf.resize(len);
+  MPI_Bcast(buf.data(), len, MPI_CHAR, 0, world);
+  m.name.assign(buf.begin(), buf.end());
+  double v[PeriShale::MATERIAL_RECORD];
+  PeriShale::material_to_record(m, v);
+  MPI_Bcast(v, PeriShale::MATERIAL_RECORD, MPI_DOUBLE, 0, world);
+  PeriShale::material_from_record(m, v);
+}
+
+/* ---------------------------------------------------------------------- */
+
 void PairPeriShale::write_restart(FILE *fp)
 {
   write_restart_settings(fp);
@@ -898,9 +904,9 @@ void PairPeriShale::write_restart(FILE *fp)
     int len = m.name.size();
     fwrite(&len, sizeof(int), 1, fp);
     fwrite(m.name.data(), sizeof(char), len, fp);
-    double v[4] = {m.youngs_modulus, m.fracture_value, m.density,
-                   m.fracture == PeriShale::FractureInput::KIC ? 1.0 : 0.0};
-    fwrite(v, sizeof(double), 4, fp);
+    double v[PeriShale::MATERIAL_RECORD];
+    PeriShale::material_to_record(m, v);
+    fwrite(v, sizeof(double), PeriShale::MATERIAL_RECORD, fp);
   }
   for (int i = 1; i <= atom->ntypes; i++) fwrite(&type2mat[i], sizeof(int), 1, fp);
   for (int i = 1; i <= atom->ntypes; i++) {
@@ -920,22 +926,20 @@ void PairPeriShale::read_restart(FILE *fp)
   if (n < 0 || n > 100000) error->all(FLERR, "Pair style peri/shale: corrupt restart materials");
   materials.assign(n, Material());
   for (auto &m : materials) {
-    int len = 0;
-    if (me == 0) utils::sfread(FLERR, &len, sizeof(int), 1, fp, nullptr, error);
-    MPI_Bcast(&len, 1, MPI_INT, 0, world);
-    if (len < 0 || len > 4096)
-      error->all(FLERR, "Pair style peri/shale: corrupt restart materials");
-    std::vector<char> buf(len);
-    if (me == 0 && len) utils::sfread(FLERR, buf.data(), sizeof(char), len, fp, nullptr, error);
-    MPI_Bcast(buf.data(), len, MPI_CHAR, 0, world);
-    m.name.assign(buf.begin(), buf.end());
-    double v[4];
-    if (me == 0) utils::sfread(FLERR, v, sizeof(double), 4, fp, nullptr, error);
-    MPI_Bcast(v, 4, MPI_DOUBLE, 0, world);
-    m.youngs_modulus = v[0];
-    m.fracture_value = v[1];
-    m.density = v[2];
-    m.fracture = (v[3] > 0.5) ? PeriShale::FractureInput::KIC : PeriShale::FractureInput::G0;
+    // read on rank 0, then the same broadcast as for a material file
+    if (me == 0) {
+      int len = 0;
+      utils::sfread(FLERR, &len, sizeof(int), 1, fp, nullptr, error);
+      if (len < 0 || len > 4096)
+        error->one(FLERR, "Pair style peri/shale: corrupt restart materials");
+      std::vector<char> buf(len);
+      if (len) utils::sfread(FLERR, buf.data(), sizeof(char), len, fp, nullptr, error);
+      m.name.assign(buf.begin(), buf.end());
+      double v[PeriShale::MATERIAL_RECORD];
+      utils::sfread(FLERR, v, sizeof(double), PeriShale::MATERIAL_RECORD, fp, nullptr, error);
+      PeriShale::material_from_record(m, v);
+    }
+    bcast_material(m);
     try {
       PeriShale::validate_material(m);
     } catch (std::exception &e) {

@@ -167,6 +167,7 @@ class PairPeriShale : public Pair {
   std::vector<double> contact_d;
   bigint contact_ncalls = -1;
   void update_contact_list();
+  void bcast_material(PeriShale::Material &m);
   void update_reference_timestep(bool force_new);
   void check_timestep();
 

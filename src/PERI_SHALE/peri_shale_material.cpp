@@ -146,4 +146,20 @@ Material parse_material_keywords(const std::vector<std::string> &words)
   return m;
 }
 
+void material_to_record(const Material &m, double *v)
+{
+  v[0] = m.youngs_modulus;
+  v[1] = m.fracture_value;
+  v[2] = m.density;
+  v[3] = (m.fracture == FractureInput::KIC) ? 1.0 : 0.0;
+}
+
+void material_from_record(Material &m, const double *v)
+{
+  m.youngs_modulus = v[0];
+  m.fracture_value = v[1];
+  m.density = v[2];
+  m.fracture = (v[3] > 0.5) ? FractureInput::KIC : FractureInput::G0;
+}
+
 }    // namespace PeriShale

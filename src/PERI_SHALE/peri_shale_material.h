@@ -49,6 +49,13 @@ Material parse_material_keywords(const std::vector<std::string> &words);
 // Check a material's numbers (positive, finite); throws with a message.
 void validate_material(const Material &m);
 
+// A material's numbers as a fixed record (E, fracture value, density, 1 for
+// K_IC / 0 for G0) and back: the one layout for broadcasting and for
+// restart files (the name travels separately).
+constexpr int MATERIAL_RECORD = 4;
+void material_to_record(const Material &m, double *v);
+void material_from_record(Material &m, const double *v);
+
 // Plausibility in si units for rock, glass, ceramics and metals: an empty
 // string, or what is implausible and the likely unit slip. Bounds:
 // 1 MPa <= E <= 10 TPa, 1e-2 <= G0 <= 1e7 J/m^2, 1e3 <= KIC <= 1e9 Pa m^0.5,

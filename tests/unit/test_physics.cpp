@@ -472,3 +472,24 @@ TEST(Physics, HashUniform)
   EXPECT_NEAR(sum / n, 0.0, 5.0 * std::sqrt(1.0 / 3.0 / n));
   EXPECT_NEAR(sq / n, 1.0 / 3.0, 5.0 * std::sqrt(4.0 / 45.0 / n));
 }
+
+// The material record (broadcast and restart files): every field round-trips.
+TEST(Physics, MaterialRecordRoundTrip)
+{
+  for (auto fracture : {FractureInput::G0, FractureInput::KIC}) {
+    Material m;
+    m.name = "ply";
+    m.youngs_modulus = 40.84e9;
+    m.fracture = fracture;
+    m.fracture_value = 0.99e6;
+    m.density = 2486.0;
+    double v[MATERIAL_RECORD];
+    material_to_record(m, v);
+    Material back;
+    material_from_record(back, v);
+    EXPECT_EQ(back.youngs_modulus, m.youngs_modulus);
+    EXPECT_EQ(back.fracture, m.fracture);
+    EXPECT_EQ(back.fracture_value, m.fracture_value);
+    EXPECT_EQ(back.density, m.density);
+  }
+}
