@@ -329,6 +329,127 @@ TEST(Reproducible, ContactUnderCompression)
     }
 }
 
+// A 3d body: S1's notched plate as a slab periodic in z (coarse: dx 1 mm,
+// 8 layers, a polygon notch through the thickness), under step tension
+// with no-fail zones, 160 steps straight on 1 rank against 2 and 3 ranks,
+// each also continued from a restart file after 80 steps: positions,
+// velocities and broken bonds bitwise the same (particles named by lattice
+// site).
+TEST(Reproducible, SlabIn3dWithRestart)
+{
+  constexpr double H = 1.0e-3;
+  auto slab = [] {
+    return std::vector<std::string>{
+        "units si",
+        "dimension 3",
+        "boundary s s p",
+        "atom_style peri",
+        "atom_modify map array",
+        "lattice sc 1e-3 origin 0.5 0.5 0.5",
+        "region box block 0 40 0 16 0 9",
+        "create_box 1 box",
+        "create_atoms 1 box",
+        "set group all density 2550",
+        "set group all volume 1e-9",
+        "pair_style peri/shale 4.0e-3",
+        "pair_coeff * * " + potential_file() + " longmaxi",
+        "fix notch all peri/shale/crack polygon 4 -1e-3 8e-3 -5e-3 15e-3 8e-3 -5e-3 15e-3 8e-3 "
+        "14e-3 -1e-3 8e-3 14e-3",
+        "region top block INF INF 15e-3 INF INF INF units box",
+        "region bot block INF INF INF 1e-3 INF INF units box",
+        "group top region top",
+        "group bot region bot"};
+  };
+  auto fixes = [] {
+    return std::vector<std::string>{"neighbor 5e-4 bin",
+                                    "fix ptop top peri/shale/load traction 0 8e6 0 nofail yes",
+                                    "fix pbot bot peri/shale/load traction 0 -8e6 0 nofail yes",
+                                    "fix dt all peri/shale/timestep 0.8", "fix 1 all nve"};
+  };
+  using Site3 = std::array<long, 3>;
+  struct State3 {
+    std::map<Site3, std::array<double, 6>> atoms;
+    std::set<std::pair<Site3, Site3>> broken;
+  };
+  auto gather3 = [&](Lammps &l, MPI_Comm comm) {
+    auto *atom = l.lmp->atom;
+    auto *fix = dynamic_cast<LAMMPS_NS::FixPeriShaleBonds *>(
+        l.lmp->modify->get_fix_by_id(LAMMPS_NS::FixPeriShaleBonds::ID));
+    std::vector<double> xs;
+    std::vector<long> bonds;
+    for (int i = 0; i < atom->nlocal; i++) {
+      xs.insert(xs.end(),
+                {(double) atom->tag[i], atom->x0[i][0], atom->x0[i][1], atom->x0[i][2],
+                 atom->x[i][0], atom->x[i][1], atom->x[i][2], atom->v[i][0], atom->v[i][1],
+                 atom->v[i][2]});
+      for (int k = 0; k < fix->npartner_of()[i]; k++)
+        if (fix->partner_tags()[i][k] < 0)
+          bonds.insert(bonds.end(), {(long) atom->tag[i], (long) -fix->partner_tags()[i][k]});
+    }
+    int rank;
+    MPI_Comm_rank(comm, &rank);
+    auto allx = gather_to_root(xs, MPI_DOUBLE, comm);
+    auto allb = gather_to_root(bonds, MPI_LONG, comm);
+    State3 st;
+    if (rank != 0) return st;
+    std::map<long, Site3> site;
+    for (std::size_t k = 0; k < allx.size(); k += 10) {
+      const Site3 here{std::lround(allx[k + 1] / H - 0.5), std::lround(allx[k + 2] / H - 0.5),
+                       std::lround(allx[k + 3] / H - 0.5)};
+      site[std::lround(allx[k])] = here;
+      st.atoms[here] = {allx[k + 4], allx[k + 5], allx[k + 6],
+                        allx[k + 7], allx[k + 8], allx[k + 9]};
+    }
+    for (std::size_t k = 0; k < allb.size(); k += 2)
+      if (site.count(allb[k + 1])) st.broken.insert({site.at(allb[k]), site.at(allb[k + 1])});
+    return st;
+  };
+  auto run = [&](int n, bool restart) {
+    MPI_Comm comm;
+    MPI_Comm_split(MPI_COMM_WORLD, me < n ? 0 : MPI_UNDEFINED, me, &comm);
+    State3 st;
+    if (me >= n) return st;
+    const std::string file = scratch_dir() + "/slab3d_" + std::to_string(n) + ".restart";
+    {
+      Lammps l(comm);
+      l.cmds(slab());
+      l.cmds(fixes());
+      l.cmd("run 80");
+      if (restart)
+        l.cmd("write_restart " + file);
+      else {
+        l.cmd("run 80");
+        st = gather3(l, comm);
+      }
+    }
+    if (restart) {
+      Lammps l(comm);
+      l.cmd("read_restart " + file);
+      l.cmds(fixes());
+      l.cmd("run 80");
+      st = gather3(l, comm);
+    }
+    MPI_Comm_free(&comm);
+    return st;
+  };
+  const State3 ref = run(1, false);
+  if (me == 0) {
+    ASSERT_EQ(ref.atoms.size(), 40u * 16u * 9u);
+    EXPECT_GT(ref.broken.size(), 100u);
+  }
+  for (int n : {1, 2, 3})
+    for (bool restart : {false, true}) {
+      if (n == 1 && !restart) continue;
+      const State3 st = run(n, restart);
+      if (me != 0) continue;
+      long differ = 0;
+      for (const auto &kv : ref.atoms)
+        if (st.atoms.at(kv.first) != kv.second) differ++;
+      EXPECT_EQ(differ, 0) << n << " ranks, restart " << restart;
+      EXPECT_EQ(st.broken, ref.broken) << n << " ranks, restart " << restart;
+    }
+}
+
 TEST(Reproducible, SplitsOfARun)
 {
   const State ref = variant(1, "straight");
