@@ -33,6 +33,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <tuple>
 
 using namespace LAMMPS_NS;
 
@@ -165,6 +166,14 @@ void ComputePeriShaleCrackTips::find()
   if (comm->me == 0) {
     std::vector<Eigen::Vector3d> pts;
     for (int k = 0; k + 2 < total; k += 3) pts.emplace_back(all[k], all[k + 1], all[k + 2]);
+    // one canonical order of the points (positions are the same on every
+    // decomposition, the order they arrive in is not): the grouping, the
+    // order of equal-sized cracks and the paths along a crack, whose
+    // floating-point lengths depend on the order ties are met in, are then
+    // the same on any number of ranks
+    std::sort(pts.begin(), pts.end(), [](const Eigen::Vector3d &a, const Eigen::Vector3d &b) {
+      return std::make_tuple(a.x(), a.y(), a.z()) < std::make_tuple(b.x(), b.y(), b.z());
+    });
     const auto cracks = PeriShale::find_cracks(pts, link);
     out[0] = static_cast<double>(cracks.size());
     out[1] = static_cast<double>(pts.size());

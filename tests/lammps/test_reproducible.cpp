@@ -13,6 +13,7 @@
 #include "lammps_test_env.h"
 
 #include "atom.h"
+#include "compute.h"
 #include "fix_peri_shale_bonds.h"
 #include "modify.h"
 #include "update.h"
@@ -448,6 +449,46 @@ TEST(Reproducible, SlabIn3dWithRestart)
       EXPECT_EQ(differ, 0) << n << " ranks, restart " << restart;
       EXPECT_EQ(st.broken, ref.broken) << n << " ranks, restart " << restart;
     }
+}
+
+// The crack-tip compute's output (vector, branch tips with their speeds)
+// is the same on 1 to 3 ranks: the damaged particles reach rank 0 in an
+// order that depends on the decomposition, and the compute sorts them
+// before grouping them and measuring paths along the cracks.
+TEST(Reproducible, CrackTipsOnAnyRankCount)
+{
+  auto tips = [](int n) {
+    MPI_Comm comm;
+    MPI_Comm_split(MPI_COMM_WORLD, me < n ? 0 : MPI_UNDEFINED, me, &comm);
+    std::vector<double> out;
+    if (me >= n) return out;
+    {
+      Lammps l(comm);
+      l.cmds(plate());
+      l.cmds(run_fixes());
+      l.cmds({"compute tips all peri/shale/crack/tips window 2e-6",
+              "thermo_style custom step c_tips[1] c_tips[11] c_tips[12]", "thermo 50"});
+      for (int k = 0; k < 14; k++) {
+        l.cmd("run 50");
+        auto *c = l.lmp->modify->get_compute_by_id("tips");
+        c->compute_vector();
+        c->compute_local();
+        if (me == 0) {
+          out.insert(out.end(), c->vector, c->vector + c->size_vector);
+          for (int r = 0; r < c->size_local_rows; r++)
+            out.insert(out.end(), c->array_local[r], c->array_local[r] + c->size_local_cols);
+        }
+      }
+    }
+    MPI_Comm_free(&comm);
+    return out;
+  };
+  const auto ref = tips(1);
+  if (me == 0) ASSERT_GT(ref.size(), 14u * 13u);
+  for (int n : {2, 3}) {
+    const auto got = tips(n);
+    if (me == 0) EXPECT_EQ(got, ref) << n << " ranks";
+  }
 }
 
 TEST(Reproducible, SplitsOfARun)
