@@ -578,10 +578,11 @@ TEST(Timestep, ErrorWhenAsked)
 // tension, no-fail rows): compute peri/shale/crack/tips reports the crack's
 // two ends as tips, the moving one within a horizon of the crack front (the
 // largest x of the damaged particles, vector 5), the other at the notch
-// tip, standing still; the moving tip's speed over a 2 us window equals the
-// front's advance over those 2 us to within one lattice spacing per window
-// (the tip is a centroid half a horizon behind the front, so the two move
-// alike but not identically).
+// tip, standing still; the moving tip's speed over a 6 us window equals the
+// front's advance over those 6 us to within two lattice spacings per window
+// (the tip is a centroid half a horizon behind the front, which can shift by
+// a spacing as the front's shape changes, and a track can be younger than
+// the window: the two move alike but not identically).
 TEST(CrackTips, TipsAndSpeedOfAGrowingCrack)
 {
   Lammps l;
@@ -607,7 +608,7 @@ TEST(CrackTips, TipsAndSpeedOfAGrowingCrack)
           "fix pbot bot peri/shale/load traction 0 -8e6 0 nofail yes",
           "fix dt all peri/shale/timestep 0.8",
           "fix 1 all nve",
-          "compute tips all peri/shale/crack/tips window 2e-6",
+          "compute tips all peri/shale/crack/tips window 6e-6",
           "thermo_style custom step c_tips[1]",
           "run 0"});
   auto *compute = l.lmp->modify->get_compute_by_id("tips");
@@ -641,8 +642,8 @@ TEST(CrackTips, TipsAndSpeedOfAGrowingCrack)
   EXPECT_NEAR(left, 10.0e-3, 2.0e-3);    // at the notch tip
   EXPECT_LT(leftspeed, 50.0);
   const int n = static_cast<int>(front_x.size());
-  const double advance = (front_x[n - 1] - front_x[n - 3]) / (front_t[n - 1] - front_t[n - 3]);
-  EXPECT_NEAR(speed, advance, 5.0e-4 / (front_t[n - 1] - front_t[n - 3]));
+  const double advance = (front_x[n - 1] - front_x[n - 7]) / (front_t[n - 1] - front_t[n - 7]);
+  EXPECT_NEAR(speed, advance, 2.0 * 5.0e-4 / (front_t[n - 1] - front_t[n - 7]));
   EXPECT_GT(speed, 100.0);
 }
 
