@@ -9,7 +9,6 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_peri_shale_crack.h"
-#include "fix_peri_shale_load.h"
 #include "force.h"
 #include "input.h"
 #include "memory.h"
@@ -18,6 +17,7 @@
 #include "neighbor.h"
 #include "pair_peri_shale.h"
 #include "peri_shale_physics.h"
+#include "peri_shale_zone_source.h"
 #include "update.h"
 
 #include <algorithm>
@@ -204,8 +204,8 @@ void FixPeriShaleBonds::setup_post_neighbor()
 
   // no-fail zones are a property of the reference configuration: each load
   // fix marks its zone once (and keeps it across migration and restarts)
-  for (auto *f : modify->get_fix_by_style("^peri/shale/load"))
-    if (auto *load = dynamic_cast<FixPeriShaleLoad *>(f)) load->mark_zone(this);
+  for (auto *f : modify->get_fix_list())
+    if (auto *zone = dynamic_cast<PeriShaleZoneSource *>(f)) zone->mark_zone(this);
   update_nofail();
   update_bond_constants();
 }
@@ -256,9 +256,9 @@ void FixPeriShaleBonds::update_bond_constants()
 void FixPeriShaleBonds::update_nofail()
 {
   std::vector<const int *> zones;
-  for (auto *f : modify->get_fix_by_style("^peri/shale/load"))
-    if (auto *load = dynamic_cast<FixPeriShaleLoad *>(f))
-      if (const int *z = load->zone_flags()) zones.push_back(z);
+  for (auto *f : modify->get_fix_list())
+    if (auto *zone = dynamic_cast<PeriShaleZoneSource *>(f))
+      if (const int *z = zone->zone_flags()) zones.push_back(z);
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
   int local = 0;

@@ -12,6 +12,7 @@ FixStyle(peri/shale/load,FixPeriShaleLoad);
 #define LMP_FIX_PERI_SHALE_LOAD_H
 
 #include "fix.h"
+#include "peri_shale_zone_source.h"
 
 #include <string>
 
@@ -20,7 +21,7 @@ namespace LAMMPS_NS {
 // Boundary traction on a layer of particles, applied as a body force density
 // T/L (L the layer thickness); a step in time (the paper's Fig. 6), with an
 // optional start time, linear ramp, or equal-style variables.
-class FixPeriShaleLoad : public Fix {
+class FixPeriShaleLoad : public Fix, public PeriShaleZoneSource {
  public:
   FixPeriShaleLoad(class LAMMPS *, int, char **);
   ~FixPeriShaleLoad() override;
@@ -51,9 +52,9 @@ class FixPeriShaleLoad : public Fix {
   int maxsize_restart() override { return 2; }
   double memory_usage() override;
   // zone flags of the local atoms, nullptr without a zone
-  const int *zone_flags() const { return nofail_flag ? zone : nullptr; }
+  const int *zone_flags() const override { return nofail_flag ? zone : nullptr; }
   // mark the zone if it is not marked yet (at setup, families built)
-  void mark_zone(class FixPeriShaleBonds *bonds);
+  void mark_zone(class FixPeriShaleBonds *bonds) override;
 
  private:
   int ilevel_respa = 0;
