@@ -165,6 +165,9 @@ class PairPeriShale : public Pair {
   // visits a few partners per particle instead of the whole horizon
   std::vector<int> contact_first, contact_j;
   std::vector<double> contact_d;
+  // the candidate's entry in the particle's bond row when they were bonded
+  // at the last rebuild (-1 otherwise): no contact while that bond is intact
+  std::vector<int> contact_k;
   bigint contact_ncalls = -1;
   void update_contact_list();
   void bcast_material(PeriShale::Material &m);

@@ -54,6 +54,9 @@ void PairPeriShale::update_contact_list()
   contact_first.resize(inum + 1);
   contact_j.clear();
   contact_d.clear();
+  contact_k.clear();
+  const int *npartner = bonds->npartner_of();
+  int *const *jlocal = bonds->partner_index();
   for (int ii = 0; ii < inum; ii++) {
     contact_first[ii] = static_cast<int>(contact_j.size());
     const int i = list->ilist[ii];
@@ -81,6 +84,10 @@ void PairPeriShale::update_contact_list()
       const double r0ref = sqrt(c.d[0] * c.d[0] + c.d[1] * c.d[1] + c.d[2] * c.d[2]);
       contact_j.push_back(c.j);
       contact_d.push_back(MIN(0.9 * r0ref, dmax));
+      int kb = -1;
+      for (int k = 0; k < npartner[i] && kb < 0; k++)
+        if (jlocal[i][k] == c.j) kb = k;
+      contact_k.push_back(kb);
     }
   }
   contact_first[inum] = static_cast<int>(contact_j.size());

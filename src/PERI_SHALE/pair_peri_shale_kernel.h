@@ -123,10 +123,12 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
 }
 
 /* ----------------------------------------------------------------------
-   short-range contact (only with "contact yes"): a repulsion between any
-   two particles closer than d = min(0.9 |x0_i - x0_j|, 1.35 dx), as in the
-   PERI package, so crack faces closing under compression do not pass
-   through each other. Stiffness: contact_scale x the pair's peak modulus.
+   short-range contact (only with "contact yes"): a repulsion between two
+   particles without an intact bond between them (broken, cut by a
+   pre-crack, or never bonded) closer than d = min(0.9 |x0_i - x0_j|,
+   1.35 dx), as the PERI package's short-range force, so crack faces closing
+   under compression do not pass through each other. Stiffness:
+   contact_scale x the pair's peak modulus.
 ------------------------------------------------------------------------- */
 
 template <int EVFLAG, class Tally>
@@ -140,6 +142,8 @@ void PairPeriShale::contact_kernel(int iifrom, int iito, double **f, Tally &tall
   const int *first = contact_first.data();
   const int *cj = contact_j.data();
   const double *cd = contact_d.data();
+  const int *ck = contact_k.data();
+  int *const *jlocal = bonds->partner_index();
 
   // each particle sums its own contacts, in the canonical order of its
   // candidates, and adds the sum to its force once
@@ -149,6 +153,9 @@ void PairPeriShale::contact_kernel(int iifrom, int iito, double **f, Tally &tall
     const double ai = vfrac[i] * inv_h;
     double fi0 = 0.0, fi1 = 0.0, fi2 = 0.0;
     for (int m = first[ii]; m < first[ii + 1]; m++) {
+      // only particles without an intact bond between them touch (the bond
+      // loop, which ran before, has the bond states of this step)
+      if (ck[m] >= 0 && jlocal[i][ck[m]] >= 0) continue;
       const int j = cj[m];
       const int jtype = type[j];
       const double delx = x[i][0] - x[j][0];

@@ -70,7 +70,14 @@ void PairPeriShaleOMP::compute(int eflag, int vflag)
         bond_kernel<1, 1>(ifrom, ito, f, sums, dissipated, lost);
       else
         bond_kernel<1, 0>(ifrom, ito, f, sums, dissipated, lost);
-      if (contact_flag) contact_kernel<1>(cfrom, cto, f, sums);
+      if (contact_flag) {
+        // (the contact loop reads the bond states every thread's bond
+        // loop leaves)
+#if defined(_OPENMP)
+#pragma omp barrier
+#endif
+        contact_kernel<1>(cfrom, cto, f, sums);
+      }
       e_tally_thr(this, 0, 0, nlocal, 1, sums.e, 0.0, thr);
       v_tally_thr(this, 0, 0, nlocal, 1, sums.v, thr);
     } else if (evflag) {
@@ -78,13 +85,27 @@ void PairPeriShaleOMP::compute(int eflag, int vflag)
         bond_kernel<1, 1>(ifrom, ito, f, tally, dissipated, lost);
       else
         bond_kernel<1, 0>(ifrom, ito, f, tally, dissipated, lost);
-      if (contact_flag) contact_kernel<1>(cfrom, cto, f, tally);
+      if (contact_flag) {
+        // (the contact loop reads the bond states every thread's bond
+        // loop leaves)
+#if defined(_OPENMP)
+#pragma omp barrier
+#endif
+        contact_kernel<1>(cfrom, cto, f, tally);
+      }
     } else {
       if (twod)
         bond_kernel<0, 1>(ifrom, ito, f, tally, dissipated, lost);
       else
         bond_kernel<0, 0>(ifrom, ito, f, tally, dissipated, lost);
-      if (contact_flag) contact_kernel<0>(cfrom, cto, f, tally);
+      if (contact_flag) {
+        // (the contact loop reads the bond states every thread's bond
+        // loop leaves)
+#if defined(_OPENMP)
+#pragma omp barrier
+#endif
+        contact_kernel<0>(cfrom, cto, f, tally);
+      }
     }
     thr->timer(Timer::PAIR);
     reduce_thr(this, eflag, vflag, thr);

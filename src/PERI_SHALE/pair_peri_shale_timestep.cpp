@@ -179,10 +179,10 @@ double PairPeriShale::network_timestep(int *iterations)
   for (double &v : q) v /= norm;
 
   // with contact on, every pair whose contact distance is 0.9 of its bond
-  // length (the nearest and diagonal neighbours of a lattice) counts with a
-  // closed contact too: the radial stiffness of the penalty, added to the
-  // bond's (a bound: contacts close across crack faces, where the bonds are
-  // broken, or under a compression of 10 %)
+  // length (the nearest and diagonal neighbours of a lattice) counts with
+  // the larger of its bond's stiffness and the radial stiffness of a closed
+  // contact (particles touch only once their bond is broken, so a pair has
+  // one or the other: a bound for every state of the bonds)
   const double contact_xi = contact_enabled() ? contact_reach() / 0.9 : -1.0;
   std::vector<double> alpha, beta;
   double theta = 0.0;
@@ -202,7 +202,8 @@ double PairPeriShale::network_timestep(int *iterations)
         if (!(rsq > 0.0)) continue;
         const double *qj = &lanczos[3 * j];
         double kb = kbond[i][k];
-        if (r0[i][k] <= contact_xi) kb += contact_stiffness(type[i], type[j]) * vfrac[j] * inv_h;
+        if (r0[i][k] <= contact_xi)
+          kb = MAX(kb, contact_stiffness(type[i], type[j]) * vfrac[j] * inv_h);
         const double s =
             kb * ((qi[0] - qj[0]) * e[0] + (qi[1] - qj[1]) * e[1] + (qi[2] - qj[2]) * e[2]) / rsq;
         acc[0] += s * e[0];

@@ -379,8 +379,8 @@ TEST(Load, NoFailZone)
 // 2 / omega_max of the infinite m = 4 square lattice in plane stress (E_LM,
 // RHO): the largest eigenvalue of the 2x2 dynamical matrix
 // D(k) = sum_j V k_j (1 - cos k.xi) e e^T / rho over the Brillouin zone, with
-// k_j = c(xi)/xi, plus contact_scale c0 / delta for the nearest and diagonal
-// neighbours when contact_scale > 0 (closed contacts)
+// k_j = c(xi)/xi, or contact_scale c0 / delta for the nearest and diagonal
+// neighbours when that is larger (a closed contact instead of the bond)
 static double lattice_verlet_limit_2d(double contact_scale = 0.0)
 {
   const double c0 = PeriShale::conical_c0(PeriShale::Model::PLANE_STRESS, E_LM, DELTA);
@@ -396,7 +396,7 @@ static double lattice_verlet_limit_2d(double contact_scale = 0.0)
           const double xi = DX * std::sqrt(a * a + b * b);
           if (xi == 0.0 || xi > DELTA * (1 + 1e-10)) continue;
           double kj = c0 * (1 - xi / DELTA) / xi;
-          if (xi < 1.5 * DX) kj += contact_scale * c0 / DELTA;
+          if (xi < 1.5 * DX) kj = std::max(kj, contact_scale * c0 / DELTA);
           const double w = DX * DX * kj * (1 - std::cos(kx * a * DX + ky * b * DX)) / (xi * xi);
           xx += w * a * a * DX * DX;
           xy += w * a * b * DX * DX;
@@ -544,8 +544,9 @@ TEST(Timestep, NetworkLimit)
   EXPECT_LT(stable, 2.0);
   EXPECT_GT(energy_error(1.05, &dtnet), 1e6);
 
-  // with contact on, closed contacts of the nearest and diagonal neighbours
-  // count too (contact_scale 15: the limit falls to 0.41 x the bonds')
+  // with contact on, the nearest and diagonal neighbours count with the
+  // larger of bond and closed contact (contact_scale 15: the limit falls to
+  // 0.443 x the bonds')
   Lammps l;
   auto c = plate_2d(16, 16, DX, DELTA, "p p p", 1,
                     "check_units no timestep_estimate network contact yes");
@@ -556,7 +557,7 @@ TEST(Timestep, NetworkLimit)
   const double expected = lattice_verlet_limit_2d(15.0);
   EXPECT_GE(with_contact / expected, 1.0 - 1e-12);
   EXPECT_LT(with_contact / expected, 1.001);
-  EXPECT_NEAR(with_contact / limit, 0.41, 0.01);
+  EXPECT_NEAR(with_contact / limit, 0.443, 0.005);
 }
 
 TEST(Timestep, ErrorWhenAsked)

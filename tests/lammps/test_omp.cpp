@@ -139,19 +139,23 @@ TEST(Kernel, BondSummaryMatchesARecount)
 }
 
 // Contact forces from the trimmed per-step candidate list equal those of a
-// loop over every pair of particles written here, on a plate whose particles
-// were displaced at random by up to 0.12 spacings (so many pairs touch).
+// loop over every pair of particles written here, on a plate cut in two by a
+// pre-crack, whose particles were displaced at random by up to 0.2
+// spacings (so many pairs touch). Only particles without an intact bond
+// touch: the pairs across the cut; bonded pairs as close get no contact.
 // The contact force is the difference of two runs, with and without contact.
 TEST(Contact, TrimmedListGivesTheForcesOfAnAllPairsLoop)
 {
   std::vector<std::vector<double>> f[2];
   std::vector<std::vector<double>> x, x0;
   std::vector<double> vol;
+  std::set<std::pair<LAMMPS_NS::tagint, LAMMPS_NS::tagint>> bonded;
   double c0 = 0.0, h = 0.0;
   for (const int contact : {0, 1}) {
     Lammps l;
     l.cmds(opening_plate(24, 14, 0.0, contact ? "contact yes" : ""));
-    l.cmds({"displace_atoms all random 6.0e-5 6.0e-5 0 4711 units box", "run 0"});
+    l.cmds({"fix cut all peri/shale/crack segment -1e-3 3.25e-3 13e-3 3.25e-3",
+            "displace_atoms all random 1.0e-4 1.0e-4 0 4711 units box", "run 0"});
     auto *atom = l.lmp->atom;
     auto *pair = dynamic_cast<LAMMPS_NS::PairPeriShale *>(l.lmp->force->pair);
     c0 = pair->peak_modulus(1, 1);
@@ -171,6 +175,12 @@ TEST(Contact, TrimmedListGivesTheForcesOfAnAllPairsLoop)
         }
       }
       if (contact) vol[t] = atom->vfrac[i];
+      if (contact) {
+        auto *bonds = dynamic_cast<LAMMPS_NS::FixPeriShaleBonds *>(
+            l.lmp->modify->get_fix_by_id(LAMMPS_NS::FixPeriShaleBonds::ID));
+        for (int k = 0; k < bonds->npartner_of()[i]; k++)
+          if (bonds->partner_tags()[i][k] > 0) bonded.insert({t, bonds->partner_tags()[i][k]});
+      }
     }
     f[contact] = byTag;
   }
@@ -189,6 +199,7 @@ TEST(Contact, TrimmedListGivesTheForcesOfAnAllPairsLoop)
       const double dij =
           std::min(0.9 * std::sqrt(d0[0] * d0[0] + d0[1] * d0[1] + d0[2] * d0[2]), dmax);
       if (r >= dij) continue;
+      if (bonded.count({(LAMMPS_NS::tagint) i, (LAMMPS_NS::tagint) j})) continue;
       touching++;
       const double fpair = k * (dij - r) / r;
       for (int q = 0; q < 3; q++) {
@@ -202,7 +213,7 @@ TEST(Contact, TrimmedListGivesTheForcesOfAnAllPairsLoop)
       scale = std::max(scale, std::fabs(fc[i][q]));
       worst = std::max(worst, std::fabs(f[1][i][q] - f[0][i][q] - fc[i][q]));
     }
-  EXPECT_GT(touching, 50);
+  EXPECT_GT(touching, 15);
   EXPECT_GT(scale, 0.0);
   EXPECT_LT(worst, 1e-9 * scale);
 }
