@@ -103,26 +103,14 @@ void PairPeriShale::compute(int eflag, int vflag)
   const int inum = contact_flag ? list->inum : 0;
   if (evflag && global_tally_only()) {
     GlobalTally sums;
-    if (domain->dimension == 2)
-      bond_kernel<1, 1>(0, atom->nlocal, atom->f, sums, dissipated, lost);
-    else
-      bond_kernel<1, 0>(0, atom->nlocal, atom->f, sums, dissipated, lost);
-    if (contact_flag) contact_kernel<1>(0, inum, atom->f, sums);
+    force_loops<1>(0, atom->nlocal, 0, inum, atom->f, sums, dissipated, lost);
     if (eflag_global) eng_vdwl += sums.e;
     if (vflag_global)
       for (int k = 0; k < 6; k++) virial[k] += sums.v[k];
   } else if (evflag) {
-    if (domain->dimension == 2)
-      bond_kernel<1, 1>(0, atom->nlocal, atom->f, tally, dissipated, lost);
-    else
-      bond_kernel<1, 0>(0, atom->nlocal, atom->f, tally, dissipated, lost);
-    if (contact_flag) contact_kernel<1>(0, inum, atom->f, tally);
+    force_loops<1>(0, atom->nlocal, 0, inum, atom->f, tally, dissipated, lost);
   } else {
-    if (domain->dimension == 2)
-      bond_kernel<0, 1>(0, atom->nlocal, atom->f, tally, dissipated, lost);
-    else
-      bond_kernel<0, 0>(0, atom->nlocal, atom->f, tally, dissipated, lost);
-    if (contact_flag) contact_kernel<0>(0, inum, atom->f, tally);
+    force_loops<0>(0, atom->nlocal, 0, inum, atom->f, tally, dissipated, lost);
   }
   bonds->add_dissipated(dissipated);
   if (lost) bonds->add_lost(lost);

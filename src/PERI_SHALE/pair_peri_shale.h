@@ -157,6 +157,13 @@ class PairPeriShale : public Pair {
   void bond_kernel(int ifrom, int ito, double **f, Tally &tally, double &dissipated, bigint &lost);
   template <int EVFLAG, class Tally>
   void contact_kernel(int iifrom, int iito, double **f, Tally &tally);
+  // both loops for particles [ifrom, ito) and contact-list entries
+  // [cfrom, cto): the bond loop (its 2d or 3d variant), then contact, after
+  // a barrier when called by threads (the contact loop reads the bond states
+  // every thread's bond loop leaves)
+  template <int EVFLAG, class Tally>
+  void force_loops(int ifrom, int ito, int cfrom, int cto, double **f, Tally &tally,
+                   double &dissipated, bigint &lost);
 
   // contact candidates of each contact-list entry ii: the partners within
   // the contact reach plus the neighbor skin (contact_j[contact_first[ii] ..

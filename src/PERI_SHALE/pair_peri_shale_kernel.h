@@ -23,6 +23,7 @@
 #define LMP_PAIR_PERI_SHALE_KERNEL_H
 
 #include "atom.h"
+#include "domain.h"
 #include "fix_peri_shale_bonds.h"
 #include "neigh_list.h"
 #include "pair_peri_shale.h"
@@ -181,6 +182,22 @@ void PairPeriShale::contact_kernel(int iifrom, int iito, double **f, Tally &tall
     f[i][1] += fi1;
     f[i][2] += fi2;
   }
+}
+
+template <int EVFLAG, class Tally>
+void PairPeriShale::force_loops(int ifrom, int ito, int cfrom, int cto, double **f, Tally &tally,
+                                double &dissipated, bigint &lost)
+{
+  if (domain->dimension == 2)
+    bond_kernel<EVFLAG, 1>(ifrom, ito, f, tally, dissipated, lost);
+  else
+    bond_kernel<EVFLAG, 0>(ifrom, ito, f, tally, dissipated, lost);
+  if (!contact_flag) return;
+    // (outside a parallel region this barrier binds to a team of one)
+#if defined(_OPENMP)
+#pragma omp barrier
+#endif
+  contact_kernel<EVFLAG>(cfrom, cto, f, tally);
 }
 
 }    // namespace LAMMPS_NS

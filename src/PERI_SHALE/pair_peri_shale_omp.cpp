@@ -40,14 +40,13 @@ void PairPeriShaleOMP::compute(int eflag, int vflag)
   const int nthreads = comm->nthreads;
   const int nlocal = atom->nlocal;
   const int inum = contact_flag ? list->inum : 0;
-  const bool twod = (domain->dimension == 2);
   double dissipated = 0.0;
   bigint lost = 0;
   if (contact_flag) update_contact_list();
   split_bonds(nthreads);
 
 #if defined(_OPENMP)
-#pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(eflag, vflag, twod) reduction(+ : dissipated, lost)
+#pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(eflag, vflag) reduction(+ : dissipated, lost)
 #endif
   {
     int ifrom, ito, tid;
@@ -66,46 +65,13 @@ void PairPeriShaleOMP::compute(int eflag, int vflag)
     if (contact_flag) loop_setup_thr(cfrom, cto, tid, inum, nthreads);
     if (evflag && global_tally_only()) {
       GlobalTally sums;
-      if (twod)
-        bond_kernel<1, 1>(ifrom, ito, f, sums, dissipated, lost);
-      else
-        bond_kernel<1, 0>(ifrom, ito, f, sums, dissipated, lost);
-      if (contact_flag) {
-        // (the contact loop reads the bond states every thread's bond
-        // loop leaves)
-#if defined(_OPENMP)
-#pragma omp barrier
-#endif
-        contact_kernel<1>(cfrom, cto, f, sums);
-      }
+      force_loops<1>(ifrom, ito, cfrom, cto, f, sums, dissipated, lost);
       e_tally_thr(this, 0, 0, nlocal, 1, sums.e, 0.0, thr);
       v_tally_thr(this, 0, 0, nlocal, 1, sums.v, thr);
     } else if (evflag) {
-      if (twod)
-        bond_kernel<1, 1>(ifrom, ito, f, tally, dissipated, lost);
-      else
-        bond_kernel<1, 0>(ifrom, ito, f, tally, dissipated, lost);
-      if (contact_flag) {
-        // (the contact loop reads the bond states every thread's bond
-        // loop leaves)
-#if defined(_OPENMP)
-#pragma omp barrier
-#endif
-        contact_kernel<1>(cfrom, cto, f, tally);
-      }
+      force_loops<1>(ifrom, ito, cfrom, cto, f, tally, dissipated, lost);
     } else {
-      if (twod)
-        bond_kernel<0, 1>(ifrom, ito, f, tally, dissipated, lost);
-      else
-        bond_kernel<0, 0>(ifrom, ito, f, tally, dissipated, lost);
-      if (contact_flag) {
-        // (the contact loop reads the bond states every thread's bond
-        // loop leaves)
-#if defined(_OPENMP)
-#pragma omp barrier
-#endif
-        contact_kernel<0>(cfrom, cto, f, tally);
-      }
+      force_loops<0>(ifrom, ito, cfrom, cto, f, tally, dissipated, lost);
     }
     thr->timer(Timer::PAIR);
     reduce_thr(this, eflag, vflag, thr);
