@@ -31,6 +31,7 @@
 #include "update.h"
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -60,6 +61,11 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
   double *const *gfac = bonds->bond_factor();
   double *const *sbreak = bonds->bond_breaking_stretch();
   const double *srow = bonds->row_min_stretch();
+  constexpr int DIMS = TWOD ? 2 : 3;
+  constexpr double NEVER = std::numeric_limits<double>::infinity();
+  const int stride = bonds->max_partner();
+  std::vector<double> scratch(PeriShale::bond_rows_scratch(stride) + stride);
+  double *const rlen = scratch.data() + PeriShale::bond_rows_scratch(stride);
   auto exact_row = [&](const int i) {
     int *ij = jlocal[i];
     const double *ir0 = r0[i];
@@ -70,17 +76,15 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
     const double *gb = gfac ? gfac[i] : nullptr;
     const int inofail = nofail[i];
     const double xi0 = xx[3 * i], xi1 = xx[3 * i + 1], xi2 = xx[3 * i + 2];
-    double fi0 = 0.0, fi1 = 0.0, fi2 = 0.0;
     bool changed = false;
+    // every decision from the lengths the row force itself uses
+    PeriShale::BondRow row{jnum, ij, ir0, ik, xx, i, NEVER, NEVER};
+    PeriShale::bond_row_lengths(row, DIMS, rlen);
 
     for (int k = 0; k < jnum; k++) {
       const int j = ij[k];
       if (j < 0) continue;    // broken or lost
-      const double delx = xx[3 * j] - xi0;
-      const double dely = xx[3 * j + 1] - xi1;
-      // (in 2d LAMMPS keeps every z at 0: the same r, bit for bit)
-      const double delz = TWOD ? 0.0 : xx[3 * j + 2] - xi2;
-      const double r = sqrt(delx * delx + dely * dely + delz * delz);
+      const double r = rlen[k];
       const double xi = ir0[k];
 
       if (r > reach) {
@@ -109,16 +113,14 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
         continue;
       }
 
-      // force density: c (r - xi)/xi A_j along the bond = K (r - xi)/r del
-      const double fk = (r > 0.0) ? ik[k] * (r - xi) / r : 0.0;
-      fi0 += fk * delx;
-      fi1 += fk * dely;
-      fi2 += fk * delz;
-
       if (EVFLAG) {
         // energy as density (like the kinetic energy under atom_style peri);
         // virial from the physical pair force (per unit thickness in 2d);
         // this end's half of each
+        const double delx = xx[3 * j] - xi0;
+        const double dely = xx[3 * j + 1] - xi1;
+        const double delz = TWOD ? 0.0 : xx[3 * j + 2] - xi2;
+        const double fk = (r > 0.0) ? ik[k] * (r - xi) / r : 0.0;
         const double ai = vfrac[i] * inv_h, aj = vfrac[j] * inv_h;
         const double c = (gb ? cpeak[type[i]][type[j]] * gb[k] : cpeak[type[i]][type[j]]) *
             (1.0 - xi * inv_delta);
@@ -127,23 +129,30 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
         tally(i, evdwl, -fk * ai, -delx, -dely, -delz);
       }
     }
-    f[i][0] += fi0;
-    f[i][1] += fi1;
-    f[i][2] += fi2;
+    // the force of the entries left intact, by the row force (the same
+    // function, hence the same bits, as on steps where no bond breaks)
+    double out[3];
+    int never = 0;
+    if (TWOD)
+      PeriShale::bond_rows_force_2d(&row, 1, stride, out, scratch.data(), &never);
+    else
+      PeriShale::bond_rows_force_3d(&row, 1, stride, out, scratch.data(), &never);
+    f[i][0] += out[0];
+    f[i][1] += out[1];
+    f[i][2] += out[2];
     if (changed) bonds->recount_row(i);
   };
 
   // rows where no bond can break or be lost go through the vectorised row
-  // force, a few rows per call (bitwise the same sums); the others, and
-  // energy and virial steps, through the exact loop. A row's exact loop
-  // changes only that row, so the order of rows does not matter.
+  // force, a few rows per call; the others, and energy and virial steps,
+  // through the exact loop, which decides from the same lengths and takes
+  // its force from the same function. A row's exact loop changes only that
+  // row, so the order of rows does not matter.
   if (EVFLAG || freeze) {
     for (int i = ifrom; i < ito; i++) exact_row(i);
     return;
   }
   constexpr int W = PeriShale::BOND_ROWS_PER_CALL;
-  const int stride = bonds->max_partner();
-  std::vector<double> scratch(3 * static_cast<std::size_t>(stride) * W);
   PeriShale::BondRow batch[W];
   double out[3 * W];
   int exact[W];

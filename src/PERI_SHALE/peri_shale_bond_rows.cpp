@@ -4,8 +4,8 @@
    Compiled with -ffp-contract=off (no fused multiply-add, so every clone
    rounds as the baseline does), -fno-math-errno (so sqrt vectorises; its
    arguments are never negative) and -fno-trapping-math (so the loop's
-   selects stay selects: no value changes, FP exceptions are not trapped
-   in LAMMPS anyway). See CMakeLists.txt.
+   selects stay selects: no value changes, FP exceptions are not trapped in
+   LAMMPS anyway). See CMakeLists.txt.
 ------------------------------------------------------------------------- */
 
 #include "peri_shale_bond_rows.h"
@@ -16,9 +16,23 @@ namespace PeriShale {
 
 namespace {
 
-  // First pass, vectorisable: each entry's force terms, and whether any
-  // intact entry is stretched far enough that it may break or be lost.
-  // (restrict on parameters: GCC needs it there to gather.)
+  constexpr int L = BOND_LANES;
+
+  inline int padded(int n)
+  {
+    return (n + L - 1) / L * L;
+  }
+
+  // the lanes' sum, in a fixed tree
+  inline double lane_sum(const double *a)
+  {
+    return ((a[0] + a[1]) + (a[2] + a[3])) + ((a[4] + a[5]) + (a[6] + a[7]));
+  }
+
+  // First pass, vectorisable: each entry's force terms (zero for a broken
+  // entry and for the padding up to a multiple of the lanes), and whether
+  // any intact entry may break or be lost. (restrict on parameters: GCC
+  // needs it there to gather.)
   template <int DIM>
   inline int row_terms(int n, int self, const int *__restrict jl, const double *__restrict xi,
                        const double *__restrict kb, const double *__restrict x, double smin,
@@ -35,11 +49,14 @@ namespace {
       const int js = j & ~(j >> 31);
       const double dx = x[3 * js] - x0;
       const double dy = x[3 * js + 1] - x1;
-      const double dz = (DIM == 3) ? x[3 * js + 2] - x2 : 0.0;
-      const double r = std::sqrt(dx * dx + dy * dy + dz * dz);
+      double r2 = dx * dx + dy * dy;
+      double dz = 0.0;
+      if (DIM == 3) {
+        dz = x[3 * js + 2] - x2;
+        r2 = r2 + dz * dz;
+      }
+      const double r = std::sqrt(r2);
       const double len = xi[k];
-      // (the exact test is r > xi + s_c xi with s_c >= smin: this one is
-      // implied by it in floating point too, as both sides round the same)
       suspect |= live & ((r > len + smin * len) | (r > reach));
       // (computed for every entry, so that the loop has no branch: a broken
       // entry, or one of zero length, divides by 1 and is dropped)
@@ -50,54 +67,54 @@ namespace {
       t1[k] = fk * dy;
       if (DIM == 3) t2[k] = fk * dz;
     }
+    for (int k = n; k < padded(n); k++) {
+      t0[k] = 0.0;
+      t1[k] = 0.0;
+      if (DIM == 3) t2[k] = 0.0;
+    }
     return suspect;
   }
 
-  // Second pass: each row's sums in the order of its entries. A sum is a
-  // chain of dependent additions (4 cycles each); the rows' chains are
-  // interleaved so that the CPU runs them side by side, each still in its
-  // own order (so each row's sum is bitwise the sequential one).
+  // Second pass: the lanes' sums, a vector add per block of entries.
+  template <int DIM> inline void row_sum(int n, const double *t, double *f)
+  {
+    const int np = padded(n);
+    for (int c = 0; c < DIM; c++) {
+      double a[L] = {};
+      const double *tc = t + static_cast<long>(c) * np;
+      for (int k0 = 0; k0 < np; k0 += L)
+        for (int l = 0; l < L; l++) a[l] += tc[k0 + l];
+      f[c] = lane_sum(a);
+    }
+    if (DIM == 2) f[2] = 0.0;
+  }
+
   template <int DIM>
   inline int rows_force(const BondRow *rows, int nrows, int stride, double *f, double *scratch,
                         int *exact)
   {
-    const double *t[BOND_ROWS_PER_CALL][3];
-    int n[BOND_ROWS_PER_CALL], which[BOND_ROWS_PER_CALL];
-    int nsum = 0, nexact = 0;
+    const long block = 3L * padded(stride);
+    int nexact = 0;
     for (int r = 0; r < nrows; r++) {
       const BondRow &row = rows[r];
-      double *s = scratch + static_cast<long>(r) * 3 * stride;
+      double *s = scratch + r * block;
+      const int np = padded(row.n);
       exact[r] = row_terms<DIM>(row.n, row.i, row.j, row.xi, row.k, row.x, row.stretch_min,
-                                row.reach, s, s + row.n, s + 2 * row.n);
-      if (exact[r]) {
+                                row.reach, s, s + np, s + 2 * np);
+      if (exact[r])
         nexact++;
-        continue;
-      }
-      t[nsum][0] = s;
-      t[nsum][1] = s + row.n;
-      t[nsum][2] = s + 2 * row.n;
-      n[nsum] = row.n;
-      which[nsum++] = r;
+      else
+        row_sum<DIM>(row.n, s, f + 3 * r);
     }
-    double a[BOND_ROWS_PER_CALL][3] = {};
-    int done = 0;
-    if (nsum == BOND_ROWS_PER_CALL) {
-      int m = n[0];
-      for (int q = 1; q < BOND_ROWS_PER_CALL; q++) m = (n[q] < m) ? n[q] : m;
-      for (int k = 0; k < m; k++)
-        for (int q = 0; q < BOND_ROWS_PER_CALL; q++)
-          for (int c = 0; c < DIM; c++) a[q][c] += t[q][c][k];
-      done = m;
-    }
-    for (int q = 0; q < nsum; q++)
-      for (int k = done; k < n[q]; k++)
-        for (int c = 0; c < DIM; c++) a[q][c] += t[q][c][k];
-    for (int q = 0; q < nsum; q++)
-      for (int c = 0; c < 3; c++) f[3 * which[q] + c] = a[q][c];
     return nexact;
   }
 
 }    // namespace
+
+std::size_t bond_rows_scratch(int stride)
+{
+  return 3 * static_cast<std::size_t>(padded(stride)) * BOND_ROWS_PER_CALL;
+}
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__ELF__)
 #define PERI_SHALE_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
@@ -137,6 +154,23 @@ int bond_row_force_3d(const BondRow &row, double *f, double *scratch)
   return 0;
 }
 
+void bond_row_lengths(const BondRow &row, int dimension, double *r)
+{
+  const double *x = row.x;
+  const int i = row.i;
+  for (int k = 0; k < row.n; k++) {
+    const int j = row.j[k] < 0 ? i : row.j[k];
+    const double dx = x[3 * j] - x[3 * i];
+    const double dy = x[3 * j + 1] - x[3 * i + 1];
+    double r2 = dx * dx + dy * dy;
+    if (dimension == 3) {
+      const double dz = x[3 * j + 2] - x[3 * i + 2];
+      r2 = r2 + dz * dz;
+    }
+    r[k] = std::sqrt(r2);
+  }
+}
+
 const char *bond_row_isa()
 {
   // (the clones' order of preference; __builtin_cpu_supports asks the CPU
@@ -146,6 +180,35 @@ const char *bond_row_isa()
   if (__builtin_cpu_supports("avx2")) return "avx2";
 #endif
   return "default";
+}
+
+int bond_row_force_lanes(const BondRow &row, int dimension, double *f)
+{
+  const double *x = row.x;
+  const int i = row.i;
+  double a[3][L] = {};
+  for (int k = 0; k < row.n; k++) {
+    const int j = row.j[k];
+    if (j < 0) continue;
+    const double dx = x[3 * j] - x[3 * i];
+    const double dy = x[3 * j + 1] - x[3 * i + 1];
+    double r2 = dx * dx + dy * dy;
+    double dz = 0.0;
+    if (dimension == 3) {
+      dz = x[3 * j + 2] - x[3 * i + 2];
+      r2 = r2 + dz * dz;
+    }
+    const double r = std::sqrt(r2);
+    const double len = row.xi[k];
+    if (r > len + row.stretch_min * len || r > row.reach) return 1;
+    if (!(r > 0.0)) continue;
+    const double q = row.k[k] * (r - len) / r;
+    a[0][k % L] += q * dx;
+    a[1][k % L] += q * dy;
+    a[2][k % L] += q * dz;
+  }
+  for (int c = 0; c < dimension; c++) f[c] += lane_sum(a[c]);
+  return 0;
 }
 
 int bond_row_force_reference(const BondRow &row, int dimension, double *f)

@@ -6,16 +6,23 @@
    instructions of the CPU (AVX-512, AVX2, or x86-64's SSE2 baseline). No
    LAMMPS header: unit-tested on its own.
 
-   The result is bitwise the one of the straightforward loop (each entry's
-   r = sqrt(dx^2 + dy^2 [+ dz^2]), f = K (r - xi) / r, summed in the order of
-   the entries): the vector part computes each entry's terms with the same
-   IEEE operations (no fused multiply-add: the file is compiled with
-   -ffp-contract=off), and the sums run in the canonical order. Any CPU and
-   any clone gives the same bits.
+   The bond arithmetic, defined here once for every path of the kernel:
+   r = sqrt(dx^2 + dy^2 [+ dz^2]), the force factor q = K (r - xi) / r, the
+   entry's force q (dx, dy, dz), and the row's sum in BOND_LANES lanes:
+   entry k goes to lane k mod 8 (a vector add per 8 entries instead of a
+   chain of dependent scalar adds), and the lanes are added in a fixed tree
+   at the end. All of it is IEEE operations in a fixed order, compiled
+   without fused multiply-add (-ffp-contract=off for this file), so any
+   CPU, any clone and any vector width gives the same bits. The exact loop
+   of the pair style takes its lengths and its forces from these functions
+   too, so a row's force does not depend on which path computed it (energy
+   steps or not), nor on the flags the rest of LAMMPS is compiled with.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_PERI_SHALE_BOND_ROWS_H
 #define LMP_PERI_SHALE_BOND_ROWS_H
+
+#include <cstddef>
 
 namespace PeriShale {
 
@@ -31,26 +38,40 @@ struct BondRow {
   double reach;          // longest length any entry may reach
 };
 
-// Adds the row's force to f (2 or 3 components) and returns 0 when every
-// intact entry has r <= xi + stretch_min * xi and r <= reach. Otherwise it
-// returns 1 and leaves f alone: some entry may break or be lost, and the
-// caller computes the row with its exact, branching loop. scratch holds
-// (dimension x n) doubles.
-int bond_row_force_2d(const BondRow &row, double *f, double *scratch);
-int bond_row_force_3d(const BondRow &row, double *f, double *scratch);
-
-// Up to BOND_ROWS_PER_CALL rows at once (their sums interleaved): per row r,
-// exact[r] = 1 when it must go to the exact loop (the contract above), else
-// f[3r .. 3r+2] = its force (the third component 0 in 2d). scratch holds
-// 3 x stride x nrows doubles, stride >= every row's n. Returns the number
-// of rows left to the exact loop.
+// lanes of a row's sum (fixed: part of the arithmetic, not of the CPU)
+constexpr int BOND_LANES = 8;
+// rows per call of bond_rows_force_*
 constexpr int BOND_ROWS_PER_CALL = 4;
+
+// Doubles of scratch that bond_rows_force_* needs for rows of up to
+// `stride` entries.
+std::size_t bond_rows_scratch(int stride);
+
+// Up to BOND_ROWS_PER_CALL rows at once: per row r, exact[r] = 1 when some
+// intact entry has a length r > xi + stretch_min xi or r > reach (it may
+// break or be lost: the caller's exact loop decides, then calls again with
+// stretch_min and reach infinite); else exact[r] = 0 and f[3r .. 3r+2] =
+// the row's force (the third component 0 in 2d). Returns the number of rows
+// left to the exact loop.
 int bond_rows_force_2d(const BondRow *rows, int nrows, int stride, double *f, double *scratch,
                        int *exact);
 int bond_rows_force_3d(const BondRow *rows, int nrows, int stride, double *f, double *scratch,
                        int *exact);
 
-// The straightforward loop, for the tests: the same contract.
+// One row: adds its force to f (2 or 3 components) and returns 0, or
+// returns 1 and leaves f alone (the contract above). scratch holds
+// bond_rows_scratch(row.n) doubles.
+int bond_row_force_2d(const BondRow &row, double *f, double *scratch);
+int bond_row_force_3d(const BondRow &row, double *f, double *scratch);
+
+// The length r of every entry of the row as the force sees it (any
+// value for broken entries), for the exact loop's decisions.
+void bond_row_lengths(const BondRow &row, int dimension, double *r);
+
+// For the tests: the same arithmetic as a plain loop over the entries (no
+// clones, no vector code), with the same contract; and the textbook loop
+// (summed in entry order), which agrees to round-off.
+int bond_row_force_lanes(const BondRow &row, int dimension, double *f);
 int bond_row_force_reference(const BondRow &row, int dimension, double *f);
 
 // The instruction set the dispatch chose on this CPU ("avx512f", "avx2"

@@ -1,13 +1,16 @@
-// The vectorised row force against the straightforward loop: bitwise the
-// same force on rows of every length (vector remainders), with broken
-// entries, in 2d and 3d; and the same verdict on rows where a bond may
-// break.
+// The vectorised row force against the plain loop of the same arithmetic
+// (bitwise) and the textbook loop (to round-off), on rows of every length,
+// with broken entries, in 2d and 3d; and the same verdict on rows where a
+// bond may break.
 
 #include "peri_shale_bond_rows.h"
 
 #include "gtest/gtest.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -51,23 +54,64 @@ BondRow row_of(const Body &b, double smin)
 
 }    // namespace
 
-TEST(BondRows, BitwiseTheStraightforwardLoop)
+// The dispatched clone (AVX-512, AVX2 or baseline on this CPU) gives the
+// bits of the plain loop over the entries with the same arithmetic, on rows
+// of every length (vector remainders, lane padding), with broken entries
+TEST(BondRows, BitwiseThePlainLaneLoop)
 {
   SCOPED_TRACE(std::string("dispatch: ") + PeriShale::bond_row_isa());
   for (int dim : {2, 3})
     for (int n = 0; n <= 70; n++) {
       const Body b = make_row(n, dim, 1.0e-3, 17u * n + dim);
       const BondRow row = row_of(b, 5.0e-3);
-      std::vector<double> scratch(3 * n + 3);
-      double fv[3] = {0.0, 0.0, 0.0}, fr[3] = {0.0, 0.0, 0.0};
+      std::vector<double> scratch(PeriShale::bond_rows_scratch(n));
+      double fv[3] = {0.0, 0.0, 0.0}, fl[3] = {0.0, 0.0, 0.0};
       const int sv = dim == 2 ? PeriShale::bond_row_force_2d(row, fv, scratch.data())
                               : PeriShale::bond_row_force_3d(row, fv, scratch.data());
-      const int sr = PeriShale::bond_row_force_reference(row, dim, fr);
+      const int sl = PeriShale::bond_row_force_lanes(row, dim, fl);
       ASSERT_EQ(sv, 0) << "n " << n;
-      ASSERT_EQ(sr, 0);
-      for (int c = 0; c < 3; c++) EXPECT_EQ(fv[c], fr[c]) << "dim " << dim << " n " << n;
+      ASSERT_EQ(sl, 0);
+      for (int c = 0; c < 3; c++) EXPECT_EQ(fv[c], fl[c]) << "dim " << dim << " n " << n;
       if (n > 4) EXPECT_NE(fv[0], 0.0);
     }
+}
+
+// ... and the textbook loop (summed in entry order) to round-off: the
+// terms are the same bits, and either order of summation is within
+// (n - 1) eps sum |t| of the exact sum (to first order).
+TEST(BondRows, TheTextbookLoopToRoundOff)
+{
+  const double eps = std::numeric_limits<double>::epsilon();
+  double worst = 0.0;
+  for (int dim : {2, 3})
+    for (int n = 1; n <= 70; n++) {
+      const Body b = make_row(n, dim, 1.0e-3, 31u * n + dim);
+      const BondRow row = row_of(b, 5.0e-3);
+      std::vector<double> scratch(PeriShale::bond_rows_scratch(n));
+      double fv[3] = {0.0, 0.0, 0.0}, fr[3] = {0.0, 0.0, 0.0};
+      ASSERT_EQ(dim == 2 ? PeriShale::bond_row_force_2d(row, fv, scratch.data())
+                         : PeriShale::bond_row_force_3d(row, fv, scratch.data()),
+                0);
+      ASSERT_EQ(PeriShale::bond_row_force_reference(row, dim, fr), 0);
+      for (int c = 0; c < dim; c++) {
+        double tsum = 0.0;
+        for (int k = 0; k < n; k++) {
+          if (b.j[k] < 0) continue;
+          const double d = b.x[3 * b.j[k] + c] - b.x[c];
+          double r2 = 0.0;
+          for (int e = 0; e < dim; e++) {
+            const double de = b.x[3 * b.j[k] + e] - b.x[e];
+            r2 += de * de;
+          }
+          const double r = std::sqrt(r2);
+          tsum += std::fabs(b.k[k] * (r - b.xi[k]) / r * d);
+        }
+        const double bound = 2.0 * (n - 1) * eps * tsum;
+        EXPECT_LE(std::fabs(fv[c] - fr[c]), bound) << "dim " << dim << " n " << n;
+        worst = std::max(worst, std::fabs(fv[c] - fr[c]) / bound);
+      }
+    }
+  std::printf("[ info ] largest difference: %.2f of the bound\n", worst);
 }
 
 // a row with one entry beyond the smallest breaking stretch (or beyond the
@@ -79,7 +123,7 @@ TEST(BondRows, StretchedRowsGoToTheExactLoop)
     Body b = make_row(n, dim, 1.0e-3, 99u + dim);
     // entry 20: stretched by 2 % against a breaking stretch of 1 %
     for (int c = 0; c < 3; c++) b.x[3 * 21 + c] = b.x[c] + (b.x[3 * 21 + c] - b.x[c]) * 1.02;
-    std::vector<double> scratch(3 * n);
+    std::vector<double> scratch(PeriShale::bond_rows_scratch(n));
     double fv[3] = {1.0, 2.0, 3.0};
     const BondRow row = row_of(b, 1.0e-2);
     const int sv = dim == 2 ? PeriShale::bond_row_force_2d(row, fv, scratch.data())
