@@ -434,11 +434,19 @@ void FixPeriShaleBonds::reference_minimum_image(double *d) const
 ------------------------------------------------------------------------- */
 
 namespace {
+// a neighbor within the horizon, while its particle's row is sorted
 struct Candidate {
   double d[3];
-  double r, v;
+  double r;
   tagint tag;
-  int state;
+  int j;
+};
+// what the families keep of it until the rows are allocated (16 bytes: the
+// build's peak memory is this array, about as large as the bond lists)
+struct Kept {
+  double r;
+  int j;        // local index (owned or ghost) during the build
+  int state;    // BOND or a pre-crack's verdict
 };
 bool canonical_before(const Candidate &a, const Candidate &b)
 {
@@ -471,7 +479,8 @@ void FixPeriShaleBonds::build_families()
   // partner) dropped
 
   // (all particles' candidates in one array, particle i's from first[i])
-  std::vector<Candidate> cands, row;
+  std::vector<Kept> cands;
+  std::vector<Candidate> row;
   std::vector<std::size_t> first(nlocal + 1, 0), count(nlocal, 0);
   // (room for every neighbor at once: growing the array step by step cost
   // a quarter of S3's set-up in copies and page faults)
@@ -494,8 +503,7 @@ void FixPeriShaleBonds::build_families()
       cd.r = sqrt(cd.d[0] * cd.d[0] + cd.d[1] * cd.d[1] + cd.d[2] * cd.d[2]);
       if (cd.r > cut || cd.r == 0.0) continue;
       cd.tag = tag[j];
-      cd.v = vfrac[j];
-      cd.state = BOND;
+      cd.j = j;
       row.push_back(cd);
     }
     std::sort(row.begin(), row.end(), canonical_before);
@@ -503,10 +511,10 @@ void FixPeriShaleBonds::build_families()
     int nb = 0;
     for (std::size_t k = 0; k < row.size(); k++) {
       if (k > 0 && row[k].tag == row[k - 1].tag) continue;    // another image of the same partner
-      Candidate cd = row[k];
-      cd.state = bond_state(x0[i], cd.d, cracks, cut_by.data());
-      if (cd.state == BOND) nb++;
-      cands.push_back(cd);
+      const Candidate &cd = row[k];
+      const int state = bond_state(x0[i], cd.d, cracks, cut_by.data());
+      if (state == BOND) nb++;
+      cands.push_back({cd.r, cd.j, state});
     }
     count[i] = cands.size() - first[i];
     localmax = MAX(localmax, nb);
@@ -524,17 +532,18 @@ void FixPeriShaleBonds::build_families()
     vprecut[i] = 0.0;
     tag0[i] = tag[i];
     for (std::size_t m = first[i]; m < first[i] + count[i]; m++) {
-      const Candidate &cd = cands[m];
+      const Kept &cd = cands[m];
+      const double v = vfrac[cd.j];
       if (cd.state == BOND) {
         const int k = npartner[i]++;
-        partner[i][k] = cd.tag;
+        partner[i][k] = tag[cd.j];
         r0[i][k] = cd.r;
-        vfamily[i] += cd.v;
+        vfamily[i] += v;
       } else {
         ncut_local++;
         if (cd.state == CUT_COUNTED) {
-          vfamily[i] += cd.v;
-          vprecut[i] += cd.v;
+          vfamily[i] += v;
+          vprecut[i] += v;
         }
       }
     }
