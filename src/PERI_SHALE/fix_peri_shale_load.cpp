@@ -27,6 +27,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -37,8 +38,8 @@ static const char *FACES[6] = {"xlo", "xhi", "ylo", "yhi", "zlo", "zhi"};
 
 FixPeriShaleLoad::FixPeriShaleLoad(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), pressure_flag(0), face(-1), t0(0.0), tramp(0.0), layer(0.0),
-    layer_used(0.0), nofail_flag(0), zone_marked(0), zone(nullptr), detach_warned(0), have_prev(0),
-    work(0.0), force_flag(0), pair(nullptr)
+    layer_used(0.0), nofail_flag(0), zone_marked(0), zone(nullptr), detach_warned(0), clock_set(0),
+    clock_t0(0.0), clock_dt(0.0), clock_s0(0), have_prev(0), work(0.0), force_flag(0), pair(nullptr)
 {
   if (narg < 4) utils::missing_cmd_args(FLERR, "fix peri/shale/load", error);
   for (int d = 0; d < 3; d++) {
@@ -248,6 +249,28 @@ void FixPeriShaleLoad::min_post_force(int vflag)
    0 before t0, linear over the ramp, then 1
 ------------------------------------------------------------------------- */
 
+double FixPeriShaleLoad::clock()
+{
+  // LAMMPS's time is its time at the start of the last run (atime) plus the
+  // steps since: a straight run and the same run cut into pieces (or
+  // continued from a restart file) sum the same steps in different pieces,
+  // and the times differ in the last bits. The load keeps its own anchor
+  // instead, moved only when the time step changes, the step goes back, or
+  // the time is reset (reset_timestep ... time)
+  const bigint n = update->ntimestep;
+  const double lammps_time = update->atime + (n - update->atimestep) * update->dt;
+  const double mine = clock_t0 + (n - clock_s0) * clock_dt;
+  if (!clock_set || update->dt != clock_dt || n < clock_s0 ||
+      std::fabs(mine - lammps_time) > 1.0e-9 * MAX(std::fabs(lammps_time), update->dt)) {
+    clock_set = 1;
+    clock_t0 = lammps_time;
+    clock_s0 = n;
+    clock_dt = update->dt;
+    return lammps_time;
+  }
+  return mine;
+}
+
 double FixPeriShaleLoad::time_factor(double t) const
 {
   if (t < t0) return 0.0;
@@ -279,7 +302,7 @@ void FixPeriShaleLoad::current_traction(double *t)
 
 void FixPeriShaleLoad::apply(int vflag, bool accumulate_work)
 {
-  const double time = update->atime + (update->ntimestep - update->atimestep) * update->dt;
+  const double time = clock();
   double t[3];
   current_traction(t);
   const double g = time_factor(time);
@@ -415,26 +438,42 @@ double FixPeriShaleLoad::compute_vector(int n)
 void FixPeriShaleLoad::write_restart(FILE *fp)
 {
   if (comm->me == 0) {
-    double list[7] = {work,
+    // layout 2: a NaN first (layout 1 began with the work, never NaN), then
+    // layout 1's seven values, then the clock's anchor
+    constexpr int N = 12;
+    double list[N] = {std::numeric_limits<double>::quiet_NaN(),
+                      work,
                       bprev[0],
                       bprev[1],
                       bprev[2],
                       static_cast<double>(have_prev),
                       static_cast<double>(zone_marked),
-                      layer_used};
-    int size = 7 * sizeof(double);
+                      layer_used,
+                      static_cast<double>(clock_set),
+                      clock_t0,
+                      static_cast<double>(clock_s0),
+                      clock_dt};
+    int size = N * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 7, fp);
+    fwrite(list, sizeof(double), N, fp);
   }
 }
 
 void FixPeriShaleLoad::restart(char *buf)
 {
   auto *list = (double *) buf;
+  const int layout2 = std::isnan(list[0]);
+  if (layout2) list++;
   work = list[0];
   // the zone itself comes with the atoms (per-atom restart data)
   zone_marked = nofail_flag ? static_cast<int>(list[5]) : 0;
   layer_used = list[6];
+  if (layout2) {
+    clock_set = static_cast<int>(list[7]);
+    clock_t0 = list[8];
+    clock_s0 = static_cast<bigint>(list[9]);
+    clock_dt = list[10];
+  }
 }
 
 /* ----------------------------------------------------------------------

@@ -79,6 +79,14 @@ class FixPeriShaleLoad : public Fix, public PeriShaleZoneSource {
   int force_flag;
   class PairPeriShale *pair;
 
+  // the load's clock (start, ramp): t = clock_t0 + (step - clock_s0) dt,
+  // anchored where dt last changed and kept in restart files, so that it
+  // does not depend on how LAMMPS added up the times of earlier runs
+  int clock_set;
+  double clock_t0, clock_dt;
+  bigint clock_s0;
+  double clock();
+
   double time_factor(double t) const;
   void current_traction(double *t);
   void apply(int vflag, bool accumulate_work);

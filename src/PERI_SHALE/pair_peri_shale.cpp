@@ -1108,6 +1108,14 @@ void PairPeriShale::write_restart(FILE *fp)
 
 void PairPeriShale::read_restart(FILE *fp)
 {
+  // A file written in the middle of a run (the restart command) holds the
+  // simulated time as of that run's start plus the steps since (atime at
+  // atimestep, and the current step); the next run's Integrate::init() sets
+  // the reference step to the current one without adding those steps, so
+  // the time (and with it a load's start and ramp) would go back to the run's
+  // start. Add them now, as the run would have at its end; a file written
+  // between runs has atimestep = the current step, and nothing changes.
+  update->update_time();
   read_restart_settings(fp);
   allocate();
   const int me = comm->me;

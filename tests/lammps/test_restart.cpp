@@ -81,3 +81,68 @@ TEST(Restart, ContinuesAStraightRun)
   EXPECT_LT(maxdiff, 1e-15);
   EXPECT_NEAR(restarted.dissipated / straight.dissipated, 1.0, 1e-12);
 }
+
+// A restart file written in the middle of a run (the restart command) holds
+// LAMMPS's simulated time as of the run's start plus the steps since; after
+// read_restart, the next run's set-up used to drop those steps (LAMMPS's
+// Integrate::init sets the time's reference step without adding them), so
+// the time restarted from the run's start and a load ramp started again.
+// The continued run must equal the straight one: positions bit for bit and
+// the same simulated time; and so must the run cut into pieces (the load's
+// clock must not depend on how LAMMPS adds up the pieces' times).
+TEST(Restart, MidRunFileKeepsTheTime)
+{
+  const std::string stem = scratch_dir() + "/midrun";
+  auto plate = [] {
+    auto c = opening_plate(30, 16, 0.0);
+    c.insert(c.end(),
+             {"region top block INF INF 7.5e-3 INF INF INF units box",
+              "region bot block INF INF INF 0.5e-3 INF INF units box", "group top region top",
+              "group bot region bot"});
+    return c;
+  };
+  // a load ramped over 150 steps; the file at step 100 is in the ramp
+  const std::vector<std::string> loads = {
+      "fix pull top peri/shale/load traction 0 6e6 0 ramp 3e-6 nofail yes",
+      "fix push bot peri/shale/load traction 0 -6e6 0 ramp 3e-6 nofail yes"};
+  State straight, restarted, split;
+  double t_straight = 0.0, t_restarted = 0.0, t_read = 0.0;
+  {
+    Lammps l;
+    l.cmds(plate());
+    l.cmds(loads);
+    l.cmds({"restart 100 " + stem + ".*.restart", "run 200"});
+    straight = snapshot(l);
+    t_straight = l.eval("time");
+  }
+  {
+    // the same run in three pieces (LAMMPS adds each piece's time at its end)
+    Lammps l;
+    l.cmds(plate());
+    l.cmds(loads);
+    l.cmds({"run 70", "run 60", "run 70"});
+    split = snapshot(l);
+  }
+  {
+    Lammps l;
+    l.cmd("read_restart " + stem + ".100.restart");
+    t_read = l.eval("time");
+    l.cmds(loads);
+    l.cmds({"fix 1 all nve", "run 100"});
+    restarted = snapshot(l);
+    t_restarted = l.eval("time");
+  }
+  EXPECT_DOUBLE_EQ(t_read, 100 * 2.0e-8);
+  EXPECT_DOUBLE_EQ(t_restarted, t_straight);
+  EXPECT_EQ(straight.broken, restarted.broken);
+  double maxdiff = 0.0;
+  for (const auto &kv : straight.x)
+    for (int d = 0; d < 3; d++)
+      maxdiff = std::max(maxdiff, std::fabs(kv.second[d] - restarted.x.at(kv.first)[d]));
+  EXPECT_EQ(maxdiff, 0.0);
+  double splitdiff = 0.0;
+  for (const auto &kv : straight.x)
+    for (int d = 0; d < 3; d++)
+      splitdiff = std::max(splitdiff, std::fabs(kv.second[d] - split.x.at(kv.first)[d]));
+  EXPECT_EQ(splitdiff, 0.0);
+}
