@@ -153,6 +153,15 @@ add_test(NAME deck.s5_short
 set_tests_properties(deck.s5_short PROPERTIES
   PASS_REGULAR_EXPRESSION "CHECK S5: [1-9][0-9]* broken bonds, [1-9][0-9]* crack particles, energy residual 0\\.0[0-4]"
   FAIL_REGULAR_EXPRESSION "FAIL;ERROR")
+# S5 checkpointed: restart files every 10 us, continued with in.s5_continue;
+# the growth rows after the restart and the final state bitwise those of the
+# straight run (outputs in the build folder)
+add_test(NAME deck.s5_restart
+  COMMAND sh ${DECKS}/s5_restart.sh $<TARGET_FILE:lmp> ${EXAMPLES}/S5_3d_block
+    ${CMAKE_CURRENT_BINARY_DIR}/s5_restart)
+set_tests_properties(deck.s5_restart PROPERTIES
+  PASS_REGULAR_EXPRESSION "CHECK growth after the restart .* identical.*CHECK final positions and velocities bitwise the same"
+  FAIL_REGULAR_EXPRESSION "FAIL;ERROR")
 add_test(NAME deck.s2_short
   COMMAND $<TARGET_FILE:lmp> -in in.s2 -log none -var dx 2e-3 -var tend 30e-6 -var images 0
     -var out short
