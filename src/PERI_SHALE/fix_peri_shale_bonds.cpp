@@ -459,6 +459,15 @@ bool canonical_before(const Candidate &a, const Candidate &b)
 
 void FixPeriShaleBonds::build_families()
 {
+  // the families come from a neighbor list: an excluded pair would silently
+  // get no bond (two plies with neigh_modify exclude type 1 2 would not be
+  // bonded at all)
+  if (neighbor->exclude)
+    error->all(FLERR,
+               "Pair style peri/shale: neigh_modify exclude is set before the bond families "
+               "exist; they are built from the neighbor list, so the excluded pairs would get "
+               "no bond. Remove the exclusion, or set it after the first run (it then only "
+               "switches contact off between the excluded particles)");
   neighbor->build_one(list);
   for (int k = 0; k < 3; k++) ref_prd[k] = domain->prd[k];
 

@@ -205,6 +205,26 @@ TEST(Commands, ReplicateAfterBondsIsAnError)
   expect_error(c, "replicate 2 1 1", {"replicate", "per-atom"});
 }
 
+// The bond families are built from a neighbor list: neigh_modify exclude
+// before they exist would leave the excluded pairs without bonds (two plies
+// with "exclude type 1 2" would not be bonded at all), so it is an error
+// naming the command. Set after the first run it leaves every bond in place
+// (the bonds follow their tags, not the list).
+TEST(Commands, NeighborExclusionBeforeTheBondsIsAnError)
+{
+  auto c = cracking();
+  c.emplace_back("neigh_modify exclude type 1 1");
+  expect_error(c, "run 0", {"neigh_modify exclude", "no bond"});
+
+  Lammps l;
+  l.cmds(cracking());
+  l.cmds({"compute nb all peri/shale/bonds", "thermo_style custom step c_nb[3]", "run 0"});
+  const double all = l.eval("c_nb[3]");
+  ASSERT_GT(all, 1000.0);
+  l.cmds({"neigh_modify exclude type 1 1", "run 10"});
+  EXPECT_EQ(l.eval("c_nb[3]"), all);
+}
+
 // clear ends the simulation: the same deck again gives the same result
 TEST(Commands, ClearStartsAfresh)
 {
