@@ -468,6 +468,11 @@ void FixPeriShaleBonds::build_families()
                "exist; they are built from the neighbor list, so the excluded pairs would get "
                "no bond. Remove the exclusion, or set it after the first run (it then only "
                "switches contact off between the excluded particles)");
+  if (neighbor->includegroup)
+    error->all(FLERR,
+               "Pair style peri/shale: neigh_modify include is set before the bond families "
+               "exist; they are built from the neighbor list, so particles outside the group "
+               "would get no bonds (remove it)");
   neighbor->build_one(list);
   for (int k = 0; k < 3; k++) ref_prd[k] = domain->prd[k];
 

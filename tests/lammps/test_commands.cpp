@@ -208,13 +208,19 @@ TEST(Commands, ReplicateAfterBondsIsAnError)
 // The bond families are built from a neighbor list: neigh_modify exclude
 // before they exist would leave the excluded pairs without bonds (two plies
 // with "exclude type 1 2" would not be bonded at all), so it is an error
-// naming the command. Set after the first run it leaves every bond in place
-// (the bonds follow their tags, not the list).
+// naming the command (and so is neigh_modify include, which would leave the
+// particles outside its group without bonds). Set after the first run,
+// exclude leaves every bond in place (the bonds follow their tags, not the
+// list).
 TEST(Commands, NeighborExclusionBeforeTheBondsIsAnError)
 {
   auto c = cracking();
   c.emplace_back("neigh_modify exclude type 1 1");
   expect_error(c, "run 0", {"neigh_modify exclude", "no bond"});
+  auto g = cracking();
+  g.insert(g.begin() + 5, "atom_modify first upper");
+  g.emplace_back("neigh_modify include upper");
+  expect_error(g, "run 0", {"neigh_modify include", "no bonds"});
 
   Lammps l;
   l.cmds(cracking());
