@@ -666,6 +666,26 @@ void FixPeriShaleBonds::follow_renumbering()
   for (int i = 0; i < nlocal; i++)
     if (tag0[i] != 0 && tag0[i] != tag[i]) changed = 1;
   MPI_Allreduce(&changed, &any, 1, MPI_INT, MPI_MAX, world);
+
+  // particles created since the families were built (create_atoms, or
+  // read_data add) have none: say so, naming one (an impactor may be meant
+  // to be free; a filled-in hole is not bonded to the body)
+  bigint nnew = 0, allnew = 0;
+  tagint first_new = MAXTAGINT, first_all = MAXTAGINT;
+  for (int i = 0; i < nlocal; i++)
+    if (tag0[i] == 0) {
+      nnew++;
+      first_new = MIN(first_new, tag[i]);
+    }
+  MPI_Allreduce(&nnew, &allnew, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  MPI_Allreduce(&first_new, &first_all, 1, MPI_LMP_TAGINT, MPI_MIN, world);
+  if (allnew > 0 && comm->me == 0)
+    error->warning(FLERR,
+                   "Pair peri/shale: {} particles (e.g. ID {}) were created after the bond "
+                   "families were built and have no bonds: they move as free particles (with "
+                   "contact, if on). Bonds form only at the first run; to bond new particles "
+                   "to the body, create them before it",
+                   allnew, first_all);
   if (!any) {
     for (int i = 0; i < nlocal; i++) tag0[i] = tag[i];
     return;

@@ -231,6 +231,40 @@ TEST(Commands, NeighborExclusionBeforeTheBondsIsAnError)
   EXPECT_EQ(l.eval("c_nb[3]"), all);
 }
 
+// Particles created after the bond families were built (a hole filled in
+// again) have no bonds: a warning names how many and one of them, once, and
+// they are indeed without partners; the rest of the body keeps its bonds.
+TEST(Commands, ParticlesCreatedAfterTheBondsWarn)
+{
+  const std::string log = scratch_dir() + "/created_after.log";
+  Lammps l(MPI_COMM_WORLD, log);
+  l.cmds(cracking());
+  l.cmds({"run 0", "region hole block 19.5 22.5 4.5 7.5 INF INF", "delete_atoms region hole"});
+  const auto kept = static_cast<LAMMPS_NS::tagint>(l.lmp->atom->natoms);
+  l.cmds({"create_atoms 1 region hole", "set group all density 2550",
+          "set region hole volume 1.25e-10", "run 10", "run 10"});
+  auto *atom = l.lmp->atom;
+  const int created = static_cast<int>(atom->natoms - kept);
+  ASSERT_EQ(created, 9);    // 3 x 3 lattice sites
+  const std::string text = read_file(log);
+  const std::size_t at = text.find("were created after the bond families were built");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_EQ(text.find("were created after the bond", at + 1), std::string::npos);    // once
+  EXPECT_NE(text.find("Pair peri/shale: 9 particles"), std::string::npos);
+  auto *fix = dynamic_cast<LAMMPS_NS::FixPeriShaleBonds *>(
+      l.lmp->modify->get_fix_by_id(LAMMPS_NS::FixPeriShaleBonds::ID));
+  int without = 0, with = 0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    // (delete_atoms renumbered the rest to 1..kept; the new ones follow)
+    if (atom->tag[i] > kept)
+      without += (fix->npartner_of()[i] == 0);
+    else
+      with += (fix->npartner_of()[i] > 0);
+  }
+  EXPECT_EQ(without, created);
+  EXPECT_EQ(with, atom->nlocal - created);
+}
+
 // clear ends the simulation: the same deck again gives the same result
 TEST(Commands, ClearStartsAfresh)
 {
