@@ -13,7 +13,9 @@
 #include "input.h"
 #include "memory.h"
 #include "modify.h"
+#include "my_page.h"
 #include "neigh_list.h"
+#include "neigh_request.h"
 #include "neighbor.h"
 #include "peri_shale_physics.h"
 #include "peri_shale_zone_source.h"
@@ -126,7 +128,11 @@ void FixPeriShaleBonds::init()
                "files; dump the damage with compute peri/shale/damage/atom)");
   if (update->whichflag == 2 && comm->me == 0)
     utils::logmesg(lmp, "PERI_SHALE: bonds do not break during minimization\n");
-  if (!built_flag) neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL);
+  // the families: every partner within the horizon (a list of its own when
+  // the pair style's list is only the contact range)
+  if (!built_flag)
+    neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL)
+        ->set_cutoff(cfg.list_cutoff);
   maxexchange = 2 * maxpartner + 4;
 }
 
@@ -136,7 +142,7 @@ void FixPeriShaleBonds::configure(const Settings &s)
 {
   const std::size_t n = static_cast<std::size_t>(atom->ntypes) + 1;
   if (s.forms_bonds.size() != n || s.peak_modulus.size() != n * n || !(s.horizon > 0.0) ||
-      !(s.thickness > 0.0))
+      !(s.list_cutoff >= s.horizon) || !(s.thickness > 0.0))
     error->all(FLERR,
                "Fix {}: inconsistent settings from the pair style (horizon {}, "
                "thickness {}, {} types for {})",
@@ -457,6 +463,50 @@ bool canonical_before(const Candidate &a, const Candidate &b)
 }
 }    // namespace
 
+/* ----------------------------------------------------------------------
+   the families' neighbor list is built on the current positions, the
+   families on the reference ones: the list reaches the skin beyond the
+   horizon, so two particles moved apart by more than that since their
+   reference positions (displace_atoms, change_box ... remap before the
+   first run) would miss their bond: warn when the displacements allow it
+------------------------------------------------------------------------- */
+
+void FixPeriShaleBonds::check_displacement_room()
+{
+  double **x = atom->x;
+  double **x0 = atom->x0;
+  double umax = 0.0;
+  tagint who = MAXTAGINT;
+  for (int i = 0; i < atom->nlocal; i++) {
+    double d[3] = {x[i][0] - x0[i][0], x[i][1] - x0[i][1], x[i][2] - x0[i][2]};
+    domain->minimum_image(d);
+    const double u = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    if (u > umax) umax = u;
+  }
+  double uall = 0.0;
+  MPI_Allreduce(&umax, &uall, 1, MPI_DOUBLE, MPI_MAX, world);
+  const double room = cfg.list_cutoff - cfg.horizon;
+  if (!(2.0 * uall > room)) return;
+  for (int i = 0; i < atom->nlocal; i++) {
+    double d[3] = {x[i][0] - x0[i][0], x[i][1] - x0[i][1], x[i][2] - x0[i][2]};
+    domain->minimum_image(d);
+    if (sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) == uall) who = MIN(who, atom->tag[i]);
+  }
+  tagint whoall = MAXTAGINT;
+  MPI_Allreduce(&who, &whoall, 1, MPI_LMP_TAGINT, MPI_MIN, world);
+  // (a bound: a uniform compression moves particles far but brings
+  // neighbors closer, so this warns, it does not stop)
+  if (comm->me == 0)
+    error->warning(FLERR,
+                   "Pair style peri/shale: particle {} is {:.6g} m from its reference position "
+                   "when the bond families are built; two particles moved apart by more than the "
+                   "neighbor skin {:.6g} m since their reference positions would not find their "
+                   "bond. If the body was stretched before the first run, raise the skin "
+                   "(neighbor command) above {:.6g} m for that run, or build the bonds (run 0) "
+                   "before moving the particles",
+                   whoall, uall, room, 2.0 * uall);
+}
+
 void FixPeriShaleBonds::build_families()
 {
   // the families come from a neighbor list: an excluded pair would silently
@@ -473,6 +523,7 @@ void FixPeriShaleBonds::build_families()
                "Pair style peri/shale: neigh_modify include is set before the bond families "
                "exist; they are built from the neighbor list, so particles outside the group "
                "would get no bonds (remove it)");
+  check_displacement_room();
   neighbor->build_one(list);
   for (int k = 0; k < 3; k++) ref_prd[k] = domain->prd[k];
 
@@ -533,6 +584,12 @@ void FixPeriShaleBonds::build_families()
     count[i] = cands.size() - first[i];
     localmax = MAX(localmax, nb);
   }
+  // the list is done with (the candidates keep local indices): its pages go
+  // back before the rows are allocated, which is the set-up's peak of memory
+  // (one page is kept; a list copied from another has none of its own)
+  if (list->ipage && !list->copy)
+    for (int t = 0; t < comm->nthreads; t++)
+      list->ipage[t].init(neighbor->oneatom, neighbor->pgsize);
   int globalmax = 0;
   MPI_Allreduce(&localmax, &globalmax, 1, MPI_INT, MPI_MAX, world);
   reallocate_partners(MAX(globalmax, 1));

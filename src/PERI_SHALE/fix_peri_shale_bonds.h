@@ -154,10 +154,11 @@ class FixPeriShaleBonds : public Fix {
   // every init (before this fix's init, which refuses to run without it):
   // the fix reads no pair style.
   struct Settings {
-    double horizon = 0.0;      // bond length limit (m)
-    double thickness = 1.0;    // 2d thickness (m; 1 in 3d)
-    double runaway = 0.0;      // blow-up limit in sizes of the body (0: off)
-    bool contact = false;      // the pair has a contact force (for messages)
+    double horizon = 0.0;        // bond length limit (m)
+    double list_cutoff = 0.0;    // neighbor cutoff for the families (m, >= horizon)
+    double thickness = 1.0;      // 2d thickness (m; 1 in 3d)
+    double runaway = 0.0;        // blow-up limit in sizes of the body (0: off)
+    bool contact = false;        // the pair has a contact force (for messages)
     // per type 0..ntypes: 1 when particles of the type form bonds
     std::vector<char> forms_bonds;
     // per type pair, row-major (ntypes+1)^2: c0 of the conical micro-modulus
@@ -232,6 +233,7 @@ class FixPeriShaleBonds : public Fix {
   int bond_state(const double *xi, const double *d,
                  const std::vector<class FixPeriShaleCrack *> &cracks, bigint *cut_by) const;
   void build_families();
+  void check_displacement_room();
   void follow_renumbering();
   void check_consistency();
   void update_nofail();

@@ -608,6 +608,11 @@ void PairPeriShale::init_style()
       error->all(FLERR,
                  "Pair style peri/shale contact needs the particle spacing: define a "
                  "lattice or give the particles a volume");
+    // the list is only for contact candidates, so its cutoff is the contact
+    // range (init_one): about 26 instead of 180 neighbors per particle at m
+    // = 3 in 3d. The bonds need ghosts to the horizon plus the skin: the
+    // communication cutoff is raised to it (as comm_modify cutoff would)
+    comm->cutghostuser = MAX(comm->cutghostuser, family_cutoff() + neighbor->skin);
   }
 
   if (check_units) check_plausible_materials();
@@ -688,6 +693,7 @@ void PairPeriShale::push_bond_settings()
   const int ntypes = atom->ntypes;
   FixPeriShaleBonds::Settings s;
   s.horizon = delta;
+  s.list_cutoff = family_cutoff() + neighbor->skin;
   s.thickness = thick;
   s.runaway = runaway;
   s.contact = contact_flag != 0;
@@ -939,8 +945,11 @@ double PairPeriShale::bond_reach() const
 
 double PairPeriShale::init_one(int /*i*/, int /*j*/)
 {
-  // bonds live in the family fix; the cutoff only sizes ghosts and lists
-  return delta;
+  // bonds live in the family fix; the cutoff sizes the ghosts and, with
+  // contact, the contact candidates' list (the ghosts then still reach the
+  // horizon: init_style raises the communication cutoff)
+  if (contact_flag) return MIN(family_cutoff(), contact_reach());
+  return family_cutoff();
 }
 
 /* ---------------------------------------------------------------------- */

@@ -79,6 +79,9 @@ class PairPeriShale : public Pair {
   // k c0 / delta of a closed contact between types i and j (force density
   // per unit partner area and length; 0 with contact off)
   double contact_reach() const { return 1.35 * contact_dx; }
+  // the neighbor cutoff that finds every partner within the horizon,
+  // lattice points exactly on it included (a list keeps r < cutoff)
+  double family_cutoff() const { return delta * (1.0 + 1.0e-6); }
   double contact_stiffness(int itype, int jtype) const
   {
     return contact_flag ? contact_scale * cpeak[itype][jtype] / delta : 0.0;

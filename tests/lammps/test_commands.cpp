@@ -265,6 +265,32 @@ TEST(Commands, ParticlesCreatedAfterTheBondsWarn)
   EXPECT_EQ(with, atom->nlocal - created);
 }
 
+// The families' neighbor list is built on the current positions: particles
+// moved from their reference positions before the first run by more than
+// half the skin could miss bonds, and a warning says so, naming the
+// particle; a body left in place (or moved less) builds without it.
+TEST(Commands, DisplacedBeforeTheBondsWarns)
+{
+  const std::string log = scratch_dir() + "/displaced_before.log";
+  {
+    Lammps l(MPI_COMM_WORLD, log);
+    l.cmds(cracking());
+    l.cmds(
+        {"neighbor 2.5e-4 bin", "displace_atoms all random 2e-4 2e-4 0 4711 units box", "run 0"});
+  }
+  std::string text = read_file(log);
+  EXPECT_NE(text.find("from its reference position when the bond families are built"),
+            std::string::npos);
+  {
+    Lammps l(MPI_COMM_WORLD, log);
+    l.cmds(cracking());
+    l.cmds(
+        {"neighbor 2.5e-4 bin", "displace_atoms all random 5e-5 5e-5 0 4711 units box", "run 0"});
+  }
+  text = read_file(log);
+  EXPECT_EQ(text.find("from its reference position"), std::string::npos);
+}
+
 // clear ends the simulation: the same deck again gives the same result
 TEST(Commands, ClearStartsAfresh)
 {
