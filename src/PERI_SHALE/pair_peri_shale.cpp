@@ -613,6 +613,19 @@ void PairPeriShale::init_style()
     // = 3 in 3d. The bonds need ghosts to the horizon plus the skin: the
     // communication cutoff is raised to it (as comm_modify cutoff would)
     comm->cutghostuser = MAX(comm->cutghostuser, family_cutoff() + neighbor->skin);
+    // LAMMPS sorts atoms in bins of half the neighbor cutoff unless told
+    // otherwise; with the short contact list those bins would be finer than
+    // the particle spacing, and the bond rows' partners less local in memory
+    // (S3: 4 % more time per step). Keep the bins of the horizon's reach
+    // (results do not depend on the order of atoms)
+    // (a size the user gave with atom_modify sort stays)
+    if (atom->userbinsize == 0.0 || atom->userbinsize == sortbin_set) {
+      atom->userbinsize = 0.5 * (family_cutoff() + neighbor->skin);
+      sortbin_set = atom->userbinsize;
+    }
+  } else if (sortbin_set > 0.0 && atom->userbinsize == sortbin_set) {
+    atom->userbinsize = 0.0;
+    sortbin_set = 0.0;
   }
 
   if (check_units) check_plausible_materials();

@@ -82,6 +82,7 @@ class PairPeriShale : public Pair {
   // the neighbor cutoff that finds every partner within the horizon,
   // lattice points exactly on it included (a list keeps r < cutoff)
   double family_cutoff() const { return delta * (1.0 + 1.0e-6); }
+  double sortbin_set = 0.0;    // the sort bin size this pair style set (0: none)
   double contact_stiffness(int itype, int jtype) const
   {
     return contact_flag ? contact_scale * cpeak[itype][jtype] / delta : 0.0;
