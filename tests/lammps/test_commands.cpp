@@ -8,6 +8,7 @@
 #include "lammps_test_env.h"
 
 #include "atom.h"
+#include "comm.h"
 #include "exceptions.h"
 #include "fix_peri_shale_bonds.h"
 #include "fix_peri_shale_load.h"
@@ -15,6 +16,7 @@
 #include "group.h"
 #include "min.h"
 #include "modify.h"
+#include "neighbor.h"
 #include "pair_peri_shale.h"
 #include "update.h"
 
@@ -289,6 +291,28 @@ TEST(Commands, DisplacedBeforeTheBondsWarns)
   }
   text = read_file(log);
   EXPECT_EQ(text.find("from its reference position"), std::string::npos);
+}
+
+// With contact the pair's own list has the contact range as its cutoff;
+// the ghosts must still reach the horizon plus the skin, and LAMMPS's atom
+// sort bins stay at half of that unless the user gave a size.
+TEST(Commands, ContactListKeepsGhostsAndSortBins)
+{
+  const double delta = 4 * DX, skin = 2.5e-4;
+  {
+    Lammps l;
+    l.cmds(cracking("contact yes"));
+    l.cmds({"neighbor 2.5e-4 bin", "run 0"});
+    EXPECT_GE(l.lmp->comm->get_comm_cutoff(), delta + skin);
+    EXPECT_NEAR(l.lmp->atom->userbinsize, 0.5 * (delta + skin), 1e-9);
+    EXPECT_LT(l.lmp->neighbor->cutneighmax, delta);    // the short list
+  }
+  {
+    Lammps l;
+    l.cmds(cracking("contact yes"));
+    l.cmds({"neighbor 2.5e-4 bin", "atom_modify sort 1000 3e-3", "run 0"});
+    EXPECT_EQ(l.lmp->atom->userbinsize, 3e-3);
+  }
 }
 
 // clear ends the simulation: the same deck again gives the same result
