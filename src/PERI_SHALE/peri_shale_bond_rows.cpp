@@ -134,24 +134,30 @@ PERI_SHALE_CLONES int bond_rows_force_3d(const BondRow *rows, int nrows, int str
   return rows_force<3>(rows, nrows, stride, f, scratch, exact);
 }
 
+namespace {
+  // one row through the dispatched batch function
+  int one_row(const BondRow &row, int dimension, double *f, double *scratch)
+  {
+    double out[3];
+    int exact = 0;
+    if (dimension == 2)
+      bond_rows_force_2d(&row, 1, row.n, out, scratch, &exact);
+    else
+      bond_rows_force_3d(&row, 1, row.n, out, scratch, &exact);
+    if (exact) return 1;
+    for (int c = 0; c < dimension; c++) f[c] += out[c];
+    return 0;
+  }
+}    // namespace
+
 int bond_row_force_2d(const BondRow &row, double *f, double *scratch)
 {
-  double out[3];
-  int exact = 0;
-  bond_rows_force_2d(&row, 1, row.n, out, scratch, &exact);
-  if (exact) return 1;
-  for (int c = 0; c < 2; c++) f[c] += out[c];
-  return 0;
+  return one_row(row, 2, f, scratch);
 }
 
 int bond_row_force_3d(const BondRow &row, double *f, double *scratch)
 {
-  double out[3];
-  int exact = 0;
-  bond_rows_force_3d(&row, 1, row.n, out, scratch, &exact);
-  if (exact) return 1;
-  for (int c = 0; c < 3; c++) f[c] += out[c];
-  return 0;
+  return one_row(row, 3, f, scratch);
 }
 
 void bond_row_lengths(const BondRow &row, int dimension, double *r)
