@@ -246,7 +246,7 @@ void FixPeriShaleLoad::min_post_force(int vflag)
 }
 
 /* ----------------------------------------------------------------------
-   0 before t0, linear over the ramp, then 1
+   the load's clock (start, ramp)
 ------------------------------------------------------------------------- */
 
 double FixPeriShaleLoad::clock()
@@ -270,6 +270,10 @@ double FixPeriShaleLoad::clock()
   }
   return mine;
 }
+
+/* ----------------------------------------------------------------------
+   0 before t0, linear over the ramp, then 1
+------------------------------------------------------------------------- */
 
 double FixPeriShaleLoad::time_factor(double t) const
 {

@@ -146,3 +146,28 @@ TEST(Restart, MidRunFileKeepsTheTime)
       splitdiff = std::max(splitdiff, std::fabs(kv.second[d] - split.x.at(kv.first)[d]));
   EXPECT_EQ(splitdiff, 0.0);
 }
+
+// The load's clock follows LAMMPS's time when that is reset: after
+// reset_timestep back to an earlier step a ramped load starts again from zero (the clock's anchor
+// moves, it does not extrapolate from the old one), and a plain split keeps
+// the ramp where it was.
+TEST(Restart, LoadClockFollowsResetTimestep)
+{
+  Lammps l;
+  auto c = opening_plate(30, 16, 0.0);
+  c.insert(c.end(),
+           {"region top block INF INF 7.5e-3 INF INF INF units box", "group top region top",
+            "fix pull top peri/shale/load traction 0 6e6 0 ramp 3e-6 nofail yes",
+            "thermo_style custom step f_pull[2]"});
+  l.cmds(c);
+  l.cmds({"run 100", "run 0"});
+  const double at100 = l.eval("f_pull[2]");
+  l.cmds({"reset_timestep 50", "run 0"});    // (back in steps: LAMMPS zeroes its time)
+  const double at0 = l.eval("f_pull[2]");
+  l.cmds({"run 150"});
+  const double full = l.eval("f_pull[2]");
+  // the ramp: 100 of 150 steps, then 0 again, then the whole load
+  EXPECT_NEAR(at100 / full, 100.0 / 150.0, 1e-12);
+  EXPECT_EQ(at0, 0.0);
+  EXPECT_GT(full, 0.0);
+}
