@@ -25,6 +25,14 @@ namespace PeriShaleTest {
 // main() of the programs started by mpirun)
 extern int mpi_me, mpi_nprocs;
 
+// the larger of a running maximum and a new difference, where a NaN wins
+// and stays: std::max(worst, NaN) keeps worst, so a comparison of NaN
+// positions would pass as a perfect match
+inline double worst_of(double worst, double d)
+{
+  return (d > worst || d != d) && worst == worst ? d : worst;
+}
+
 // path of the package's material file
 std::string potential_file();
 // a writable scratch directory for the tests

@@ -17,6 +17,7 @@
 #include "neigh_list.h"
 #include "neigh_request.h"
 #include "neighbor.h"
+#include "peri_shale_bond_rows.h"
 #include "peri_shale_physics.h"
 #include "peri_shale_zone_source.h"
 #include "update.h"
@@ -24,7 +25,9 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
+#include <limits>
 #include <unordered_map>
 #include <vector>
 
@@ -33,7 +36,20 @@ using namespace FixConst;
 
 /* ---------------------------------------------------------------------- */
 
-static constexpr int RESTART_VERSION = 4;
+// format 5: per particle only the partner tags (two to a double when tags
+// are 32-bit), the reference lengths restored from the reference positions
+// at the next set-up; format 4 stored each entry's tag and length (two
+// doubles), format 3 is format 4 without the network limit
+static constexpr int RESTART_VERSION = 5;
+
+namespace {
+// doubles that hold n partner tags in a restart file of format 5
+constexpr bool TWO_TAGS_PER_DOUBLE = sizeof(tagint) == 4;
+int tag_words(int n)
+{
+  return TWO_TAGS_PER_DOUBLE ? (n + 1) / 2 : n;
+}
+}    // namespace
 
 FixPeriShaleBonds::FixPeriShaleBonds(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), built_flag(0), maxpartner(1), npartner(nullptr), partner(nullptr),
@@ -227,6 +243,7 @@ void FixPeriShaleBonds::setup_post_neighbor()
   else
     follow_renumbering();
   refresh_local_indices();
+  if (lengths_pending) restore_reference_lengths();
   if (!fresh) check_consistency();
   // (the reference time steps: the pair style's setup(), next)
   fresh_setup = fresh ? 1 : 0;
@@ -565,7 +582,7 @@ void FixPeriShaleBonds::build_families()
       Candidate cd;
       for (int d = 0; d < 3; d++) cd.d[d] = x0[j][d] - x0[i][d];
       reference_minimum_image(cd.d);
-      cd.r = sqrt(cd.d[0] * cd.d[0] + cd.d[1] * cd.d[1] + cd.d[2] * cd.d[2]);
+      cd.r = PeriShale::bond_vector_length(cd.d);
       if (cd.r > cut || cd.r == 0.0) continue;
       cd.tag = tag[j];
       cd.j = j;
@@ -809,7 +826,7 @@ void FixPeriShaleBonds::check_consistency()
       if (partner[i][k] <= 0 || j < 0) continue;
       double d[3] = {x0[j][0] - x0[i][0], x0[j][1] - x0[i][1], x0[j][2] - x0[i][2]};
       reference_minimum_image(d);
-      const double r = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+      const double r = PeriShale::bond_vector_length(d);
       if (fabs(r - r0[i][k]) > 1.0e-9 * r0[i][k]) {
         if (!bad) {
           example[0] = static_cast<double>(tag[i]);
@@ -1149,8 +1166,7 @@ void FixPeriShaleBonds::restart(char *buf)
 {
   auto *list = (double *) buf;
   const int version = static_cast<int>(list[0]);
-  // format 3 is format 4 without the network limit (computed when asked for)
-  if (version != RESTART_VERSION && version != 3)
+  if (version != RESTART_VERSION && version != 4 && version != 3)
     error->all(FLERR,
                "Fix {}: the restart file has bond-family format {}, this PERI_SHALE reads "
                "format {} (restart files of earlier versions cannot be continued; start again "
@@ -1170,6 +1186,8 @@ void FixPeriShaleBonds::restart(char *buf)
   ref_thick = list[11];
   ref_dtcrit_dir = list[12];
   ref_dtcrit_net = (version >= 4) ? list[13] : 0.0;
+  restart_layout = version;
+  lengths_pending = (version >= 5) ? 1 : 0;
   dt_constants.clear();
   dissipated_local = 0.0;
   lost_local = 0;
@@ -1181,15 +1199,24 @@ void FixPeriShaleBonds::restart(char *buf)
 
 int FixPeriShaleBonds::pack_restart(int i, double *buf)
 {
+  const int n = npartner[i];
   int m = 0;
-  buf[m++] = 2 * npartner[i] + 5;
-  buf[m++] = npartner[i];
+  buf[m++] = size_restart(i);
+  buf[m++] = n;
   buf[m++] = vfamily[i];
   buf[m++] = vprecut[i];
   buf[m++] = ubuf(tag0[i]).d;
-  for (int k = 0; k < npartner[i]; k++) {
-    buf[m++] = ubuf(partner[i][k]).d;
-    buf[m++] = r0[i][k];
+  // (the tags' bits, two 32-bit tags to a double: a broken entry's negative
+  // tag makes a NaN pattern, which is only ever copied, never computed with)
+  const tagint *t = partner[i];
+  if (TWO_TAGS_PER_DOUBLE) {
+    for (int k = 0; k < n; k += 2) {
+      const uint64_t lo = static_cast<uint32_t>(t[k]);
+      const uint64_t hi = (k + 1 < n) ? static_cast<uint32_t>(t[k + 1]) : 0U;
+      buf[m++] = ubuf(static_cast<int64_t>(lo | (hi << 32))).d;
+    }
+  } else {
+    for (int k = 0; k < n; k++) buf[m++] = ubuf(t[k]).d;
   }
   return m;
 }
@@ -1211,25 +1238,62 @@ void FixPeriShaleBonds::unpack_restart(int nlocal, int nth)
   vfamily[nlocal] = extra[nlocal][m++];
   vprecut[nlocal] = extra[nlocal][m++];
   tag0[nlocal] = (tagint) ubuf(extra[nlocal][m++]).i;
-  for (int k = 0; k < n; k++) {
-    partner[nlocal][k] = (tagint) ubuf(extra[nlocal][m++]).i;
-    r0[nlocal][k] = extra[nlocal][m++];
-    jlocal[nlocal][k] = -1;
+  tagint *t = partner[nlocal];
+  if (restart_layout < 5) {
+    for (int k = 0; k < n; k++) {
+      t[k] = (tagint) ubuf(extra[nlocal][m++]).i;
+      r0[nlocal][k] = extra[nlocal][m++];
+    }
+  } else {
+    if (TWO_TAGS_PER_DOUBLE) {
+      for (int k = 0; k < n; k += 2) {
+        const auto bits = static_cast<uint64_t>(ubuf(extra[nlocal][m++]).i);
+        t[k] = static_cast<tagint>(static_cast<int32_t>(bits & 0xffffffffU));
+        if (k + 1 < n) t[k + 1] = static_cast<tagint>(static_cast<int32_t>(bits >> 32));
+      }
+    } else {
+      for (int k = 0; k < n; k++) t[k] = (tagint) ubuf(extra[nlocal][m++]).i;
+    }
+    // (restored from the reference positions at the next set-up)
+    for (int k = 0; k < n; k++) r0[nlocal][k] = std::numeric_limits<double>::quiet_NaN();
   }
+  for (int k = 0; k < n; k++) jlocal[nlocal][k] = -1;
 }
 
 /* ---------------------------------------------------------------------- */
 
 int FixPeriShaleBonds::size_restart(int nlocal)
 {
-  return 2 * npartner[nlocal] + 5;
+  return 5 + tag_words(npartner[nlocal]);
 }
 
 /* ---------------------------------------------------------------------- */
 
 int FixPeriShaleBonds::maxsize_restart()
 {
-  return 2 * maxpartner + 5;
+  return 5 + tag_words(maxpartner);
+}
+
+/* ----------------------------------------------------------------------
+   after a restart file of format 5: every entry's reference length from
+   the two reference positions, with the arithmetic the families were built
+   with (the same bits). An intact entry whose partner is out of reach was
+   just counted lost; broken entries need no length (nothing reads it).
+------------------------------------------------------------------------- */
+
+void FixPeriShaleBonds::restore_reference_lengths()
+{
+  lengths_pending = 0;
+  double **x0 = atom->x0;
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int k = 0; k < npartner[i]; k++) {
+      if (!std::isnan(r0[i][k])) continue;
+      const int j = jlocal[i][k];
+      if (j < 0) continue;
+      double d[3] = {x0[j][0] - x0[i][0], x0[j][1] - x0[i][1], x0[j][2] - x0[i][2]};
+      reference_minimum_image(d);
+      r0[i][k] = PeriShale::bond_vector_length(d);
+    }
 }
 
 /* ---------------------------------------------------------------------- */

@@ -206,8 +206,10 @@ class FixPeriShaleBonds : public Fix {
   int comm_mode = 0;    // forward communication: 0 no-fail flags, 1 tag0, 2 a 3-vector
   std::vector<double> *commvec = nullptr;    // the 3-vector being communicated
   int fresh_setup = 0;                       // families built at this run's setup
-  int nrows = 0;         // atoms with a row (partner list and numbers; local atoms need one)
-  int nmax_atoms = 0;    // no-fail slots initialised so far
+  int restart_layout = 5;     // bond-family format of the restart file read (per-atom layout)
+  int lengths_pending = 0;    // reference lengths to restore (read from a format-5 file)
+  int nrows = 0;              // atoms with a row (partner list and numbers; local atoms need one)
+  int nmax_atoms = 0;         // no-fail slots initialised so far
   bigint nrefresh = 0;
   bigint nfree_reported = 0;              // particles without bonds, last warned about
   double ref_dtcrit = 0.0;                // stable time step of the reference families
@@ -236,6 +238,7 @@ class FixPeriShaleBonds : public Fix {
   void check_displacement_room();
   void follow_renumbering();
   void check_consistency();
+  void restore_reference_lengths();
   void update_nofail();
   void check_runaway();
   void refresh_local_indices();

@@ -177,6 +177,11 @@ void bond_row_lengths(const BondRow &row, int dimension, double *r)
   }
 }
 
+double bond_vector_length(const double *d)
+{
+  return std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+}
+
 const char *bond_row_isa()
 {
   // (the clones' order of preference; __builtin_cpu_supports asks the CPU

@@ -68,6 +68,12 @@ int bond_row_force_3d(const BondRow &row, double *f, double *scratch);
 // value for broken entries), for the exact loop's decisions.
 void bond_row_lengths(const BondRow &row, int dimension, double *r);
 
+// The length of a reference bond vector d (3 components, the third 0 in
+// 2d): the one arithmetic of every reference length, so that families
+// built at set-up and lengths restored from a restart file (which does not
+// store them) have the same bits.
+double bond_vector_length(const double *d);
+
 // For the tests: the same arithmetic as a plain loop over the entries (no
 // clones, no vector code), with the same contract; and the textbook loop
 // (summed in entry order), which agrees to round-off.

@@ -340,8 +340,8 @@ TEST(Commands, DisplaceAtomsRigidTranslation)
   double worst = 0.0;
   for (const auto &kv : ref.atoms) {
     const auto &o = s.atoms.at(kv.first);
-    worst = std::max(worst, std::fabs(o[0] - 3.0e-3 - kv.second[0]));
-    worst = std::max(worst, std::fabs(o[1] + 1.0e-3 - kv.second[1]));
+    worst = worst_of(worst, std::fabs(o[0] - 3.0e-3 - kv.second[0]));
+    worst = worst_of(worst, std::fabs(o[1] + 1.0e-3 - kv.second[1]));
   }
   // round-off of the shifted coordinates (ulp of 2e-2 m ~ 3e-18 m), grown
   // over 150 steps of a cracking run
@@ -364,7 +364,7 @@ TEST(Commands, RespaIsVelocityVerlet)
   EXPECT_GT(ref.broken.size(), 50u);
   double worst = 0.0;
   for (const auto &kv : ref.atoms)
-    worst = std::max(worst, std::fabs(s.atoms.at(kv.first)[1] - kv.second[1]));
+    worst = worst_of(worst, std::fabs(s.atoms.at(kv.first)[1] - kv.second[1]));
   EXPECT_LT(worst, 1.0e-12);
 
   auto loaded_run = [](bool respa) {
@@ -379,7 +379,7 @@ TEST(Commands, RespaIsVelocityVerlet)
   EXPECT_DOUBLE_EQ(r.second, v.second);
   double w2 = 0.0;
   for (const auto &kv : v.first.atoms)
-    w2 = std::max(w2, std::fabs(r.first.atoms.at(kv.first)[1] - kv.second[1]));
+    w2 = worst_of(w2, std::fabs(r.first.atoms.at(kv.first)[1] - kv.second[1]));
   EXPECT_LT(w2, 1.0e-12);
 }
 

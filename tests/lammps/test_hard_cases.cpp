@@ -83,7 +83,7 @@ TEST(HardCases, TimestepNearTheEstimate)
     double worst = 0.0;
     for (int k = 0; k < 20; k++) {
       l.cmd("run 100");
-      worst = std::max(worst, std::fabs(l.eval("etotal") / e0 - 1.0));
+      worst = worst_of(worst, std::fabs(l.eval("etotal") / e0 - 1.0));
     }
     EXPECT_LT(worst, 0.5) << "dt = " << f << " x estimate";
   }

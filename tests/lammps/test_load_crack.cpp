@@ -433,7 +433,7 @@ static double worst_energy_error(Lammps &l, double dt, int nblocks, int every)
     }
     const double e = l.eval("etotal") / e0;
     if (!std::isfinite(e)) return HUGE_VAL;
-    worst = std::max(worst, std::fabs(e - 1.0));
+    worst = worst_of(worst, std::fabs(e - 1.0));
   }
   return worst;
 }

@@ -98,7 +98,7 @@ double max_position_difference(const State &a, const State &b)
 {
   double m = 0.0;
   for (const auto &kv : a.x)
-    for (int d = 0; d < 3; d++) m = std::max(m, std::fabs(kv.second[d] - b.x.at(kv.first)[d]));
+    for (int d = 0; d < 3; d++) m = worst_of(m, std::fabs(kv.second[d] - b.x.at(kv.first)[d]));
   return m;
 }
 

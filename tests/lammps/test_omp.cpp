@@ -63,7 +63,7 @@ TEST(Omp, SameResultsAsTheSerialKernel)
     double maxdiff = 0.0;
     for (const auto &kv : ser.x)
       for (int d = 0; d < 3; d++)
-        maxdiff = std::max(maxdiff, std::fabs(kv.second[d] - thr.x.at(kv.first)[d]));
+        maxdiff = worst_of(maxdiff, std::fabs(kv.second[d] - thr.x.at(kv.first)[d]));
     // each particle sums its own bonds in the same order on any thread:
     // bitwise the same (the energy is a sum over threads, to round-off)
     EXPECT_EQ(maxdiff, 0.0) << extra;
@@ -100,8 +100,8 @@ void check_against_straightforward_loop(Lammps &l)
       for (int q = 0; q < 3; q++) fref[q] += cb * s * d[q] / r * aj;
     }
     for (int q = 0; q < 3; q++) {
-      worst = std::max(worst, std::fabs(atom->f[i][q] - fref[q]));
-      fscale = std::max(fscale, std::fabs(fref[q]));
+      worst = worst_of(worst, std::fabs(atom->f[i][q] - fref[q]));
+      fscale = worst_of(fscale, std::fabs(fref[q]));
     }
   }
   EXPECT_GT(broken, 400);    // the plate is cracking
@@ -222,8 +222,8 @@ TEST(Contact, TrimmedListGivesTheForcesOfAnAllPairsLoop)
   double worst = 0.0, scale = 0.0;
   for (size_t i = 1; i < n; i++)
     for (int q = 0; q < 3; q++) {
-      scale = std::max(scale, std::fabs(fc[i][q]));
-      worst = std::max(worst, std::fabs(f[1][i][q] - f[0][i][q] - fc[i][q]));
+      scale = worst_of(scale, std::fabs(fc[i][q]));
+      worst = worst_of(worst, std::fabs(f[1][i][q] - f[0][i][q] - fc[i][q]));
     }
   EXPECT_GT(touching, 15);
   EXPECT_GT(scale, 0.0);

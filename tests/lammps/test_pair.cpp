@@ -460,7 +460,7 @@ TEST(PairPeriShale, ThicknessIndependence)
   EXPECT_EQ(a.back(), b.back());    // same number of broken bonds
   double maxdiff = 0.0;
   for (std::size_t k = 0; k + 1 < a.size(); k++)
-    maxdiff = std::max(maxdiff, std::fabs(a[k] - b[k]));
+    maxdiff = worst_of(maxdiff, std::fabs(a[k] - b[k]));
   // areas V/h agree to 1 ulp; after 300 steps positions agree to round-off
   EXPECT_LT(maxdiff, 1e-12 * DX * 1e3);
 }

@@ -201,7 +201,7 @@ Diff compare(const State &a, const State &b)
   for (const auto &kv : a.atoms) {
     const auto &o = b.atoms.at(kv.first);
     if (kv.second != o) d.atoms++;
-    for (int k = 0; k < 3; k++) d.dx = std::max(d.dx, std::fabs(kv.second[k] - o[k]));
+    for (int k = 0; k < 3; k++) d.dx = worst_of(d.dx, std::fabs(kv.second[k] - o[k]));
   }
   return d;
 }

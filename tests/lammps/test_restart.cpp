@@ -10,6 +10,7 @@
 #include "gtest/gtest.h"
 
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <set>
 
@@ -76,7 +77,7 @@ TEST(Restart, ContinuesAStraightRun)
   double maxdiff = 0.0;
   for (const auto &kv : straight.x)
     for (int d = 0; d < 3; d++)
-      maxdiff = std::max(maxdiff, std::fabs(kv.second[d] - restarted.x.at(kv.first)[d]));
+      maxdiff = worst_of(maxdiff, std::fabs(kv.second[d] - restarted.x.at(kv.first)[d]));
   // the same arithmetic in the same order: bitwise, allow a few ulp of 15 mm
   EXPECT_LT(maxdiff, 1e-15);
   EXPECT_NEAR(restarted.dissipated / straight.dissipated, 1.0, 1e-12);
@@ -138,12 +139,12 @@ TEST(Restart, MidRunFileKeepsTheTime)
   double maxdiff = 0.0;
   for (const auto &kv : straight.x)
     for (int d = 0; d < 3; d++)
-      maxdiff = std::max(maxdiff, std::fabs(kv.second[d] - restarted.x.at(kv.first)[d]));
+      maxdiff = worst_of(maxdiff, std::fabs(kv.second[d] - restarted.x.at(kv.first)[d]));
   EXPECT_EQ(maxdiff, 0.0);
   double splitdiff = 0.0;
   for (const auto &kv : straight.x)
     for (int d = 0; d < 3; d++)
-      splitdiff = std::max(splitdiff, std::fabs(kv.second[d] - split.x.at(kv.first)[d]));
+      splitdiff = worst_of(splitdiff, std::fabs(kv.second[d] - split.x.at(kv.first)[d]));
   EXPECT_EQ(splitdiff, 0.0);
 }
 
@@ -170,4 +171,62 @@ TEST(Restart, LoadClockFollowsResetTimestep)
   EXPECT_NEAR(at100 / full, 100.0 / 150.0, 1e-12);
   EXPECT_EQ(at0, 0.0);
   EXPECT_GT(full, 0.0);
+}
+
+// A restart file holds each particle's partner tags only (format 5: two
+// 32-bit tags to a double, the ends of broken bonds negative); the reference
+// lengths come back from the reference positions at the next set-up, with
+// the arithmetic the families were built with. Every entry's length must be
+// the same bits as before the file, and the file's bond data exactly
+// 8 (5 + ceil(n / 2)) bytes per particle of n entries: the file of the same
+// body written before the families existed (5 doubles per particle) is
+// smaller by 8 sum ceil(n / 2) bytes, no more, no less.
+TEST(Restart, FileHoldsTheTagsAndTheLengthsComeBackBitwise)
+{
+  const std::string before = scratch_dir() + "/tags_before.restart";
+  const std::string after = scratch_dir() + "/tags_after.restart";
+  std::map<std::pair<LAMMPS_NS::tagint, int>, std::pair<LAMMPS_NS::tagint, double>> entries;
+  long long words = 0;
+  std::size_t nbroken = 0;
+  {
+    Lammps l;
+    l.cmds(cracking_plate());
+    l.cmd("write_restart " + before);
+    l.cmd("run 150");
+    l.cmd("write_restart " + after);
+    auto *atom = l.lmp->atom;
+    auto *fix = dynamic_cast<LAMMPS_NS::FixPeriShaleBonds *>(
+        l.lmp->modify->get_fix_by_id(LAMMPS_NS::FixPeriShaleBonds::ID));
+    for (int i = 0; i < atom->nlocal; i++) {
+      const int n = fix->npartner_of()[i];
+      words += (n + 1) / 2;
+      for (int k = 0; k < n; k++) {
+        const auto t = fix->partner_tags()[i][k];
+        if (t < 0) nbroken++;
+        entries[{atom->tag[i], k}] = {t, fix->reference_length()[i][k]};
+      }
+    }
+  }
+  ASSERT_GT(nbroken, 0U);
+  ASSERT_EQ(sizeof(LAMMPS_NS::tagint), 4U);    // (the default LAMMPS build: 32-bit tags)
+  EXPECT_EQ(static_cast<long long>(std::filesystem::file_size(after)) -
+                static_cast<long long>(std::filesystem::file_size(before)),
+            8 * words);
+  Lammps l;
+  l.cmds({"read_restart " + after, "fix 1 all nve", "run 0"});
+  auto *atom = l.lmp->atom;
+  auto *fix = dynamic_cast<LAMMPS_NS::FixPeriShaleBonds *>(
+      l.lmp->modify->get_fix_by_id(LAMMPS_NS::FixPeriShaleBonds::ID));
+  std::size_t compared = 0, tags_differ = 0, lengths_differ = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int k = 0; k < fix->npartner_of()[i]; k++) {
+      const auto &e = entries.at({atom->tag[i], k});
+      if (fix->partner_tags()[i][k] != e.first) tags_differ++;
+      // (broken entries need no length: nothing reads it)
+      if (e.first > 0 && fix->reference_length()[i][k] != e.second) lengths_differ++;
+      compared++;
+    }
+  EXPECT_EQ(compared, entries.size());
+  EXPECT_EQ(tags_differ, 0U);
+  EXPECT_EQ(lengths_differ, 0U);
 }
