@@ -91,7 +91,7 @@ void ComputePeriShaleEnergy::compute_vector()
   const int *npartner = bonds->npartner_of();
   tagint *const *partner = bonds->partner_tags();
   double *const *r0 = bonds->reference_length();
-  int *const *jlocal = bonds->partner_index();
+  int *const *jlocal = bonds->current_partner_index("Compute peri/shale/energy");
   double *const *gfac = bonds->bond_factor();    // anisotropic plies (else nullptr)
   const double inv_h = pair->inv_thickness();
 

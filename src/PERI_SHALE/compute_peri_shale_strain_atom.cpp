@@ -63,7 +63,7 @@ void ComputePeriShaleStrainAtom::compute_peratom()
   double **x0 = atom->x0;
   const int *npartner = bonds->npartner_of();
   tagint *const *partner = bonds->partner_tags();
-  int *const *jlocal = bonds->partner_index();
+  int *const *jlocal = bonds->current_partner_index("Compute peri/shale/strain/atom");
   const double delta = pair->horizon();
   const int dim = domain->dimension;
 

@@ -60,6 +60,7 @@ FixPeriShaleBonds::FixPeriShaleBonds(LAMMPS *lmp, int narg, char **arg) :
   if (narg != 3)
     error->all(FLERR, "Fix {} is internal to pair peri/shale and takes no arguments", style);
   comm_forward = 3;
+  comm_border = 1;    // (the ID the lists know, so that a rebuilt ghost set is noticed)
   restart_global = 1;
   restart_peratom = 1;
   maxexchange_dynamic = 1;
@@ -71,6 +72,7 @@ FixPeriShaleBonds::FixPeriShaleBonds(LAMMPS *lmp, int narg, char **arg) :
   ensure_rows(atom->nlocal);
   atom->add_callback(Atom::GROW);
   atom->add_callback(Atom::RESTART);
+  atom->add_callback(Atom::BORDER);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -79,6 +81,7 @@ FixPeriShaleBonds::~FixPeriShaleBonds()
 {
   atom->delete_callback(id, Atom::GROW);
   atom->delete_callback(id, Atom::RESTART);
+  atom->delete_callback(id, Atom::BORDER);
   memory->destroy(npartner);
   memory->destroy(partner);
   memory->destroy(r0);
@@ -423,6 +426,66 @@ void FixPeriShaleBonds::unpack_forward_comm(int n, int first, double *buf)
   } else {
     for (int k = 0; k < n; k++) nofail[first + k] = static_cast<int>(buf[k]);
   }
+}
+
+/* ----------------------------------------------------------------------
+   border communication (LAMMPS rebuilds the ghosts): the ID the lists know
+   travels with each ghost, and the local partner indices are no longer
+   those of the ghosts until they are refreshed
+------------------------------------------------------------------------- */
+
+int FixPeriShaleBonds::pack_border(int n, int *list, double *buf)
+{
+  for (int k = 0; k < n; k++) buf[k] = ubuf(tag0[list[k]]).d;
+  return n;
+}
+
+int FixPeriShaleBonds::unpack_border(int n, int first, double *buf)
+{
+  if (first + n > nmax_atoms) grow_arrays(atom->nmax);
+  for (int k = 0; k < n; k++) tag0[first + k] = (tagint) ubuf(buf[k]).i;
+  ghosts_rebuilt = 1;
+  return n;
+}
+
+/* ----------------------------------------------------------------------
+   the partner indices for a reader outside the force loop (computes): in
+   a run they are those of the last re-neighboring. Between runs LAMMPS
+   commands may have moved atoms (balance, write_restart, delete_atoms,
+   displace_atoms, ...): after a rebuild of the ghosts (which also resets
+   LAMMPS's ID map) the indices are looked up again from the partner IDs,
+   without changing any bond state (a partner out of reach is only absent
+   from this view; the next run's set-up decides); after atoms moved with
+   no rebuild of the ghosts there is nothing valid to look up, and the
+   reader stops with a message.
+------------------------------------------------------------------------- */
+
+int *const *FixPeriShaleBonds::current_partner_index(const char *who)
+{
+  const int mine = (atoms_moved && !ghosts_rebuilt) ? 1 : 0;
+  int any = 0;
+  MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, world);
+  if (any)
+    error->all(FLERR,
+               "{}: particles were moved, deleted or exchanged between ranks since the last "
+               "run (balance, delete_atoms, displace_atoms, ...) and their bond partners are not "
+               "known again until the next run's set-up; use 'run 0' first",
+               who);
+  if (ghosts_rebuilt || atoms_moved) {
+    nrefresh++;
+    const int nlocal = atom->nlocal;
+    ensure_rows(nlocal);
+    for (int i = 0; i < nlocal; i++)
+      for (int k = 0; k < npartner[i]; k++) {
+        const tagint t = partner[i][k];
+        int j = (t > 0) ? atom->map(t) : -1;
+        if (j >= 0) j = domain->closest_image(i, j);
+        jlocal[i][k] = j;
+      }
+    atoms_moved = 0;
+    ghosts_rebuilt = 0;
+  }
+  return jlocal;
 }
 
 /* ----------------------------------------------------------------------
@@ -860,6 +923,8 @@ void FixPeriShaleBonds::refresh_local_indices()
   // An intact partner that is no longer within reach of this rank (not
   // even as a ghost) makes the bond lost: counted, and broken from now on.
   nrefresh++;
+  atoms_moved = 0;
+  ghosts_rebuilt = 0;
   ensure_rows(atom->nlocal);
   const int nlocal = atom->nlocal;
   for (int i = 0; i < nlocal; i++) {
@@ -1067,6 +1132,7 @@ void FixPeriShaleBonds::clear_row(int i)
 
 void FixPeriShaleBonds::copy_arrays(int i, int j, int /*delflag*/)
 {
+  mark_atoms_moved();
   ensure_rows(j + 1);
   npartner[j] = npartner[i];
   for (int k = 0; k < npartner[i]; k++) {
@@ -1089,6 +1155,7 @@ void FixPeriShaleBonds::copy_arrays(int i, int j, int /*delflag*/)
 void FixPeriShaleBonds::set_arrays(int i)
 {
   // a new local atom: an empty row and no identity in any list yet
+  mark_atoms_moved();
   ensure_rows(i + 1);
   clear_row(i);
   nofail[i] = 0;
@@ -1115,6 +1182,7 @@ int FixPeriShaleBonds::pack_exchange(int i, double *buf)
 
 int FixPeriShaleBonds::unpack_exchange(int nlocal, double *buf)
 {
+  mark_atoms_moved();
   ensure_rows(nlocal + 1);
   int m = 0;
   npartner[nlocal] = static_cast<int>(buf[m++]);

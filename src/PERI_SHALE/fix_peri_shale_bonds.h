@@ -67,6 +67,8 @@ class FixPeriShaleBonds : public Fix {
   int maxsize_restart() override;
   double memory_usage() override;
   int pack_forward_comm(int, int *, double *, int, int *) override;
+  int pack_border(int, int *, double *) override;
+  int unpack_border(int, int, double *) override;
   void unpack_forward_comm(int, int, double *) override;
   void write_data_header(FILE *, int) override;
 
@@ -90,6 +92,11 @@ class FixPeriShaleBonds : public Fix {
   double *const *bond_breaking_stretch() const { return bedding_on ? sbond : nullptr; }
   const double *row_min_stretch() const { return bedding_on ? smin_row : nullptr; }
   int *const *partner_index() const { return jlocal; }
+  // the same for readers outside the force loop (computes, which LAMMPS may
+  // invoke between runs after commands that moved atoms): looked up again
+  // when the ghosts were rebuilt since, an error naming `who` when atoms
+  // moved with no rebuild (collective)
+  int *const *current_partner_index(const char *who);
   const double *family_volume() const { return vfamily; }
   // part of family_volume() that pre-cracks removed (counted as damage)
   const double *precut_volume() const { return vprecut; }
@@ -208,8 +215,16 @@ class FixPeriShaleBonds : public Fix {
   int fresh_setup = 0;                       // families built at this run's setup
   int restart_layout = 5;     // bond-family format of the restart file read (per-atom layout)
   int lengths_pending = 0;    // reference lengths to restore (read from a format-5 file)
-  int nrows = 0;              // atoms with a row (partner list and numbers; local atoms need one)
-  int nmax_atoms = 0;         // no-fail slots initialised so far
+  // since the last refresh of the partner indices: local atoms were moved
+  // (copied, exchanged, created), the ghosts were rebuilt
+  int atoms_moved = 0, ghosts_rebuilt = 0;
+  void mark_atoms_moved()
+  {
+    atoms_moved = 1;
+    ghosts_rebuilt = 0;
+  }
+  int nrows = 0;         // atoms with a row (partner list and numbers; local atoms need one)
+  int nmax_atoms = 0;    // no-fail slots initialised so far
   bigint nrefresh = 0;
   bigint nfree_reported = 0;              // particles without bonds, last warned about
   double ref_dtcrit = 0.0;                // stable time step of the reference families

@@ -9,6 +9,7 @@
 
 #include "atom.h"
 #include "comm.h"
+#include "compute.h"
 #include "exceptions.h"
 #include "fix_peri_shale_bonds.h"
 #include "fix_peri_shale_load.h"
@@ -670,4 +671,45 @@ TEST(Bedding, WeakPlanesSteerTheCrack)
               weak, bulk);
   EXPECT_LT(bulk, 0.3);
   EXPECT_GT(weak, 0.6);
+}
+
+// After delete_atoms between runs the remaining particles' partner indices
+// are not known until the next set-up (LAMMPS moved particles into the
+// deleted ones' places); a per-atom compute that reads them stops with a
+// message instead of writing strains from the wrong partners (it did), and
+// after 'run 0' a particle more than a horizon from the deleted ones has
+// the strain it had before, bit for bit (same positions, same partners).
+TEST(Commands, StrainAfterDeleteAtomsNeedsRun0)
+{
+  auto c = cracking();
+  c.insert(c.end(), {"compute str all peri/shale/strain/atom", "run 100"});
+  const std::string dump = scratch_dir() + "/deleted.dump";
+  auto strains = [](Lammps &l) {
+    std::map<LAMMPS_NS::tagint, double> s;
+    auto *str = l.lmp->modify->get_compute_by_id("str");
+    for (int i = 0; i < l.lmp->atom->nlocal; i++)
+      if (l.lmp->atom->x0[i][1] > 3.5e-3) s[l.lmp->atom->tag[i]] = str->array_atom[i][12];
+    return s;
+  };
+  const std::vector<std::string> del = {"region gone block INF INF INF 2 INF INF",
+                                        "delete_atoms region gone compress no"};
+  auto d = c;
+  d.insert(d.end(), del.begin(), del.end());
+  expect_error(d, "write_dump all custom " + dump + " id c_str[13]",
+               {"strain/atom", "delete_atoms", "run 0"});
+  Lammps l;
+  l.cmds(c);
+  l.cmd("write_dump all custom " + dump + " id c_str[13]");
+  const auto before = strains(l);
+  l.cmds(del);
+  l.cmds({"run 0", "write_dump all custom " + dump + " id c_str[13]"});
+  const auto after = strains(l);
+  ASSERT_GT(after.size(), 100U);
+  long differ = 0, nonzero = 0;
+  for (const auto &kv : after) {
+    if (before.at(kv.first) != kv.second) differ++;
+    if (kv.second != 0.0) nonzero++;
+  }
+  EXPECT_EQ(differ, 0);
+  EXPECT_GT(nonzero, 100);
 }

@@ -6,6 +6,7 @@
 #include "lammps_test_env.h"
 
 #include "atom.h"
+#include "exceptions.h"
 #include "fix_peri_shale_bonds.h"
 #include "modify.h"
 
@@ -13,6 +14,7 @@
 
 #include <array>
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <set>
 
@@ -149,4 +151,61 @@ TEST(Mpi, SerialAgainstTwoRanks)
   EXPECT_EQ(max_position_difference(ser, par_off), 0.0);
   // newton on/off: the kernel is the same, and so are the results
   EXPECT_EQ(max_position_difference(par_on, par_off), 0.0);
+}
+
+namespace {
+// the lines after "ITEM: ATOMS" of a dump file (the box bounds of a
+// shrink-wrapped box follow LAMMPS's last re-neighboring, not the physics)
+std::vector<std::string> dump_atoms(const std::string &file)
+{
+  std::ifstream in(file);
+  std::vector<std::string> lines;
+  std::string line;
+  bool atoms = false;
+  while (std::getline(in, line)) {
+    if (atoms) lines.push_back(line);
+    if (line.rfind("ITEM: ATOMS", 0) == 0) atoms = true;
+  }
+  return lines;
+}
+}    // namespace
+
+// A per-atom compute that reads bond partners (peri/shale/strain/atom),
+// written by write_dump between runs after LAMMPS commands that move atoms
+// between ranks: balance leaves no ghosts (LAMMPS rebuilds them only at the
+// next set-up), so the partners on the other rank cannot be known and the
+// compute stops with a message (it used to write zeros and wrong strains for
+// the particles whose partners had moved: 291 of 800 in a 2-rank deck);
+// write_restart rebuilds the ghosts, and the compute's values must then be
+// those after 'run 0', bit for bit.
+TEST(Mpi, StrainBetweenRunsAfterAtomsMoved)
+{
+  ASSERT_EQ(nprocs, 2) << "run this test under mpirun -np 2";
+  const std::string a = scratch_dir() + "/moved_a.dump", b = scratch_dir() + "/moved_b.dump";
+  const std::string file = scratch_dir() + "/moved.restart";
+  const std::string dump =
+      " id c_str[1] c_str[2] c_str[4] c_str[13] modify sort id format float %.17g";
+  Lammps l(MPI_COMM_WORLD);
+  l.cmds(opening_plate(40, 16, 7.0));
+  l.cmds({"compute str all peri/shale/strain/atom", "run 300", "balance 1.0 x 0.3"});
+  std::string msg;
+  try {
+    l.cmd("write_dump all custom " + a + dump);
+  } catch (LAMMPS_NS::LAMMPSException &e) {
+    msg = e.what();
+  }
+  EXPECT_NE(msg.find("strain/atom"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("run 0"), std::string::npos) << msg;
+  l.cmd("undump WRITE_DUMP");    // (write_dump leaves its dump behind when it stops)
+  l.cmds({"write_restart " + file, "write_dump all custom " + a + dump, "run 0",
+          "write_dump all custom " + b + dump});
+  if (me != 0) return;
+  const auto before = dump_atoms(a), after = dump_atoms(b);
+  ASSERT_EQ(before.size(), 697u);
+  EXPECT_EQ(before, after);
+  // (the strains are not trivial: the plate is cracking)
+  long nonzero = 0;
+  for (const auto &line : after)
+    if (line.find(" 0 0 0 0") == std::string::npos) nonzero++;
+  EXPECT_GT(nonzero, 600);
 }
