@@ -116,7 +116,7 @@ BondSummaryCheck check_bond_summary(LAMMPS_NS::LAMMPS *lmp)
     double v = 0.0;
     for (int k = 0; k < fix->npartner_of()[i]; k++) {
       const int j = fix->partner_index()[i][k];
-      if (fix->partner_tags()[i][k] <= 0) {
+      if (fix->partner_tag(i, k) <= 0) {
         nb++;
       } else if (j >= 0) {
         ni++;
@@ -170,8 +170,7 @@ TaggedState tagged_snapshot(Lammps &l)
     s.atoms[atom->tag[i]] = {atom->x[i][0], atom->x[i][1], atom->x[i][2],
                              atom->v[i][0], atom->v[i][1], atom->v[i][2]};
     for (int k = 0; k < fix->npartner_of()[i]; k++)
-      if (fix->partner_tags()[i][k] < 0)
-        s.broken.insert({atom->tag[i], -fix->partner_tags()[i][k]});
+      if (fix->partner_tag(i, k) < 0) s.broken.insert({atom->tag[i], -fix->partner_tag(i, k)});
   }
   return s;
 }

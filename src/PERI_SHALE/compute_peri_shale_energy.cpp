@@ -89,7 +89,6 @@ void ComputePeriShaleEnergy::compute_vector()
   double **x = atom->x;
   double **v = atom->v;
   const int *npartner = bonds->npartner_of();
-  tagint *const *partner = bonds->partner_tags();
   double *const *r0 = bonds->reference_length();
   int *const *jlocal = bonds->current_partner_index("Compute peri/shale/energy");
   double *const *gfac = bonds->bond_factor();    // anisotropic plies (else nullptr)
@@ -102,9 +101,8 @@ void ComputePeriShaleEnergy::compute_vector()
     local[0] += 0.5 * rmass[i] * ai * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
     if (!bonds->built()) continue;
     for (int k = 0; k < npartner[i]; k++) {
-      const tagint jtag = partner[i][k];
       const int j = jlocal[i][k];
-      if (jtag <= 0 || j < 0) continue;
+      if (j < 0) continue;
       // each bond is shared by its two ends: half of its energy to each
       const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
       const double r = sqrt(dx * dx + dy * dy + dz * dz);

@@ -62,7 +62,6 @@ void ComputePeriShaleStrainAtom::compute_peratom()
   double **x = atom->x;
   double **x0 = atom->x0;
   const int *npartner = bonds->npartner_of();
-  tagint *const *partner = bonds->partner_tags();
   int *const *jlocal = bonds->current_partner_index("Compute peri/shale/strain/atom");
   const double delta = pair->horizon();
   const int dim = domain->dimension;
@@ -73,7 +72,7 @@ void ComputePeriShaleStrainAtom::compute_peratom()
     PeriShale::ShapeTensor shape(dim);
     for (int k = 0; k < npartner[i]; k++) {
       const int j = jlocal[i][k];
-      if (partner[i][k] <= 0 || j < 0) continue;
+      if (j < 0) continue;
       double d0[3] = {x0[j][0] - x0[i][0], x0[j][1] - x0[i][1], x0[j][2] - x0[i][2]};
       bonds->reference_minimum_image(d0);
       const Eigen::Vector3d xi(d0[0], d0[1], d0[2]);

@@ -52,10 +52,10 @@ int tag_words(int n)
 }    // namespace
 
 FixPeriShaleBonds::FixPeriShaleBonds(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), built_flag(0), maxpartner(1), npartner(nullptr), partner(nullptr),
-    r0(nullptr), kbond(nullptr), jlocal(nullptr), vfamily(nullptr), vprecut(nullptr), tag0(nullptr),
-    nofail(nullptr), nbroken(nullptr), nintact(nullptr), vintact(nullptr), nofail_active(0),
-    dissipated_local(0.0), dissipated_restart(0.0), lost_local(0), lost_restart(0), list(nullptr)
+    Fix(lmp, narg, arg), built_flag(0), maxpartner(1), npartner(nullptr), link(nullptr),
+    r0(nullptr), kbond(nullptr), vfamily(nullptr), vprecut(nullptr), tag0(nullptr), nofail(nullptr),
+    nbroken(nullptr), nintact(nullptr), vintact(nullptr), nofail_active(0), dissipated_local(0.0),
+    dissipated_restart(0.0), lost_local(0), lost_restart(0), list(nullptr)
 {
   if (narg != 3)
     error->all(FLERR, "Fix {} is internal to pair peri/shale and takes no arguments", style);
@@ -83,13 +83,12 @@ FixPeriShaleBonds::~FixPeriShaleBonds()
   atom->delete_callback(id, Atom::RESTART);
   atom->delete_callback(id, Atom::BORDER);
   memory->destroy(npartner);
-  memory->destroy(partner);
+  memory->destroy(link);
   memory->destroy(r0);
   memory->destroy(kbond);
   memory->destroy(gbond);
   memory->destroy(sbond);
   memory->destroy(smin_row);
-  memory->destroy(jlocal);
   memory->destroy(vfamily);
   memory->destroy(nofail);
   memory->destroy(tag0);
@@ -189,11 +188,13 @@ void FixPeriShaleBonds::init_list(int, NeighList *ptr)
 
 void FixPeriShaleBonds::setup_pre_exchange()
 {
+  links_to_tags();
   check_runaway();
 }
 
 void FixPeriShaleBonds::pre_exchange()
 {
+  links_to_tags();
   check_runaway();
 }
 
@@ -288,7 +289,7 @@ void FixPeriShaleBonds::update_bond_constants()
   for (int i = 0; i < nlocal; i++) {
     const int itype = type[i];
     for (int k = 0; k < npartner[i]; k++) {
-      const int j = jlocal[i][k];
+      const int j = link[i][k];
       if (j < 0) {
         kbond[i][k] = 0.0;
         continue;
@@ -332,7 +333,7 @@ void FixPeriShaleBonds::update_bedding_constants()
     const int itype = type[i];
     double smin = HUGE_VAL;
     for (int k = 0; k < npartner[i]; k++) {
-      const int j = jlocal[i][k];
+      const int j = link[i][k];
       if (j < 0) {
         kbond[i][k] = 0.0;
         gbond[i][k] = 0.0;
@@ -422,6 +423,7 @@ void FixPeriShaleBonds::unpack_forward_comm(int n, int first, double *buf)
     return;
   }
   if (comm_mode == 1) {
+    links_to_tags();    // (the IDs of local-index links are read from tag0)
     for (int k = 0; k < n; k++) tag0[first + k] = (tagint) ubuf(buf[k]).i;
   } else {
     for (int k = 0; k < n; k++) nofail[first + k] = static_cast<int>(buf[k]);
@@ -442,6 +444,7 @@ int FixPeriShaleBonds::pack_border(int n, int *list, double *buf)
 
 int FixPeriShaleBonds::unpack_border(int n, int first, double *buf)
 {
+  links_to_tags();    // (before the ghosts' IDs are overwritten)
   if (first + n > nmax_atoms) grow_arrays(atom->nmax);
   for (int k = 0; k < n; k++) tag0[first + k] = (tagint) ubuf(buf[k]).i;
   ghosts_rebuilt = 1;
@@ -471,21 +474,33 @@ int *const *FixPeriShaleBonds::current_partner_index(const char *who)
                "run (balance, delete_atoms, displace_atoms, ...) and their bond partners are not "
                "known again until the next run's set-up; use 'run 0' first",
                who);
-  if (ghosts_rebuilt || atoms_moved) {
-    nrefresh++;
-    const int nlocal = atom->nlocal;
-    ensure_rows(nlocal);
-    for (int i = 0; i < nlocal; i++)
+  // the ghosts were rebuilt (and LAMMPS's ID map with them): look the
+  // partners up, if every intact one is there (nothing may change a bond's
+  // state here: a partner out of reach is for the next set-up to decide)
+  int absent = 0, anyabsent = 0;
+  if (!links_local) {
+    for (int i = 0; i < atom->nlocal && !absent; i++)
       for (int k = 0; k < npartner[i]; k++) {
-        const tagint t = partner[i][k];
-        int j = (t > 0) ? atom->map(t) : -1;
-        if (j >= 0) j = domain->closest_image(i, j);
-        jlocal[i][k] = j;
+        const int t = link[i][k];
+        if (t > 0 && atom->map(t) < 0) absent = 1;
       }
-    atoms_moved = 0;
-    ghosts_rebuilt = 0;
   }
-  return jlocal;
+  MPI_Allreduce(&absent, &anyabsent, 1, MPI_INT, MPI_MAX, world);
+  if (anyabsent)
+    error->all(FLERR,
+               "{}: some bond partners are out of reach of their particles' ranks since the "
+               "last run (atoms were moved); use 'run 0' first",
+               who);
+  if (!links_local) {
+    nrefresh++;
+    for (int i = 0; i < atom->nlocal; i++)
+      for (int k = 0; k < npartner[i]; k++)
+        if (link[i][k] > 0) link[i][k] = domain->closest_image(i, atom->map(link[i][k]));
+    links_local = 1;
+  }
+  atoms_moved = 0;
+  ghosts_rebuilt = 0;
+  return link;
 }
 
 /* ----------------------------------------------------------------------
@@ -604,6 +619,13 @@ void FixPeriShaleBonds::build_families()
                "exist; they are built from the neighbor list, so particles outside the group "
                "would get no bonds (remove it)");
   check_displacement_room();
+  // (partner IDs are kept in ints)
+  const tagint maxid = atom->map_tag_max;
+  if (maxid >= static_cast<tagint>(MAXSMALLINT))
+    error->all(FLERR,
+               "Pair style peri/shale: atom ID {} is too large; the bond lists store partner "
+               "IDs up to {} (renumber with reset_atoms id)",
+               maxid, MAXSMALLINT - 1);
   neighbor->build_one(list);
   for (int k = 0; k < 3; k++) ref_prd[k] = domain->prd[k];
 
@@ -674,6 +696,7 @@ void FixPeriShaleBonds::build_families()
   MPI_Allreduce(&localmax, &globalmax, 1, MPI_INT, MPI_MAX, world);
   reallocate_partners(MAX(globalmax, 1));
   ensure_rows(nlocal);
+  links_local = 0;
 
   bigint nbonds_local = 0, ncut_local = 0;
   int nmin_local = INT_MAX;
@@ -687,7 +710,7 @@ void FixPeriShaleBonds::build_families()
       const double v = vfrac[cd.j];
       if (cd.state == BOND) {
         const int k = npartner[i]++;
-        partner[i][k] = tag[cd.j];
+        link[i][k] = static_cast<int>(tag[cd.j]);
         r0[i][k] = cd.r;
         vfamily[i] += v;
       } else {
@@ -797,6 +820,7 @@ int FixPeriShaleBonds::bond_state(const double *xi, const double *d,
 
 void FixPeriShaleBonds::follow_renumbering()
 {
+  links_to_tags();
   const int nlocal = atom->nlocal;
   const tagint *tag = atom->tag;
   int changed = 0, any = 0;
@@ -841,13 +865,14 @@ void FixPeriShaleBonds::follow_renumbering()
   for (int i = 0; i < nlocal; i++) {
     if (tag0[i] != 0 && tag0[i] != tag[i]) nrenamed++;
     for (int k = 0; k < npartner[i]; k++) {
-      const tagint t = partner[i][k];
+      const tagint t = link[i][k];
       if (t == LOST_PARTNER) continue;
       const auto it = renamed.find(t > 0 ? t : -t);
       if (it != renamed.end()) {
-        partner[i][k] = (t > 0) ? it->second : -it->second;
+        check_id_range(it->second);
+        link[i][k] = static_cast<int>((t > 0) ? it->second : -it->second);
       } else {
-        partner[i][k] = LOST_PARTNER;
+        link[i][k] = static_cast<int>(LOST_PARTNER);
         if (t > 0) {
           nlost_intact++;
           lost_local++;
@@ -885,15 +910,15 @@ void FixPeriShaleBonds::check_consistency()
   double example[4] = {0.0, 0.0, 0.0, 0.0};
   for (int i = 0; i < nlocal; i++)
     for (int k = 0; k < npartner[i]; k++) {
-      const int j = jlocal[i][k];
-      if (partner[i][k] <= 0 || j < 0) continue;
+      const int j = link[i][k];
+      if (j < 0) continue;
       double d[3] = {x0[j][0] - x0[i][0], x0[j][1] - x0[i][1], x0[j][2] - x0[i][2]};
       reference_minimum_image(d);
       const double r = PeriShale::bond_vector_length(d);
       if (fabs(r - r0[i][k]) > 1.0e-9 * r0[i][k]) {
         if (!bad) {
           example[0] = static_cast<double>(tag[i]);
-          example[1] = static_cast<double>(partner[i][k]);
+          example[1] = static_cast<double>(tag0[j]);
           example[2] = r0[i][k];
           example[3] = r;
         }
@@ -922,6 +947,7 @@ void FixPeriShaleBonds::refresh_local_indices()
   // particle's summary; the entries keep their canonical order
   // An intact partner that is no longer within reach of this rank (not
   // even as a ghost) makes the bond lost: counted, and broken from now on.
+  links_to_tags();
   nrefresh++;
   atoms_moved = 0;
   ghosts_rebuilt = 0;
@@ -929,22 +955,54 @@ void FixPeriShaleBonds::refresh_local_indices()
   const int nlocal = atom->nlocal;
   for (int i = 0; i < nlocal; i++) {
     const int n = npartner[i];
+    int *l = link[i];
     for (int k = 0; k < n; k++) {
-      const tagint t = partner[i][k];
-      if (t <= 0) {
-        jlocal[i][k] = -1;
-        continue;
-      }
+      const int t = l[k];
+      if (t < 0) continue;
       int j = atom->map(t);
       if (j >= 0) j = domain->closest_image(i, j);
-      jlocal[i][k] = j;
       if (j < 0) {
-        partner[i][k] = -t;
+        l[k] = -t;
         lost_local++;
+      } else {
+        l[k] = j;
       }
     }
-    recount_row(i);
   }
+  links_local = 1;
+  // the ghosts' IDs as the lists know them (here the atom IDs: the families
+  // follow renumbering before this), for links_to_tags()
+  const tagint *tag = atom->tag;
+  for (int g = nlocal; g < nlocal + atom->nghost; g++) tag0[g] = tag[g];
+  for (int i = 0; i < nlocal; i++) recount_row(i);
+}
+
+/* ----------------------------------------------------------------------
+   links to partner IDs, before local indices or the ghosts' IDs change
+   (every writer of tag0 and every move of local atoms calls it first, so
+   tag0[j] is the ID of a link's partner j whenever the links are local)
+------------------------------------------------------------------------- */
+
+void FixPeriShaleBonds::links_to_tags()
+{
+  if (!links_local) return;
+  links_local = 0;
+  const int n = MIN(nrows, atom->nlocal);
+  for (int i = 0; i < n; i++) {
+    int *l = link[i];
+    for (int k = 0; k < npartner[i]; k++)
+      if (l[k] >= 0) l[k] = static_cast<int>(tag0[l[k]]);
+  }
+}
+
+// partner IDs are kept in an int (with the broken ends' negated)
+void FixPeriShaleBonds::check_id_range(tagint t) const
+{
+  if (t >= static_cast<tagint>(MAXSMALLINT) || t < 0)
+    error->one(FLERR,
+               "Pair style peri/shale: atom ID {} is too large; the bond lists store partner "
+               "IDs up to {} (renumber with reset_atoms id)",
+               t, MAXSMALLINT - 1);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -952,16 +1010,16 @@ void FixPeriShaleBonds::refresh_local_indices()
 void FixPeriShaleBonds::recount_row(int i)
 {
   const double *vfrac = atom->vfrac;
-  const tagint *p = partner[i];
-  const int *jl = jlocal[i];
+  const int *l = link[i];
   int nb = 0, ni = 0;
   double vi = 0.0;
+  // (links are local indices here: intact entries are >= 0)
   for (int k = 0; k < npartner[i]; k++) {
-    if (p[k] <= 0) {
+    if (l[k] < 0) {
       nb++;
-    } else if (jl[k] >= 0) {
+    } else {
       ni++;
-      vi += vfrac[jl[k]];
+      vi += vfrac[l[k]];
     }
   }
   nbroken[i] = nb;
@@ -1039,30 +1097,25 @@ void FixPeriShaleBonds::reallocate_partners(int newmax)
   const int nlocal = atom->nlocal;
   const int nkeep = MIN(nrows, nlocal);
   const int nmax = MIN(nlocal + nlocal / 64 + 16, atom->nmax);
-  tagint **p = nullptr;
+  int **p = nullptr;
   double **r = nullptr;
-  int **jl = nullptr;
-  memory->create(p, nmax, newmax, "peri/shale:partner");
+  memory->create(p, nmax, newmax, "peri/shale:link");
   memory->create(r, nmax, newmax, "peri/shale:r0");
   memory->destroy(kbond);
   memory->create(kbond, nmax, newmax, "peri/shale:kbond");
-  memory->create(jl, nmax, newmax, "peri/shale:jlocal");
   const int ncopy = MIN(newmax, maxpartner);
   for (int i = 0; i < nkeep; i++) {
     const int n = MIN(npartner[i], ncopy);
     for (int k = 0; k < n; k++) {
-      p[i][k] = partner[i][k];
+      p[i][k] = link[i][k];
       r[i][k] = r0[i][k];
-      jl[i][k] = jlocal[i][k];
     }
     npartner[i] = n;
   }
-  memory->destroy(partner);
+  memory->destroy(link);
   memory->destroy(r0);
-  memory->destroy(jlocal);
-  partner = p;
+  link = p;
   r0 = r;
-  jlocal = jl;
   maxpartner = newmax;
   // the per-particle numbers follow the rows
   nrows = nkeep;
@@ -1098,10 +1151,9 @@ void FixPeriShaleBonds::ensure_rows(int n)
   int want = MAX(n, nrows + nrows / 8 + 64);
   want = MIN(want, atom->nmax);
   want = MAX(want, n);
-  memory->grow(partner, want, maxpartner, "peri/shale:partner");
+  memory->grow(link, want, maxpartner, "peri/shale:link");
   memory->grow(r0, want, maxpartner, "peri/shale:r0");
   memory->grow(kbond, want, maxpartner, "peri/shale:kbond");
-  memory->grow(jlocal, want, maxpartner, "peri/shale:jlocal");
   resize_numbers(want);
 }
 
@@ -1136,10 +1188,9 @@ void FixPeriShaleBonds::copy_arrays(int i, int j, int /*delflag*/)
   ensure_rows(j + 1);
   npartner[j] = npartner[i];
   for (int k = 0; k < npartner[i]; k++) {
-    partner[j][k] = partner[i][k];
+    link[j][k] = link[i][k];
     r0[j][k] = r0[i][k];
     kbond[j][k] = kbond[i][k];
-    jlocal[j][k] = jlocal[i][k];
   }
   vfamily[j] = vfamily[i];
   vprecut[j] = vprecut[i];
@@ -1166,13 +1217,14 @@ void FixPeriShaleBonds::set_arrays(int i)
 
 int FixPeriShaleBonds::pack_exchange(int i, double *buf)
 {
+  links_to_tags();
   int m = 0;
   buf[m++] = npartner[i];
   buf[m++] = vfamily[i];
   buf[m++] = vprecut[i];
   buf[m++] = ubuf(tag0[i]).d;
   for (int k = 0; k < npartner[i]; k++) {
-    buf[m++] = ubuf(partner[i][k]).d;
+    buf[m++] = ubuf(link[i][k]).d;
     buf[m++] = r0[i][k];
   }
   return m;
@@ -1191,9 +1243,8 @@ int FixPeriShaleBonds::unpack_exchange(int nlocal, double *buf)
   tag0[nlocal] = (tagint) ubuf(buf[m++]).i;
   nofail[nlocal] = 0;    // (set again after re-neighboring)
   for (int k = 0; k < npartner[nlocal]; k++) {
-    partner[nlocal][k] = (tagint) ubuf(buf[m++]).i;
+    link[nlocal][k] = static_cast<int>(ubuf(buf[m++]).i);
     r0[nlocal][k] = buf[m++];
-    jlocal[nlocal][k] = -1;
   }
   return m;
 }
@@ -1276,15 +1327,14 @@ int FixPeriShaleBonds::pack_restart(int i, double *buf)
   buf[m++] = ubuf(tag0[i]).d;
   // (the tags' bits, two 32-bit tags to a double: a broken entry's negative
   // tag makes a NaN pattern, which is only ever copied, never computed with)
-  const tagint *t = partner[i];
   if (TWO_TAGS_PER_DOUBLE) {
     for (int k = 0; k < n; k += 2) {
-      const uint64_t lo = static_cast<uint32_t>(t[k]);
-      const uint64_t hi = (k + 1 < n) ? static_cast<uint32_t>(t[k + 1]) : 0U;
+      const uint64_t lo = static_cast<uint32_t>(partner_tag(i, k));
+      const uint64_t hi = (k + 1 < n) ? static_cast<uint32_t>(partner_tag(i, k + 1)) : 0U;
       buf[m++] = ubuf(static_cast<int64_t>(lo | (hi << 32))).d;
     }
   } else {
-    for (int k = 0; k < n; k++) buf[m++] = ubuf(t[k]).d;
+    for (int k = 0; k < n; k++) buf[m++] = ubuf(partner_tag(i, k)).d;
   }
   return m;
 }
@@ -1306,26 +1356,26 @@ void FixPeriShaleBonds::unpack_restart(int nlocal, int nth)
   vfamily[nlocal] = extra[nlocal][m++];
   vprecut[nlocal] = extra[nlocal][m++];
   tag0[nlocal] = (tagint) ubuf(extra[nlocal][m++]).i;
-  tagint *t = partner[nlocal];
+  links_to_tags();
+  int *t = link[nlocal];
   if (restart_layout < 5) {
     for (int k = 0; k < n; k++) {
-      t[k] = (tagint) ubuf(extra[nlocal][m++]).i;
+      t[k] = static_cast<int>(ubuf(extra[nlocal][m++]).i);
       r0[nlocal][k] = extra[nlocal][m++];
     }
   } else {
     if (TWO_TAGS_PER_DOUBLE) {
       for (int k = 0; k < n; k += 2) {
         const auto bits = static_cast<uint64_t>(ubuf(extra[nlocal][m++]).i);
-        t[k] = static_cast<tagint>(static_cast<int32_t>(bits & 0xffffffffU));
-        if (k + 1 < n) t[k + 1] = static_cast<tagint>(static_cast<int32_t>(bits >> 32));
+        t[k] = static_cast<int32_t>(bits & 0xffffffffU);
+        if (k + 1 < n) t[k + 1] = static_cast<int32_t>(bits >> 32);
       }
     } else {
-      for (int k = 0; k < n; k++) t[k] = (tagint) ubuf(extra[nlocal][m++]).i;
+      for (int k = 0; k < n; k++) t[k] = static_cast<int>(ubuf(extra[nlocal][m++]).i);
     }
     // (restored from the reference positions at the next set-up)
     for (int k = 0; k < n; k++) r0[nlocal][k] = std::numeric_limits<double>::quiet_NaN();
   }
-  for (int k = 0; k < n; k++) jlocal[nlocal][k] = -1;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1356,7 +1406,7 @@ void FixPeriShaleBonds::restore_reference_lengths()
   for (int i = 0; i < atom->nlocal; i++)
     for (int k = 0; k < npartner[i]; k++) {
       if (!std::isnan(r0[i][k])) continue;
-      const int j = jlocal[i][k];
+      const int j = link[i][k];
       if (j < 0) continue;
       double d[3] = {x0[j][0] - x0[i][0], x0[j][1] - x0[i][1], x0[j][2] - x0[i][2]};
       reference_minimum_image(d);
@@ -1369,9 +1419,9 @@ void FixPeriShaleBonds::restore_reference_lengths()
 double FixPeriShaleBonds::memory_usage()
 {
   const double rows = nrows;
-  double bytes = atom->nmax * (sizeof(int) + sizeof(tagint));    // no-fail flags, list IDs
-  bytes += rows * (3 * sizeof(int) + 3 * sizeof(double));        // per-particle numbers
-  bytes += rows * maxpartner * (sizeof(tagint) + 2 * sizeof(double) + sizeof(int));     // entries
+  double bytes = atom->nmax * (sizeof(int) + sizeof(tagint));         // no-fail flags, list IDs
+  bytes += rows * (3 * sizeof(int) + 3 * sizeof(double));             // per-particle numbers
+  bytes += rows * maxpartner * (sizeof(int) + 2 * sizeof(double));    // entries
   bytes += static_cast<double>(bed_rows) * (bed_width * 2.0 + 1.0) * sizeof(double);    // plies
   return bytes;
 }

@@ -23,8 +23,11 @@ namespace LAMMPS_NS {
 // Internal fix that owns the peridynamic bond families of pair peri/shale.
 //
 // Each particle stores every partner of its reference family (both ends of a
-// bond store it): the partner's tag (negative once the bond is broken), the
-// reference length, and a local index refreshed whenever LAMMPS re-neighbors.
+// bond store it): one int that names the partner, and the reference length.
+// The int is the partner's local index while the run's lists are valid
+// (refreshed whenever LAMMPS re-neighbors) and its atom ID otherwise (before
+// atoms move: exchange, sorting, deletion, a rebuild of the ghosts); a broken
+// entry holds the negated ID at all times.
 // Families are built once, before the first force call of the first run,
 // from an occasional full neighbor list; they travel with atoms between
 // ranks and are written to and read from restart files.
@@ -79,7 +82,16 @@ class FixPeriShaleBonds : public Fix {
   // number of times the lists were refreshed (changes whenever local
   // indices do)
   bigint refresh_count() const { return nrefresh; }
-  tagint *const *partner_tags() const { return partner; }
+  // the partner's atom ID of entry k of local particle i (negative once the
+  // bond is broken; LOST_PARTNER when it can no longer be named)
+  tagint partner_tag(int i, int k) const
+  {
+    const int v = link[i][k];
+    return (v < 0 || !links_local) ? v : tag0[v];
+  }
+  // per local and ghost atom, its ID as the partner lists know it (the atom
+  // ID during a run)
+  const tagint *list_ids() const { return tag0; }
   double *const *reference_length() const { return r0; }
   // per entry, for the kernel (valid from re-neighboring to re-neighboring):
   // K = c(xi) A_j / xi, the force density per unit of (r - xi)/r along the
@@ -91,7 +103,8 @@ class FixPeriShaleBonds : public Fix {
   double *const *bond_factor() const { return bedding_on ? gbond : nullptr; }
   double *const *bond_breaking_stretch() const { return bedding_on ? sbond : nullptr; }
   const double *row_min_stretch() const { return bedding_on ? smin_row : nullptr; }
-  int *const *partner_index() const { return jlocal; }
+  // (in a run; negative: broken, the partner's negated ID)
+  int *const *partner_index() const { return link; }
   // the same for readers outside the force loop (computes, which LAMMPS may
   // invoke between runs after commands that moved atoms): looked up again
   // when the ghosts were rebuilt since, an error naming `who` when atoms
@@ -183,7 +196,7 @@ class FixPeriShaleBonds : public Fix {
   static constexpr const char *ID = "PERI_SHALE_BONDS";
   // tag of a broken entry whose partner can no longer be named (deleted or
   // renumbered away while out of reach)
-  static constexpr tagint LOST_PARTNER = -MAXTAGINT;
+  static constexpr tagint LOST_PARTNER = -MAXSMALLINT;
   // the bond fix of pair peri/shale, or an error naming `who` when there is none
   static FixPeriShaleBonds *find(class LAMMPS *lmp, const std::string &who);
 
@@ -191,7 +204,8 @@ class FixPeriShaleBonds : public Fix {
   int built_flag;
   int maxpartner;
   int *npartner;
-  tagint **partner;                   // > 0 intact, < 0 broken (|tag| = partner)
+  int **link;                         // >= 0 intact (local index or ID), < 0 broken (-ID)
+  int links_local = 0;                // intact links are local indices (else IDs)
   double **r0;                        // reference bond length
   double **kbond;                     // c A_j / xi of the entry (see bond_stiffness())
   int bedding_on = 0;                 // some type is an anisotropic ply
@@ -199,7 +213,6 @@ class FixPeriShaleBonds : public Fix {
   double **sbond = nullptr;           // per entry breaking stretch (idem)
   double *smin_row = nullptr;         // per row min of sbond (idem)
   int bed_rows = 0, bed_width = 0;    // their allocated shape
-  int **jlocal;                       // local index of partner (closest image), -1 if absent
   double *vfamily;                    // sum of partner volumes of the reference family
   double *vprecut;                    // part of vfamily removed by pre-cracks
   tagint *tag0;                       // the particle's own ID as the partner lists know it
@@ -220,6 +233,7 @@ class FixPeriShaleBonds : public Fix {
   int atoms_moved = 0, ghosts_rebuilt = 0;
   void mark_atoms_moved()
   {
+    links_to_tags();
     atoms_moved = 1;
     ghosts_rebuilt = 0;
   }
@@ -254,6 +268,8 @@ class FixPeriShaleBonds : public Fix {
   void follow_renumbering();
   void check_consistency();
   void restore_reference_lengths();
+  void links_to_tags();
+  void check_id_range(tagint t) const;
   void update_nofail();
   void check_runaway();
   void refresh_local_indices();

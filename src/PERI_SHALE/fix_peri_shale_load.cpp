@@ -185,14 +185,13 @@ void FixPeriShaleLoad::mark_zone(FixPeriShaleBonds *bonds)
   if (!nofail_flag || zone_marked || !bonds->built()) return;
   const int *mask = atom->mask;
   const int *npartner = bonds->npartner_of();
-  tagint *const *partner = bonds->partner_tags();
   const int nlocal = atom->nlocal;
   const tagint maxtag = atom->map_tag_max;
   bigint nmarked = 0, all = 0;
   for (int i = 0; i < nlocal; i++) {
     bool mark = (mask[i] & groupbit) != 0;
     for (int k = 0; k < npartner[i] && !mark; k++) {
-      tagint t = partner[i][k];
+      tagint t = bonds->partner_tag(i, k);
       if (t == FixPeriShaleBonds::LOST_PARTNER) continue;
       if (t < 0) t = -t;
       if (t > maxtag) continue;

@@ -45,7 +45,7 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
   const double *vfrac = atom->vfrac;
 
   const int *npartner = bonds->npartner_of();
-  tagint *const *partner = bonds->partner_tags();
+  const tagint *ids = bonds->list_ids();
   double *const *r0 = bonds->reference_length();
   double *const *kbond = bonds->bond_stiffness();
   const int *nofail = bonds->nofail_flags();
@@ -91,8 +91,7 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
         // stretched beyond the reach that every decomposition guarantees
         // (a bond of a no-fail zone, or of a material that never breaks):
         // lost, so that no run sees a partner that another one cannot
-        partner[i][k] = -partner[i][k];
-        ij[k] = -1;
+        ij[k] = -static_cast<int>(ids[j]);
         changed = true;
         lost++;
         continue;
@@ -107,8 +106,7 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
             (1.0 - xi * inv_delta);
         const double w = PeriShale::bond_energy(c, PeriShale::bond_stretch(r, xi), xi);
         dissipated += 0.5 * w * ai * aj;
-        partner[i][k] = -partner[i][k];
-        ij[k] = -1;
+        ij[k] = -static_cast<int>(ids[j]);
         changed = true;
         continue;
       }

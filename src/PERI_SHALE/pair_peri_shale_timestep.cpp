@@ -51,7 +51,6 @@ double PairPeriShale::family_timestep(bool directional) const
   double *const *gfac = bonds->bond_factor();    // anisotropic plies (else nullptr)
   const int *npartner = bonds->npartner_of();
   int *const *jlocal = bonds->partner_index();
-  tagint *const *partner = bonds->partner_tags();
   double *const *r0 = bonds->reference_length();
   const int nlocal = atom->nlocal;
   const int *type = atom->type;
@@ -66,7 +65,7 @@ double PairPeriShale::family_timestep(bool directional) const
     double t[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
     for (int k = 0; k < npartner[i]; k++) {
       const int j = jlocal[i][k];
-      if (partner[i][k] <= 0 || j < 0) continue;
+      if (j < 0) continue;
       const double xi = r0[i][k];
       const double c0 = peak_modulus(type[i], type[j]);
       const double c = PeriShale::conical_kernel(gfac ? c0 * gfac[i][k] : c0, xi, delta);
@@ -127,7 +126,6 @@ double PairPeriShale::network_timestep(int *iterations)
 {
   const int *npartner = bonds->npartner_of();
   int *const *jlocal = bonds->partner_index();
-  tagint *const *partner = bonds->partner_tags();
   double *const *kbond = bonds->bond_stiffness();
   double *const *r0 = bonds->reference_length();
   const int nlocal = atom->nlocal;
@@ -198,7 +196,7 @@ double PairPeriShale::network_timestep(int *iterations)
       const double *qi = &lanczos[3 * i];
       for (int k = 0; k < npartner[i]; k++) {
         const int j = jlocal[i][k];
-        if (partner[i][k] <= 0 || j < 0) continue;
+        if (j < 0) continue;
         double e[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
         const double rsq = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
         if (!(rsq > 0.0)) continue;

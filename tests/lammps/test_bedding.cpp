@@ -45,7 +45,7 @@ double uniaxial_energy(Lammps &l, double alpha, double eps)
   const int i = 0;
   double w = 0.0;
   for (int k = 0; k < fix->npartner_of()[i]; k++) {
-    const int j = index.at(fix->partner_tags()[i][k]);
+    const int j = index.at(fix->partner_tag(i, k));
     double d[3] = {atom->x0[j][0] - atom->x0[i][0], atom->x0[j][1] - atom->x0[i][1], 0.0};
     pair->minimum_image(d);
     const double de = d[0] * e[0] + d[1] * e[1];
@@ -72,7 +72,7 @@ double cut_energy(Lammps &l)
   for (int i = 0; i < atom->nlocal; i++) {
     if (atom->x0[i][1] > ycut) continue;
     for (int k = 0; k < fix->npartner_of()[i]; k++) {
-      const int j = index.at(fix->partner_tags()[i][k]);
+      const int j = index.at(fix->partner_tag(i, k));
       double d[3] = {atom->x0[j][0] - atom->x0[i][0], atom->x0[j][1] - atom->x0[i][1], 0.0};
       pair->minimum_image(d);
       if (atom->x0[i][1] + d[1] <= ycut || d[1] <= 0.0) continue;
@@ -314,7 +314,7 @@ double uniaxial_energy_3d(Lammps &l, const double *e, double eps)
   for (int i = 0; i < atom->nlocal; i++) index[atom->tag[i]] = i;
   double w = 0.0;
   for (int k = 0; k < fix->npartner_of()[0]; k++) {
-    const int j = index.at(fix->partner_tags()[0][k]);
+    const int j = index.at(fix->partner_tag(0, k));
     double d[3];
     for (int c = 0; c < 3; c++) d[c] = atom->x0[j][c] - atom->x0[0][c];
     pair->minimum_image(d);
@@ -340,7 +340,7 @@ double cut_energy_3d(Lammps &l)
   for (int i = 0; i < atom->nlocal; i++) {
     if (atom->x0[i][2] > zcut) continue;
     for (int k = 0; k < fix->npartner_of()[i]; k++) {
-      const int j = index.at(fix->partner_tags()[i][k]);
+      const int j = index.at(fix->partner_tag(i, k));
       double d[3];
       for (int c = 0; c < 3; c++) d[c] = atom->x0[j][c] - atom->x0[i][c];
       pair->minimum_image(d);

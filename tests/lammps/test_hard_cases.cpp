@@ -206,7 +206,7 @@ TEST(HardCases, CrackThroughTheInterface)
       if (atom->x0[i][1] > 0.0105) above = true;
     }
     for (int k = 0; k < fix->npartner_of()[i]; k++)
-      if (fix->partner_tags()[i][k] < 0) broken.insert({atom->tag[i], -fix->partner_tags()[i][k]});
+      if (fix->partner_tag(i, k) < 0) broken.insert({atom->tag[i], -fix->partner_tag(i, k)});
   }
   EXPECT_TRUE(below);
   EXPECT_TRUE(above);

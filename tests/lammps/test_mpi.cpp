@@ -56,7 +56,7 @@ State gather(Lammps &l, MPI_Comm comm)
               {(double) atom->tag[i], atom->x[i][0], atom->x[i][1], atom->x[i][2], atom->x0[i][0],
                atom->x0[i][1]});
     for (int k = 0; k < fix->npartner_of()[i]; k++) {
-      const tagint t = fix->partner_tags()[i][k];
+      const tagint t = fix->partner_tag(i, k);
       if (t < 0)
         bonds.insert(bonds.end(), {(long) atom->tag[i], (long) -t});
       else

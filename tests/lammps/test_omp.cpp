@@ -45,8 +45,7 @@ State run(bool omp, const std::string &extra)
   for (int i = 0; i < atom->nlocal; i++) {
     s.x[atom->tag[i]] = {atom->x[i][0], atom->x[i][1], atom->x[i][2]};
     for (int k = 0; k < fix->npartner_of()[i]; k++)
-      if (fix->partner_tags()[i][k] < 0)
-        s.broken.insert({atom->tag[i], -fix->partner_tags()[i][k]});
+      if (fix->partner_tag(i, k) < 0) s.broken.insert({atom->tag[i], -fix->partner_tag(i, k)});
   }
   return s;
 }
@@ -83,7 +82,7 @@ void check_against_straightforward_loop(Lammps &l)
   for (int i = 0; i < atom->nlocal; i++) {
     double fref[3] = {0.0, 0.0, 0.0};
     for (int k = 0; k < fix->npartner_of()[i]; k++) {
-      const auto t = fix->partner_tags()[i][k];
+      const auto t = fix->partner_tag(i, k);
       if (t <= 0) {
         broken++;
         continue;
@@ -191,7 +190,7 @@ TEST(Contact, TrimmedListGivesTheForcesOfAnAllPairsLoop)
         auto *bonds = dynamic_cast<LAMMPS_NS::FixPeriShaleBonds *>(
             l.lmp->modify->get_fix_by_id(LAMMPS_NS::FixPeriShaleBonds::ID));
         for (int k = 0; k < bonds->npartner_of()[i]; k++)
-          if (bonds->partner_tags()[i][k] > 0) bonded.insert({t, bonds->partner_tags()[i][k]});
+          if (bonds->partner_tag(i, k) > 0) bonded.insert({t, bonds->partner_tag(i, k)});
       }
     }
     f[contact] = byTag;

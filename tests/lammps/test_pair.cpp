@@ -279,7 +279,7 @@ TEST(PairPeriShale, FractureEnergyOfACut)
   for (int i = 0; i < atom->nlocal; i++) {
     if (atom->x0[i][1] > ycut) continue;
     for (int k = 0; k < fix->npartner_of()[i]; k++) {
-      const int j = index.at(fix->partner_tags()[i][k]);
+      const int j = index.at(fix->partner_tag(i, k));
       double d[3] = {atom->x0[j][0] - atom->x0[i][0], atom->x0[j][1] - atom->x0[i][1], 0.0};
       pair->minimum_image(d);
       // crosses the cut (and not its periodic image at y = 0)
@@ -339,7 +339,7 @@ TEST(PairPeriShale, InterfaceFractureEnergyOfACut)
       if (atom->x0[i][1] > ycut) continue;
       ASSERT_EQ(atom->type[i], 1);
       for (int k = 0; k < fix->npartner_of()[i]; k++) {
-        const int j = index.at(fix->partner_tags()[i][k]);
+        const int j = index.at(fix->partner_tag(i, k));
         double d[3] = {atom->x0[j][0] - atom->x0[i][0], atom->x0[j][1] - atom->x0[i][1], 0.0};
         pair->minimum_image(d);
         if (atom->x0[i][1] + d[1] <= ycut || d[1] <= 0.0) continue;
@@ -402,7 +402,7 @@ TEST(PairPeriShale, InterlayerBondBreaksTogetherAtTheRuleStretch)
       auto *fix = bonds_of(l);
       ASSERT_EQ(fix->npartner_of()[0], 1);
       ASSERT_EQ(fix->npartner_of()[1], 1);
-      EXPECT_EQ(fix->partner_tags()[0][0] > 0, fix->partner_tags()[1][0] > 0);
+      EXPECT_EQ(fix->partner_tag(0, 0) > 0, fix->partner_tag(1, 0) > 0);
     }
   }
 }

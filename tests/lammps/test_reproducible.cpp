@@ -95,7 +95,7 @@ State gather(Lammps &l, MPI_Comm comm)
               {(double) atom->tag[i], atom->x0[i][0], atom->x0[i][1], atom->x[i][0], atom->x[i][1],
                atom->x[i][2], atom->v[i][0], atom->v[i][1], atom->v[i][2], fix->damage(i, false)});
     for (int k = 0; k < fix->npartner_of()[i]; k++) {
-      const tagint t = fix->partner_tags()[i][k];
+      const tagint t = fix->partner_tag(i, k);
       if (t < 0) bonds.insert(bonds.end(), {(long) atom->tag[i], (long) -t});
     }
   }
@@ -414,8 +414,8 @@ TEST(Reproducible, SlabIn3dWithRestart)
                  atom->x[i][0], atom->x[i][1], atom->x[i][2], atom->v[i][0], atom->v[i][1],
                  atom->v[i][2]});
       for (int k = 0; k < fix->npartner_of()[i]; k++)
-        if (fix->partner_tags()[i][k] < 0)
-          bonds.insert(bonds.end(), {(long) atom->tag[i], (long) -fix->partner_tags()[i][k]});
+        if (fix->partner_tag(i, k) < 0)
+          bonds.insert(bonds.end(), {(long) atom->tag[i], (long) -fix->partner_tag(i, k)});
     }
     int rank;
     MPI_Comm_rank(comm, &rank);

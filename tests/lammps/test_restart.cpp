@@ -34,7 +34,7 @@ State snapshot(Lammps &l)
   for (int i = 0; i < atom->nlocal; i++) {
     s.x[atom->tag[i]] = {atom->x[i][0], atom->x[i][1], atom->x[i][2]};
     for (int k = 0; k < fix->npartner_of()[i]; k++) {
-      const auto t = fix->partner_tags()[i][k];
+      const auto t = fix->partner_tag(i, k);
       if (t > 0)
         s.intact.insert({atom->tag[i], t});
       else
@@ -201,7 +201,7 @@ TEST(Restart, FileHoldsTheTagsAndTheLengthsComeBackBitwise)
       const int n = fix->npartner_of()[i];
       words += (n + 1) / 2;
       for (int k = 0; k < n; k++) {
-        const auto t = fix->partner_tags()[i][k];
+        const auto t = fix->partner_tag(i, k);
         if (t < 0) nbroken++;
         entries[{atom->tag[i], k}] = {t, fix->reference_length()[i][k]};
       }
@@ -221,7 +221,7 @@ TEST(Restart, FileHoldsTheTagsAndTheLengthsComeBackBitwise)
   for (int i = 0; i < atom->nlocal; i++)
     for (int k = 0; k < fix->npartner_of()[i]; k++) {
       const auto &e = entries.at({atom->tag[i], k});
-      if (fix->partner_tags()[i][k] != e.first) tags_differ++;
+      if (fix->partner_tag(i, k) != e.first) tags_differ++;
       // (broken entries need no length: nothing reads it)
       if (e.first > 0 && fix->reference_length()[i][k] != e.second) lengths_differ++;
       compared++;
