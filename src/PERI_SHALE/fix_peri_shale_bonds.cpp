@@ -995,6 +995,14 @@ void FixPeriShaleBonds::links_to_tags()
   }
 }
 
+void FixPeriShaleBonds::links_not_local() const
+{
+  error->one(FLERR,
+             "Pair style peri/shale: particles were moved, deleted or exchanged between ranks "
+             "before a 'run ... pre no' (which skips the set-up that finds the bond partners "
+             "again); use 'pre yes' after such commands");
+}
+
 // partner IDs are kept in an int (with the broken ends' negated)
 void FixPeriShaleBonds::check_id_range(tagint t) const
 {

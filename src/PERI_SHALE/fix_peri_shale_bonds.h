@@ -105,6 +105,13 @@ class FixPeriShaleBonds : public Fix {
   const double *row_min_stretch() const { return bedding_on ? smin_row : nullptr; }
   // (in a run; negative: broken, the partner's negated ID)
   int *const *partner_index() const { return link; }
+  // for the force loop: the links must be local indices (they are after
+  // every set-up and re-neighboring; 'run ... pre no' skips both, so a
+  // command that moved atoms before it leaves IDs in the lists)
+  void require_local_links() const
+  {
+    if (built_flag && !links_local) links_not_local();
+  }
   // the same for readers outside the force loop (computes, which LAMMPS may
   // invoke between runs after commands that moved atoms): looked up again
   // when the ghosts were rebuilt since, an error naming `who` when atoms
@@ -269,6 +276,7 @@ class FixPeriShaleBonds : public Fix {
   void check_consistency();
   void restore_reference_lengths();
   void links_to_tags();
+  [[noreturn]] void links_not_local() const;
   void check_id_range(tagint t) const;
   void update_nofail();
   void check_runaway();

@@ -96,6 +96,7 @@ PairPeriShale *PairPeriShale::find(LAMMPS *lmp, const std::string &who)
 
 void PairPeriShale::compute(int eflag, int vflag)
 {
+  bonds->require_local_links();
   ev_init(eflag, vflag);
   double dissipated = 0.0;
   bigint lost = 0;

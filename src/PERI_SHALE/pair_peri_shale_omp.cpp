@@ -35,6 +35,7 @@ PairPeriShaleOMP::PairPeriShaleOMP(LAMMPS *lmp) : PairPeriShale(lmp), ThrOMP(lmp
 
 void PairPeriShaleOMP::compute(int eflag, int vflag)
 {
+  bonds->require_local_links();
   ev_init(eflag, vflag);
   const int nall = atom->nlocal + atom->nghost;
   const int nthreads = comm->nthreads;

@@ -713,3 +713,23 @@ TEST(Commands, StrainAfterDeleteAtomsNeedsRun0)
   EXPECT_EQ(differ, 0);
   EXPECT_GT(nonzero, 100);
 }
+
+// 'run ... pre no' skips the set-up that finds the bond partners again; after
+// a command that moved particles (here delete_atoms) the lists hold atom
+// IDs until the next re-neighboring, and the force loop stops with a message
+// instead of reading IDs as local indices (out of the atom arrays). (With
+// LAMMPS's default neighbor checks the moved particles' displacement history
+// usually triggers a re-neighboring on the first step, which finds the
+// partners: here the checks are off.) With pre yes the same run works.
+TEST(Commands, RunPreNoAfterDeleteAtomsIsAnError)
+{
+  auto c = cracking();
+  c.insert(c.end(),
+           {"neigh_modify every 100 delay 0 check no", "run 50",
+            "region gone block INF INF INF 2 INF INF", "delete_atoms region gone compress no"});
+  expect_error(c, "run 10 pre no", {"pre no", "pre yes", "delete"});
+  Lammps l;
+  l.cmds(c);
+  l.cmd("run 10");
+  EXPECT_EQ(l.lmp->update->ntimestep, 60);
+}
