@@ -770,7 +770,7 @@ void FixPeriShaleBonds::build_families()
                      "PERI_SHALE bond lists: {:.3g} MB on all ranks, {:.1f} bytes per entry "
                      "({} per slot; each row holds the longest family)\n",
                      bytes / 1048576.0, bytes / static_cast<double>(nbonds),
-                     sizeof(tagint) + 2 * sizeof(double) + sizeof(int));
+                     sizeof(int) + 2 * sizeof(double));
     if (!cracks.empty())
       utils::logmesg(lmp, "PERI_SHALE pre-cracks: {} bonds not created ({} fixes)\n", ncut / 2,
                      cracks.size());
