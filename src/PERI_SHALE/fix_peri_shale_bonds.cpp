@@ -151,7 +151,7 @@ void FixPeriShaleBonds::init()
   if (!built_flag)
     neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL)
         ->set_cutoff(cfg.list_cutoff);
-  maxexchange = 2 * maxpartner + 4;
+  maxexchange = 4 + tag_words(maxpartner);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -247,7 +247,6 @@ void FixPeriShaleBonds::setup_post_neighbor()
   else
     follow_renumbering();
   refresh_local_indices();
-  if (lengths_pending) restore_reference_lengths();
   if (!fresh) check_consistency();
   // (the reference time steps: the pair style's setup(), next)
   fresh_setup = fresh ? 1 : 0;
@@ -729,7 +728,7 @@ void FixPeriShaleBonds::build_families()
   built_flag = 1;
   ref_delta = delta;
   ref_thick = cfg.thickness;
-  maxexchange = 2 * maxpartner + 4;
+  maxexchange = 4 + tag_words(maxpartner);
 
   // the size of the reference body, for the blow-up check
   double ext[6] = {HUGE_VAL, HUGE_VAL, HUGE_VAL, HUGE_VAL, HUGE_VAL, HUGE_VAL}, extall[6];
@@ -975,6 +974,7 @@ void FixPeriShaleBonds::refresh_local_indices()
   const tagint *tag = atom->tag;
   for (int g = nlocal; g < nlocal + atom->nghost; g++) tag0[g] = tag[g];
   for (int i = 0; i < nlocal; i++) recount_row(i);
+  if (lengths_pending) restore_reference_lengths();
 }
 
 /* ----------------------------------------------------------------------
@@ -1225,16 +1225,15 @@ void FixPeriShaleBonds::set_arrays(int i)
 
 int FixPeriShaleBonds::pack_exchange(int i, double *buf)
 {
+  // (as in restart files: the partner IDs only; the receiving rank computes
+  // the reference lengths again at its next re-neighboring, bit for bit)
   links_to_tags();
   int m = 0;
   buf[m++] = npartner[i];
   buf[m++] = vfamily[i];
   buf[m++] = vprecut[i];
   buf[m++] = ubuf(tag0[i]).d;
-  for (int k = 0; k < npartner[i]; k++) {
-    buf[m++] = ubuf(link[i][k]).d;
-    buf[m++] = r0[i][k];
-  }
+  m += pack_tags(i, buf + m);
   return m;
 }
 
@@ -1250,10 +1249,48 @@ int FixPeriShaleBonds::unpack_exchange(int nlocal, double *buf)
   vprecut[nlocal] = buf[m++];
   tag0[nlocal] = (tagint) ubuf(buf[m++]).i;
   nofail[nlocal] = 0;    // (set again after re-neighboring)
-  for (int k = 0; k < npartner[nlocal]; k++) {
-    link[nlocal][k] = static_cast<int>(ubuf(buf[m++]).i);
-    r0[nlocal][k] = buf[m++];
+  m += unpack_tags(nlocal, npartner[nlocal], buf + m);
+  return m;
+}
+
+/* ----------------------------------------------------------------------
+   the partner IDs of row i into buf (two 32-bit IDs to a double: a broken
+   entry's negative ID makes a NaN pattern, which is only ever copied, never
+   computed with); returns the doubles written. Unpacking marks the row's
+   reference lengths as to be restored (NaN) at the next refresh.
+------------------------------------------------------------------------- */
+
+int FixPeriShaleBonds::pack_tags(int i, double *buf) const
+{
+  const int n = npartner[i];
+  int m = 0;
+  if (TWO_TAGS_PER_DOUBLE) {
+    for (int k = 0; k < n; k += 2) {
+      const uint64_t lo = static_cast<uint32_t>(partner_tag(i, k));
+      const uint64_t hi = (k + 1 < n) ? static_cast<uint32_t>(partner_tag(i, k + 1)) : 0U;
+      buf[m++] = ubuf(static_cast<int64_t>(lo | (hi << 32))).d;
+    }
+  } else {
+    for (int k = 0; k < n; k++) buf[m++] = ubuf(partner_tag(i, k)).d;
   }
+  return m;
+}
+
+int FixPeriShaleBonds::unpack_tags(int i, int n, const double *buf)
+{
+  int *t = link[i];
+  int m = 0;
+  if (TWO_TAGS_PER_DOUBLE) {
+    for (int k = 0; k < n; k += 2) {
+      const auto bits = static_cast<uint64_t>(ubuf(buf[m++]).i);
+      t[k] = static_cast<int32_t>(bits & 0xffffffffU);
+      if (k + 1 < n) t[k + 1] = static_cast<int32_t>(bits >> 32);
+    }
+  } else {
+    for (int k = 0; k < n; k++) t[k] = static_cast<int>(ubuf(buf[m++]).i);
+  }
+  for (int k = 0; k < n; k++) r0[i][k] = std::numeric_limits<double>::quiet_NaN();
+  if (n > 0) lengths_pending = 1;
   return m;
 }
 
@@ -1319,7 +1356,7 @@ void FixPeriShaleBonds::restart(char *buf)
   dissipated_local = 0.0;
   lost_local = 0;
   reallocate_partners(newmax);
-  maxexchange = 2 * maxpartner + 4;
+  maxexchange = 4 + tag_words(maxpartner);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1333,17 +1370,7 @@ int FixPeriShaleBonds::pack_restart(int i, double *buf)
   buf[m++] = vfamily[i];
   buf[m++] = vprecut[i];
   buf[m++] = ubuf(tag0[i]).d;
-  // (the tags' bits, two 32-bit tags to a double: a broken entry's negative
-  // tag makes a NaN pattern, which is only ever copied, never computed with)
-  if (TWO_TAGS_PER_DOUBLE) {
-    for (int k = 0; k < n; k += 2) {
-      const uint64_t lo = static_cast<uint32_t>(partner_tag(i, k));
-      const uint64_t hi = (k + 1 < n) ? static_cast<uint32_t>(partner_tag(i, k + 1)) : 0U;
-      buf[m++] = ubuf(static_cast<int64_t>(lo | (hi << 32))).d;
-    }
-  } else {
-    for (int k = 0; k < n; k++) buf[m++] = ubuf(partner_tag(i, k)).d;
-  }
+  m += pack_tags(i, buf + m);
   return m;
 }
 
@@ -1365,24 +1392,15 @@ void FixPeriShaleBonds::unpack_restart(int nlocal, int nth)
   vprecut[nlocal] = extra[nlocal][m++];
   tag0[nlocal] = (tagint) ubuf(extra[nlocal][m++]).i;
   links_to_tags();
-  int *t = link[nlocal];
   if (restart_layout < 5) {
+    int *t = link[nlocal];
     for (int k = 0; k < n; k++) {
       t[k] = static_cast<int>(ubuf(extra[nlocal][m++]).i);
       r0[nlocal][k] = extra[nlocal][m++];
     }
   } else {
-    if (TWO_TAGS_PER_DOUBLE) {
-      for (int k = 0; k < n; k += 2) {
-        const auto bits = static_cast<uint64_t>(ubuf(extra[nlocal][m++]).i);
-        t[k] = static_cast<int32_t>(bits & 0xffffffffU);
-        if (k + 1 < n) t[k + 1] = static_cast<int32_t>(bits >> 32);
-      }
-    } else {
-      for (int k = 0; k < n; k++) t[k] = static_cast<int>(ubuf(extra[nlocal][m++]).i);
-    }
-    // (restored from the reference positions at the next set-up)
-    for (int k = 0; k < n; k++) r0[nlocal][k] = std::numeric_limits<double>::quiet_NaN();
+    // (the lengths: restored from the reference positions at the next set-up)
+    unpack_tags(nlocal, n, &extra[nlocal][m]);
   }
 }
 
@@ -1401,17 +1419,21 @@ int FixPeriShaleBonds::maxsize_restart()
 }
 
 /* ----------------------------------------------------------------------
-   after a restart file of format 5: every entry's reference length from
-   the two reference positions, with the arithmetic the families were built
-   with (the same bits). An intact entry whose partner is out of reach was
-   just counted lost; broken entries need no length (nothing reads it).
+   after rows were read from a restart file of format 5 or received from
+   another rank (both carry the partner IDs only), at the refresh that
+   follows: their entries' reference lengths from the two reference
+   positions, with the arithmetic the families were built with (the same
+   bits). An intact entry whose partner is out of reach was just counted
+   lost; broken entries need no length (nothing reads it).
 ------------------------------------------------------------------------- */
 
 void FixPeriShaleBonds::restore_reference_lengths()
 {
   lengths_pending = 0;
   double **x0 = atom->x0;
-  for (int i = 0; i < atom->nlocal; i++)
+  for (int i = 0; i < atom->nlocal; i++) {
+    // (a row read or received has every length NaN, its first one too)
+    if (npartner[i] == 0 || !std::isnan(r0[i][0])) continue;
     for (int k = 0; k < npartner[i]; k++) {
       if (!std::isnan(r0[i][k])) continue;
       const int j = link[i][k];
@@ -1420,6 +1442,7 @@ void FixPeriShaleBonds::restore_reference_lengths()
       reference_minimum_image(d);
       r0[i][k] = PeriShale::bond_vector_length(d);
     }
+  }
 }
 
 /* ---------------------------------------------------------------------- */

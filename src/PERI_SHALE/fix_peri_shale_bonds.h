@@ -276,6 +276,8 @@ class FixPeriShaleBonds : public Fix {
   void check_consistency();
   void restore_reference_lengths();
   void links_to_tags();
+  int pack_tags(int i, double *buf) const;
+  int unpack_tags(int i, int n, const double *buf);
   [[noreturn]] void links_not_local() const;
   void check_id_range(tagint t) const;
   void update_nofail();
