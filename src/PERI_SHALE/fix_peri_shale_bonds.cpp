@@ -464,7 +464,7 @@ int FixPeriShaleBonds::unpack_border(int n, int first, double *buf)
 
 int *const *FixPeriShaleBonds::current_partner_index(const char *who)
 {
-  const int mine = (atoms_moved && !ghosts_rebuilt) ? 1 : 0;
+  const int mine = ((atoms_moved || counts_changed()) && !ghosts_rebuilt) ? 1 : 0;
   int any = 0;
   MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, world);
   if (any)
@@ -497,6 +497,8 @@ int *const *FixPeriShaleBonds::current_partner_index(const char *who)
         if (link[i][k] > 0) link[i][k] = domain->closest_image(i, atom->map(link[i][k]));
     links_local = 1;
   }
+  nlocal_refreshed = atom->nlocal;
+  nghost_refreshed = atom->nghost;
   atoms_moved = 0;
   ghosts_rebuilt = 0;
   return link;
@@ -969,6 +971,8 @@ void FixPeriShaleBonds::refresh_local_indices()
     }
   }
   links_local = 1;
+  nlocal_refreshed = nlocal;
+  nghost_refreshed = atom->nghost;
   // the ghosts' IDs as the lists know them (here the atom IDs: the families
   // follow renumbering before this), for links_to_tags()
   const tagint *tag = atom->tag;
@@ -993,6 +997,11 @@ void FixPeriShaleBonds::links_to_tags()
     for (int k = 0; k < npartner[i]; k++)
       if (l[k] >= 0) l[k] = static_cast<int>(tag0[l[k]]);
   }
+}
+
+bool FixPeriShaleBonds::counts_changed() const
+{
+  return atom->nlocal != nlocal_refreshed || atom->nghost != nghost_refreshed;
 }
 
 void FixPeriShaleBonds::links_not_local() const

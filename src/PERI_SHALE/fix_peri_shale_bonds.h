@@ -110,7 +110,7 @@ class FixPeriShaleBonds : public Fix {
   // command that moved atoms before it leaves IDs in the lists)
   void require_local_links() const
   {
-    if (built_flag && !links_local) links_not_local();
+    if (built_flag && (!links_local || counts_changed())) links_not_local();
   }
   // the same for readers outside the force loop (computes, which LAMMPS may
   // invoke between runs after commands that moved atoms): looked up again
@@ -238,6 +238,11 @@ class FixPeriShaleBonds : public Fix {
   // since the last refresh of the partner indices: local atoms were moved
   // (copied, exchanged, created), the ghosts were rebuilt
   int atoms_moved = 0, ghosts_rebuilt = 0;
+  // the local and ghost atom counts at that refresh (LAMMPS clears the
+  // ghosts when it migrates atoms, e.g. in displace_atoms, even if no atom
+  // moves to another rank)
+  int nlocal_refreshed = -1, nghost_refreshed = -1;
+  bool counts_changed() const;
   void mark_atoms_moved()
   {
     links_to_tags();

@@ -176,6 +176,8 @@ std::vector<std::string> dump_atoms(const std::string &file)
 // next set-up), so the partners on the other rank cannot be known and the
 // compute stops with a message (it used to write zeros and wrong strains for
 // the particles whose partners had moved: 291 of 800 in a 2-rank deck);
+// so does displace_atoms, even a rigid shift that moves no particle to the
+// other rank (it used to write strains from the ghosts' old positions);
 // write_restart rebuilds the ghosts, and the compute's values must then be
 // those after 'run 0', bit for bit.
 TEST(Mpi, StrainBetweenRunsAfterAtomsMoved)
@@ -188,15 +190,23 @@ TEST(Mpi, StrainBetweenRunsAfterAtomsMoved)
   Lammps l(MPI_COMM_WORLD);
   l.cmds(opening_plate(40, 16, 7.0));
   l.cmds({"compute str all peri/shale/strain/atom", "run 300", "balance 1.0 x 0.3"});
-  std::string msg;
-  try {
-    l.cmd("write_dump all custom " + a + dump);
-  } catch (LAMMPS_NS::LAMMPSException &e) {
-    msg = e.what();
-  }
-  EXPECT_NE(msg.find("strain/atom"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("run 0"), std::string::npos) << msg;
-  l.cmd("undump WRITE_DUMP");    // (write_dump leaves its dump behind when it stops)
+  auto expect_stop = [&](const std::string &after) {
+    std::string msg;
+    try {
+      l.cmd("write_dump all custom " + a + dump);
+    } catch (LAMMPS_NS::LAMMPSException &e) {
+      msg = e.what();
+    }
+    EXPECT_NE(msg.find("strain/atom"), std::string::npos) << after << ": " << msg;
+    EXPECT_NE(msg.find("run 0"), std::string::npos) << after << ": " << msg;
+    if (!msg.empty()) l.cmd("undump WRITE_DUMP");    // (write_dump leaves it behind)
+  };
+  expect_stop("balance");
+  // a rigid shift along the cut moves no particle to the other rank, but LAMMPS clears the
+  // ghosts (their positions were those before the shift: 118 of 800 wrong
+  // strains in a 2-rank deck)
+  l.cmd("displace_atoms all move 0 1e-5 0 units box");
+  expect_stop("displace_atoms");
   l.cmds({"write_restart " + file, "write_dump all custom " + a + dump, "run 0",
           "write_dump all custom " + b + dump});
   if (me != 0) return;
