@@ -202,10 +202,10 @@ TEST(Mpi, StrainBetweenRunsAfterAtomsMoved)
     if (!msg.empty()) l.cmd("undump WRITE_DUMP");    // (write_dump leaves it behind)
   };
   expect_stop("balance");
-  // a rigid shift along the cut moves no particle to the other rank, but LAMMPS clears the
-  // ghosts (their positions were those before the shift: 118 of 800 wrong
-  // strains in a 2-rank deck)
-  l.cmd("displace_atoms all move 0 1e-5 0 units box");
+  // a rigid shift along the cut moves no particle to the other rank, but
+  // LAMMPS clears the ghosts, and their old positions were read (118 of 800
+  // wrong strains in a 2-rank deck for a shift across the cut)
+  l.cmds({"run 0", "displace_atoms all move 0 1e-5 0 units box"});
   expect_stop("displace_atoms");
   l.cmds({"write_restart " + file, "write_dump all custom " + a + dump, "run 0",
           "write_dump all custom " + b + dump});
