@@ -496,6 +496,8 @@ int *const *FixPeriShaleBonds::current_partner_index(const char *who)
       for (int k = 0; k < npartner[i]; k++)
         if (link[i][k] > 0) link[i][k] = domain->closest_image(i, atom->map(link[i][k]));
     links_local = 1;
+    // (every intact partner is there: rows received since have their lengths)
+    if (lengths_pending) restore_reference_lengths();
   }
   nlocal_refreshed = atom->nlocal;
   nghost_refreshed = atom->nghost;
