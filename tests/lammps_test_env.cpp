@@ -126,7 +126,7 @@ BondSummaryCheck check_bond_summary(LAMMPS_NS::LAMMPS *lmp)
     int n = -1;
     const double dv = std::fabs(fix->intact_volume(i, &n) - v) / atom->vfrac[i];
     if (nb != fix->nbroken_of()[i] || ni != n || dv > 1e-13) c.mismatches++;
-    c.worst_volume = std::max(c.worst_volume, dv);
+    c.worst_volume = worst_of(c.worst_volume, dv);
     c.broken_entries += nb;
   }
   return c;

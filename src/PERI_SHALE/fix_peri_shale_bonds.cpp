@@ -247,7 +247,10 @@ void FixPeriShaleBonds::setup_post_neighbor()
   else
     follow_renumbering();
   refresh_local_indices();
-  if (!fresh) check_consistency();
+  if (!fresh) {
+    check_consistency();
+    check_volumes();
+  }
   // (the reference time steps: the pair style's setup(), next)
   fresh_setup = fresh ? 1 : 0;
 
@@ -940,6 +943,60 @@ void FixPeriShaleBonds::check_consistency()
              "were built",
              allbad, static_cast<bigint>(example[0]), static_cast<bigint>(example[1]), example[2],
              example[3]);
+}
+
+/* ----------------------------------------------------------------------
+   the particle volumes are part of the bonds (family volumes, damage, the
+   stiffness): a particle whose partners are all within reach must find
+   their volumes summing to its family volume of the build (less what
+   pre-cracks removed). `set ... volume` after the first run would
+   otherwise give damage from two different volumes (an intact particle of
+   a body whose volumes were doubled: damage -1, clamped to 0; a damaged
+   one less damaged).
+------------------------------------------------------------------------- */
+
+void FixPeriShaleBonds::check_volumes()
+{
+  const int nlocal = atom->nlocal;
+  const double *vfrac = atom->vfrac;
+  const tagint *tag = atom->tag;
+  bigint bad = 0, allbad = 0;
+  double example[3] = {0.0, 0.0, 0.0};
+  for (int i = 0; i < nlocal; i++) {
+    if (npartner[i] == 0) continue;
+    double sum = 0.0;
+    bool all_there = true;
+    for (int k = 0; k < npartner[i] && all_there; k++) {
+      int j = link[i][k];
+      if (j < 0) {
+        // (a broken entry: its partner, if it is still within reach)
+        j = (j == static_cast<int>(LOST_PARTNER)) ? -1 : atom->map(-j);
+        if (j < 0) all_there = false;
+      }
+      if (j >= 0) sum += vfrac[j];
+    }
+    if (!all_there) continue;
+    const double ref = vfamily[i] - vprecut[i];
+    if (fabs(sum - ref) > 1.0e-9 * ref) {
+      if (!bad) {
+        example[0] = static_cast<double>(tag[i]);
+        example[1] = ref;
+        example[2] = sum;
+      }
+      bad++;
+    }
+  }
+  MPI_Allreduce(&bad, &allbad, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (!allbad) return;
+  int rank = bad ? comm->me : comm->nprocs, first = 0;
+  MPI_Allreduce(&rank, &first, 1, MPI_INT, MPI_MIN, world);
+  MPI_Bcast(example, 3, MPI_DOUBLE, first, world);
+  error->all(FLERR,
+             "Pair peri/shale: the volumes of {} particles' bond partners changed since the "
+             "bonds were built (e.g. particle {}: its partners' volumes summed to {:.6g} m^3 "
+             "then and {:.6g} m^3 now); particle volumes are part of the bonds, set them "
+             "before the first run",
+             allbad, static_cast<bigint>(example[0]), example[1], example[2]);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -279,6 +279,7 @@ class FixPeriShaleBonds : public Fix {
   void check_displacement_room();
   void follow_renumbering();
   void check_consistency();
+  void check_volumes();
   void restore_reference_lengths();
   void links_to_tags();
   int pack_tags(int i, double *buf) const;

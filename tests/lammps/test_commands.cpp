@@ -733,3 +733,20 @@ TEST(Commands, RunPreNoAfterDeleteAtomsIsAnError)
   l.cmd("run 10");
   EXPECT_EQ(l.lmp->update->ntimestep, 60);
 }
+
+// Particle volumes are part of the bonds (family volumes, damage, the
+// stiffness): changing them after the first run gave damage from two
+// different volumes (doubling every volume took the most damaged particle of
+// a notched plate from 0.8125 to 0.625 and would give intact ones -1); it is
+// an error naming a particle and both sums, and a split run without the
+// change is unaffected.
+TEST(Commands, VolumeChangedAfterTheBondsIsAnError)
+{
+  auto c = cracking();
+  c.insert(c.end(), {"run 50", "set group all volume 2.5e-10"});
+  expect_error(c, "run 10", {"volumes", "bond partners", "before the first run"});
+  Lammps l;
+  l.cmds(cracking());
+  l.cmds({"run 50", "set group all volume 1.25e-10", "run 10"});
+  EXPECT_EQ(l.lmp->update->ntimestep, 60);
+}
