@@ -960,6 +960,27 @@ void FixPeriShaleBonds::check_volumes()
   const int nlocal = atom->nlocal;
   const double *vfrac = atom->vfrac;
   const tagint *tag = atom->tag;
+  const int *type = atom->type;
+  // a particle with intact bonds must still be of a type with a material
+  // (set ... type to a NULL type after the first run broke all its bonds at
+  // once, as if the material had no strength)
+  tagint who = MAXTAGINT, whoall = MAXTAGINT;
+  int whotype = 0;
+  for (int i = 0; i < nlocal; i++)
+    if (!forms_bonds(type[i]) && npartner[i] > nbroken[i] && tag[i] < who) {
+      who = tag[i];
+      whotype = type[i];
+    }
+  MPI_Allreduce(&who, &whoall, 1, MPI_LMP_TAGINT, MPI_MIN, world);
+  if (whoall != MAXTAGINT) {
+    int t = (who == whoall) ? whotype : 0, tall = 0;
+    MPI_Allreduce(&t, &tall, 1, MPI_INT, MPI_MAX, world);
+    error->all(FLERR,
+               "Pair peri/shale: particle {} has bonds but is now of type {}, which has no "
+               "material (NULL in pair_coeff); a particle that forms bonds cannot change to a "
+               "type without one after the first run (set types before it)",
+               static_cast<bigint>(whoall), tall);
+  }
   bigint bad = 0, allbad = 0;
   double example[3] = {0.0, 0.0, 0.0};
   for (int i = 0; i < nlocal; i++) {

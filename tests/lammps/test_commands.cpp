@@ -750,3 +750,22 @@ TEST(Commands, VolumeChangedAfterTheBondsIsAnError)
   l.cmds({"run 50", "set group all volume 1.25e-10", "run 10"});
   EXPECT_EQ(l.lmp->update->ntimestep, 60);
 }
+
+// A particle that has bonds cannot become a type without a material (NULL in
+// pair_coeff) after the first run: its bonds all broke at the next step as if
+// the material had no strength (3 286 broken bonds instead of 669 in a
+// notched plate when half of it changed type). An error names the particle
+// and the type.
+TEST(Commands, TypeWithoutMaterialAfterTheBondsIsAnError)
+{
+  auto c = opening_plate(30, 16, 6.0);
+  // (two types: the second without a material)
+  for (auto &line : c) {
+    if (line.rfind("create_box", 0) == 0) line = "create_box 2 box";
+    if (line.rfind("pair_coeff", 0) == 0) line += " NULL";
+  }
+  c.insert(c.end(),
+           {"set type 2 density 2550", "run 20", "region half block 15 INF INF INF INF INF",
+            "set region half type 2"});
+  expect_error(c, "run 10", {"type 2", "no", "material", "before"});
+}
