@@ -931,11 +931,8 @@ void FixPeriShaleBonds::check_consistency()
         bad++;
       }
     }
-  MPI_Allreduce(&bad, &allbad, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  allbad = count_with_example(bad, example, 4);
   if (!allbad) return;
-  int rank = bad ? comm->me : comm->nprocs, first = 0;
-  MPI_Allreduce(&rank, &first, 1, MPI_INT, MPI_MIN, world);
-  MPI_Bcast(example, 4, MPI_DOUBLE, first, world);
   error->all(FLERR,
              "Pair peri/shale: {} bond ends no longer match their particles' reference "
              "positions (e.g. particles {} and {}: bond length {:.6g} m, reference positions "
@@ -954,6 +951,23 @@ void FixPeriShaleBonds::check_consistency()
    a body whose volumes were doubled: damage -1, clamped to 0; a damaged
    one less damaged).
 ------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   the sum of a per-rank count of bad cases over all ranks; when it is not
+   zero, the example of the first rank with one is sent to every rank (for
+   an error message that all ranks give)
+------------------------------------------------------------------------- */
+
+bigint FixPeriShaleBonds::count_with_example(bigint bad, double *example, int n) const
+{
+  bigint all = 0;
+  MPI_Allreduce(&bad, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (!all) return 0;
+  int rank = bad ? comm->me : comm->nprocs, first = 0;
+  MPI_Allreduce(&rank, &first, 1, MPI_INT, MPI_MIN, world);
+  MPI_Bcast(example, n, MPI_DOUBLE, first, world);
+  return all;
+}
 
 void FixPeriShaleBonds::check_volumes()
 {
@@ -1007,11 +1021,8 @@ void FixPeriShaleBonds::check_volumes()
       bad++;
     }
   }
-  MPI_Allreduce(&bad, &allbad, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  allbad = count_with_example(bad, example, 3);
   if (!allbad) return;
-  int rank = bad ? comm->me : comm->nprocs, first = 0;
-  MPI_Allreduce(&rank, &first, 1, MPI_INT, MPI_MIN, world);
-  MPI_Bcast(example, 3, MPI_DOUBLE, first, world);
   error->all(FLERR,
              "Pair peri/shale: the volumes of {} particles' bond partners changed since the "
              "bonds were built (e.g. particle {}: its partners' volumes summed to {:.6g} m^3 "

@@ -280,6 +280,7 @@ class FixPeriShaleBonds : public Fix {
   void follow_renumbering();
   void check_consistency();
   void check_volumes();
+  bigint count_with_example(bigint bad, double *example, int n) const;
   void restore_reference_lengths();
   void links_to_tags();
   int pack_tags(int i, double *buf) const;
