@@ -43,6 +43,8 @@ using namespace FixConst;
 static constexpr int RESTART_VERSION = 5;
 
 namespace {
+// doubles of an exchange record besides the partner tags
+constexpr int EXCHANGE_FIXED = 7;
 // doubles that hold n partner tags in a restart file of format 5
 constexpr bool TWO_TAGS_PER_DOUBLE = sizeof(tagint) == 4;
 int tag_words(int n)
@@ -92,6 +94,7 @@ FixPeriShaleBonds::~FixPeriShaleBonds()
   memory->destroy(vfamily);
   memory->destroy(nofail);
   memory->destroy(tag0);
+  memory->destroy(xkeep);
   memory->destroy(vprecut);
   memory->destroy(nbroken);
   memory->destroy(nintact);
@@ -114,7 +117,8 @@ FixPeriShaleBonds *FixPeriShaleBonds::find(LAMMPS *lmp, const std::string &who)
 
 int FixPeriShaleBonds::setmask()
 {
-  return PRE_EXCHANGE | MIN_PRE_EXCHANGE | POST_NEIGHBOR | MIN_POST_NEIGHBOR | POST_RUN;
+  return PRE_EXCHANGE | MIN_PRE_EXCHANGE | POST_NEIGHBOR | MIN_POST_NEIGHBOR | POST_RUN |
+      POST_INTEGRATE | PRE_NEIGHBOR;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -151,7 +155,11 @@ void FixPeriShaleBonds::init()
   if (!built_flag)
     neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL)
         ->set_cutoff(cfg.list_cutoff);
-  maxexchange = 4 + tag_words(maxpartner);
+  maxexchange = EXCHANGE_FIXED + tag_words(maxpartner);
+  // positions before anything of this run rounds them (fix balance at the
+  // set-up), unless the last run's end kept them
+  keep_each_step = modify->get_fix_by_style("^balance$").empty() ? 0 : 1;
+  if (!kept) keep_positions();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -196,6 +204,67 @@ void FixPeriShaleBonds::pre_exchange()
 {
   links_to_tags();
   check_runaway();
+}
+
+/* ----------------------------------------------------------------------
+   positions across LAMMPS's rounding of them (see xkeep in the header):
+   kept where nothing of LAMMPS can have rounded them yet, put back before
+   the neighbor lists are built
+------------------------------------------------------------------------- */
+
+void FixPeriShaleBonds::keep_positions()
+{
+  ensure_rows(atom->nlocal);
+  double **x = atom->x;
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int d = 0; d < 3; d++) xkeep[i][d] = x[i][d];
+  kept = 1;
+}
+
+void FixPeriShaleBonds::post_integrate()
+{
+  // (before this step's pre_exchange, where fix balance acts)
+  if (keep_each_step) keep_positions();
+}
+
+void FixPeriShaleBonds::setup_pre_neighbor()
+{
+  restore_kept_positions();
+}
+
+void FixPeriShaleBonds::pre_neighbor()
+{
+  restore_kept_positions();
+}
+
+void FixPeriShaleBonds::restore_kept_positions()
+{
+  if (!kept) return;
+  kept = 0;
+  double **x = atom->x;
+  bigint n = 0, all = 0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    bool differs = false, within = true;
+    for (int d = 0; d < 3; d++) {
+      const double was = xkeep[i][d];
+      if (x[i][d] == was) continue;
+      differs = true;
+      // a box-fraction round trip moves a coordinate by a few ulps of the
+      // box's coordinates; anything else (displace_atoms, set, a periodic
+      // wrap) is a real move and stays
+      const double scale =
+          std::fabs(domain->boxlo[d]) + std::fabs(domain->boxhi[d]) + std::fabs(was);
+      if (!(std::fabs(x[i][d] - was) <= PeriShale::position_rounding(scale))) within = false;
+    }
+    if (differs && within) {
+      for (int d = 0; d < 3; d++) x[i][d] = xkeep[i][d];
+      n++;
+    }
+  }
+  MPI_Allreduce(&n, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  // the ghosts were made from the rounded positions
+  if (all) comm->forward_comm();
+  nrestored += all;
 }
 
 void FixPeriShaleBonds::check_runaway()
@@ -735,7 +804,7 @@ void FixPeriShaleBonds::build_families()
   built_flag = 1;
   ref_delta = delta;
   ref_thick = cfg.thickness;
-  maxexchange = 4 + tag_words(maxpartner);
+  maxexchange = EXCHANGE_FIXED + tag_words(maxpartner);
 
   // the size of the reference body, for the blow-up check
   double ext[6] = {HUGE_VAL, HUGE_VAL, HUGE_VAL, HUGE_VAL, HUGE_VAL, HUGE_VAL}, extall[6];
@@ -1149,6 +1218,7 @@ double FixPeriShaleBonds::damage(int i, bool grown_only) const
 
 void FixPeriShaleBonds::post_run()
 {
+  keep_positions();
   if (!built_flag) return;
   bigint nfree = 0, all = 0;
   for (int i = 0; i < atom->nlocal; i++)
@@ -1274,6 +1344,7 @@ void FixPeriShaleBonds::resize_numbers(int n)
   memory->grow(nbroken, n, "peri/shale:nbroken");
   memory->grow(nintact, n, "peri/shale:nintact");
   memory->grow(vintact, n, "peri/shale:vintact");
+  memory->grow(xkeep, n, 3, "peri/shale:xkeep");
   for (int i = nrows; i < n; i++) clear_row(i);
   nrows = n;
 }
@@ -1286,6 +1357,7 @@ void FixPeriShaleBonds::clear_row(int i)
   nbroken[i] = 0;
   nintact[i] = 0;
   vintact[i] = 0.0;
+  for (int d = 0; d < 3; d++) xkeep[i][d] = std::numeric_limits<double>::quiet_NaN();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1303,6 +1375,7 @@ void FixPeriShaleBonds::copy_arrays(int i, int j, int /*delflag*/)
   vfamily[j] = vfamily[i];
   vprecut[j] = vprecut[i];
   tag0[j] = tag0[i];
+  for (int d = 0; d < 3; d++) xkeep[j][d] = xkeep[i][d];
   nofail[j] = nofail[i];
   nbroken[j] = nbroken[i];
   nintact[j] = nintact[i];
@@ -1333,6 +1406,7 @@ int FixPeriShaleBonds::pack_exchange(int i, double *buf)
   buf[m++] = vfamily[i];
   buf[m++] = vprecut[i];
   buf[m++] = ubuf(tag0[i]).d;
+  for (int d = 0; d < 3; d++) buf[m++] = xkeep[i][d];
   m += pack_tags(i, buf + m);
   return m;
 }
@@ -1348,6 +1422,7 @@ int FixPeriShaleBonds::unpack_exchange(int nlocal, double *buf)
   vfamily[nlocal] = buf[m++];
   vprecut[nlocal] = buf[m++];
   tag0[nlocal] = (tagint) ubuf(buf[m++]).i;
+  for (int d = 0; d < 3; d++) xkeep[nlocal][d] = buf[m++];
   nofail[nlocal] = 0;    // (set again after re-neighboring)
   m += unpack_tags(nlocal, npartner[nlocal], buf + m);
   return m;
@@ -1456,7 +1531,7 @@ void FixPeriShaleBonds::restart(char *buf)
   dissipated_local = 0.0;
   lost_local = 0;
   reallocate_partners(newmax);
-  maxexchange = 4 + tag_words(maxpartner);
+  maxexchange = EXCHANGE_FIXED + tag_words(maxpartner);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1491,6 +1566,7 @@ void FixPeriShaleBonds::unpack_restart(int nlocal, int nth)
   vfamily[nlocal] = extra[nlocal][m++];
   vprecut[nlocal] = extra[nlocal][m++];
   tag0[nlocal] = (tagint) ubuf(extra[nlocal][m++]).i;
+  for (int d = 0; d < 3; d++) xkeep[nlocal][d] = std::numeric_limits<double>::quiet_NaN();
   links_to_tags();
   if (restart_layout < 5) {
     int *t = link[nlocal];
@@ -1552,6 +1628,7 @@ double FixPeriShaleBonds::memory_usage()
   const double rows = nrows;
   double bytes = atom->nmax * (sizeof(int) + sizeof(tagint));         // no-fail flags, list IDs
   bytes += rows * (3 * sizeof(int) + 3 * sizeof(double));             // per-particle numbers
+  bytes += rows * 3 * sizeof(double);                                 // kept positions
   bytes += rows * maxpartner * (sizeof(int) + 2 * sizeof(double));    // entries
   bytes += static_cast<double>(bed_rows) * (bed_width * 2.0 + 1.0) * sizeof(double);    // plies
   return bytes;

@@ -55,6 +55,9 @@ class FixPeriShaleBonds : public Fix {
   void setup_post_neighbor() override;
   void post_neighbor() override;
   void min_post_neighbor() override { post_neighbor(); }
+  void post_integrate() override;
+  void setup_pre_neighbor() override;
+  void pre_neighbor() override;
   void post_run() override;
 
   void grow_arrays(int) override;
@@ -249,6 +252,23 @@ class FixPeriShaleBonds : public Fix {
     atoms_moved = 1;
     ghosts_rebuilt = 0;
   }
+  // Positions kept across LAMMPS's rounding of them: balance and fix
+  // balance with the shift style convert every position to a box fraction
+  // and back, which moves particles by an ulp. The positions are kept at the
+  // end of each run (and at each step's post_integrate while a fix balance
+  // exists), travel with the atoms, and are put back at the next
+  // re-neighboring where the difference is no more than that rounding.
+  double **xkeep = nullptr;
+  int kept = 0;              // xkeep holds the positions of every local atom
+  int keep_each_step = 0;    // a fix balance exists
+  bigint nrestored = 0;      // positions put back (all ranks), for the tests
+  void keep_positions();
+  void restore_kept_positions();
+
+ public:
+  bigint restored_positions() const { return nrestored; }
+
+ private:
   int nrows = 0;         // atoms with a row (partner list and numbers; local atoms need one)
   int nmax_atoms = 0;    // no-fail slots initialised so far
   bigint nrefresh = 0;

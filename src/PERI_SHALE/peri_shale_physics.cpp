@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace PeriShale {
 
@@ -273,6 +274,11 @@ std::vector<int> balanced_ranges(const int *w, int n, int nparts)
     sum += w[i] + 1.0;
   }
   return first;
+}
+
+double position_rounding(double scale)
+{
+  return 64.0 * std::numeric_limits<double>::epsilon() * scale;
 }
 
 }    // namespace PeriShale

@@ -168,6 +168,12 @@ double partial_volume_weight(double xi, double delta, double dx);
 // mean by at most the largest item weight. Used to give threads equal bond work.
 std::vector<int> balanced_ranges(const int *w, int n, int nparts);
 
+// The largest change of a coordinate that LAMMPS's conversion of positions
+// to box fractions and back (balance and fix balance, shift style) can
+// make, for a coordinate near `scale` = |box lo| + |box hi| + |coordinate|
+// (a few rounding errors of that size; 64 ulps, far below any real move).
+double position_rounding(double scale);
+
 }    // namespace PeriShale
 
 #endif

@@ -142,8 +142,9 @@ TEST(PairPeriShale, FamiliesExistAtStepZero)
 }
 
 // Memory of the bond lists: 24 bytes per partner slot (4-byte tag, reference
-// length, the kernel's stiffness, local index) and 36
-// bytes of per-particle numbers, in rows for the local atoms only (plus a
+// length, the kernel's stiffness, local index) and 60
+// bytes of per-particle numbers (36, and the position kept across LAMMPS's
+// rounding of positions), in rows for the local atoms only (plus a
 // slack of 1/64 + 16 rows), and a 4-byte no-fail flag and an ID (to
 // follow renumbering; 4 bytes, counted as 8 here) per atom slot, ghosts included. On a periodic lattice every family
 // has the same 48 partners (no padding). Rows for the ghosts too, as
@@ -160,7 +161,7 @@ TEST(PairPeriShale, BondListMemoryPerEntry)
   const double nlocal = atom->nlocal, nall = atom->nlocal + atom->nghost;
   ASSERT_EQ(fix->max_partner(), 48);
   ASSERT_GT(nall, 1.3 * nlocal);    // the periodic box has many ghosts
-  const double row = 24.0 * 48 + 36.0;
+  const double row = 24.0 * 48 + 60.0;
   const double bound = row * (nlocal + std::floor(nlocal / 64) + 16) + 12.0 * atom->nmax;
   EXPECT_LE(fix->memory_usage(), bound);
   EXPECT_LT(fix->memory_usage(), row * nall);

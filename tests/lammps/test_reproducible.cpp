@@ -40,6 +40,7 @@ struct State {
   std::map<Site, std::array<double, 7>> atoms;    // x, v, damage
   std::set<std::pair<Site, Site>> broken;
   long lost_entries = 0;
+  long restored = 0;    // positions the bond fix put back after LAMMPS rounded them
   bool valid = false;
 };
 
@@ -105,6 +106,7 @@ State gather(Lammps &l, MPI_Comm comm)
   auto allb = gather_to_root(bonds, MPI_LONG, comm);
   State s;
   if (rank != 0) return s;
+  s.restored = static_cast<long>(fix->restored_positions());
   std::map<long, Site> site;
   constexpr int W = 10;
   for (std::size_t k = 0; k < allx.size(); k += W) {
@@ -578,8 +580,9 @@ TEST(Reproducible, DeleteAtomsCompress)
 
 // balance and fix balance with the shift style convert every position to a
 // box fraction and back (LAMMPS does so for any pair style), which moves
-// particles by up to an ulp: the run then agrees to round-off, not bitwise.
-TEST(Reproducible, BalanceShiftRoundsPositions)
+// particles by up to an ulp; the bond fix puts them back (before this, the
+// runs agreed to 1e-15 m only, and a cracking scene diverged from there).
+TEST(Reproducible, BalanceShiftIsBitwiseTheSame)
 {
   const State ref = variant(1, "straight");
   for (const std::string name : {"balance_shift", "fix_balance_shift"})
@@ -588,8 +591,10 @@ TEST(Reproducible, BalanceShiftRoundsPositions)
       if (me != 0) continue;
       ASSERT_TRUE(s.valid);
       const Diff d = compare(ref, s);
-      EXPECT_LT(d.dx, 1.0e-12) << name << " on " << n << " ranks";
+      EXPECT_EQ(d.atoms, 0) << name << " on " << n << " ranks: largest difference " << d.dx;
       EXPECT_EQ(s.broken, ref.broken) << name << " on " << n << " ranks";
-      printf("# %s on %d ranks: largest position difference %.3g m\n", name.c_str(), n, d.dx);
+      // (LAMMPS did round positions: the test is not empty)
+      EXPECT_GT(s.restored, 0) << name << " on " << n << " ranks";
+      printf("# %s on %d ranks: %ld positions put back\n", name.c_str(), n, s.restored);
     }
 }

@@ -493,3 +493,33 @@ TEST(Physics, MaterialRecordRoundTrip)
     EXPECT_EQ(back.density, m.density);
   }
 }
+
+// LAMMPS's balance (shift style) turns each coordinate into a box fraction
+// and back: lamda = (x - lo) / prd, x' = prd lamda + lo (Domain::x2lamda,
+// lamda2x, orthogonal box). Every such change stays within
+// position_rounding(), which stays below 1e-13 of the coordinates' size
+// (a real move, by displace_atoms or set, is far larger).
+TEST(Physics, PositionRoundingBoundsTheBoxFractionRoundTrip)
+{
+  std::mt19937_64 gen(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  double worst = 0.0;
+  int changed = 0;
+  for (const double lo : {0.0, 2.4e-4, -0.5, 17.0, -3.0e3})
+    for (const double prd : {0.016, 0.15, 2.0, 40.0}) {
+      const double hi = lo + prd, hinv = 1.0 / prd;
+      for (int n = 0; n < 20000; n++) {
+        const double x = lo + prd * u(gen);
+        const double lamda = hinv * (x - lo);
+        const double back = prd * lamda + lo;
+        if (back != x) changed++;
+        const double bound =
+            PeriShale::position_rounding(std::fabs(lo) + std::fabs(hi) + std::fabs(x));
+        EXPECT_LE(std::fabs(back - x), bound) << lo << " " << prd << " " << x;
+        worst = std::max(worst, std::fabs(back - x) / bound);
+        EXPECT_LT(bound, 1.0e-13 * (std::fabs(lo) + std::fabs(hi) + std::fabs(x)));
+      }
+    }
+  EXPECT_GT(changed, 1000);    // (the round trip does change coordinates)
+  EXPECT_LT(worst, 0.25);      // (a factor 4 of room at least)
+}
