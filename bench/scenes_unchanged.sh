@@ -48,13 +48,19 @@ print('| scene | crack-tip history | rows | old loop time (s) | new loop time (s
 print('|---|---|---|---|---|---|')
 for scene in ('s1', 's2', 's3'):
     a, b = rows('old', scene, 1), rows('new', scene, 1)
+    # rows by their time to 12 digits (LAMMPS adds the time up run by run,
+    # so a deck cut into other runs prints other last digits, and a row
+    # twice at a run's boundary); every other column exactly
+    def by_time(rs):
+        return {float('%.12g' % float(r[0])): [float(v) for v in r[1:]] for r in rs}
+    ka, kb = by_time(a), by_time(b)
     same = 'identical'
-    if len(a) != len(b):
-        same = 'differs (%d rows against %d)' % (len(a), len(b))
+    if sorted(ka) != sorted(kb):
+        same = 'differs (%d sample times against %d)' % (len(ka), len(kb))
     else:
-        for k, (ra, rb) in enumerate(zip(a, b)):
-            if [float(v) for v in ra] != [float(v) for v in rb]:
-                same = 'differs from row %d (t = %s)' % (k + 1, ra[0])
+        for t in sorted(ka):
+            if ka[t] != kb[t]:
+                same = 'differs from t = %g' % t
                 break
     to = statistics.median(loop('old', scene, r) for r in range(1, reps + 1))
     tn = statistics.median(loop('new', scene, r) for r in range(1, reps + 1))

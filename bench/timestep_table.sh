@@ -22,7 +22,11 @@ if [ "$NP" -gt 1 ]; then
 fi
 export OMP_NUM_THREADS=1
 out=$(mktemp -d)
-CHOICES=("silling 0.8" "directional 0.8" "network 0.8" "network 0.9")
+# (silling at 0.2 and 0.4: references with four and two times the default's
+# steps, to tell the choices' errors from the trajectory's
+# own sensitivity)
+CHOICES=("silling 0.2" "silling 0.4" "silling 0.8" "directional 0.6" "directional 0.8"
+         "network 0.8" "network 0.9")
 [ -n "${CHOICES_ONLY:-}" ] && IFS=, read -r -a CHOICES <<< "$CHOICES_ONLY"
 read -r -a CSCALES <<< "${CSCALES:-15}"
 read -r -a SCENES <<< "${SCENES:-s1 s3}"

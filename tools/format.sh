@@ -5,7 +5,7 @@
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$ROOT"
-files=$(find src tests -name '*.cpp' -o -name '*.h' | sort)
+files=$(find src tests bench -name '*.cpp' -o -name '*.h' | sort)
 if [ "${1:-}" = "--check" ]; then
   clang-format --style=file --dry-run --Werror $files
   LAMMPS=${LAMMPS_SOURCE_DIR:-$(bash tools/fetch-lammps.sh 2>/dev/null | tail -1 || true)}

@@ -5,6 +5,7 @@
 #include "peri_shale_cracks.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <numeric>
@@ -29,45 +30,102 @@ namespace {
     return std::make_tuple(a.y(), a.x(), a.z()) > std::make_tuple(b.y(), b.x(), b.z());
   }
 
-  // links of each point to the points closer than link (cells of size link)
-  std::vector<std::vector<std::pair<int, double>>>
-  links_of(const std::vector<Eigen::Vector3d> &points, double link)
+  // index of cell c in the dense table of the cells lo .. hi
+  std::size_t cell_index(const std::array<long, 3> &c, const std::array<long, 3> &lo,
+                         const std::array<long, 3> &hi)
+  {
+    const auto nx = static_cast<std::size_t>(hi[0] - lo[0] + 1);
+    const auto ny = static_cast<std::size_t>(hi[1] - lo[1] + 1);
+    return (static_cast<std::size_t>(c[2] - lo[2]) * ny + static_cast<std::size_t>(c[1] - lo[1])) *
+        nx +
+        static_cast<std::size_t>(c[0] - lo[0]);
+  }
+
+  // links of each point to the points closer than link, point by point (the
+  // links of point i are to[first[i]] .. to[first[i + 1] - 1])
+  struct Links {
+    std::vector<int> first;
+    std::vector<std::pair<int, double>> to;
+    int size() const { return static_cast<int>(first.size()) - 1; }
+  };
+
+  // (cells of size link; for each point the 27 cells around its own, in a
+  // fixed order, and in each cell its points by index: the order of the
+  // links, which the shortest paths' ties depend on, is that of the points)
+  Links links_of(const std::vector<Eigen::Vector3d> &points, double link)
   {
     const int n = static_cast<int>(points.size());
-    using Cell = std::tuple<long, long, long>;
-    std::map<Cell, std::vector<int>> cells;
-    auto cell_of = [link](const Eigen::Vector3d &p) {
-      return Cell{std::lround(std::floor(p.x() / link)), std::lround(std::floor(p.y() / link)),
-                  std::lround(std::floor(p.z() / link))};
+    Links out;
+    out.first.assign(n + 1, 0);
+    if (n == 0) return out;
+    using Cell = std::array<long, 3>;
+    std::vector<Cell> cell(n);
+    Cell lo{}, hi{};
+    for (int i = 0; i < n; i++) {
+      for (int d = 0; d < 3; d++) cell[i][d] = std::lround(std::floor(points[i][d] / link));
+      for (int d = 0; d < 3; d++) {
+        lo[d] = (i == 0) ? cell[i][d] : std::min(lo[d], cell[i][d]);
+        hi[d] = (i == 0) ? cell[i][d] : std::max(hi[d], cell[i][d]);
+      }
+    }
+    // the occupied cells, in the order of their coordinates: each cell's
+    // points are a range of `order` (by index within a cell)
+    std::vector<int> order(n);
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int i, int j) {
+      return cell[i] < cell[j];
+    });
+    std::vector<Cell> keys;
+    std::vector<int> start;
+    for (int k = 0; k < n; k++)
+      if (k == 0 || cell[order[k]] != cell[order[k - 1]]) {
+        keys.push_back(cell[order[k]]);
+        start.push_back(k);
+      }
+    start.push_back(n);
+    // a dense table of the cells when the points' box of cells is small
+    // (a lattice of damaged particles), else a search in the sorted keys
+    double ncells = 1.0;
+    for (int d = 0; d < 3; d++) ncells *= static_cast<double>(hi[d] - lo[d] + 1);
+    const bool dense = ncells <= 8.0 * n + 4096.0;
+    std::vector<int> table;
+    if (dense) {
+      table.assign(static_cast<std::size_t>(ncells), -1);
+      for (int c = 0; c < static_cast<int>(keys.size()); c++)
+        table[cell_index(keys[c], lo, hi)] = c;
+    }
+    auto find = [&](const Cell &c) -> int {
+      for (int d = 0; d < 3; d++)
+        if (c[d] < lo[d] || c[d] > hi[d]) return -1;
+      if (dense) return table[cell_index(c, lo, hi)];
+      const auto it = std::lower_bound(keys.begin(), keys.end(), c);
+      return (it != keys.end() && *it == c) ? static_cast<int>(it - keys.begin()) : -1;
     };
-    for (int i = 0; i < n; i++) cells[cell_of(points[i])].push_back(i);
-    std::vector<std::vector<std::pair<int, double>>> adj(n);
     const double link2 = link * link;
     for (int i = 0; i < n; i++) {
-      const auto c = cell_of(points[i]);
       for (long dx = -1; dx <= 1; dx++)
         for (long dy = -1; dy <= 1; dy++)
           for (long dz = -1; dz <= 1; dz++) {
-            auto it =
-                cells.find(Cell{std::get<0>(c) + dx, std::get<1>(c) + dy, std::get<2>(c) + dz});
-            if (it == cells.end()) continue;
-            for (int j : it->second) {
+            const int c = find(Cell{cell[i][0] + dx, cell[i][1] + dy, cell[i][2] + dz});
+            if (c < 0) continue;
+            for (int k = start[c]; k < start[c + 1]; k++) {
+              const int j = order[k];
               if (j == i) continue;
               const double d2 = (points[i] - points[j]).squaredNorm();
-              if (d2 <= link2) adj[i].emplace_back(j, std::sqrt(d2));
+              if (d2 <= link2) out.to.emplace_back(j, std::sqrt(d2));
             }
           }
+      out.first[i + 1] = static_cast<int>(out.to.size());
     }
-    return adj;
+    return out;
   }
 
   // distances along the links from a set of sources (Dijkstra), with the
   // predecessor of each point on its shortest path
-  void distances_from(const std::vector<std::vector<std::pair<int, double>>> &adj,
-                      const std::vector<int> &sources, std::vector<double> &dist,
+  void distances_from(const Links &adj, const std::vector<int> &sources, std::vector<double> &dist,
                       std::vector<int> &pred)
   {
-    const int n = static_cast<int>(adj.size());
+    const int n = adj.size();
     dist.assign(n, HUGE_VAL);
     pred.assign(n, -1);
     using Item = std::pair<double, int>;
@@ -80,12 +138,14 @@ namespace {
       const auto [d, i] = queue.top();
       queue.pop();
       if (d > dist[i]) continue;
-      for (const auto &[j, w] : adj[i])
+      for (int k = adj.first[i]; k < adj.first[i + 1]; k++) {
+        const auto [j, w] = adj.to[k];
         if (d + w < dist[j]) {
           dist[j] = d + w;
           pred[j] = i;
           queue.emplace(dist[j], j);
         }
+      }
     }
   }
 
@@ -187,7 +247,8 @@ std::vector<Crack> find_cracks(const std::vector<Eigen::Vector3d> &points, doubl
   // points closer than link are in the same crack
   const auto adj = links_of(points, link);
   for (int i = 0; i < n; i++)
-    for (const auto &[j, d] : adj[i]) {
+    for (int k = adj.first[i]; k < adj.first[i + 1]; k++) {
+      const int j = adj.to[k].first;
       if (j <= i) continue;
       const int ri = find_root(parent, i), rj = find_root(parent, j);
       if (ri != rj) parent[std::max(ri, rj)] = std::min(ri, rj);

@@ -1,0 +1,108 @@
+// The bond rows alone (src/PERI_SHALE/peri_shale_bond_rows.cpp, no LAMMPS):
+// a square (2d) or cubic (3d) lattice, horizon M spacings (families of
+// every site within it, in the order of the reference vectors), stretched by 1e-4
+// (no bond breaks), every row through bond_rows_force_* four rows a call,
+// as the pair style's kernel calls them. Prints ns per entry: the median
+// and the minimum of the repetitions (one repetition = every row once).
+// usage: rows_micro DIM NX NY [NZ=1] [REPS=40] [M=4]
+#include "peri_shale_bond_rows.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+using namespace PeriShale;
+
+int main(int argc, char **argv)
+{
+  const int dim = argc > 1 ? std::atoi(argv[1]) : 2;
+  const int nx = argc > 2 ? std::atoi(argv[2]) : 150;
+  const int ny = argc > 3 ? std::atoi(argv[3]) : 300;
+  const int nz = (dim == 3 && argc > 4) ? std::atoi(argv[4]) : 1;
+  const int reps = argc > 5 ? std::atoi(argv[5]) : 40;
+  const double m = argc > 6 ? std::atof(argv[6]) : 4.0;
+  const int mi = static_cast<int>(m);
+  const double stretch = 1.0e-4;
+  const int n = nx * ny * nz;
+  auto id = [&](int a, int b, int c) {
+    return (a * ny + b) * nz + c;
+  };
+
+  std::vector<double> x(3 * n), x0(3 * n);
+  for (int a = 0; a < nx; a++)
+    for (int b = 0; b < ny; b++)
+      for (int c = 0; c < nz; c++) {
+        const int i = id(a, b, c);
+        x0[3 * i] = a;
+        x0[3 * i + 1] = b;
+        x0[3 * i + 2] = (dim == 3) ? c : 0.0;
+        for (int d = 0; d < 3; d++) x[3 * i + d] = x0[3 * i + d] * (1.0 + stretch);
+      }
+  // families in the order of the reference vectors (as the package keeps them)
+  std::vector<std::vector<int>> fam(n);
+  int stride = 0;
+  long entries = 0;
+  const int mz = (dim == 3) ? mi : 0;
+  for (int a = 0; a < nx; a++)
+    for (int b = 0; b < ny; b++)
+      for (int c = 0; c < nz; c++) {
+        auto &f = fam[id(a, b, c)];
+        for (int p = -mi; p <= mi; p++)
+          for (int q = -mi; q <= mi; q++)
+            for (int s = -mz; s <= mz; s++) {
+              if ((p == 0 && q == 0 && s == 0) || p * p + q * q + s * s > m * m) continue;
+              const int aa = a + p, bb = b + q, cc = c + s;
+              if (aa < 0 || bb < 0 || cc < 0 || aa >= nx || bb >= ny || cc >= nz) continue;
+              f.push_back(id(aa, bb, cc));
+            }
+        stride = std::max<int>(stride, f.size());
+        entries += f.size();
+      }
+  std::vector<int> jl(static_cast<std::size_t>(n) * stride, -1);
+  std::vector<double> xi(jl.size(), 1.0), kb(jl.size(), 0.0);
+  for (int i = 0; i < n; i++)
+    for (std::size_t k = 0; k < fam[i].size(); k++) {
+      const int j = fam[i][k];
+      const std::size_t e = static_cast<std::size_t>(i) * stride + k;
+      double d[3];
+      for (int c = 0; c < 3; c++) d[c] = x0[3 * j + c] - x0[3 * i + c];
+      jl[e] = j;
+      xi[e] = bond_vector_length(d);
+      kb[e] = (1.0 - xi[e] / (m + 0.5)) / xi[e];
+    }
+
+  std::vector<double> scratch(bond_rows_scratch(stride)), f(3 * n);
+  std::vector<double> t(reps);
+  long nexact = 0;
+  for (int rep = 0; rep < reps; rep++) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i0 = 0; i0 < n; i0 += BOND_ROWS_PER_CALL) {
+      BondRow rows[BOND_ROWS_PER_CALL];
+      int exact[BOND_ROWS_PER_CALL];
+      double out[3 * BOND_ROWS_PER_CALL];
+      const int nb = std::min(BOND_ROWS_PER_CALL, n - i0);
+      for (int b = 0; b < nb; b++) {
+        const int i = i0 + b;
+        const std::size_t e = static_cast<std::size_t>(i) * stride;
+        rows[b] = {
+            static_cast<int>(fam[i].size()), &jl[e], &xi[e], &kb[e], x.data(), i, 0.01, 1.0e9};
+      }
+      nexact += (dim == 2) ? bond_rows_force_2d(rows, nb, stride, out, scratch.data(), exact)
+                           : bond_rows_force_3d(rows, nb, stride, out, scratch.data(), exact);
+      for (int b = 0; b < nb; b++)
+        for (int c = 0; c < 3; c++) f[3 * (i0 + b) + c] = out[3 * b + c];
+    }
+    t[rep] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  double sum = 0.0;
+  for (int i = 0; i < 3 * n; i++) sum += f[i] * (i % 7);
+  std::vector<double> s = t;
+  std::sort(s.begin(), s.end());
+  std::printf("rows %s, %dd, %d particles, %.1f entries per row: ns per entry median %.3f min "
+              "%.3f (rows left to the exact loop %ld; checksum %.17g)\n",
+              bond_row_isa(), dim, n, entries / static_cast<double>(n), s[reps / 2] * 1e9 / entries,
+              s[0] * 1e9 / entries, nexact, sum);
+  return 0;
+}
