@@ -15,6 +15,7 @@
 
 #include "gtest/gtest.h"
 
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -121,6 +122,38 @@ TEST(Load, VariableHistory)
           "fix up top peri/shale/load traction 0 v_sy 0", "fix 1 all nve", "timestep 1e-8",
           "thermo_style custom step f_up[2]", "run 250"});
   EXPECT_NEAR(l.eval("f_up[2]") / (1.0e6 * 21 * DX), 1.0, 1e-9);    // t = T/4
+}
+
+// A time history written with step*dt (instead of LAMMPS's time, which
+// LAMMPS adds up run by run, so that a split run sees other last digits) is
+// bitwise the same however the run is split: the recommendation of the doc
+// page. Straight against split in three, serially: every position the same.
+TEST(Load, StepTimesDtHistoryIsTheSameInSplitRuns)
+{
+  auto state = [](const std::vector<std::string> &runs) {
+    Lammps l;
+    l.cmds(plate(20, 10));
+    l.cmds({"region top block INF INF 9.5 INF INF INF", "group top region top",
+            "variable sy equal 4.0e7*step*dt/3.0e-6",
+            "fix up top peri/shale/load traction 0 v_sy 0", "fix 1 all nve", "timestep 1.3e-8"});
+    l.cmds(runs);
+    // by atom ID (LAMMPS may sort the atoms at a run's set-up)
+    const auto *atom = l.lmp->atom;
+    std::vector<double> xv(4 * atom->natoms);
+    for (int i = 0; i < atom->nlocal; i++)
+      for (int d = 0; d < 2; d++) {
+        xv[4 * (atom->tag[i] - 1) + d] = atom->x[i][d];
+        xv[4 * (atom->tag[i] - 1) + 2 + d] = atom->v[i][d];
+      }
+    return xv;
+  };
+  const auto straight = state({"run 250"});
+  const auto split = state({"run 37", "run 101", "run 112"});
+  ASSERT_EQ(straight.size(), split.size());
+  long differ = 0;
+  for (std::size_t k = 0; k < straight.size(); k++)
+    if (straight[k] != split[k]) differ++;
+  EXPECT_EQ(differ, 0);
 }
 
 // Times (s) at which the mean vy of the probes c_v1 and c_v2 first reaches
