@@ -229,22 +229,28 @@ void FixPeriShaleBonds::post_integrate()
 
 void FixPeriShaleBonds::setup_pre_neighbor()
 {
-  restore_kept_positions();
+  restore_kept_positions(true);
 }
 
 void FixPeriShaleBonds::pre_neighbor()
 {
-  restore_kept_positions();
+  restore_kept_positions(false);
 }
 
-void FixPeriShaleBonds::restore_kept_positions()
+void FixPeriShaleBonds::restore_kept_positions(bool at_setup)
 {
   if (!kept) return;
   kept = 0;
   double **x = atom->x;
-  bigint n = 0, all = 0;
+  bigint n = 0, all = 0, nmoved = 0, allmoved = 0;
+  // the largest real move since the positions were kept, and its atom
+  struct {
+    double d;
+    int id;
+  } moved{0.0, 0}, worst{0.0, 0};
   for (int i = 0; i < atom->nlocal; i++) {
     bool differs = false, within = true;
+    double d2 = 0.0;
     for (int d = 0; d < 3; d++) {
       const double was = xkeep[i][d];
       if (x[i][d] == was) continue;
@@ -255,16 +261,32 @@ void FixPeriShaleBonds::restore_kept_positions()
       const double scale =
           std::fabs(domain->boxlo[d]) + std::fabs(domain->boxhi[d]) + std::fabs(was);
       if (!(std::fabs(x[i][d] - was) <= PeriShale::position_rounding(scale))) within = false;
+      d2 += (x[i][d] - was) * (x[i][d] - was);
     }
     if (differs && within) {
       for (int d = 0; d < 3; d++) x[i][d] = xkeep[i][d];
       n++;
+    } else if (differs && std::isfinite(d2)) {
+      nmoved++;
+      if (std::sqrt(d2) > moved.d) moved = {std::sqrt(d2), static_cast<int>(atom->tag[i])};
     }
   }
   MPI_Allreduce(&n, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   // the ghosts were made from the rounded positions
   if (all) comm->forward_comm();
   nrestored += all;
+  if (!at_setup || !built_flag) return;
+  // say what moved between the runs (displace_atoms, set, change_box with
+  // remap: the bonds stretch with them; on shrink-wrapped boundaries even a
+  // change_box that keeps the box size moves the particles, by LAMMPS's
+  // margin of the wrapped box)
+  MPI_Allreduce(&nmoved, &allmoved, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  MPI_Allreduce(&moved, &worst, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
+  if (allmoved && comm->me == 0)
+    utils::logmesg(lmp,
+                   "PERI_SHALE: {} particles moved since the last run (largest move {:.6g} m, "
+                   "atom {}); their bonds stretch with them\n",
+                   allmoved, worst.d, worst.id);
 }
 
 void FixPeriShaleBonds::check_runaway()

@@ -263,7 +263,7 @@ class FixPeriShaleBonds : public Fix {
   int keep_each_step = 0;    // a fix balance exists
   bigint nrestored = 0;      // positions put back (all ranks), for the tests
   void keep_positions();
-  void restore_kept_positions();
+  void restore_kept_positions(bool at_setup);
 
  public:
   bigint restored_positions() const { return nrestored; }

@@ -349,6 +349,32 @@ TEST(Commands, DisplaceAtomsRigidTranslation)
   EXPECT_LT(worst, 1.0e-12);
 }
 
+// change_box with remap moves the particles with the box (the bonds stretch
+// with them); on shrink-wrapped boundaries LAMMPS re-wraps the box with a
+// margin, so even 'scale 1.0' moves them, by micrometres here. The next
+// set-up says so in the log (a displace_atoms by zero moves nothing and
+// says nothing).
+TEST(Commands, ChangeBoxRemapMovesParticlesAndTheLogSaysSo)
+{
+  const std::string log = scratch_dir() + "/change_box.log";
+  {
+    Lammps l(MPI_COMM_WORLD, log);
+    l.cmds(cracking());
+    l.cmds({"run 20", "displace_atoms all move 0 0 0 units box", "run 0"});
+    l.cmds({"change_box all x scale 1.0 y scale 1.0 remap", "run 0"});
+  }
+  const std::string text = read_file(log);
+  const std::string key = "particles moved since the last run (largest move ";
+  const auto at = text.find(key);
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_EQ(text.find(key, at + 1), std::string::npos);    // (once: not after displace 0)
+  const double largest = std::stod(text.substr(at + key.size()));
+  const long count = std::stol(text.substr(text.rfind('\n', at) + 12));
+  EXPECT_GT(largest, 1.0e-7);    // far above a rounding (1e-17 m)
+  EXPECT_LT(largest, 1.0e-4);
+  EXPECT_GT(count, 400);    // (of the 527 particles)
+}
+
 // run_style respa: the pair style and the loads act at the outermost level
 // (peridynamics has no fast forces to sub-cycle), so with two levels and
 // one inner step the trajectory is velocity Verlet's: the same broken bonds
