@@ -256,17 +256,25 @@ void FixPeriShaleBonds::restore_kept_positions(bool at_setup)
       if (x[i][d] == was) continue;
       differs = true;
       // a box-fraction round trip moves a coordinate by a few ulps of the
-      // box's coordinates; anything else (displace_atoms, set, a periodic
-      // wrap) is a real move and stays
+      // box's coordinates: put back. Anything else (displace_atoms, set,
+      // change_box with remap, a periodic wrap) is real and stays; a wrap
+      // across a periodic boundary is no move
+      double delta = x[i][d] - was;
       const double scale =
           std::fabs(domain->boxlo[d]) + std::fabs(domain->boxhi[d]) + std::fabs(was);
-      if (!(std::fabs(x[i][d] - was) <= PeriShale::position_rounding(scale))) within = false;
-      d2 += (x[i][d] - was) * (x[i][d] - was);
+      if (std::fabs(delta) <= PeriShale::position_rounding(scale)) continue;
+      within = false;
+      if (domain->periodicity[d]) {
+        const double prd = domain->prd[d];
+        delta -= std::nearbyint(delta / prd) * prd;
+        if (std::fabs(delta) <= PeriShale::position_rounding(scale + prd)) delta = 0.0;
+      }
+      d2 += delta * delta;
     }
     if (differs && within) {
       for (int d = 0; d < 3; d++) x[i][d] = xkeep[i][d];
       n++;
-    } else if (differs && std::isfinite(d2)) {
+    } else if (d2 > 0.0 && std::isfinite(d2)) {
       nmoved++;
       if (std::sqrt(d2) > moved.d) moved = {std::sqrt(d2), static_cast<int>(atom->tag[i])};
     }

@@ -373,6 +373,22 @@ TEST(Commands, ChangeBoxRemapMovesParticlesAndTheLogSaysSo)
   EXPECT_GT(largest, 1.0e-7);    // far above a rounding (1e-17 m)
   EXPECT_LT(largest, 1.0e-4);
   EXPECT_GT(count, 400);    // (of the 527 particles)
+
+  // particles that cross a periodic boundary are wrapped at the next set-up:
+  // no move, and no log line
+  const std::string log2 = scratch_dir() + "/change_box_wrap.log";
+  long wrapped = 0;
+  {
+    Lammps l(MPI_COMM_WORLD, log2);
+    l.cmds(plate_2d(20, 10, DX, 4 * DX, "p p p", 1, ""));
+    l.cmds({"pair_coeff * * " + potential_file() + " longmaxi",
+            "velocity all set -150 0 0 units box", "fix 1 all nve", "timestep 1.0e-8", "run 200",
+            "run 0"});
+    for (int i = 0; i < l.lmp->atom->nlocal; i++)
+      if ((l.lmp->atom->image[i] & IMGMASK) != IMGMAX) wrapped++;
+  }
+  EXPECT_GT(wrapped, 0);
+  EXPECT_EQ(read_file(log2).find("particles moved"), std::string::npos);
 }
 
 // run_style respa: the pair style and the loads act at the outermost level
