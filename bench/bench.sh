@@ -6,6 +6,8 @@
 # usage: bench.sh [REPS=5] [STEPS=300] [HF=2.25]
 # PARTS=slab,weak,s3,callgrind,balance (the default: all) picks the parts to run.
 set -euo pipefail
+# (serial runs without Open MPI's singleton helper daemon, as examples/launcher.sh)
+export OMPI_MCA_ess_singleton_isolated=${OMPI_MCA_ess_singleton_isolated:-1}
 cd "$(dirname "${BASH_SOURCE[0]}")"
 REPS=${1:-5}
 STEPS=${2:-300}

@@ -6,6 +6,8 @@
 # the paired per-repetition ratios B/A.
 # usage: compare.sh LMP_A LMP_B [REPS=5] [STEPS=300]
 set -euo pipefail
+# (serial runs without Open MPI's singleton helper daemon, as examples/launcher.sh)
+export OMPI_MCA_ess_singleton_isolated=${OMPI_MCA_ess_singleton_isolated:-1}
 A=$(realpath "$1")
 B=$(realpath "$2")
 cd "$(dirname "${BASH_SOURCE[0]}")"

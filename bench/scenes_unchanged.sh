@@ -8,6 +8,8 @@
 #   (each tree with its lmp in TREE/build/lmp; e.g. an older commit checked
 #   out with `git worktree add` and built with PERI_SHALE_BUILD=TREE/build)
 set -euo pipefail
+# (serial runs without Open MPI's singleton helper daemon, as examples/launcher.sh)
+export OMPI_MCA_ess_singleton_isolated=${OMPI_MCA_ess_singleton_isolated:-1}
 OLD=$(realpath "$1")
 NEW=$(realpath "$2")
 REPS=${3:-3}

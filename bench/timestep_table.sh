@@ -11,6 +11,8 @@
 # usage: timestep_table.sh [NP=2] [REPS=1]
 #   CHOICES_ONLY="network 0.8" CSCALES="15 7.5 5" SCENES="s3" to run a part
 set -euo pipefail
+# (serial runs without Open MPI's singleton helper daemon, as examples/launcher.sh)
+export OMPI_MCA_ess_singleton_isolated=${OMPI_MCA_ess_singleton_isolated:-1}
 cd "$(dirname "${BASH_SOURCE[0]}")"
 NP=${1:-2}
 REPS=${2:-1}

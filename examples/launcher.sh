@@ -2,6 +2,11 @@
 # NP ranks (empty for 1), with the flags root needs.
 LMP=${LMP:-../../build/lmp}
 export OMP_NUM_THREADS=1
+# (a program started without mpirun is an Open MPI singleton, for which
+# Open MPI 4 first starts a helper daemon; "isolated" skips it: 0.2 s less
+# per serial run, 0.47 -> 0.28 s for an empty deck on the project's machine.
+# Other MPI libraries ignore the variable.)
+export OMPI_MCA_ess_singleton_isolated=${OMPI_MCA_ess_singleton_isolated:-1}
 MPI=()
 if [ "${NP:-1}" -gt 1 ]; then
   MPI=(mpirun -np "$NP" --oversubscribe)

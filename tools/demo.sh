@@ -10,6 +10,8 @@ start=$(date +%s)
 # the plugin test are built by tools/test.sh)
 PERI_SHALE_TARGETS=lmp bash "$ROOT/tools/build.sh"
 cd "$DEMO_DIR"
-OMP_NUM_THREADS=1 "$BUILD/lmp" -in "$DEMO_DECK" -log log.demo -var beta 30 -var out demo_beta30 "$@"
+# (serial: no Open MPI helper daemon, see examples/launcher.sh)
+OMPI_MCA_ess_singleton_isolated=${OMPI_MCA_ess_singleton_isolated:-1} \
+  OMP_NUM_THREADS=1 "$BUILD/lmp" -in "$DEMO_DECK" -log log.demo -var beta 30 -var out demo_beta30 "$@"
 echo "demo.sh: done in $(( $(date +%s) - start )) s; log and pictures in $DEMO_DIR"
 ls "$DEMO_DIR"/demo_beta30_*.png 2>/dev/null

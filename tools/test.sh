@@ -6,5 +6,8 @@ BUILD=${PERI_SHALE_BUILD:-$ROOT/build}
 start=$(date +%s)
 bash "$ROOT/tools/build.sh"
 cd "$BUILD"
+# (serial programs without Open MPI's singleton helper daemon: 0.2 s less
+# per start, see examples/launcher.sh)
+export OMPI_MCA_ess_singleton_isolated=${OMPI_MCA_ess_singleton_isolated:-1}
 ctest -j"$(nproc)" --output-on-failure --timeout 900
 echo "test.sh: done in $(( $(date +%s) - start )) s"

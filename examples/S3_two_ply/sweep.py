@@ -23,6 +23,9 @@ import os
 import sys
 import tempfile
 
+# (this process is an Open MPI singleton: without the helper daemon that
+# Open MPI 4 would start for it, see ../launcher.sh)
+os.environ.setdefault('OMPI_MCA_ess_singleton_isolated', '1')
 HERE = os.path.dirname(os.path.abspath(__file__))
 BUILD = os.environ.get('PERI_SHALE_BUILD', os.path.join(HERE, '..', '..', 'build'))
 sys.path.insert(0, os.path.join(BUILD, 'python'))
