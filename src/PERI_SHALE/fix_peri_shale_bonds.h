@@ -85,6 +85,9 @@ class FixPeriShaleBonds : public Fix {
   // number of times the lists were refreshed (changes whenever local
   // indices do)
   bigint refresh_count() const { return nrefresh; }
+  // positions put back after LAMMPS rounded them (all ranks, since the
+  // start; see xkeep below)
+  bigint restored_positions() const { return nrestored; }
   // the partner's atom ID of entry k of local particle i (negative once the
   // bond is broken; LOST_PARTNER when it can no longer be named)
   tagint partner_tag(int i, int k) const
@@ -264,11 +267,6 @@ class FixPeriShaleBonds : public Fix {
   bigint nrestored = 0;      // positions put back (all ranks), for the tests
   void keep_positions();
   void restore_kept_positions(bool at_setup);
-
- public:
-  bigint restored_positions() const { return nrestored; }
-
- private:
   int nrows = 0;         // atoms with a row (partner list and numbers; local atoms need one)
   int nmax_atoms = 0;    // no-fail slots initialised so far
   bigint nrefresh = 0;
