@@ -177,13 +177,19 @@ State variant(int n, const std::string &name)
       l.cmds({"run " + half, "reset_atoms id sort yes", "run " + half});
     } else if (name == "restart" || name == "bedding_restart") {
       l.cmds({"run " + half, "write_restart " + restart});
+    } else if (name == "fix_balance_shift_restart") {
+      l.cmds(
+          {"fix bal all balance 50 1.0 shift x 10 1.0", "run " + half, "write_restart " + restart});
     }
-    if (name != "restart" && name != "bedding_restart") s = gather(l, comm);
+    if (name != "restart" && name != "bedding_restart" && name != "fix_balance_shift_restart")
+      s = gather(l, comm);
   }
-  if (name == "restart" || name == "bedding_restart") {
+  if (name == "restart" || name == "bedding_restart" || name == "fix_balance_shift_restart") {
     Lammps l(comm);
     l.cmd("read_restart " + restart);
     l.cmds(run_fixes());
+    // (the rebalancing at the set-up rounds the positions read from the file)
+    if (name == "fix_balance_shift_restart") l.cmd("fix bal all balance 50 1.0 shift x 10 1.0");
     l.cmd("run " + half);
     s = gather(l, comm);
   }
@@ -585,7 +591,7 @@ TEST(Reproducible, DeleteAtomsCompress)
 TEST(Reproducible, BalanceShiftIsBitwiseTheSame)
 {
   const State ref = variant(1, "straight");
-  for (const std::string name : {"balance_shift", "fix_balance_shift"})
+  for (const std::string name : {"balance_shift", "fix_balance_shift", "fix_balance_shift_restart"})
     for (int n : {2, 3}) {
       const State s = variant(n, name);
       if (me != 0) continue;
