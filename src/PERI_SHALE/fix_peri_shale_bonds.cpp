@@ -223,8 +223,13 @@ void FixPeriShaleBonds::keep_positions()
 
 void FixPeriShaleBonds::post_integrate()
 {
-  // (before this step's pre_exchange, where fix balance acts)
-  if (keep_each_step) keep_positions();
+  // (before this step's pre_exchange, where fix balance acts; without a fix
+  // balance the kept positions are no longer those of the particles: a run
+  // without set-up, 'run ... pre no', must not put them back)
+  if (keep_each_step)
+    keep_positions();
+  else
+    kept = 0;
 }
 
 void FixPeriShaleBonds::setup_pre_neighbor()
@@ -239,6 +244,8 @@ void FixPeriShaleBonds::pre_neighbor()
 
 void FixPeriShaleBonds::restore_kept_positions(bool at_setup)
 {
+  // (kept positions are those of the particles until the next step moves
+  // them, see post_integrate())
   if (!kept) return;
   kept = 0;
   double **x = atom->x;

@@ -391,6 +391,32 @@ TEST(Commands, ChangeBoxRemapMovesParticlesAndTheLogSaysSo)
   EXPECT_EQ(read_file(log2).find("particles moved"), std::string::npos);
 }
 
+// the positions kept at the end of a run (to undo LAMMPS's rounding of them
+// by the next set-up) must not be put back on a later step of a run
+// without set-up ('pre no'): a particle that moved by a few ulps since
+// would be moved back. Here every particle drifts by about 30 ulps per
+// step, and the pre-no run re-neighbors on every step.
+TEST(Commands, PreNoRunDoesNotPutBackKeptPositions)
+{
+  auto final_state = [](const std::vector<std::string> &runs) {
+    Lammps l;
+    l.cmds(cracking());
+    l.cmds({"velocity all set 0 0 0 units box", "velocity all set 2.5e-9 0 0 units box"});
+    l.cmds(runs);
+    std::map<long, std::array<double, 2>> xs;
+    for (int i = 0; i < l.lmp->atom->nlocal; i++)
+      xs[l.lmp->atom->tag[i]] = {l.lmp->atom->x[i][0], l.lmp->atom->x[i][1]};
+    return xs;
+  };
+  const auto straight = final_state({"run 20"});
+  const auto split =
+      final_state({"run 10", "neigh_modify every 1 delay 0 check no", "run 10 pre no post no"});
+  long differ = 0;
+  for (const auto &kv : straight)
+    if (split.at(kv.first) != kv.second) differ++;
+  EXPECT_EQ(differ, 0);
+}
+
 // run_style respa: the pair style and the loads act at the outermost level
 // (peridynamics has no fast forces to sub-cycle), so with two levels and
 // one inner step the trajectory is velocity Verlet's: the same broken bonds

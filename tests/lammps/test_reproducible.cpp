@@ -159,6 +159,11 @@ State variant(int n, const std::string &name)
       l.cmds({"run " + half, "run " + half});
     } else if (name == "pre_no") {
       l.cmds({"run " + half, "run " + half + " pre no post no"});
+    } else if (name == "pre_no_reneighbor") {
+      // (re-neighboring on every step of a run without set-up: the positions
+      // kept at the end of the last run are not those of these steps)
+      l.cmds({"run " + half, "neigh_modify every 1 delay 0 check no",
+              "run " + half + " pre no post no"});
     } else if (name == "every") {
       l.cmd("run " + std::to_string(NSTEPS) + " every 100 \"variable dummy equal 1\"");
     } else if (name == "balance") {
@@ -533,9 +538,17 @@ TEST(Reproducible, SplitsOfARun)
 {
   const State ref = variant(1, "straight");
   const std::vector<std::pair<std::string, std::vector<int>>> cases = {
-      {"two_runs", {1, 2}},  {"pre_no", {1, 3}},      {"every", {1, 2}}, {"restart", {1, 2, 4}},
-      {"balance", {2, 3}},   {"fix_balance", {2, 4}}, {"sort", {1, 2}},  {"newton_off", {2}},
-      {"reset_ids", {1, 3}}, {"thermo", {1, 2}}};
+      {"two_runs", {1, 2}},
+      {"pre_no", {1, 3}},
+      {"every", {1, 2}},
+      {"restart", {1, 2, 4}},
+      {"pre_no_reneighbor", {1, 2}},
+      {"balance", {2, 3}},
+      {"fix_balance", {2, 4}},
+      {"sort", {1, 2}},
+      {"newton_off", {2}},
+      {"reset_ids", {1, 3}},
+      {"thermo", {1, 2}}};
   for (const auto &c : cases)
     for (int n : c.second) {
       const State s = variant(n, c.first);
