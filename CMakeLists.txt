@@ -73,6 +73,10 @@ set(PERI_SHALE_PURE_SOURCES ${PERI_SHALE_DIR}/peri_shale_physics.cpp
                             ${PERI_SHALE_DIR}/peri_shale_cracks.cpp
                             ${PERI_SHALE_DIR}/peri_shale_strain.cpp
                             ${PERI_SHALE_DIR}/peri_shale_bond_rows.cpp
+                            ${PERI_SHALE_DIR}/peri_shale_bond_blocks.cpp
+                            ${PERI_SHALE_DIR}/peri_shale_bond_blocks_avx2.cpp
+                            ${PERI_SHALE_DIR}/peri_shale_bond_blocks_avx512.cpp
+                            ${PERI_SHALE_DIR}/peri_shale_lattice_blocks.cpp
                             ${PERI_SHALE_DIR}/peri_shale_bedding.cpp)
 # the vectorised bond rows: no fused multiply-add (every runtime clone rounds
 # as the baseline does, bitwise) and a sqrt without errno (so it vectorises);
@@ -80,10 +84,29 @@ set(PERI_SHALE_PURE_SOURCES ${PERI_SHALE_DIR}/peri_shale_physics.cpp
 # that compiles the file (liblammps is LAMMPS's cmake/ folder's; the plugin
 # and the unit tests set them where they are defined)
 set(PERI_SHALE_ROW_FLAGS -ffp-contract=off -fno-math-errno -fno-trapping-math)
-set_source_files_properties(${PERI_SHALE_DIR}/peri_shale_bond_rows.cpp TARGET_DIRECTORY lammps
-  PROPERTIES COMPILE_OPTIONS "${PERI_SHALE_ROW_FLAGS}")
-set_source_files_properties(${PERI_SHALE_DIR}/peri_shale_bond_rows.cpp PROPERTIES
-  COMPILE_OPTIONS "${PERI_SHALE_ROW_FLAGS}")
+# the bond blocks: the same flags, and one file per instruction set with its
+# own (the dispatcher picks the widest the CPU has; elsewhere than x86-64
+# with GCC or Clang those files hold the generic code)
+set(PERI_SHALE_KERNEL_FLAGS_default ${PERI_SHALE_ROW_FLAGS})
+set(PERI_SHALE_KERNEL_FLAGS_avx2 ${PERI_SHALE_ROW_FLAGS})
+set(PERI_SHALE_KERNEL_FLAGS_avx512 ${PERI_SHALE_ROW_FLAGS})
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND
+   CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  list(APPEND PERI_SHALE_KERNEL_FLAGS_avx2 -mavx2)
+  list(APPEND PERI_SHALE_KERNEL_FLAGS_avx512 -mavx512f)
+endif()
+# (per directory: called for the directory of each target that compiles them)
+macro(peri_shale_kernel_flags)
+  set_source_files_properties(${PERI_SHALE_DIR}/peri_shale_bond_rows.cpp
+    ${PERI_SHALE_DIR}/peri_shale_bond_blocks.cpp ${ARGN}
+    PROPERTIES COMPILE_OPTIONS "${PERI_SHALE_KERNEL_FLAGS_default}")
+  set_source_files_properties(${PERI_SHALE_DIR}/peri_shale_bond_blocks_avx2.cpp ${ARGN}
+    PROPERTIES COMPILE_OPTIONS "${PERI_SHALE_KERNEL_FLAGS_avx2}")
+  set_source_files_properties(${PERI_SHALE_DIR}/peri_shale_bond_blocks_avx512.cpp ${ARGN}
+    PROPERTIES COMPILE_OPTIONS "${PERI_SHALE_KERNEL_FLAGS_avx512}")
+endmacro()
+peri_shale_kernel_flags(TARGET_DIRECTORY lammps)
+peri_shale_kernel_flags()
 
 target_sources(lammps PRIVATE ${PERI_SHALE_SOURCES} ${PERI_SHALE_OMP_SOURCES})
 target_include_directories(lammps PRIVATE ${PERI_SHALE_DIR} ${PROJECT_SOURCE_DIR}/src)

@@ -141,6 +141,8 @@ class FixPeriShaleBonds : public Fix {
   // minimum image of a reference-position difference in the box the
   // families were built in (x0 lives in that box, not the current one)
   void reference_minimum_image(double *d) const;
+  // the box length along axis c when the families were built
+  double reference_box_length(int c) const { return ref_prd[c]; }
   // total energy dissipated by broken bonds (J; J/m in 2D), all ranks
   double dissipated_energy() const;
   // number of bonds lost because a partner was no longer a ghost

@@ -142,6 +142,7 @@ void PairPeriShale::settings(int narg, char **arg)
   contact_scale = 15.0;
   runaway = 10.0;
   check_units = 1;
+  blocks_flag = 1;
 
   int iarg = 1;
   while (iarg < narg) {
@@ -205,11 +206,13 @@ void PairPeriShale::settings(int narg, char **arg)
         error->all(FLERR, "Pair style peri/shale runaway must be >= 0 (0 = no check), got {}", val);
     } else if (key == "check_units") {
       check_units = utils::logical(FLERR, val, false, lmp);
+    } else if (key == "blocks") {
+      blocks_flag = utils::logical(FLERR, val, false, lmp);
     } else {
       error->all(FLERR,
                  "Unknown pair style peri/shale keyword {} (expected model, interlayer, "
                  "thickness, timestep_check, timestep_safety, timestep_estimate, contact, "
-                 "contact_scale, runaway, check_units)",
+                 "contact_scale, runaway, check_units, blocks)",
                  key);
     }
     iarg += 2;
@@ -756,6 +759,7 @@ void PairPeriShale::report()
     mesg += fmt::format(", thickness {:.6g} m ({})", thick, thickness_box ? "z box length" : "set");
   mesg += fmt::format(", contact {}", contact_flag ? "on" : "off");
   mesg += fmt::format(", bond rows {}", PeriShale::bond_row_isa());
+  if (blocks_flag) mesg += fmt::format(", bond blocks {}", PeriShale::bond_block_isa());
   mesg += "\n";
   if (dx > 0.0)
     mesg +=
@@ -1235,9 +1239,111 @@ void *PairPeriShale::extract(const char *str, int &dim)
 
 /* ---------------------------------------------------------------------- */
 
+/* ----------------------------------------------------------------------
+   the bond blocks for the current partner indices (rebuilt when they
+   change: at re-neighboring, or when atoms moved between runs)
+------------------------------------------------------------------------- */
+
+void PairPeriShale::update_blocks()
+{
+  const int nlocal = atom->nlocal, nall = atom->nlocal + atom->nghost;
+  if (blocks_refresh == bonds->refresh_count() && blocks_nlocal == nlocal && blocks_nall == nall)
+    return;
+  blocks_refresh = bonds->refresh_count();
+  blocks_nlocal = nlocal;
+  blocks_nall = nall;
+  const double *srow = bonds->row_min_stretch();
+  blocks_smin.resize(nlocal);
+  for (int i = 0; i < nlocal; i++) blocks_smin[i] = srow ? srow[i] : scrit_min[atom->type[i]];
+  PeriShale::LatticeRowsView v;
+  v.nlocal = nlocal;
+  v.nall = nall;
+  v.x0 = nall ? atom->x0[0] : nullptr;
+  v.npartner = bonds->npartner_of();
+  v.link = bonds->partner_index();
+  v.r0 = bonds->reference_length();
+  v.kbond = bonds->bond_stiffness();
+  v.nbroken = bonds->nbroken_of();
+  v.smin = blocks_smin.data();
+  for (int c = 0; c < 3; c++) {
+    v.prd[c] = bonds->reference_box_length(c);
+    v.periodic[c] = domain->periodicity[c];
+  }
+  PeriShale::build_lattice_blocks(v, lattice_blocks);
+}
+
+bool PairPeriShale::blocks_active() const
+{
+  return blocks_flag && !(blocks_threaded && comm->nthreads > 1);
+}
+
+void PairPeriShale::report_blocks()
+{
+  update_blocks();
+  const PeriShale::LatticeBlocks &lb = lattice_blocks;
+  const int *npartner = bonds->npartner_of();
+  double mine[4] = {static_cast<double>(lb.rows_in_blocks), static_cast<double>(atom->nlocal),
+                    static_cast<double>(lb.entries_in_blocks), 0.0};
+  for (int i = 0; i < atom->nlocal; i++) mine[3] += npartner[i];
+  double all[4];
+  MPI_Allreduce(mine, all, 4, MPI_DOUBLE, MPI_SUM, world);
+  const double share = all[3] > 0.0 ? all[2] / all[3] : 0.0;
+  if (share == blocks_reported) return;
+  blocks_reported = share;
+  if (comm->me == 0)
+    utils::logmesg(lmp,
+                   "PERI_SHALE: bond blocks ({}) compute {:.0f} of {:.0f} particles, {:.1f} % of "
+                   "the bond entries (the rest: bond rows)\n",
+                   PeriShale::bond_block_isa(), all[0], all[1], 100.0 * share);
+}
+
+void PairPeriShale::blocks_force(double **f)
+{
+  update_blocks();
+  blocks_exact.clear();
+  PeriShale::LatticeBlocks &lb = lattice_blocks;
+  if (lb.blocks.empty()) return;
+  double *const *x = atom->x;
+  for (const auto &c : lb.copy) {
+    lb.grid[0][c.second] = x[c.first][0];
+    lb.grid[1][c.second] = x[c.first][1];
+    lb.grid[2][c.second] = x[c.first][2];
+  }
+  const double *g[3] = {lb.grid[0].data(), lb.grid[1].data(), lb.grid[2].data()};
+  const PeriShale::BondBlockKernel kernel = PeriShale::bond_block_kernel(domain->dimension);
+  const int *nbroken = bonds->nbroken_of();
+  const double reach = bond_reach();
+  constexpr int W = PeriShale::BLOCK_CELLS;
+  double out[3 * W];
+  for (std::size_t b = 0; b < lb.blocks.size(); b++) {
+    const unsigned suspect = kernel(lb.blocks[b], g, reach, out);
+    const int *atoms = lb.cell_atom.data() + b * W;
+    for (int l = 0; l < W; l++) {
+      const int i = atoms[l];
+      // (a particle whose bond broke since the build is the rows')
+      if (i < 0 || nbroken[i]) continue;
+      if ((suspect >> l) & 1u) {
+        blocks_exact.push_back(i);
+        continue;
+      }
+      f[i][0] += out[l];
+      f[i][1] += out[W + l];
+      f[i][2] += out[2 * W + l];
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
 double PairPeriShale::memory_usage()
 {
   const double n = atom->ntypes + 1;
+  const PeriShale::LatticeBlocks &lb = lattice_blocks;
+  const double blocks = lb.blocks.capacity() * sizeof(PeriShale::BondBlock) +
+      (lb.cell_atom.capacity() + lb.in_block.capacity() / 4.0) * sizeof(int) +
+      lb.copy.capacity() * 16.0 + lb.offsets.capacity() * sizeof(long) +
+      (lb.grid[0].capacity() * 3 + lb.xi.capacity() + lb.k.capacity() + lb.smin.capacity()) *
+          sizeof(double);
   return 8.0 * n * n * sizeof(double) + contact_first.capacity() * sizeof(int) +
-      contact_j.capacity() * sizeof(int) + contact_d.capacity() * sizeof(double);
+      contact_j.capacity() * sizeof(int) + contact_d.capacity() * sizeof(double) + blocks;
 }

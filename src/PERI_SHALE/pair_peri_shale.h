@@ -13,6 +13,7 @@ PairStyle(peri/shale,PairPeriShale);
 
 #include "pair.h"
 #include "peri_shale_bedding.h"
+#include "peri_shale_lattice_blocks.h"
 #include "peri_shale_material.h"
 #include "peri_shale_physics.h"
 
@@ -98,6 +99,8 @@ class PairPeriShale : public Pair {
   double bond_energy(int itype, int jtype, double r, double r0, double g = 1.0) const;
   double critical_stretch(int itype, int jtype) const { return scrit[itype][jtype]; }
   double peak_modulus(int itype, int jtype) const { return cpeak[itype][jtype]; }
+  // owned particles the bond blocks computed at the last rebuild (this rank)
+  long particles_in_blocks() const { return lattice_blocks.rows_in_blocks; }
   // Young's modulus of the material of a type (0 for NULL types)
   double youngs_modulus_of(int itype) const
   {
@@ -198,6 +201,28 @@ class PairPeriShale : public Pair {
   std::vector<int> contact_free_first, contact_free, contact_nbroken;
   bigint contact_ncalls = -1;
   void update_contact_list();
+
+  // bond blocks (peri_shale_lattice_blocks.h): the rows of particles on a
+  // lattice computed eight at a time from a grid copy of the positions;
+  // same bits as the rows. blocks_flag: the pair_style keyword (the OpenMP
+  // style computes every row with the rows); rebuilt whenever the partner
+  // indices change
+  int blocks_flag = 1;
+  int blocks_threaded = 0;    // 1: a threaded style (blocks only with one thread)
+  bool blocks_active() const;
+  PeriShale::LatticeBlocks lattice_blocks;
+  bigint blocks_refresh = -1;
+  int blocks_nlocal = -1, blocks_nall = -1;
+  std::vector<double> blocks_smin;
+  std::vector<int> blocks_exact;    // block particles left to the exact loop this step
+  void update_blocks();
+  // logs how many particles the blocks compute (collective; at setup, when
+  // the share changed since the last report)
+  void report_blocks();
+  double blocks_reported = -1.0;
+  // the blocks' forces of this step (f of block particles; the others and
+  // those that may break are left to the rows: blocks_exact)
+  void blocks_force(double **f);
   void bcast_material(PeriShale::Material &m);
   void update_reference_timestep(bool force_new);
   void check_timestep();

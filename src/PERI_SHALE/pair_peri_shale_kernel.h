@@ -150,31 +150,47 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
     for (int i = ifrom; i < ito; i++) exact_row(i);
     return;
   }
+  // particles on a lattice: eight at a time by the bond blocks (serial
+  // loop over all particles only; same bits as the rows); they skip the rows
+  // below unless a bond of theirs broke since the blocks were built
+  const bool blocks = blocks_active() && ifrom == 0 && ito == atom->nlocal;
+  if (blocks) blocks_force(f);
+  const char *in_block = blocks && !lattice_blocks.blocks.empty() ? lattice_blocks.in_block.data()
+                                                                  : nullptr;
+  const int *nbroken = bonds->nbroken_of();
   constexpr int W = PeriShale::BOND_ROWS_PER_CALL;
   PeriShale::BondRow batch[W];
+  int rows[W];
   double out[3 * W];
   int exact[W];
-  for (int i0 = ifrom; i0 < ito; i0 += W) {
-    const int nb = MIN(W, ito - i0);
-    for (int b = 0; b < nb; b++) {
-      const int i = i0 + b;
-      batch[b] = {
+  int i = ifrom;
+  while (i < ito) {
+    int nb = 0;
+    for (; i < ito && nb < W; i++) {
+      if (in_block && in_block[i] && !nbroken[i]) continue;
+      rows[nb] = i;
+      batch[nb++] = {
           npartner[i], jlocal[i], r0[i], kbond[i], xx, i, srow ? srow[i] : scrit_min[type[i]],
           reach};
     }
+    if (!nb) break;
     const int nexact = TWOD
         ? PeriShale::bond_rows_force_2d(batch, nb, stride, out, scratch.data(), exact)
         : PeriShale::bond_rows_force_3d(batch, nb, stride, out, scratch.data(), exact);
     for (int b = 0; b < nb; b++)
       if (!exact[b]) {
-        f[i0 + b][0] += out[3 * b];
-        f[i0 + b][1] += out[3 * b + 1];
-        f[i0 + b][2] += out[3 * b + 2];
+        f[rows[b]][0] += out[3 * b];
+        f[rows[b]][1] += out[3 * b + 1];
+        f[rows[b]][2] += out[3 * b + 2];
       }
     if (nexact)
       for (int b = 0; b < nb; b++)
-        if (exact[b]) exact_row(i0 + b);
+        if (exact[b]) exact_row(rows[b]);
   }
+  // block particles whose bond may break or be lost: the exact loop (after
+  // the rows, which skipped them while none of their bonds was broken)
+  if (blocks)
+    for (const int ib : blocks_exact) exact_row(ib);
 }
 
 /* ----------------------------------------------------------------------

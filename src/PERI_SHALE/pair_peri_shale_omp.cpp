@@ -29,6 +29,7 @@ PairPeriShaleOMP::PairPeriShaleOMP(LAMMPS *lmp) : PairPeriShale(lmp), ThrOMP(lmp
 {
   suffix_flag |= Suffix::OMP;
   respa_enable = 0;
+  blocks_threaded = 1;
 }
 
 /* ---------------------------------------------------------------------- */

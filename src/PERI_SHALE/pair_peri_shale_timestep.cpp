@@ -39,6 +39,7 @@ void PairPeriShale::setup()
   if (!bonds || !bonds->built()) return;
   update_reference_timestep(bonds->built_at_this_setup());
   check_timestep();
+  if (blocks_active()) report_blocks();
 }
 
 /* ----------------------------------------------------------------------

@@ -15,7 +15,9 @@
 #include "atom.h"
 #include "compute.h"
 #include "fix_peri_shale_bonds.h"
+#include "force.h"
 #include "modify.h"
+#include "pair_peri_shale.h"
 #include "update.h"
 
 #include "gtest/gtest.h"
@@ -40,7 +42,8 @@ struct State {
   std::map<Site, std::array<double, 7>> atoms;    // x, v, damage
   std::set<std::pair<Site, Site>> broken;
   long lost_entries = 0;
-  long restored = 0;    // positions the bond fix put back after LAMMPS rounded them
+  long restored = 0;     // positions the bond fix put back after LAMMPS rounded them
+  long in_blocks = 0;    // particles the bond blocks computed (all ranks, at the end)
   bool valid = false;
 };
 
@@ -102,11 +105,14 @@ State gather(Lammps &l, MPI_Comm comm)
   }
   int rank;
   MPI_Comm_rank(comm, &rank);
+  long blocks = LAMMPS_NS::PairPeriShale::lookup(l.lmp)->particles_in_blocks(), blocks_all = 0;
+  MPI_Allreduce(&blocks, &blocks_all, 1, MPI_LONG, MPI_SUM, comm);
   auto allx = gather_to_root(xs, MPI_DOUBLE, comm);
   auto allb = gather_to_root(bonds, MPI_LONG, comm);
   State s;
   if (rank != 0) return s;
   s.restored = static_cast<long>(fix->restored_positions());
+  s.in_blocks = blocks_all;
   std::map<long, Site> site;
   constexpr int W = 10;
   for (std::size_t k = 0; k < allx.size(); k += W) {
@@ -142,8 +148,10 @@ State variant(int n, const std::string &name)
     if (name == "sort") setup = "atom_modify sort 20 1.0e-3";
     if (name == "newton_off") setup = "newton off";
     Lammps l(comm);
-    l.cmds(plate(setup));
-    const bool bedding = (name == "bedding" || name == "bedding_restart");
+    const bool no_blocks = (name == "no_blocks" || name == "bedding_no_blocks");
+    l.cmds(plate(setup, no_blocks ? " blocks no" : ""));
+    const bool bedding =
+        (name == "bedding" || name == "bedding_restart" || name == "bedding_no_blocks");
     if (bedding) l.cmd("pair_coeff 1 1 bedding 30 E_normal 5.148e9 G0_along 62.8 nu12 0.3");
     l.cmds(run_fixes(name == "skin" ? "1.0e-3" : "2.5e-4"));
     if (name == "thermo") {
@@ -153,7 +161,7 @@ State variant(int n, const std::string &name)
               "thermo_style custom step pe press c_sum[1] c_sum[2]", "thermo 7"});
     }
     if (name == "straight" || name == "sort" || name == "newton_off" || name == "skin" ||
-        name == "thermo" || name == "bedding") {
+        name == "thermo" || name == "bedding" || no_blocks) {
       l.cmd("run " + std::to_string(NSTEPS));
     } else if (name == "two_runs") {
       l.cmds({"run " + half, "run " + half});
@@ -432,6 +440,8 @@ TEST(Reproducible, SlabIn3dWithRestart)
     }
     int rank;
     MPI_Comm_rank(comm, &rank);
+    long blocks = LAMMPS_NS::PairPeriShale::lookup(l.lmp)->particles_in_blocks(), blocks_all = 0;
+    MPI_Allreduce(&blocks, &blocks_all, 1, MPI_LONG, MPI_SUM, comm);
     auto allx = gather_to_root(xs, MPI_DOUBLE, comm);
     auto allb = gather_to_root(bonds, MPI_LONG, comm);
     State3 st;
@@ -616,4 +626,29 @@ TEST(Reproducible, BalanceShiftIsBitwiseTheSame)
       EXPECT_GT(s.restored, 0) << name << " on " << n << " ranks";
       printf("# %s on %d ranks: %ld positions put back\n", name.c_str(), n, s.restored);
     }
+}
+
+// The bond blocks (particles on the lattice computed eight at a time) give
+// the bits of the bond rows: the cracking plate with and without them, on 1
+// and 2 ranks, isotropic and with an anisotropic ply (per-row breaking
+// stretches), is the same trajectory and the same broken bonds
+TEST(Reproducible, BondBlocksChangeNoBit)
+{
+  ASSERT_GE(nprocs, 2) << "run this test under mpirun -np 2 or more";
+  for (const std::string &kind : {"", "bedding"}) {
+    for (int n = 1; n <= 2; n++) {
+      const State on = variant(n, kind.empty() ? "straight" : kind);
+      const State off = variant(n, kind.empty() ? "no_blocks" : "bedding_no_blocks");
+      if (me != 0) continue;
+      SCOPED_TRACE(kind + " on " + std::to_string(n) + " ranks");
+      expect_cracked(on);
+      // (blocks at the end: 2048 particles, 1344 with a whole family, minus
+      // those near the notch and the cracks, which are the rows')
+      EXPECT_GT(on.in_blocks, 400);
+      EXPECT_EQ(off.in_blocks, 0);
+      const Diff d = compare(on, off);
+      EXPECT_EQ(d.atoms, 0) << "largest position difference " << d.dx;
+      EXPECT_EQ(on.broken, off.broken);
+    }
+  }
 }

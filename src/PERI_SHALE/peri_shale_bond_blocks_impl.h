@@ -1,0 +1,130 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   PERI_SHALE: bond-based peridynamics for layered rock, a LAMMPS package.
+
+   The bond blocks' kernel, as a template over the vector width (doubles per
+   vector register), included by one translation unit per instruction set.
+   Everything here has internal linkage and no standard header is included,
+   so no function compiled for a wider instruction set can stand in for
+   another unit's copy at link time.
+
+   The arithmetic of peri_shale_bond_rows.cpp, lane by lane: dx = x_j - x_i,
+   r2 = dx dx + dy dy [+ dz dz], r = sqrt(r2), q = K (r - xi) / r (0 when r
+   = 0), the terms q dx ..., the sum of entry k into lane sum k mod 8 and
+   the lane sums added in the rows' tree. Compiled like the rows
+   (-ffp-contract=off -fno-math-errno -fno-trapping-math).
+------------------------------------------------------------------------- */
+
+#ifndef LMP_PERI_SHALE_BOND_BLOCKS_IMPL_H
+#define LMP_PERI_SHALE_BOND_BLOCKS_IMPL_H
+
+#include "peri_shale_bond_blocks.h"
+
+namespace PeriShale {
+namespace {
+
+  template <int VW> struct Vec {
+    typedef double d __attribute__((vector_size(VW * sizeof(double))));
+    typedef long long m __attribute__((vector_size(VW * sizeof(double))));
+  };
+
+  template <int VW> __attribute__((always_inline)) inline typename Vec<VW>::d load(const double *p)
+  {
+    typename Vec<VW>::d v;
+    __builtin_memcpy(&v, p, sizeof(v));
+    return v;
+  }
+
+  template <int VW>
+  __attribute__((always_inline)) inline void store(double *p, typename Vec<VW>::d v)
+  {
+    __builtin_memcpy(p, &v, sizeof(v));
+  }
+
+  template <int VW>
+  __attribute__((always_inline)) inline typename Vec<VW>::d vsqrt(typename Vec<VW>::d a)
+  {
+    typename Vec<VW>::d r;
+    for (int l = 0; l < VW; l++) r[l] = __builtin_sqrt(a[l]);
+    return r;
+  }
+
+  template <int DIM, int VW>
+  unsigned block_force(const BondBlock &b, const double *const *g, double reach, double *f)
+  {
+    typedef typename Vec<VW>::d vd;
+    typedef typename Vec<VW>::m vm;
+    constexpr int L = 8;    // the rows' lanes (BOND_LANES)
+    static_assert(BLOCK_CELLS % VW == 0, "block cells: a multiple of the vector width");
+    const double *gx = g[0], *gy = g[1], *gz = g[2];
+    const vd zero = {}, one = zero + 1.0, vreach = zero + reach;
+    unsigned suspect = 0;
+    for (int h = 0; h < BLOCK_CELLS; h += VW) {
+      const long ci = b.c0 + h;
+      const vd xi0 = load<VW>(gx + ci), xi1 = load<VW>(gy + ci);
+      const vd xi2 = (DIM == 3) ? load<VW>(gz + ci) : zero;
+      const vd sm = load<VW>(b.smin + h);
+      vd a0[L], a1[L], a2[L];
+      for (int l = 0; l < L; l++) {
+        a0[l] = zero;
+        a1[l] = zero;
+        a2[l] = zero;
+      }
+      vm sus = {};
+      for (int k0 = 0; k0 < b.npad; k0 += L) {
+#pragma GCC unroll 8
+        for (int l = 0; l < L; l++) {
+          const int k = k0 + l;
+          const long cj = ci + b.off[k];
+          const vd dx = load<VW>(gx + cj) - xi0;
+          const vd dy = load<VW>(gy + cj) - xi1;
+          vd r2 = dx * dx + dy * dy;
+          vd dz = zero;
+          if (DIM == 3) {
+            dz = load<VW>(gz + cj) - xi2;
+            r2 = r2 + dz * dz;
+          }
+          const vd r = vsqrt<VW>(r2);
+          const vd len = load<VW>(b.xi + L * k + h);
+          const vd kb = load<VW>(b.k + L * k + h);
+          sus |= (r > len + sm * len) | (r > vreach);
+          const vm use = r > zero;
+          const vd q = kb * (r - len) / (use ? r : one);
+          const vd fk = use ? q : zero;
+          a0[l] += fk * dx;
+          a1[l] += fk * dy;
+          if (DIM == 3) a2[l] += fk * dz;
+        }
+      }
+      store<VW>(f + h, ((a0[0] + a0[1]) + (a0[2] + a0[3])) + ((a0[4] + a0[5]) + (a0[6] + a0[7])));
+      store<VW>(f + L + h,
+                ((a1[0] + a1[1]) + (a1[2] + a1[3])) + ((a1[4] + a1[5]) + (a1[6] + a1[7])));
+      if (DIM == 3)
+        store<VW>(f + 2 * L + h,
+                  ((a2[0] + a2[1]) + (a2[2] + a2[3])) + ((a2[4] + a2[5]) + (a2[6] + a2[7])));
+      else
+        store<VW>(f + 2 * L + h, zero);
+      for (int l = 0; l < VW; l++)
+        if (sus[l]) suspect |= 1u << (h + l);
+    }
+    return suspect;
+  }
+
+}    // namespace
+}    // namespace PeriShale
+
+// defines bond_block_force_2d_<SUFFIX> and _3d_<SUFFIX> with vector width VW
+#define PERI_SHALE_BLOCK_VARIANTS(SUFFIX, VW)                                         \
+  namespace PeriShale {                                                               \
+    unsigned bond_block_force_2d_##SUFFIX(const BondBlock &b, const double *const *g, \
+                                          double reach, double *f)                    \
+    {                                                                                 \
+      return block_force<2, VW>(b, g, reach, f);                                      \
+    }                                                                                 \
+    unsigned bond_block_force_3d_##SUFFIX(const BondBlock &b, const double *const *g, \
+                                          double reach, double *f)                    \
+    {                                                                                 \
+      return block_force<3, VW>(b, g, reach, f);                                      \
+    }                                                                                 \
+  }
+
+#endif

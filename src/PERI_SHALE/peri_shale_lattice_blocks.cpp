@@ -1,0 +1,253 @@
+/* ----------------------------------------------------------------------
+   PERI_SHALE: bond-based peridynamics for layered rock, a LAMMPS package.
+------------------------------------------------------------------------- */
+
+#include "peri_shale_lattice_blocks.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+
+namespace PeriShale {
+
+void LatticeBlocks::clear()
+{
+  blocks.clear();
+  cell_atom.clear();
+  in_block.clear();
+  copy.clear();
+  for (auto &g : grid) g.clear();
+  rows_in_blocks = entries_in_blocks = 0;
+  offsets.clear();
+  xi.clear();
+  k.clear();
+  smin.clear();
+}
+
+namespace {
+  // relative tolerance of "on the lattice" (positions and vectors made by
+  // LAMMPS's lattice commands carry round-off of 1e-16 of the box)
+  constexpr double ON_LATTICE = 1.0e-6;
+  constexpr int PAD = BLOCK_CELLS;    // grid cells beyond each x line's ends
+  typedef std::array<long, 3> Cell;
+}    // namespace
+
+void build_lattice_blocks(const LatticeRowsView &v, LatticeBlocks &out)
+{
+  out.clear();
+  out.in_block.assign(v.nlocal, 0);
+  const int nlocal = v.nlocal, nall = v.nall;
+  auto candidate = [&](int i) {
+    if (v.npartner[i] <= 0 || v.nbroken[i] != 0) return false;
+    for (int k = 0; k < v.npartner[i]; k++)
+      if (v.link[i][k] < 0 || v.link[i][k] >= nall) return false;
+    return true;
+  };
+  auto vec = [&](int i, int j, double *d) {
+    for (int c = 0; c < 3; c++) {
+      d[c] = v.x0[3 * j + c] - v.x0[3 * i + c];
+      if (v.periodic[c] && v.prd[c] > 0.0) d[c] -= v.prd[c] * std::round(d[c] / v.prd[c]);
+    }
+  };
+
+  // the spacings: per axis the median over the rows of each row's smallest
+  // nonzero reference-vector component (a particle off the lattice does
+  // not set the grid for the others)
+  std::vector<char> cand(nlocal, 0);
+  std::vector<double> amin[3];
+  double a[3] = {0.0, 0.0, 0.0};
+  int first = -1;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(cand[i] = candidate(i))) continue;
+    if (first < 0) first = i;
+    double m[3] = {0.0, 0.0, 0.0};
+    for (int k = 0; k < v.npartner[i]; k++) {
+      double d[3];
+      vec(i, v.link[i][k], d);
+      for (int c = 0; c < 3; c++) {
+        const double ad = std::fabs(d[c]);
+        if (ad > ON_LATTICE * v.r0[i][k] && (m[c] == 0.0 || ad < m[c])) m[c] = ad;
+      }
+    }
+    for (int c = 0; c < 3; c++)
+      if (m[c] > 0.0) amin[c].push_back(m[c]);
+  }
+  for (int c = 0; c < 3; c++) {
+    if (amin[c].empty()) continue;
+    auto mid = amin[c].begin() + amin[c].size() / 2;
+    std::nth_element(amin[c].begin(), mid, amin[c].end());
+    a[c] = *mid;
+  }
+  if (first < 0) return;
+
+  // every candidate's cell and its entries' offsets (integers of the spacings)
+  auto to_int = [&](double d, int c, long &n) {
+    if (a[c] == 0.0) {
+      n = 0;
+      return std::fabs(d) <= ON_LATTICE * (a[0] + a[1] + a[2]);
+    }
+    const double q = d / a[c];
+    n = std::lround(q);
+    return std::fabs(q - static_cast<double>(n)) <= ON_LATTICE * (1.0 + std::fabs(q));
+  };
+  const double *o = v.x0 + 3 * first;
+  std::vector<Cell> cell(nall);
+  std::vector<char> has(nall, 0), bad(nall, 0);
+  std::vector<std::vector<Cell>> offs(nlocal);
+  for (int i = 0; i < nlocal; i++) {
+    if (!cand[i]) continue;
+    Cell ci;
+    bool ok = true;
+    for (int c = 0; c < 3 && ok; c++) ok = to_int(v.x0[3 * i + c] - o[c], c, ci[c]);
+    auto &oi = offs[i];
+    oi.resize(v.npartner[i]);
+    for (int k = 0; k < v.npartner[i] && ok; k++) {
+      double d[3];
+      vec(i, v.link[i][k], d);
+      for (int c = 0; c < 3 && ok; c++) ok = to_int(d[c], c, oi[k][c]);
+    }
+    if (!ok) {
+      cand[i] = 0;
+      continue;
+    }
+    // the row's own cell, then its partners' (each atom one cell, or bad)
+    auto claim = [&](int j, const Cell &cj) {
+      if (!has[j]) {
+        cell[j] = cj;
+        has[j] = 1;
+      } else if (cell[j] != cj)
+        bad[j] = 1;
+    };
+    claim(i, ci);
+    for (int k = 0; k < v.npartner[i]; k++) {
+      Cell cj;
+      for (int c = 0; c < 3; c++) cj[c] = ci[c] + oi[k][c];
+      claim(v.link[i][k], cj);
+    }
+  }
+
+  // the grid: the cells' bounding box, each x line padded at both ends
+  Cell lo{0, 0, 0}, hi{0, 0, 0};
+  bool any = false;
+  for (int j = 0; j < nall; j++) {
+    if (!has[j]) continue;
+    for (int c = 0; c < 3; c++) {
+      lo[c] = any ? std::min(lo[c], cell[j][c]) : cell[j][c];
+      hi[c] = any ? std::max(hi[c], cell[j][c]) : cell[j][c];
+    }
+    any = true;
+  }
+  const long nx = hi[0] - lo[0] + 1 + 2 * PAD, ny = hi[1] - lo[1] + 1, nz = hi[2] - lo[2] + 1;
+  // (particles far apart on a sparse lattice: no blocks rather than a huge grid)
+  const double cells = static_cast<double>(nx) * ny * nz;
+  if (cells > 16.0 * nall + 1.0e6) return;
+  const long ngrid = nx * ny * nz + nx + 2 * PAD;
+  auto linear = [&](const Cell &c) {
+    return (c[0] - lo[0] + PAD) + nx * ((c[1] - lo[1]) + ny * (c[2] - lo[2]));
+  };
+  std::vector<int> occupant(ngrid, -1);
+  for (int j = 0; j < nall; j++) {
+    if (!has[j]) continue;
+    int &w = occupant[linear(cell[j])];
+    if (w < 0)
+      w = j;
+    else
+      bad[j] = bad[w] = 1;
+  }
+
+  // eligible rows, their patterns, in grid order
+  std::map<std::vector<long>, int> pattern_id;
+  std::vector<std::vector<long>> patterns;
+  std::vector<std::pair<long, int>> order;    // (grid index, row)
+  std::vector<int> pattern_of(nlocal, -1);
+  for (int i = 0; i < nlocal; i++) {
+    if (!cand[i] || bad[i]) continue;
+    bool ok = true;
+    for (int k = 0; k < v.npartner[i] && ok; k++) ok = !bad[v.link[i][k]];
+    if (!ok) continue;
+    std::vector<long> key(v.npartner[i]);
+    for (int k = 0; k < v.npartner[i]; k++)
+      key[k] = offs[i][k][0] + nx * (offs[i][k][1] + ny * offs[i][k][2]);
+    auto it = pattern_id.find(key);
+    if (it == pattern_id.end()) {
+      it = pattern_id.emplace(key, static_cast<int>(patterns.size())).first;
+      patterns.push_back(key);
+    }
+    pattern_of[i] = it->second;
+    order.emplace_back(linear(cell[i]), i);
+  }
+  std::sort(order.begin(), order.end());
+
+  // runs of consecutive cells with one pattern, cut into blocks of 8
+  std::vector<long> pattern_start(patterns.size(), -1);
+  std::vector<int> pattern_npad(patterns.size(), 0);
+  struct Pending {
+    long c0;
+    int pattern;
+    int atoms[BLOCK_CELLS];
+  };
+  std::vector<Pending> pending;
+  std::size_t p = 0;
+  while (p < order.size()) {
+    std::size_t q = p + 1;
+    const int pat = pattern_of[order[p].second];
+    while (q < order.size() && order[q].first == order[q - 1].first + 1 &&
+           pattern_of[order[q].second] == pat && q - p < BLOCK_CELLS)
+      q++;
+    if (q - p >= static_cast<std::size_t>(BLOCK_MIN_CELLS)) {
+      Pending b{order[p].first, pat, {}};
+      for (int l = 0; l < BLOCK_CELLS; l++) b.atoms[l] = (p + l < q) ? order[p + l].second : -1;
+      pending.push_back(b);
+    }
+    p = q;
+  }
+  if (pending.empty()) return;
+
+  for (std::size_t t = 0; t < patterns.size(); t++) {
+    const int n = static_cast<int>(patterns[t].size());
+    const int npad = (n + 7) / 8 * 8;
+    pattern_npad[t] = npad;
+    pattern_start[t] = static_cast<long>(out.offsets.size());
+    out.offsets.insert(out.offsets.end(), patterns[t].begin(), patterns[t].end());
+    out.offsets.insert(out.offsets.end(), npad - n, 0L);
+  }
+  std::size_t nvals = 0;
+  for (const auto &b : pending) nvals += static_cast<std::size_t>(pattern_npad[b.pattern]) * 8;
+  out.xi.assign(nvals, 0.0);
+  out.k.assign(nvals, 0.0);
+  out.smin.assign(pending.size() * BLOCK_CELLS, 0.0);
+  out.cell_atom.assign(pending.size() * BLOCK_CELLS, -1);
+  std::vector<char> needed(nall, 0);
+  std::size_t at = 0;
+  for (std::size_t b = 0; b < pending.size(); b++) {
+    const Pending &pb = pending[b];
+    const int npad = pattern_npad[pb.pattern];
+    for (int l = 0; l < BLOCK_CELLS; l++) {
+      const int i = pb.atoms[l];
+      out.cell_atom[b * BLOCK_CELLS + l] = i;
+      if (i < 0) continue;
+      out.in_block[i] = 1;
+      out.rows_in_blocks++;
+      out.entries_in_blocks += v.npartner[i];
+      out.smin[b * BLOCK_CELLS + l] = v.smin[i];
+      needed[i] = 1;
+      for (int k = 0; k < v.npartner[i]; k++) {
+        out.xi[at + 8 * k + l] = v.r0[i][k];
+        out.k[at + 8 * k + l] = v.kbond[i][k];
+        needed[v.link[i][k]] = 1;
+      }
+    }
+    out.blocks.push_back({pb.c0, npad, nullptr, nullptr, nullptr, nullptr});
+    out.blocks.back().off = out.offsets.data() + pattern_start[pb.pattern];
+    out.blocks.back().xi = out.xi.data() + at;
+    out.blocks.back().k = out.k.data() + at;
+    out.blocks.back().smin = out.smin.data() + b * BLOCK_CELLS;
+    at += static_cast<std::size_t>(npad) * 8;
+  }
+  for (int j = 0; j < nall; j++)
+    if (needed[j]) out.copy.emplace_back(j, linear(cell[j]));
+  for (auto &g : out.grid) g.assign(ngrid, 0.0);
+}
+
+}    // namespace PeriShale

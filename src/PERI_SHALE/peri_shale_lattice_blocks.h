@@ -1,0 +1,67 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   PERI_SHALE: bond-based peridynamics for layered rock, a LAMMPS package.
+
+   Which particles' bonds the bond blocks (peri_shale_bond_blocks.h)
+   compute, and the grid they read: built from the reference positions and
+   the bond rows of one rank (its owned particles and their ghost partners)
+   whenever the rows' partner indices change. No LAMMPS header.
+
+   A particle goes into a block when its reference position is a point of
+   a regular lattice, none of its entries is broken, every partner sits at
+   a lattice offset (the reference vector an integer multiple of the
+   spacings) at a grid cell no other particle claims, and at least
+   BLOCK_MIN_CELLS particles of consecutive cells along x share its pattern
+   of offsets. The others stay with the rows. A particle whose bond breaks
+   later leaves the block at once (the caller checks its broken count); the
+   next build drops it.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_PERI_SHALE_LATTICE_BLOCKS_H
+#define LMP_PERI_SHALE_LATTICE_BLOCKS_H
+
+#include "peri_shale_bond_blocks.h"
+
+#include <utility>
+#include <vector>
+
+namespace PeriShale {
+
+// fewest used cells for a block (a block costs eight cells' work)
+constexpr int BLOCK_MIN_CELLS = 4;
+
+// What the build reads: the bond fix's arrays and the reference box.
+struct LatticeRowsView {
+  int nlocal = 0;                     // owned particles (rows)
+  int nall = 0;                       // owned + ghost
+  const double *x0 = nullptr;         // reference positions, 3 per atom (owned and ghost)
+  const int *npartner = nullptr;      // per row: entries
+  int *const *link = nullptr;         // per entry: partner's local index, < 0 broken
+  double *const *r0 = nullptr;        // per entry: reference length
+  double *const *kbond = nullptr;     // per entry: K
+  const int *nbroken = nullptr;       // per row: broken or lost entries
+  const double *smin = nullptr;       // per row: smallest breaking stretch
+  double prd[3] = {0.0, 0.0, 0.0};    // reference box lengths (minimum image where periodic)
+  int periodic[3] = {0, 0, 0};
+};
+
+struct LatticeBlocks {
+  std::vector<BondBlock> blocks;
+  std::vector<int> cell_atom;                // per block 8 local indices (-1: unused cell)
+  std::vector<char> in_block;                // per owned particle: computed by a block
+  std::vector<std::pair<int, long>> copy;    // (atom, grid index): positions to copy
+  std::vector<double> grid[3];               // the grid's positions (x, y, z)
+  long rows_in_blocks = 0;                   // owned particles in blocks
+  long entries_in_blocks = 0;                // their entries
+  // storage the blocks point into
+  std::vector<long> offsets;
+  std::vector<double> xi, k, smin;
+  void clear();
+};
+
+// Builds the blocks for the rows in `v` (anything in `out` is replaced).
+// Leaves no block when the particles are not on a lattice.
+void build_lattice_blocks(const LatticeRowsView &v, LatticeBlocks &out);
+
+}    // namespace PeriShale
+
+#endif

@@ -1,0 +1,261 @@
+// The bond blocks against the bond rows, bitwise, on a lattice with
+// jittered positions: every variant this CPU has (AVX-512, AVX2, baseline),
+// 2d and 3d, rows near the edges (other patterns), rows with a broken entry
+// (left to the rows), a periodic direction, and the same verdict where a
+// bond may break. And what the build keeps out of the blocks.
+
+#include "peri_shale_bond_blocks.h"
+#include "peri_shale_bond_rows.h"
+#include "peri_shale_lattice_blocks.h"
+
+#include "gtest/gtest.h"
+
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <string>
+#include <vector>
+
+using namespace PeriShale;
+
+namespace {
+
+// a lattice of nx x ny x nz sites, spacing dx, horizon m spacings; families
+// as the package keeps them (canonical order: by the reference vector);
+// positions jittered by `jitter` of dx. Atom IDs = indices; a periodic x
+// direction is written with the periodic images' reference vectors.
+struct Lattice {
+  int dim, nx, ny, nz, n;
+  double dx = 1.0e-3;
+  bool periodic_x;
+  std::vector<double> x0, x;
+  std::vector<int> npartner, nbroken;
+  std::vector<std::vector<int>> link;
+  std::vector<std::vector<double>> r0, kb;
+  std::vector<int *> plink;
+  std::vector<double *> pr0, pkb;
+  std::vector<double> smin;
+
+  Lattice(int dim_, int nx_, int ny_, int nz_, double m, double jitter, bool px, unsigned seed) :
+      dim(dim_), nx(nx_), ny(ny_), nz(dim_ == 3 ? nz_ : 1), periodic_x(px)
+  {
+    n = nx * ny * nz;
+    std::mt19937 gen(seed);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    auto id = [&](int a, int b, int c) {
+      return a + nx * (b + ny * c);
+    };
+    x0.resize(3 * n);
+    x.resize(3 * n);
+    for (int c = 0; c < nz; c++)
+      for (int b = 0; b < ny; b++)
+        for (int a = 0; a < nx; a++) {
+          const int i = id(a, b, c);
+          const double p[3] = {0.1 + a * dx, -0.2 + b * dx, dim == 3 ? 0.05 + c * dx : 0.0};
+          for (int d = 0; d < 3; d++) {
+            x0[3 * i + d] = p[d];
+            x[3 * i + d] = (d < dim) ? p[d] + jitter * dx * u(gen) : 0.0;
+          }
+        }
+    const int mi = static_cast<int>(m), mz = dim == 3 ? mi : 0;
+    link.resize(n);
+    r0.resize(n);
+    kb.resize(n);
+    for (int c = 0; c < nz; c++)
+      for (int b = 0; b < ny; b++)
+        for (int a = 0; a < nx; a++) {
+          const int i = id(a, b, c);
+          struct E {
+            double d[3];
+            int j;
+          };
+          std::vector<E> es;
+          for (int p = -mi; p <= mi; p++)
+            for (int q = -mi; q <= mi; q++)
+              for (int s = -mz; s <= mz; s++) {
+                if ((p == 0 && q == 0 && s == 0) || p * p + q * q + s * s > m * m) continue;
+                int aa = a + p;
+                const int bb = b + q, cc = c + s;
+                if (px) aa = (aa + nx) % nx;
+                if (aa < 0 || bb < 0 || cc < 0 || aa >= nx || bb >= ny || cc >= nz) continue;
+                const int j = id(aa, bb, cc);
+                E e;
+                for (int d = 0; d < 3; d++) e.d[d] = x0[3 * j + d] - x0[3 * i + d];
+                if (px) e.d[0] -= nx * dx * std::round(e.d[0] / (nx * dx));
+                e.j = j;
+                es.push_back(e);
+              }
+          std::sort(es.begin(), es.end(), [](const E &l, const E &r) {
+            if (l.d[0] != r.d[0]) return l.d[0] < r.d[0];
+            if (l.d[1] != r.d[1]) return l.d[1] < r.d[1];
+            return l.d[2] < r.d[2];
+          });
+          for (const E &e : es) {
+            link[i].push_back(e.j);
+            const double len = bond_vector_length(e.d);
+            r0[i].push_back(len);
+            kb[i].push_back(1.0e18 * (1.0 - len / ((m + 0.5) * dx)) / len);
+          }
+        }
+    npartner.resize(n);
+    nbroken.assign(n, 0);
+    smin.assign(n, 5.0e-3);
+    for (int i = 0; i < n; i++) npartner[i] = static_cast<int>(link[i].size());
+    refresh();
+  }
+  void refresh()
+  {
+    plink.resize(n);
+    pr0.resize(n);
+    pkb.resize(n);
+    for (int i = 0; i < n; i++) {
+      plink[i] = link[i].data();
+      pr0[i] = r0[i].data();
+      pkb[i] = kb[i].data();
+    }
+  }
+  void break_entry(int i, int k)
+  {
+    link[i][k] = -1;
+    nbroken[i]++;
+  }
+  LatticeRowsView view() const
+  {
+    LatticeRowsView v;
+    v.nlocal = v.nall = n;
+    v.x0 = x0.data();
+    v.npartner = npartner.data();
+    v.link = plink.data();
+    v.r0 = pr0.data();
+    v.kbond = pkb.data();
+    v.nbroken = nbroken.data();
+    v.smin = smin.data();
+    v.prd[0] = nx * dx;
+    v.periodic[0] = periodic_x;
+    return v;
+  }
+  BondRow row(int i, double reach) const
+  {
+    return BondRow{npartner[i], link[i].data(), r0[i].data(), kb[i].data(), x.data(),
+                   i,           smin[i],        reach};
+  }
+};
+
+// every block cell in use: the blocks' force (or verdict) against the row's
+void expect_blocks_equal_rows(const Lattice &lat, const LatticeBlocks &lb, BondBlockKernel kernel,
+                              double reach, long &cells, long &flagged)
+{
+  LatticeBlocks g = lb;    // (a copy: the grid is filled here)
+  for (const auto &c : g.copy)
+    for (int d = 0; d < 3; d++) g.grid[d][c.second] = lat.x[3 * c.first + d];
+  const double *grid[3] = {g.grid[0].data(), g.grid[1].data(), g.grid[2].data()};
+  int stride = 0;
+  for (int i = 0; i < lat.n; i++) stride = std::max(stride, lat.npartner[i]);
+  std::vector<double> scratch(bond_rows_scratch(stride));
+  for (std::size_t b = 0; b < g.blocks.size(); b++) {
+    double f[3 * BLOCK_CELLS];
+    const unsigned sus = kernel(g.blocks[b], grid, reach, f);
+    for (int l = 0; l < BLOCK_CELLS; l++) {
+      const int i = g.cell_atom[b * BLOCK_CELLS + l];
+      if (i < 0) continue;
+      cells++;
+      double fr[3] = {0.0, 0.0, 0.0};
+      const BondRow row = lat.row(i, reach);
+      const int exact = lat.dim == 2 ? bond_row_force_2d(row, fr, scratch.data())
+                                     : bond_row_force_3d(row, fr, scratch.data());
+      ASSERT_EQ(exact, static_cast<int>((sus >> l) & 1u)) << "atom " << i;
+      if (exact) {
+        flagged++;
+        continue;
+      }
+      for (int d = 0; d < 3; d++)
+        EXPECT_EQ(0, std::memcmp(&fr[d], &f[d * BLOCK_CELLS + l], sizeof(double)))
+            << "atom " << i << " component " << d << ": row " << fr[d] << " block "
+            << f[d * BLOCK_CELLS + l];
+    }
+  }
+}
+
+}    // namespace
+
+TEST(BondBlocks, BitwiseTheRows)
+{
+  for (const char *isa : {"avx512f", "avx2", "default"})
+    for (int dim : {2, 3}) {
+      BondBlockKernel kernel = bond_block_kernel(dim, isa);
+      if (!kernel) continue;
+      SCOPED_TRACE(std::string(isa) + " " + std::to_string(dim) + "d");
+      // 2d: 30 x 20 sites, horizon 3.015 (the paper's m = 3); 3d: 14 x 9 x 9, m = 2.25
+      Lattice lat = dim == 2 ? Lattice(2, 30, 20, 1, 3.015, 1.0e-3, false, 7)
+                             : Lattice(3, 14, 9, 9, 2.25, 1.0e-3, false, 8);
+      lat.break_entry(lat.n / 2 + 3, 4);    // a broken entry: that row stays with the rows
+      LatticeBlocks lb;
+      build_lattice_blocks(lat.view(), lb);
+      EXPECT_EQ(lb.in_block[lat.n / 2 + 3], 0);
+      ASSERT_GT(lb.rows_in_blocks, lat.n / 2);
+      long cells = 0, flagged = 0;
+      expect_blocks_equal_rows(lat, lb, kernel, 1.0, cells, flagged);
+      EXPECT_EQ(cells, lb.rows_in_blocks);
+      EXPECT_EQ(flagged, 0);
+    }
+}
+
+// Positions jittered by 0.4 % of the spacing: some bonds may break
+// (stretch above 5e-3), and a reach below some lengths: the blocks flag
+// exactly the rows the rows flag
+TEST(BondBlocks, SameVerdictWhereBondsMayBreak)
+{
+  for (int dim : {2, 3}) {
+    BondBlockKernel kernel = bond_block_kernel(dim);
+    Lattice lat = dim == 2 ? Lattice(2, 24, 16, 1, 3.015, 4.0e-3, false, 11)
+                           : Lattice(3, 12, 9, 9, 2.25, 4.0e-3, false, 12);
+    LatticeBlocks lb;
+    build_lattice_blocks(lat.view(), lb);
+    long cells = 0, flagged = 0;
+    expect_blocks_equal_rows(lat, lb, kernel, 1.0, cells, flagged);
+    EXPECT_GT(flagged, 0);
+    EXPECT_LT(flagged, cells);
+    long cells2 = 0, flagged2 = 0;
+    // (just below the longest bond: 3 dx in 2d, sqrt(5) dx in 3d)
+    const double reach = 0.999 * (dim == 2 ? 3.0 : std::sqrt(5.0)) * lat.dx;
+    expect_blocks_equal_rows(lat, lb, kernel, reach, cells2, flagged2);
+    EXPECT_GT(flagged2, flagged) << "cells " << cells << " dim " << dim;
+  }
+}
+
+// A periodic x direction (families through the boundary): rows at both
+// ends have the interior's pattern, and the partners across the boundary
+// are the same atoms as cells on the other side of the grid: the build
+// must not put one atom in two cells. Here the lattice is 1 rank's whole
+// box, so those rows stay with the rows; the others are in blocks.
+TEST(BondBlocks, PeriodicImagesOnOneRankStayWithTheRows)
+{
+  Lattice lat(2, 32, 12, 1, 3.015, 1.0e-3, true, 5);
+  LatticeBlocks lb;
+  build_lattice_blocks(lat.view(), lb);
+  long cells = 0, flagged = 0;
+  expect_blocks_equal_rows(lat, lb, bond_block_kernel(2), 1.0, cells, flagged);
+  EXPECT_GT(cells, 0);
+  for (int i = 0; i < lat.n; i++) {
+    const int a = i % lat.nx;
+    if (a < 3 || a >= lat.nx - 3) EXPECT_EQ(lb.in_block[i], 0) << "atom " << i;
+  }
+}
+
+// Particles off the lattice (one moved in its reference position by a
+// third of the spacing): it and the rows that reach it stay with the rows
+TEST(BondBlocks, ParticlesOffTheLatticeStayWithTheRows)
+{
+  Lattice lat(2, 24, 16, 1, 3.015, 1.0e-3, false, 3);
+  const int odd = 8 * 24 + 12;
+  lat.x0[3 * odd] += lat.dx / 3.0;
+  LatticeBlocks lb;
+  build_lattice_blocks(lat.view(), lb);
+  EXPECT_EQ(lb.in_block[odd], 0);
+  for (int i = 0; i < lat.n; i++)
+    for (int k = 0; k < lat.npartner[i]; k++)
+      if (lat.link[i][k] == odd) EXPECT_EQ(lb.in_block[i], 0) << "atom " << i;
+  long cells = 0, flagged = 0;
+  expect_blocks_equal_rows(lat, lb, bond_block_kernel(2), 1.0, cells, flagged);
+  EXPECT_GT(cells, lat.n / 3);
+}
