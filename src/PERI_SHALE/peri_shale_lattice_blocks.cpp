@@ -7,7 +7,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <map>
+#include <cstdint>
+#include <unordered_map>
 
 namespace PeriShale {
 
@@ -44,23 +45,32 @@ void build_lattice_blocks(const LatticeRowsView &v, LatticeBlocks &out)
       if (v.link[i][k] < 0 || v.link[i][k] >= nall) return false;
     return true;
   };
+  // (the geometry only makes the layout regular: whatever cells the
+  // rounding gives, a row's partners are read from the cells their atoms
+  // were copied to, one atom per cell; so a fast rounding will do)
+  auto nearest = [](double q) {
+    return static_cast<long>(q + (q < 0.0 ? -0.5 : 0.5));
+  };
   auto vec = [&](int i, int j, double *d) {
     for (int c = 0; c < 3; c++) {
       d[c] = v.x0[3 * j + c] - v.x0[3 * i + c];
-      if (v.periodic[c] && v.prd[c] > 0.0) d[c] -= v.prd[c] * std::round(d[c] / v.prd[c]);
+      if (v.periodic[c] && v.prd[c] > 0.0)
+        d[c] -= v.prd[c] * static_cast<double>(nearest(d[c] / v.prd[c]));
     }
   };
 
-  // the spacings: per axis the median over the rows of each row's smallest
-  // nonzero reference-vector component (a particle off the lattice does
-  // not set the grid for the others)
+  // the spacings: per axis the median over (up to 1000) rows of each row's
+  // smallest nonzero reference-vector component (a particle off the
+  // lattice does not set the grid for the others)
   std::vector<char> cand(nlocal, 0);
   std::vector<double> amin[3];
   double a[3] = {0.0, 0.0, 0.0};
   int first = -1;
+  const int every = 1 + nlocal / 1000;
   for (int i = 0; i < nlocal; i++) {
     if (!(cand[i] = candidate(i))) continue;
     if (first < 0) first = i;
+    if (i % every) continue;
     double m[3] = {0.0, 0.0, 0.0};
     for (int k = 0; k < v.npartner[i]; k++) {
       double d[3];
@@ -82,30 +92,46 @@ void build_lattice_blocks(const LatticeRowsView &v, LatticeBlocks &out)
   if (first < 0) return;
 
   // every candidate's cell and its entries' offsets (integers of the spacings)
+  double inv_a[3];
+  for (int c = 0; c < 3; c++) inv_a[c] = a[c] > 0.0 ? 1.0 / a[c] : 0.0;
   auto to_int = [&](double d, int c, long &n) {
     if (a[c] == 0.0) {
       n = 0;
       return std::fabs(d) <= ON_LATTICE * (a[0] + a[1] + a[2]);
     }
-    const double q = d / a[c];
-    n = std::lround(q);
+    const double q = d * inv_a[c];
+    n = nearest(q);
     return std::fabs(q - static_cast<double>(n)) <= ON_LATTICE * (1.0 + std::fabs(q));
   };
   const double *o = v.x0 + 3 * first;
   std::vector<Cell> cell(nall);
   std::vector<char> has(nall, 0), bad(nall, 0);
-  std::vector<std::vector<Cell>> offs(nlocal);
+  // (each candidate's offsets, flat: row i's from ofirst[i])
+  std::vector<long> ofirst(nlocal + 1, 0);
+  for (int i = 0; i < nlocal; i++) ofirst[i + 1] = ofirst[i] + (cand[i] ? v.npartner[i] : 0);
+  // (packed: 10 bits per axis; a row with an offset beyond +-511 cells
+  // stays with the rows. Kept in `out` between builds: fresh pages of this
+  // size cost more than the build)
+  std::vector<std::uint32_t> &offs = out.scratch_offsets;
+  offs.resize(ofirst[nlocal]);
+  auto pack = [](const Cell &o) {
+    return static_cast<std::uint32_t>((o[0] + 512) | ((o[1] + 512) << 10) | ((o[2] + 512) << 20));
+  };
+  auto unpack = [](std::uint32_t p, int c) {
+    return static_cast<long>((p >> (10 * c)) & 1023u) - 512;
+  };
   for (int i = 0; i < nlocal; i++) {
     if (!cand[i]) continue;
     Cell ci;
     bool ok = true;
     for (int c = 0; c < 3 && ok; c++) ok = to_int(v.x0[3 * i + c] - o[c], c, ci[c]);
-    auto &oi = offs[i];
-    oi.resize(v.npartner[i]);
+    std::uint32_t *oi = offs.data() + ofirst[i];
     for (int k = 0; k < v.npartner[i] && ok; k++) {
       double d[3];
+      Cell ok3;
       vec(i, v.link[i][k], d);
-      for (int c = 0; c < 3 && ok; c++) ok = to_int(d[c], c, oi[k][c]);
+      for (int c = 0; c < 3 && ok; c++) ok = to_int(d[c], c, ok3[c]) && std::labs(ok3[c]) < 512;
+      if (ok) oi[k] = pack(ok3);
     }
     if (!ok) {
       cand[i] = 0;
@@ -122,7 +148,7 @@ void build_lattice_blocks(const LatticeRowsView &v, LatticeBlocks &out)
     claim(i, ci);
     for (int k = 0; k < v.npartner[i]; k++) {
       Cell cj;
-      for (int c = 0; c < 3; c++) cj[c] = ci[c] + oi[k][c];
+      for (int c = 0; c < 3; c++) cj[c] = ci[c] + unpack(oi[k], c);
       claim(v.link[i][k], cj);
     }
   }
@@ -156,25 +182,42 @@ void build_lattice_blocks(const LatticeRowsView &v, LatticeBlocks &out)
       bad[j] = bad[w] = 1;
   }
 
-  // eligible rows, their patterns, in grid order
-  std::map<std::vector<long>, int> pattern_id;
+  // eligible rows, their patterns, in grid order (a pattern is found by a
+  // hash of its offsets, checked entry by entry; most rows have the pattern
+  // of the row before)
   std::vector<std::vector<long>> patterns;
+  std::unordered_multimap<std::uint64_t, int> pattern_by_hash;
   std::vector<std::pair<long, int>> order;    // (grid index, row)
   std::vector<int> pattern_of(nlocal, -1);
+  std::vector<long> key;
+  int last = -1;
   for (int i = 0; i < nlocal; i++) {
     if (!cand[i] || bad[i]) continue;
     bool ok = true;
     for (int k = 0; k < v.npartner[i] && ok; k++) ok = !bad[v.link[i][k]];
     if (!ok) continue;
-    std::vector<long> key(v.npartner[i]);
-    for (int k = 0; k < v.npartner[i]; k++)
-      key[k] = offs[i][k][0] + nx * (offs[i][k][1] + ny * offs[i][k][2]);
-    auto it = pattern_id.find(key);
-    if (it == pattern_id.end()) {
-      it = pattern_id.emplace(key, static_cast<int>(patterns.size())).first;
-      patterns.push_back(key);
+    const std::uint32_t *oi = offs.data() + ofirst[i];
+    key.resize(v.npartner[i]);
+    std::uint64_t h = 1469598103934665603ULL;
+    for (int k = 0; k < v.npartner[i]; k++) {
+      key[k] = unpack(oi[k], 0) + nx * (unpack(oi[k], 1) + ny * unpack(oi[k], 2));
+      h = (h ^ static_cast<std::uint64_t>(key[k])) * 1099511628211ULL;
     }
-    pattern_of[i] = it->second;
+    int id = -1;
+    if (last >= 0 && patterns[last] == key) {
+      id = last;
+    } else {
+      auto range = pattern_by_hash.equal_range(h);
+      for (auto it = range.first; it != range.second && id < 0; ++it)
+        if (patterns[it->second] == key) id = it->second;
+      if (id < 0) {
+        id = static_cast<int>(patterns.size());
+        patterns.push_back(key);
+        pattern_by_hash.emplace(h, id);
+      }
+    }
+    last = id;
+    pattern_of[i] = id;
     order.emplace_back(linear(cell[i]), i);
   }
   std::sort(order.begin(), order.end());

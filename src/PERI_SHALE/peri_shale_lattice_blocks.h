@@ -21,6 +21,7 @@
 
 #include "peri_shale_bond_blocks.h"
 
+#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -55,6 +56,7 @@ struct LatticeBlocks {
   // storage the blocks point into
   std::vector<long> offsets;
   std::vector<double> xi, k, smin;
+  std::vector<std::uint32_t> scratch_offsets;    // (the build's, kept for its capacity)
   void clear();
 };
 
