@@ -112,6 +112,15 @@ add_test(NAME deck.s1_short
 set_tests_properties(deck.s1_short PROPERTIES
   PASS_REGULAR_EXPRESSION "CHECK load force 850000.000000 N/m.*CHECK energy balance ok"
   FAIL_REGULAR_EXPRESSION "FAIL;ERROR")
+# S1 (dx 1 mm, 30 us: bonds break from 12 us) with and without the bond
+# blocks: the crack-tip logs the same bytes, the dissipated energy included
+# (summed in the order the bonds break)
+add_test(NAME deck.s1_blocks_same
+  COMMAND sh -c "for b in yes no; do '$<TARGET_FILE:lmp>' -in in.s1 -log none -screen none -var dx 1e-3 -var tend 30e-6 -var images 0 -var blocks $b -var out '${CMAKE_CURRENT_BINARY_DIR}/s1_blocks_'$b || exit 1; done; cmp '${CMAKE_CURRENT_BINARY_DIR}/s1_blocks_yes_tips.dat' '${CMAKE_CURRENT_BINARY_DIR}/s1_blocks_no_tips.dat' && grep -c . '${CMAKE_CURRENT_BINARY_DIR}/s1_blocks_yes_tips.dat' | sed 's/^/CHECK identical rows: /'"
+  WORKING_DIRECTORY ${EXAMPLES}/S1_notched_plate)
+set_tests_properties(deck.s1_blocks_same PROPERTIES
+  PASS_REGULAR_EXPRESSION "CHECK identical rows: [1-9][0-9]"
+  FAIL_REGULAR_EXPRESSION "differ;ERROR")
 # the 3d slab of S1 (9 layers, periodic in z): load 8.5 MPa x 100 mm x 18 mm
 add_test(NAME deck.s1_slab_short
   COMMAND $<TARGET_FILE:lmp> -in in.s1_slab -log none -var dx 2e-3 -var tend 20e-6 -var images 0

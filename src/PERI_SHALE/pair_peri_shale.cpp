@@ -1300,9 +1300,10 @@ void PairPeriShale::report_blocks()
 void PairPeriShale::blocks_force(double **f)
 {
   update_blocks();
-  blocks_exact.clear();
   PeriShale::LatticeBlocks &lb = lattice_blocks;
   if (lb.blocks.empty()) return;
+  // (cleared by the row loop as it takes them)
+  blocks_exact.resize(atom->nlocal, 0);
   double *const *x = atom->x;
   for (const auto &c : lb.copy) {
     lb.grid[0][c.second] = x[c.first][0];
@@ -1323,7 +1324,7 @@ void PairPeriShale::blocks_force(double **f)
       // (a particle whose bond broke since the build is the rows')
       if (i < 0 || nbroken[i]) continue;
       if ((suspect >> l) & 1u) {
-        blocks_exact.push_back(i);
+        blocks_exact[i] = 1;
         continue;
       }
       f[i][0] += out[l];

@@ -214,7 +214,7 @@ class PairPeriShale : public Pair {
   bigint blocks_refresh = -1;
   int blocks_nlocal = -1, blocks_nall = -1;
   std::vector<double> blocks_smin;
-  std::vector<int> blocks_exact;    // block particles left to the exact loop this step
+  std::vector<char> blocks_exact;    // per owned particle: a block's, left to the exact loop
   void update_blocks();
   // logs how many particles the blocks compute (collective; at setup, when
   // the share changed since the last report)

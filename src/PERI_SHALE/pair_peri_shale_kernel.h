@@ -163,17 +163,26 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
   int rows[W];
   double out[3 * W];
   int exact[W];
+  // (exact rows in increasing local index, as without blocks: the energy
+  // they dissipate is summed in that order)
+  char *flagged = in_block ? blocks_exact.data() : nullptr;
   int i = ifrom;
   while (i < ito) {
     int nb = 0;
     for (; i < ito && nb < W; i++) {
-      if (in_block && in_block[i] && !nbroken[i]) continue;
+      if (in_block && in_block[i] && !nbroken[i]) {
+        if (!flagged[i]) continue;
+        if (nb) break;    // the rows before it first
+        flagged[i] = 0;
+        exact_row(i);
+        continue;
+      }
       rows[nb] = i;
       batch[nb++] = {
           npartner[i], jlocal[i], r0[i], kbond[i], xx, i, srow ? srow[i] : scrit_min[type[i]],
           reach};
     }
-    if (!nb) break;
+    if (!nb) continue;
     const int nexact = TWOD
         ? PeriShale::bond_rows_force_2d(batch, nb, stride, out, scratch.data(), exact)
         : PeriShale::bond_rows_force_3d(batch, nb, stride, out, scratch.data(), exact);
@@ -187,10 +196,6 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
       for (int b = 0; b < nb; b++)
         if (exact[b]) exact_row(rows[b]);
   }
-  // block particles whose bond may break or be lost: the exact loop (after
-  // the rows, which skipped them while none of their bonds was broken)
-  if (blocks)
-    for (const int ib : blocks_exact) exact_row(ib);
 }
 
 /* ----------------------------------------------------------------------

@@ -230,6 +230,7 @@ TEST(BadInput, Catalogue)
       {0, "pair_style peri/shale 0.002 timestep_estimate exact", {"timestep_estimate", "exact"}},
       {0, "pair_style peri/shale 0.002 runaway -1", {"runaway", "-1"}},
       {0, "pair_style peri/shale 0.002 check_units maybe", {"maybe"}},
+      {0, "pair_style peri/shale 0.002 blocks often", {"often"}},
       {1, "pair_coeff * * " + pot, {"pair_coeff peri/shale", "0 material names"}},
       {1, "pair_coeff * * " + pot + " basalt", {"pair_coeff peri/shale", "basalt"}},
       {1, "pair_coeff * * nosuch.peri_shale longmaxi", {"pair_coeff peri/shale", "nosuch"}},

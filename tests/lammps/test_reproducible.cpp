@@ -42,8 +42,9 @@ struct State {
   std::map<Site, std::array<double, 7>> atoms;    // x, v, damage
   std::set<std::pair<Site, Site>> broken;
   long lost_entries = 0;
-  long restored = 0;     // positions the bond fix put back after LAMMPS rounded them
-  long in_blocks = 0;    // particles the bond blocks computed (all ranks, at the end)
+  long restored = 0;          // positions the bond fix put back after LAMMPS rounded them
+  long in_blocks = 0;         // particles the bond blocks computed (all ranks, at the end)
+  double dissipated = 0.0;    // energy dissipated by broken bonds (all ranks)
   bool valid = false;
 };
 
@@ -105,6 +106,7 @@ State gather(Lammps &l, MPI_Comm comm)
   }
   int rank;
   MPI_Comm_rank(comm, &rank);
+  const double dissipated = fix->dissipated_energy();    // (collective)
   long blocks = LAMMPS_NS::PairPeriShale::lookup(l.lmp)->particles_in_blocks(), blocks_all = 0;
   MPI_Allreduce(&blocks, &blocks_all, 1, MPI_LONG, MPI_SUM, comm);
   auto allx = gather_to_root(xs, MPI_DOUBLE, comm);
@@ -113,6 +115,7 @@ State gather(Lammps &l, MPI_Comm comm)
   if (rank != 0) return s;
   s.restored = static_cast<long>(fix->restored_positions());
   s.in_blocks = blocks_all;
+  s.dissipated = dissipated;
   std::map<long, Site> site;
   constexpr int W = 10;
   for (std::size_t k = 0; k < allx.size(); k += W) {
@@ -440,6 +443,7 @@ TEST(Reproducible, SlabIn3dWithRestart)
     }
     int rank;
     MPI_Comm_rank(comm, &rank);
+    const double dissipated = fix->dissipated_energy();    // (collective)
     long blocks = LAMMPS_NS::PairPeriShale::lookup(l.lmp)->particles_in_blocks(), blocks_all = 0;
     MPI_Allreduce(&blocks, &blocks_all, 1, MPI_LONG, MPI_SUM, comm);
     auto allx = gather_to_root(xs, MPI_DOUBLE, comm);
@@ -631,7 +635,9 @@ TEST(Reproducible, BalanceShiftIsBitwiseTheSame)
 // The bond blocks (particles on the lattice computed eight at a time) give
 // the bits of the bond rows: the cracking plate with and without them, on 1
 // and 2 ranks, isotropic and with an anisotropic ply (per-row breaking
-// stretches), is the same trajectory and the same broken bonds
+// stretches), is the same trajectory and the same broken bonds, and the
+// same dissipated energy to the last bit (summed in the order the bonds
+// break: with the blocks' breaking rows taken after the others it differed)
 TEST(Reproducible, BondBlocksChangeNoBit)
 {
   ASSERT_GE(nprocs, 2) << "run this test under mpirun -np 2 or more";
@@ -649,6 +655,8 @@ TEST(Reproducible, BondBlocksChangeNoBit)
       const Diff d = compare(on, off);
       EXPECT_EQ(d.atoms, 0) << "largest position difference " << d.dx;
       EXPECT_EQ(on.broken, off.broken);
+      EXPECT_GT(on.dissipated, 0.0);
+      EXPECT_EQ(on.dissipated, off.dissipated);
     }
   }
 }
