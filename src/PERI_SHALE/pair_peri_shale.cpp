@@ -1269,7 +1269,24 @@ void PairPeriShale::update_blocks()
     v.prd[c] = bonds->reference_box_length(c);
     v.periodic[c] = domain->periodicity[c];
   }
-  PeriShale::build_lattice_blocks(v, lattice_blocks);
+  // a broken entry's partner, for its offset (any image: only its
+  // reference position is read)
+  v.broken_partner = [this](int link) {
+    return (link < 0 && link != FixPeriShaleBonds::LOST_PARTNER) ? atom->map(-link) : -1;
+  };
+  // blocks along x, then the particles left (the edge columns, whose
+  // family shape changes along x) in blocks along y
+  PeriShale::build_lattice_blocks(v, lattice_blocks[0]);
+  v.skip = lattice_blocks[0].in_block.data();
+  v.fast_axis = 1;
+  PeriShale::build_lattice_blocks(v, lattice_blocks[1]);
+  // per owned particle: its broken entries when its block was built (-1:
+  // in no block); while they are the same, the block computes it
+  blocks_nbroken.assign(nlocal, -1);
+  for (const auto &lb : lattice_blocks)
+    for (std::size_t c = 0; c < lb.cell_atom.size(); c++)
+      if (lb.cell_atom[c] >= 0) blocks_nbroken[lb.cell_atom[c]] = lb.cell_nbroken[c];
+  blocks_any = !lattice_blocks[0].blocks.empty() || !lattice_blocks[1].blocks.empty();
 }
 
 bool PairPeriShale::blocks_active() const
@@ -1280,10 +1297,12 @@ bool PairPeriShale::blocks_active() const
 void PairPeriShale::report_blocks()
 {
   update_blocks();
-  const PeriShale::LatticeBlocks &lb = lattice_blocks;
   const int *npartner = bonds->npartner_of();
-  double mine[4] = {static_cast<double>(lb.rows_in_blocks), static_cast<double>(atom->nlocal),
-                    static_cast<double>(lb.entries_in_blocks), 0.0};
+  double mine[4] = {0.0, static_cast<double>(atom->nlocal), 0.0, 0.0};
+  for (const auto &lb : lattice_blocks) {
+    mine[0] += lb.rows_in_blocks;
+    mine[2] += lb.entries_in_blocks;
+  }
   for (int i = 0; i < atom->nlocal; i++) mine[3] += npartner[i];
   double all[4];
   MPI_Allreduce(mine, all, 4, MPI_DOUBLE, MPI_SUM, world);
@@ -1300,36 +1319,39 @@ void PairPeriShale::report_blocks()
 void PairPeriShale::blocks_force(double **f)
 {
   update_blocks();
-  PeriShale::LatticeBlocks &lb = lattice_blocks;
-  if (lb.blocks.empty()) return;
+  if (!blocks_any) return;
   // (cleared by the row loop as it takes them)
   blocks_exact.resize(atom->nlocal, 0);
   double *const *x = atom->x;
-  for (const auto &c : lb.copy) {
-    lb.grid[0][c.second] = x[c.first][0];
-    lb.grid[1][c.second] = x[c.first][1];
-    lb.grid[2][c.second] = x[c.first][2];
-  }
-  const double *g[3] = {lb.grid[0].data(), lb.grid[1].data(), lb.grid[2].data()};
   const PeriShale::BondBlockKernel kernel = PeriShale::bond_block_kernel(domain->dimension);
   const int *nbroken = bonds->nbroken_of();
   const double reach = bond_reach();
   constexpr int W = PeriShale::BLOCK_CELLS;
   double out[3 * W];
-  for (std::size_t b = 0; b < lb.blocks.size(); b++) {
-    const unsigned suspect = kernel(lb.blocks[b], g, reach, out);
-    const int *atoms = lb.cell_atom.data() + b * W;
-    for (int l = 0; l < W; l++) {
-      const int i = atoms[l];
-      // (a particle whose bond broke since the build is the rows')
-      if (i < 0 || nbroken[i]) continue;
-      if ((suspect >> l) & 1u) {
-        blocks_exact[i] = 1;
-        continue;
+  for (auto &lb : lattice_blocks) {
+    if (lb.blocks.empty()) continue;
+    for (const auto &c : lb.copy) {
+      lb.grid[0][c.second] = x[c.first][0];
+      lb.grid[1][c.second] = x[c.first][1];
+      lb.grid[2][c.second] = x[c.first][2];
+    }
+    const double *g[3] = {lb.grid[0].data(), lb.grid[1].data(), lb.grid[2].data()};
+    for (std::size_t b = 0; b < lb.blocks.size(); b++) {
+      const unsigned suspect = kernel(lb.blocks[b], g, reach, out);
+      const int *atoms = lb.cell_atom.data() + b * W;
+      const int *nb0 = lb.cell_nbroken.data() + b * W;
+      for (int l = 0; l < W; l++) {
+        const int i = atoms[l];
+        // (a particle whose bond broke since the build is the rows')
+        if (i < 0 || nbroken[i] != nb0[l]) continue;
+        if ((suspect >> l) & 1u) {
+          blocks_exact[i] = 1;
+          continue;
+        }
+        f[i][0] += out[l];
+        f[i][1] += out[W + l];
+        f[i][2] += out[2 * W + l];
       }
-      f[i][0] += out[l];
-      f[i][1] += out[W + l];
-      f[i][2] += out[2 * W + l];
     }
   }
 }
@@ -1339,12 +1361,15 @@ void PairPeriShale::blocks_force(double **f)
 double PairPeriShale::memory_usage()
 {
   const double n = atom->ntypes + 1;
-  const PeriShale::LatticeBlocks &lb = lattice_blocks;
-  const double blocks = lb.blocks.capacity() * sizeof(PeriShale::BondBlock) +
-      (lb.cell_atom.capacity() + lb.in_block.capacity() / 4.0) * sizeof(int) +
-      lb.copy.capacity() * 16.0 + lb.offsets.capacity() * sizeof(long) +
-      (lb.grid[0].capacity() * 3 + lb.xi.capacity() + lb.k.capacity() + lb.smin.capacity()) *
-          sizeof(double);
+  double blocks = blocks_nbroken.capacity() * sizeof(int) + blocks_exact.capacity();
+  for (const auto &lb : lattice_blocks)
+    blocks += lb.blocks.capacity() * sizeof(PeriShale::BondBlock) +
+        (lb.cell_atom.capacity() + lb.cell_nbroken.capacity() + lb.in_block.capacity() / 4.0 +
+         lb.scratch_offsets.capacity()) *
+            sizeof(int) +
+        lb.copy.capacity() * 16.0 + lb.offsets.capacity() * sizeof(long) + lb.live.capacity() +
+        (lb.grid[0].capacity() * 3 + lb.xi.capacity() + lb.k.capacity() + lb.smin.capacity()) *
+            sizeof(double);
   return 8.0 * n * n * sizeof(double) + contact_first.capacity() * sizeof(int) +
       contact_j.capacity() * sizeof(int) + contact_d.capacity() * sizeof(double) + blocks;
 }

@@ -100,7 +100,10 @@ class PairPeriShale : public Pair {
   double critical_stretch(int itype, int jtype) const { return scrit[itype][jtype]; }
   double peak_modulus(int itype, int jtype) const { return cpeak[itype][jtype]; }
   // owned particles the bond blocks computed at the last rebuild (this rank)
-  long particles_in_blocks() const { return lattice_blocks.rows_in_blocks; }
+  long particles_in_blocks() const
+  {
+    return lattice_blocks[0].rows_in_blocks + lattice_blocks[1].rows_in_blocks;
+  }
   // Young's modulus of the material of a type (0 for NULL types)
   double youngs_modulus_of(int itype) const
   {
@@ -210,7 +213,10 @@ class PairPeriShale : public Pair {
   int blocks_flag = 1;
   int blocks_threaded = 0;    // 1: a threaded style (blocks only with one thread)
   bool blocks_active() const;
-  PeriShale::LatticeBlocks lattice_blocks;
+  // [0]: blocks along x; [1]: along y, for the particles [0] leaves out
+  PeriShale::LatticeBlocks lattice_blocks[2];
+  std::vector<int> blocks_nbroken;    // per owned: broken entries at the build (-1: no block)
+  bool blocks_any = false;
   bigint blocks_refresh = -1;
   int blocks_nlocal = -1, blocks_nall = -1;
   std::vector<double> blocks_smin;

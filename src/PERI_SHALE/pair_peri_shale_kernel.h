@@ -155,8 +155,9 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
   // below unless a bond of theirs broke since the blocks were built
   const bool blocks = blocks_active() && ifrom == 0 && ito == atom->nlocal;
   if (blocks) blocks_force(f);
-  const char *in_block = blocks && !lattice_blocks.blocks.empty() ? lattice_blocks.in_block.data()
-                                                                  : nullptr;
+  // (per owned particle: its broken entries when its block was built, -1
+  // when in no block)
+  const int *in_block = blocks && blocks_any ? blocks_nbroken.data() : nullptr;
   const int *nbroken = bonds->nbroken_of();
   constexpr int W = PeriShale::BOND_ROWS_PER_CALL;
   PeriShale::BondRow batch[W];
@@ -170,7 +171,7 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
   while (i < ito) {
     int nb = 0;
     for (; i < ito && nb < W; i++) {
-      if (in_block && in_block[i] && !nbroken[i]) {
+      if (in_block && in_block[i] == nbroken[i]) {
         if (!flagged[i]) continue;
         if (nb) break;    // the rows before it first
         flagged[i] = 0;

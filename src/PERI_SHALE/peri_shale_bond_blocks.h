@@ -37,6 +37,10 @@ struct BondBlock {
   const double *xi;      // [npad][8]: reference length of entry k of cell l (0: padding)
   const double *k;       // [npad][8]: K of the entry (0: padding)
   const double *smin;    // [8]: each cell's smallest breaking stretch
+  // [npad] or nullptr (every entry intact): bit l of live[k] set when entry
+  // k of cell l is intact; a masked entry adds nothing and never flags its
+  // cell, as a broken entry of the rows
+  const unsigned char *live;
 };
 
 // The forces of one block: f[c * 8 + l] = component c of cell l's force

@@ -48,7 +48,9 @@ namespace {
     return r;
   }
 
-  template <int DIM, int VW>
+  // MASK: the block has broken entries (b.live): the rows' `live` flag,
+  // lane by lane
+  template <int DIM, int VW, bool MASK>
   unsigned block_force(const BondBlock &b, const double *const *g, double reach, double *f)
   {
     typedef typename Vec<VW>::d vd;
@@ -70,6 +72,8 @@ namespace {
         a2[l] = zero;
       }
       vm sus = {};
+      vm lane = {};
+      for (int l = 0; l < VW; l++) lane[l] = h + l;
       for (int k0 = 0; k0 < b.npad; k0 += L) {
 #pragma GCC unroll 8
         for (int l = 0; l < L; l++) {
@@ -86,8 +90,15 @@ namespace {
           const vd r = vsqrt<VW>(r2);
           const vd len = load<VW>(b.xi + L * k + h);
           const vd kb = load<VW>(b.k + L * k + h);
-          sus |= (r > len + sm * len) | (r > vreach);
-          const vm use = r > zero;
+          vm use = r > zero;
+          if (MASK) {
+            const vm live = ((lane * 0 + static_cast<long long>(b.live[k])) >> lane) & 1;
+            const vm on = live != 0;
+            sus |= on & ((r > len + sm * len) | (r > vreach));
+            use &= on;
+          } else {
+            sus |= (r > len + sm * len) | (r > vreach);
+          }
           const vd q = kb * (r - len) / (use ? r : one);
           const vd fk = use ? q : zero;
           a0[l] += fk * dx;
@@ -109,6 +120,13 @@ namespace {
     return suspect;
   }
 
+  template <int DIM, int VW>
+  unsigned block_force_any(const BondBlock &b, const double *const *g, double reach, double *f)
+  {
+    return b.live ? block_force<DIM, VW, true>(b, g, reach, f)
+                  : block_force<DIM, VW, false>(b, g, reach, f);
+  }
+
 }    // namespace
 }    // namespace PeriShale
 
@@ -118,12 +136,12 @@ namespace {
     unsigned bond_block_force_2d_##SUFFIX(const BondBlock &b, const double *const *g, \
                                           double reach, double *f)                    \
     {                                                                                 \
-      return block_force<2, VW>(b, g, reach, f);                                      \
+      return block_force_any<2, VW>(b, g, reach, f);                                  \
     }                                                                                 \
     unsigned bond_block_force_3d_##SUFFIX(const BondBlock &b, const double *const *g, \
                                           double reach, double *f)                    \
     {                                                                                 \
-      return block_force<3, VW>(b, g, reach, f);                                      \
+      return block_force_any<3, VW>(b, g, reach, f);                                  \
     }                                                                                 \
   }
 

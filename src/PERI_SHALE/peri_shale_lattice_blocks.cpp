@@ -24,6 +24,8 @@ void LatticeBlocks::clear()
   xi.clear();
   k.clear();
   smin.clear();
+  live.clear();
+  cell_nbroken.clear();
 }
 
 namespace {
@@ -39,10 +41,18 @@ void build_lattice_blocks(const LatticeRowsView &v, LatticeBlocks &out)
   out.clear();
   out.in_block.assign(v.nlocal, 0);
   const int nlocal = v.nlocal, nall = v.nall;
+  // the atom an entry's offset is taken from: the partner, also for a
+  // broken entry while its partner is still on this rank (or -1)
+  auto partner = [&](int i, int k) {
+    const int j = v.link[i][k];
+    if (j >= 0) return j < nall ? j : -1;
+    const int p = v.broken_partner ? v.broken_partner(j) : -1;
+    return (p >= 0 && p < nall) ? p : -1;
+  };
   auto candidate = [&](int i) {
-    if (v.npartner[i] <= 0 || v.nbroken[i] != 0) return false;
+    if (v.npartner[i] <= 0 || (v.skip && v.skip[i])) return false;
     for (int k = 0; k < v.npartner[i]; k++)
-      if (v.link[i][k] < 0 || v.link[i][k] >= nall) return false;
+      if (partner(i, k) < 0) return false;
     return true;
   };
   // (the geometry only makes the layout regular: whatever cells the
@@ -74,7 +84,7 @@ void build_lattice_blocks(const LatticeRowsView &v, LatticeBlocks &out)
     double m[3] = {0.0, 0.0, 0.0};
     for (int k = 0; k < v.npartner[i]; k++) {
       double d[3];
-      vec(i, v.link[i][k], d);
+      vec(i, partner(i, k), d);
       for (int c = 0; c < 3; c++) {
         const double ad = std::fabs(d[c]);
         if (ad > ON_LATTICE * v.r0[i][k] && (m[c] == 0.0 || ad < m[c])) m[c] = ad;
@@ -106,6 +116,16 @@ void build_lattice_blocks(const LatticeRowsView &v, LatticeBlocks &out)
   const double *o = v.x0 + 3 * first;
   std::vector<Cell> cell(nall);
   std::vector<char> has(nall, 0), bad(nall, 0);
+  // cells read for broken entries (in the grid's bounds, not claimed)
+  Cell rlo{0, 0, 0}, rhi{0, 0, 0};
+  bool rany = false;
+  auto reach_cell = [&](const Cell &c) {
+    for (int a3 = 0; a3 < 3; a3++) {
+      rlo[a3] = rany ? std::min(rlo[a3], c[a3]) : c[a3];
+      rhi[a3] = rany ? std::max(rhi[a3], c[a3]) : c[a3];
+    }
+    rany = true;
+  };
   // (each candidate's offsets, flat: row i's from ofirst[i])
   std::vector<long> ofirst(nlocal + 1, 0);
   for (int i = 0; i < nlocal; i++) ofirst[i + 1] = ofirst[i] + (cand[i] ? v.npartner[i] : 0);
@@ -129,7 +149,7 @@ void build_lattice_blocks(const LatticeRowsView &v, LatticeBlocks &out)
     for (int k = 0; k < v.npartner[i] && ok; k++) {
       double d[3];
       Cell ok3;
-      vec(i, v.link[i][k], d);
+      vec(i, partner(i, k), d);
       for (int c = 0; c < 3 && ok; c++) ok = to_int(d[c], c, ok3[c]) && std::labs(ok3[c]) < 512;
       if (ok) oi[k] = pack(ok3);
     }
@@ -149,11 +169,17 @@ void build_lattice_blocks(const LatticeRowsView &v, LatticeBlocks &out)
     for (int k = 0; k < v.npartner[i]; k++) {
       Cell cj;
       for (int c = 0; c < 3; c++) cj[c] = ci[c] + unpack(oi[k], c);
-      claim(v.link[i][k], cj);
+      // (a broken entry's cell is read, but its value is not used: no claim)
+      if (v.link[i][k] >= 0)
+        claim(v.link[i][k], cj);
+      else
+        reach_cell(cj);
     }
   }
 
-  // the grid: the cells' bounding box, each x line padded at both ends
+  // the grid: the cells' bounding box, each line along the fast axis
+  // padded at both ends; axes in the order (fast, next, last)
+  const int ax[3] = {v.fast_axis, v.fast_axis == 0 ? 1 : 0, 2};
   Cell lo{0, 0, 0}, hi{0, 0, 0};
   bool any = false;
   for (int j = 0; j < nall; j++) {
@@ -164,13 +190,20 @@ void build_lattice_blocks(const LatticeRowsView &v, LatticeBlocks &out)
     }
     any = true;
   }
-  const long nx = hi[0] - lo[0] + 1 + 2 * PAD, ny = hi[1] - lo[1] + 1, nz = hi[2] - lo[2] + 1;
+  if (rany)
+    for (int c = 0; c < 3; c++) {
+      lo[c] = std::min(lo[c], rlo[c]);
+      hi[c] = std::max(hi[c], rhi[c]);
+    }
+  const long nx = hi[ax[0]] - lo[ax[0]] + 1 + 2 * PAD, ny = hi[ax[1]] - lo[ax[1]] + 1,
+             nz = hi[ax[2]] - lo[ax[2]] + 1;
   // (particles far apart on a sparse lattice: no blocks rather than a huge grid)
   const double cells = static_cast<double>(nx) * ny * nz;
   if (cells > 16.0 * nall + 1.0e6) return;
   const long ngrid = nx * ny * nz + nx + 2 * PAD;
   auto linear = [&](const Cell &c) {
-    return (c[0] - lo[0] + PAD) + nx * ((c[1] - lo[1]) + ny * (c[2] - lo[2]));
+    return (c[ax[0]] - lo[ax[0]] + PAD) +
+        nx * ((c[ax[1]] - lo[ax[1]]) + ny * (c[ax[2]] - lo[ax[2]]));
   };
   std::vector<int> occupant(ngrid, -1);
   for (int j = 0; j < nall; j++) {
@@ -194,13 +227,13 @@ void build_lattice_blocks(const LatticeRowsView &v, LatticeBlocks &out)
   for (int i = 0; i < nlocal; i++) {
     if (!cand[i] || bad[i]) continue;
     bool ok = true;
-    for (int k = 0; k < v.npartner[i] && ok; k++) ok = !bad[v.link[i][k]];
+    for (int k = 0; k < v.npartner[i] && ok; k++) ok = v.link[i][k] < 0 || !bad[v.link[i][k]];
     if (!ok) continue;
     const std::uint32_t *oi = offs.data() + ofirst[i];
     key.resize(v.npartner[i]);
     std::uint64_t h = 1469598103934665603ULL;
     for (int k = 0; k < v.npartner[i]; k++) {
-      key[k] = unpack(oi[k], 0) + nx * (unpack(oi[k], 1) + ny * unpack(oi[k], 2));
+      key[k] = unpack(oi[k], ax[0]) + nx * (unpack(oi[k], ax[1]) + ny * unpack(oi[k], ax[2]));
       h = (h ^ static_cast<std::uint64_t>(key[k])) * 1099511628211ULL;
     }
     int id = -1;
@@ -231,17 +264,27 @@ void build_lattice_blocks(const LatticeRowsView &v, LatticeBlocks &out)
     int atoms[BLOCK_CELLS];
   };
   std::vector<Pending> pending;
+  // (a run of n cells: ceil(n / 8) blocks of as equal sizes as can be, so
+  // no run of 4 or more leaves a short tail to the rows)
   std::size_t p = 0;
   while (p < order.size()) {
     std::size_t q = p + 1;
     const int pat = pattern_of[order[p].second];
     while (q < order.size() && order[q].first == order[q - 1].first + 1 &&
-           pattern_of[order[q].second] == pat && q - p < BLOCK_CELLS)
+           pattern_of[order[q].second] == pat)
       q++;
-    if (q - p >= static_cast<std::size_t>(BLOCK_MIN_CELLS)) {
-      Pending b{order[p].first, pat, {}};
-      for (int l = 0; l < BLOCK_CELLS; l++) b.atoms[l] = (p + l < q) ? order[p + l].second : -1;
-      pending.push_back(b);
+    const std::size_t n = q - p;
+    if (n >= static_cast<std::size_t>(BLOCK_MIN_CELLS)) {
+      const std::size_t nb = (n + BLOCK_CELLS - 1) / BLOCK_CELLS;
+      std::size_t s0 = p;
+      for (std::size_t b = 0; b < nb; b++) {
+        const std::size_t len = n / nb + (b < n % nb ? 1 : 0);
+        Pending blk{order[s0].first, pat, {}};
+        for (std::size_t l = 0; l < static_cast<std::size_t>(BLOCK_CELLS); l++)
+          blk.atoms[l] = (l < len) ? order[s0 + l].second : -1;
+        pending.push_back(blk);
+        s0 += len;
+      }
     }
     p = q;
   }
@@ -255,38 +298,51 @@ void build_lattice_blocks(const LatticeRowsView &v, LatticeBlocks &out)
     out.offsets.insert(out.offsets.end(), patterns[t].begin(), patterns[t].end());
     out.offsets.insert(out.offsets.end(), npad - n, 0L);
   }
-  std::size_t nvals = 0;
-  for (const auto &b : pending) nvals += static_cast<std::size_t>(pattern_npad[b.pattern]) * 8;
+  std::size_t nvals = 0, nmask = 0;
+  std::vector<char> damaged(pending.size(), 0);
+  for (std::size_t b = 0; b < pending.size(); b++) {
+    nvals += static_cast<std::size_t>(pattern_npad[pending[b].pattern]) * 8;
+    for (int l = 0; l < BLOCK_CELLS; l++)
+      if (pending[b].atoms[l] >= 0 && v.nbroken[pending[b].atoms[l]]) damaged[b] = 1;
+    if (damaged[b]) nmask += pattern_npad[pending[b].pattern];
+  }
   out.xi.assign(nvals, 0.0);
   out.k.assign(nvals, 0.0);
+  out.live.assign(nmask, 0);
   out.smin.assign(pending.size() * BLOCK_CELLS, 0.0);
   out.cell_atom.assign(pending.size() * BLOCK_CELLS, -1);
+  out.cell_nbroken.assign(pending.size() * BLOCK_CELLS, 0);
   std::vector<char> needed(nall, 0);
-  std::size_t at = 0;
+  std::size_t at = 0, atm = 0;
   for (std::size_t b = 0; b < pending.size(); b++) {
     const Pending &pb = pending[b];
     const int npad = pattern_npad[pb.pattern];
+    unsigned char *live = damaged[b] ? out.live.data() + atm : nullptr;
     for (int l = 0; l < BLOCK_CELLS; l++) {
       const int i = pb.atoms[l];
       out.cell_atom[b * BLOCK_CELLS + l] = i;
       if (i < 0) continue;
       out.in_block[i] = 1;
+      out.cell_nbroken[b * BLOCK_CELLS + l] = v.nbroken[i];
       out.rows_in_blocks++;
       out.entries_in_blocks += v.npartner[i];
       out.smin[b * BLOCK_CELLS + l] = v.smin[i];
       needed[i] = 1;
       for (int k = 0; k < v.npartner[i]; k++) {
         out.xi[at + 8 * k + l] = v.r0[i][k];
+        if (v.link[i][k] < 0) continue;    // broken: K 0, masked
         out.k[at + 8 * k + l] = v.kbond[i][k];
         needed[v.link[i][k]] = 1;
+        if (live) live[k] |= static_cast<unsigned char>(1u << l);
       }
     }
-    out.blocks.push_back({pb.c0, npad, nullptr, nullptr, nullptr, nullptr});
+    out.blocks.push_back({pb.c0, npad, nullptr, nullptr, nullptr, nullptr, live});
     out.blocks.back().off = out.offsets.data() + pattern_start[pb.pattern];
     out.blocks.back().xi = out.xi.data() + at;
     out.blocks.back().k = out.k.data() + at;
     out.blocks.back().smin = out.smin.data() + b * BLOCK_CELLS;
     at += static_cast<std::size_t>(npad) * 8;
+    if (live) atm += npad;
   }
   for (int j = 0; j < nall; j++)
     if (needed[j]) out.copy.emplace_back(j, linear(cell[j]));

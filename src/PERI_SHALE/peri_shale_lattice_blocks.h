@@ -7,13 +7,14 @@
    whenever the rows' partner indices change. No LAMMPS header.
 
    A particle goes into a block when its reference position is a point of
-   a regular lattice, none of its entries is broken, every partner sits at
-   a lattice offset (the reference vector an integer multiple of the
-   spacings) at a grid cell no other particle claims, and at least
-   BLOCK_MIN_CELLS particles of consecutive cells along x share its pattern
-   of offsets. The others stay with the rows. A particle whose bond breaks
-   later leaves the block at once (the caller checks its broken count); the
-   next build drops it.
+   a regular lattice, every partner sits at a lattice offset (the reference
+   vector an integer multiple of the spacings) at a grid cell no other
+   particle claims (a broken entry's partner only has to be on the rank, for
+   its offset: the entry is masked), and at least BLOCK_MIN_CELLS particles
+   of consecutive cells along the fast axis share its pattern of offsets.
+   The others stay with the rows. A particle whose bond breaks after the
+   build leaves its block at once (the caller compares its broken count with
+   cell_nbroken); the next build takes it back with the entry masked.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_PERI_SHALE_LATTICE_BLOCKS_H
@@ -22,6 +23,7 @@
 #include "peri_shale_bond_blocks.h"
 
 #include <cstdint>
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -43,11 +45,18 @@ struct LatticeRowsView {
   const double *smin = nullptr;       // per row: smallest breaking stretch
   double prd[3] = {0.0, 0.0, 0.0};    // reference box lengths (minimum image where periodic)
   int periodic[3] = {0, 0, 0};
+  // a broken entry's partner (its local index, or -1 when it is not on this
+  // rank) from the entry's link value; without it rows with a broken entry
+  // stay with the rows
+  std::function<int(int)> broken_partner;
+  const char *skip = nullptr;    // per row: 1 = leave out (in other blocks)
+  int fast_axis = 0;             // the axis along which a block's cells lie (0 x, 1 y)
 };
 
 struct LatticeBlocks {
   std::vector<BondBlock> blocks;
   std::vector<int> cell_atom;                // per block 8 local indices (-1: unused cell)
+  std::vector<int> cell_nbroken;             // their broken entries at the build
   std::vector<char> in_block;                // per owned particle: computed by a block
   std::vector<std::pair<int, long>> copy;    // (atom, grid index): positions to copy
   std::vector<double> grid[3];               // the grid's positions (x, y, z)
@@ -56,6 +65,7 @@ struct LatticeBlocks {
   // storage the blocks point into
   std::vector<long> offsets;
   std::vector<double> xi, k, smin;
+  std::vector<unsigned char> live;
   std::vector<std::uint32_t> scratch_offsets;    // (the build's, kept for its capacity)
   void clear();
 };

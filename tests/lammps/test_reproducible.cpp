@@ -648,8 +648,9 @@ TEST(Reproducible, BondBlocksChangeNoBit)
       if (me != 0) continue;
       SCOPED_TRACE(kind + " on " + std::to_string(n) + " ranks");
       expect_cracked(on);
-      // (blocks at the end: 2048 particles, 1344 with a whole family, minus
-      // those near the notch and the cracks, which are the rows')
+      // (blocks at the end: most of the 2048 particles; those whose bond
+      // broke since the last re-neighboring, and a few at the notch, are
+      // the rows')
       EXPECT_GT(on.in_blocks, 400);
       EXPECT_EQ(off.in_blocks, 0);
       const Diff d = compare(on, off);

@@ -114,10 +114,20 @@ struct Lattice {
       pkb[i] = kb[i].data();
     }
   }
+  // a broken entry holds the partner's negated ID (ID = index + 1), as
+  // the bond fix keeps it
   void break_entry(int i, int k)
   {
-    link[i][k] = -1;
+    link[i][k] = -(link[i][k] + 1);
     nbroken[i]++;
+  }
+  // both ends of the bond of entry k of i
+  void break_bond(int i, int k)
+  {
+    const int j = link[i][k];
+    for (int m = 0; m < npartner[j]; m++)
+      if (link[j][m] == i) break_entry(j, m);
+    break_entry(i, k);
   }
   LatticeRowsView view() const
   {
@@ -132,8 +142,13 @@ struct Lattice {
     v.smin = smin.data();
     v.prd[0] = nx * dx;
     v.periodic[0] = periodic_x;
+    if (find_broken)
+      v.broken_partner = [](int l) {
+        return -l - 1;
+      };
     return v;
   }
+  bool find_broken = false;
   BondRow row(int i, double reach) const
   {
     return BondRow{npartner[i], link[i].data(), r0[i].data(), kb[i].data(), x.data(),
@@ -158,6 +173,7 @@ void expect_blocks_equal_rows(const Lattice &lat, const LatticeBlocks &lb, BondB
     for (int l = 0; l < BLOCK_CELLS; l++) {
       const int i = g.cell_atom[b * BLOCK_CELLS + l];
       if (i < 0) continue;
+      EXPECT_EQ(g.cell_nbroken[b * BLOCK_CELLS + l], lat.nbroken[i]);
       cells++;
       double fr[3] = {0.0, 0.0, 0.0};
       const BondRow row = lat.row(i, reach);
@@ -258,4 +274,81 @@ TEST(BondBlocks, ParticlesOffTheLatticeStayWithTheRows)
   long cells = 0, flagged = 0;
   expect_blocks_equal_rows(lat, lb, bond_block_kernel(2), 1.0, cells, flagged);
   EXPECT_GT(cells, lat.n / 3);
+}
+
+// Particles with broken bonds (the partner still on the rank) stay in their
+// blocks, the broken entries masked: the same bits as the rows, which skip
+// them; the damaged blocks carry masks, the others none
+TEST(BondBlocks, DamagedParticlesStayInBlocks)
+{
+  for (int dim : {2, 3}) {
+    Lattice lat = dim == 2 ? Lattice(2, 30, 20, 1, 3.015, 1.0e-3, false, 21)
+                           : Lattice(3, 16, 10, 9, 2.25, 1.0e-3, false, 22);
+    lat.find_broken = true;
+    // a crack: every bond crossing the plane y = (ny/2 - 1/2) spacings, x < 10
+    const int yc = lat.ny / 2 - 1;
+    long cut = 0;
+    for (int i = 0; i < lat.n; i++) {
+      const int a = i % lat.nx, b = (i / lat.nx) % lat.ny;
+      if (b > yc || a >= 10) continue;
+      for (int k = 0; k < lat.npartner[i]; k++) {
+        const int j = lat.link[i][k];
+        if (j >= 0 && (j / lat.nx) % lat.ny > yc) {
+          lat.break_bond(i, k);
+          cut++;
+        }
+      }
+    }
+    ASSERT_GT(cut, 20);
+    LatticeBlocks lb;
+    build_lattice_blocks(lat.view(), lb);
+    long damaged_in = 0, masked = 0;
+    for (int i = 0; i < lat.n; i++)
+      if (lat.nbroken[i] && lb.in_block[i]) damaged_in++;
+    for (const auto &b : lb.blocks)
+      if (b.live) masked++;
+    EXPECT_GT(damaged_in, 10) << dim << "d";
+    EXPECT_GT(masked, 0);
+    EXPECT_LT(masked, static_cast<long>(lb.blocks.size()));
+    for (const char *isa : {"avx512f", "avx2", "default"}) {
+      BondBlockKernel kernel = bond_block_kernel(dim, isa);
+      if (!kernel) continue;
+      SCOPED_TRACE(std::string(isa) + " " + std::to_string(dim) + "d");
+      long cells = 0, flagged = 0;
+      expect_blocks_equal_rows(lat, lb, kernel, 1.0, cells, flagged);
+      EXPECT_EQ(cells, lb.rows_in_blocks);
+    }
+  }
+}
+
+// The edge columns (each x column of its own family shape: no run along x)
+// in a second grid whose blocks run along y; together with the first grid
+// every particle but the corners' is in a block, and both give the rows'
+// bits
+TEST(BondBlocks, EdgeColumnsInBlocksAlongY)
+{
+  Lattice lat(2, 30, 40, 1, 3.015, 1.0e-3, false, 31);
+  LatticeBlocks bx, by;
+  build_lattice_blocks(lat.view(), bx);
+  LatticeRowsView v = lat.view();
+  v.skip = bx.in_block.data();
+  v.fast_axis = 1;
+  build_lattice_blocks(v, by);
+  long both = 0, edge_in_x = 0, edge_in_y = 0;
+  for (int i = 0; i < lat.n; i++) {
+    const int a = i % lat.nx, b = i / lat.nx;
+    const bool edge = (a < 3 || a >= lat.nx - 3);
+    const bool corner = edge && (b < 3 || b >= lat.ny - 3);
+    if (bx.in_block[i] && by.in_block[i]) both++;
+    if (edge && bx.in_block[i]) edge_in_x++;
+    if (edge && !corner && by.in_block[i]) edge_in_y++;
+    if (!corner) EXPECT_TRUE(bx.in_block[i] || by.in_block[i]) << "atom " << i;
+  }
+  EXPECT_EQ(both, 0);
+  EXPECT_EQ(edge_in_x, 0);
+  EXPECT_EQ(edge_in_y, 6L * (lat.ny - 6));
+  long cells = 0, flagged = 0;
+  expect_blocks_equal_rows(lat, bx, bond_block_kernel(2), 1.0, cells, flagged);
+  expect_blocks_equal_rows(lat, by, bond_block_kernel(2), 1.0, cells, flagged);
+  EXPECT_EQ(cells, bx.rows_in_blocks + by.rows_in_blocks);
 }
