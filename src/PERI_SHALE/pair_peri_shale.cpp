@@ -105,6 +105,7 @@ void PairPeriShale::compute(int eflag, int vflag)
   };
   if (contact_flag) update_contact_list();
   const int inum = contact_flag ? list->inum : 0;
+  blocks_on = blocks_step(evflag);
   if (evflag && global_tally_only()) {
     GlobalTally sums;
     force_loops<1>(0, atom->nlocal, 0, inum, atom->f, sums, dissipated, lost);
@@ -1289,11 +1290,6 @@ void PairPeriShale::update_blocks()
   blocks_any = !lattice_blocks[0].blocks.empty() || !lattice_blocks[1].blocks.empty();
 }
 
-bool PairPeriShale::blocks_active() const
-{
-  return blocks_flag && !(blocks_threaded && comm->nthreads > 1);
-}
-
 void PairPeriShale::report_blocks()
 {
   update_blocks();
@@ -1316,27 +1312,39 @@ void PairPeriShale::report_blocks()
                    PeriShale::bond_block_isa(), all[0], all[1], 100.0 * share);
 }
 
-void PairPeriShale::blocks_force(double **f)
+bool PairPeriShale::blocks_step(int evflag_now)
 {
+  // (energy and virial steps and minimization take the exact loop)
+  if (!blocks_active() || evflag_now || update->whichflag == 2) return false;
   update_blocks();
-  if (!blocks_any) return;
+  if (blocks_report_pending) {
+    blocks_report_pending = 0;
+    report_blocks();    // (collective: every rank is here at the same step)
+  }
+  if (!blocks_any) return false;
   // (cleared by the row loop as it takes them)
   blocks_exact.resize(atom->nlocal, 0);
   double *const *x = atom->x;
+  for (auto &lb : lattice_blocks)
+    for (const auto &c : lb.copy) {
+      lb.grid[0][c.second] = x[c.first][0];
+      lb.grid[1][c.second] = x[c.first][1];
+      lb.grid[2][c.second] = x[c.first][2];
+    }
+  return true;
+}
+
+void PairPeriShale::blocks_force(double **f, int part, int nparts)
+{
   const PeriShale::BondBlockKernel kernel = PeriShale::bond_block_kernel(domain->dimension);
   const int *nbroken = bonds->nbroken_of();
   const double reach = bond_reach();
   constexpr int W = PeriShale::BLOCK_CELLS;
   double out[3 * W];
   for (auto &lb : lattice_blocks) {
-    if (lb.blocks.empty()) continue;
-    for (const auto &c : lb.copy) {
-      lb.grid[0][c.second] = x[c.first][0];
-      lb.grid[1][c.second] = x[c.first][1];
-      lb.grid[2][c.second] = x[c.first][2];
-    }
+    const std::size_t nb = lb.blocks.size();
     const double *g[3] = {lb.grid[0].data(), lb.grid[1].data(), lb.grid[2].data()};
-    for (std::size_t b = 0; b < lb.blocks.size(); b++) {
+    for (std::size_t b = nb * part / nparts; b < nb * (part + 1) / nparts; b++) {
       const unsigned suspect = kernel(lb.blocks[b], g, reach, out);
       const int *atoms = lb.cell_atom.data() + b * W;
       const int *nb0 = lb.cell_nbroken.data() + b * W;

@@ -211,8 +211,11 @@ class PairPeriShale : public Pair {
   // style computes every row with the rows); rebuilt whenever the partner
   // indices change
   int blocks_flag = 1;
-  int blocks_threaded = 0;    // 1: a threaded style (blocks only with one thread)
-  bool blocks_active() const;
+  bool blocks_active() const { return blocks_flag != 0; }
+  bool blocks_on = false;    // the blocks compute this step (set by compute())
+  // before a step's loops (serial): whether the blocks compute this step;
+  // if so rebuilt when needed, their grids filled with the positions
+  bool blocks_step(int evflag_now);
   // [0]: blocks along x; [1]: along y, for the particles [0] leaves out
   PeriShale::LatticeBlocks lattice_blocks[2];
   std::vector<int> blocks_nbroken;    // per owned: broken entries at the build (-1: no block)
@@ -222,13 +225,16 @@ class PairPeriShale : public Pair {
   std::vector<double> blocks_smin;
   std::vector<char> blocks_exact;    // per owned particle: a block's, left to the exact loop
   void update_blocks();
-  // logs how many particles the blocks compute (collective; at setup, when
-  // the share changed since the last report)
+  // logs how many particles the blocks compute (collective; at the first
+  // step of a run that uses them, when the share changed since the last
+  // report)
   void report_blocks();
+  int blocks_report_pending = 0;
   double blocks_reported = -1.0;
-  // the blocks' forces of this step (f of block particles; the others and
-  // those that may break are left to the rows: blocks_exact)
-  void blocks_force(double **f);
+  // the blocks' forces of this step, part `part` of `nparts` of the blocks
+  // (f of block particles; the others and those that may break are left to
+  // the rows: blocks_exact)
+  void blocks_force(double **f, int part, int nparts);
   void bcast_material(PeriShale::Material &m);
   void update_reference_timestep(bool force_new);
   void check_timestep();

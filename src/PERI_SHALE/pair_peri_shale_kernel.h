@@ -34,6 +34,10 @@
 #include <limits>
 #include <vector>
 
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
+
 namespace LAMMPS_NS {
 
 template <int EVFLAG, int TWOD, class Tally>
@@ -150,14 +154,26 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
     for (int i = ifrom; i < ito; i++) exact_row(i);
     return;
   }
-  // particles on a lattice: eight at a time by the bond blocks (serial
-  // loop over all particles only; same bits as the rows); they skip the rows
-  // below unless a bond of theirs broke since the blocks were built
-  const bool blocks = blocks_active() && ifrom == 0 && ito == atom->nlocal;
-  if (blocks) blocks_force(f);
+  // particles on a lattice: eight at a time by the bond blocks (when
+  // compute() prepared them for this step; their blocks split among the
+  // threads, then a barrier: a thread's rows below read the flags any
+  // thread's blocks set); they skip the rows unless a bond of theirs broke
+  // since the blocks were built
+  if (blocks_on) {
+    int part = 0, nparts = 1;
+#if defined(_OPENMP)
+    part = omp_get_thread_num();
+    nparts = omp_get_num_threads();
+#endif
+    blocks_force(f, part, nparts);
+    // (outside a parallel region this barrier binds to a team of one)
+#if defined(_OPENMP)
+#pragma omp barrier
+#endif
+  }
   // (per owned particle: its broken entries when its block was built, -1
   // when in no block)
-  const int *in_block = blocks && blocks_any ? blocks_nbroken.data() : nullptr;
+  const int *in_block = blocks_on ? blocks_nbroken.data() : nullptr;
   const int *nbroken = bonds->nbroken_of();
   constexpr int W = PeriShale::BOND_ROWS_PER_CALL;
   PeriShale::BondRow batch[W];

@@ -29,7 +29,6 @@ PairPeriShaleOMP::PairPeriShaleOMP(LAMMPS *lmp) : PairPeriShale(lmp), ThrOMP(lmp
 {
   suffix_flag |= Suffix::OMP;
   respa_enable = 0;
-  blocks_threaded = 1;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -46,6 +45,7 @@ void PairPeriShaleOMP::compute(int eflag, int vflag)
   bigint lost = 0;
   if (contact_flag) update_contact_list();
   split_bonds(nthreads);
+  blocks_on = blocks_step(evflag);
 
 #if defined(_OPENMP)
 #pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(eflag, vflag) reduction(+ : dissipated, lost)

@@ -39,7 +39,9 @@ void PairPeriShale::setup()
   if (!bonds || !bonds->built()) return;
   update_reference_timestep(bonds->built_at_this_setup());
   check_timestep();
-  if (blocks_active()) report_blocks();
+  // (the bond blocks are logged at the run's first step that uses them:
+  // built here they would be built again at the next re-neighboring)
+  blocks_report_pending = 1;
 }
 
 /* ----------------------------------------------------------------------
