@@ -1253,6 +1253,20 @@ void PairPeriShale::update_blocks()
   blocks_refresh = bonds->refresh_count();
   blocks_nlocal = nlocal;
   blocks_nall = nall;
+  // a build costs some 16 (2d) to 35 (3d) steps of what the blocks save:
+  // when LAMMPS re-neighbors more often than that, the rows compute
+  // everything until the next re-neighboring comes later (the results are
+  // the same bits either way)
+  const bigint step = update->ntimestep;
+  const bigint often = domain->dimension == 2 ? BLOCKS_MIN_INTERVAL_2D : BLOCKS_MIN_INTERVAL_3D;
+  const bool frequent = blocks_seen_step >= 0 && step - blocks_seen_step < often;
+  blocks_seen_step = step;
+  if (frequent) {
+    for (auto &lb : lattice_blocks) lb.clear();
+    blocks_nbroken.assign(nlocal, -1);
+    blocks_any = false;
+    return;
+  }
   const double *srow = bonds->row_min_stretch();
   blocks_smin.resize(nlocal);
   for (int i = 0; i < nlocal; i++) blocks_smin[i] = srow ? srow[i] : scrit_min[atom->type[i]];
@@ -1266,9 +1280,11 @@ void PairPeriShale::update_blocks()
   v.kbond = bonds->bond_stiffness();
   v.nbroken = bonds->nbroken_of();
   v.smin = blocks_smin.data();
+  v.x = nall ? atom->x[0] : nullptr;
   for (int c = 0; c < 3; c++) {
     v.prd[c] = bonds->reference_box_length(c);
     v.periodic[c] = domain->periodicity[c];
+    v.box[c] = domain->prd[c];
   }
   // a broken entry's partner, for its offset (any image: only its
   // reference position is read)
@@ -1322,6 +1338,7 @@ bool PairPeriShale::blocks_step(int evflag_now)
     report_blocks();    // (collective: every rank is here at the same step)
   }
   if (!blocks_any) return false;
+  blocks_particle_steps += particles_in_blocks();
   // (cleared by the row loop as it takes them)
   blocks_exact.resize(atom->nlocal, 0);
   double *const *x = atom->x;

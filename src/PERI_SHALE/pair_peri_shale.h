@@ -104,6 +104,9 @@ class PairPeriShale : public Pair {
   {
     return lattice_blocks[0].rows_in_blocks + lattice_blocks[1].rows_in_blocks;
   }
+  // owned particles times steps the blocks computed since the pair style
+  // was defined (this rank)
+  bigint particle_steps_in_blocks() const { return blocks_particle_steps; }
   // Young's modulus of the material of a type (0 for NULL types)
   double youngs_modulus_of(int itype) const
   {
@@ -221,6 +224,11 @@ class PairPeriShale : public Pair {
   std::vector<int> blocks_nbroken;    // per owned: broken entries at the build (-1: no block)
   bool blocks_any = false;
   bigint blocks_refresh = -1;
+  bigint blocks_seen_step = -1;    // step of the last change of the partner indices
+  // (a build's cost in steps of the blocks' saving, measured on S3 and
+  // the slab: about 16 in 2d, 35 in 3d)
+  static constexpr bigint BLOCKS_MIN_INTERVAL_2D = 20, BLOCKS_MIN_INTERVAL_3D = 40;
+  bigint blocks_particle_steps = 0;    // particles times steps the blocks computed
   int blocks_nlocal = -1, blocks_nall = -1;
   std::vector<double> blocks_smin;
   std::vector<char> blocks_exact;    // per owned particle: a block's, left to the exact loop

@@ -114,6 +114,14 @@ void build_lattice_blocks(const LatticeRowsView &v, LatticeBlocks &out)
     return std::fabs(q - static_cast<double>(n)) <= ON_LATTICE * (1.0 + std::fabs(q));
   };
   const double *o = v.x0 + 3 * first;
+  // cells per box length along the periodic axes (0: not a whole number)
+  long wrap_cells[3] = {0, 0, 0};
+  for (int c = 0; c < 3; c++) {
+    if (!v.periodic[c] || !(a[c] > 0.0) || !(v.box[c] > 0.0)) continue;
+    const double q = v.box[c] / a[c];
+    if (std::fabs(q - static_cast<double>(nearest(q))) <= ON_LATTICE * q)
+      wrap_cells[c] = nearest(q);
+  }
   std::vector<Cell> cell(nall);
   std::vector<char> has(nall, 0), bad(nall, 0);
   // cells read for broken entries (in the grid's bounds, not claimed)
@@ -145,6 +153,12 @@ void build_lattice_blocks(const LatticeRowsView &v, LatticeBlocks &out)
     Cell ci;
     bool ok = true;
     for (int c = 0; c < 3 && ok; c++) ok = to_int(v.x0[3 * i + c] - o[c], c, ci[c]);
+    // (a particle LAMMPS wrapped through a periodic boundary since its
+    // reference position: its cell moves with it by the box's cells, so it
+    // and the partners its rows reach through the boundary stay neighbours)
+    for (int c = 0; c < 3 && ok; c++)
+      if (v.x && v.periodic[c] && wrap_cells[c] > 0)
+        ci[c] -= wrap_cells[c] * nearest((v.x0[3 * i + c] - v.x[3 * i + c]) / v.box[c]);
     std::uint32_t *oi = offs.data() + ofirst[i];
     for (int k = 0; k < v.npartner[i] && ok; k++) {
       double d[3];

@@ -45,6 +45,10 @@ struct LatticeRowsView {
   const double *smin = nullptr;       // per row: smallest breaking stretch
   double prd[3] = {0.0, 0.0, 0.0};    // reference box lengths (minimum image where periodic)
   int periodic[3] = {0, 0, 0};
+  // current positions (3 per atom) and box lengths: which periodic image a
+  // particle is in now (optional)
+  const double *x = nullptr;
+  double box[3] = {0.0, 0.0, 0.0};
   // a broken entry's partner (its local index, or -1 when it is not on this
   // rank) from the entry's link value; without it rows with a broken entry
   // stay with the rows

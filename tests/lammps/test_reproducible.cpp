@@ -44,6 +44,7 @@ struct State {
   long lost_entries = 0;
   long restored = 0;          // positions the bond fix put back after LAMMPS rounded them
   long in_blocks = 0;         // particles the bond blocks computed (all ranks, at the end)
+  long block_steps = 0;       // particles x steps they computed (all ranks)
   double dissipated = 0.0;    // energy dissipated by broken bonds (all ranks)
   bool valid = false;
 };
@@ -109,12 +110,15 @@ State gather(Lammps &l, MPI_Comm comm)
   const double dissipated = fix->dissipated_energy();    // (collective)
   long blocks = LAMMPS_NS::PairPeriShale::lookup(l.lmp)->particles_in_blocks(), blocks_all = 0;
   MPI_Allreduce(&blocks, &blocks_all, 1, MPI_LONG, MPI_SUM, comm);
+  long bsteps = LAMMPS_NS::PairPeriShale::lookup(l.lmp)->particle_steps_in_blocks(), bsteps_all = 0;
+  MPI_Allreduce(&bsteps, &bsteps_all, 1, MPI_LONG, MPI_SUM, comm);
   auto allx = gather_to_root(xs, MPI_DOUBLE, comm);
   auto allb = gather_to_root(bonds, MPI_LONG, comm);
   State s;
   if (rank != 0) return s;
   s.restored = static_cast<long>(fix->restored_positions());
   s.in_blocks = blocks_all;
+  s.block_steps = bsteps_all;
   s.dissipated = dissipated;
   std::map<long, Site> site;
   constexpr int W = 10;
@@ -163,8 +167,9 @@ State variant(int n, const std::string &name)
               "compute sum all reduce sum c_pea c_spa[1]",
               "thermo_style custom step pe press c_sum[1] c_sum[2]", "thermo 7"});
     }
+    if (name == "frequent_reneighbor") l.cmd("neigh_modify every 10 delay 0 check no");
     if (name == "straight" || name == "sort" || name == "newton_off" || name == "skin" ||
-        name == "thermo" || name == "bedding" || no_blocks) {
+        name == "frequent_reneighbor" || name == "thermo" || name == "bedding" || no_blocks) {
       l.cmd("run " + std::to_string(NSTEPS));
     } else if (name == "two_runs") {
       l.cmds({"run " + half, "run " + half});
@@ -446,6 +451,9 @@ TEST(Reproducible, SlabIn3dWithRestart)
     const double dissipated = fix->dissipated_energy();    // (collective)
     long blocks = LAMMPS_NS::PairPeriShale::lookup(l.lmp)->particles_in_blocks(), blocks_all = 0;
     MPI_Allreduce(&blocks, &blocks_all, 1, MPI_LONG, MPI_SUM, comm);
+    long bsteps = LAMMPS_NS::PairPeriShale::lookup(l.lmp)->particle_steps_in_blocks(),
+         bsteps_all = 0;
+    MPI_Allreduce(&bsteps, &bsteps_all, 1, MPI_LONG, MPI_SUM, comm);
     auto allx = gather_to_root(xs, MPI_DOUBLE, comm);
     auto allb = gather_to_root(bonds, MPI_LONG, comm);
     State3 st;
@@ -648,11 +656,11 @@ TEST(Reproducible, BondBlocksChangeNoBit)
       if (me != 0) continue;
       SCOPED_TRACE(kind + " on " + std::to_string(n) + " ranks");
       expect_cracked(on);
-      // (blocks at the end: most of the 2048 particles; those whose bond
-      // broke since the last re-neighboring, and a few at the notch, are
-      // the rows')
-      EXPECT_GT(on.in_blocks, 400);
-      EXPECT_EQ(off.in_blocks, 0);
+      // (the blocks computed a good share of the 2048 particles' 700 steps:
+      // 18 to 39 %; as the plate tears LAMMPS re-neighbors every few steps,
+      // and the rows take over)
+      EXPECT_GT(on.block_steps, 2048L * NSTEPS / 10);
+      EXPECT_EQ(off.block_steps, 0);
       const Diff d = compare(on, off);
       EXPECT_EQ(d.atoms, 0) << "largest position difference " << d.dx;
       EXPECT_EQ(on.broken, off.broken);
@@ -660,4 +668,23 @@ TEST(Reproducible, BondBlocksChangeNoBit)
       EXPECT_EQ(on.dissipated, off.dissipated);
     }
   }
+}
+
+// Re-neighboring every 10 steps: a build of the blocks would cost more than
+// they save, so after the first the rows compute everything (no particle in
+// a block at the end) - and the trajectory is the straight run's, bit for bit
+TEST(Reproducible, BondBlocksStandAsideWhenReneighboringIsFrequent)
+{
+  const State ref = variant(1, "straight");
+  const State often = variant(1, "frequent_reneighbor");
+  if (me != 0) return;
+  expect_cracked(often);
+  EXPECT_GT(ref.block_steps, 2048L * NSTEPS / 10);
+  // (the first 10 steps, before the first re-neighboring)
+  EXPECT_LE(often.block_steps, 2048L * 10);
+  EXPECT_EQ(often.in_blocks, 0);
+  const Diff d = compare(ref, often);
+  EXPECT_EQ(d.atoms, 0) << "largest position difference " << d.dx;
+  EXPECT_EQ(ref.broken, often.broken);
+  EXPECT_EQ(ref.dissipated, often.dissipated);
 }
