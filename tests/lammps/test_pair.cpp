@@ -507,3 +507,27 @@ TEST(PairPeriShale, StrainComputeOfAHomogeneousStretch)
   const double nu = 1.0 / 3.0;
   EXPECT_NEAR(l.eval("c_sxx") / (E_LM / (1 - nu * nu) * (1e-3 - nu * 5e-4)), 1.0, 1e-9);
 }
+
+// The bond blocks on a periodic plate moving as a whole through the x
+// boundary (LAMMPS wraps the particles that cross it; their reference
+// positions stay): every particle is still in a block after each
+// re-neighboring (40 % had lost theirs after the first wrap, their cells
+// clashing with their partners' images)
+TEST(PairPeriShale, BondBlocksKeepParticlesWrappedThroughAPeriodicBoundary)
+{
+  Lammps l;
+  l.cmds(plate_2d(40, 20, DX, DELTA, "p p p"));
+  l.cmd("pair_coeff * * " + potential_file() + " longmaxi");
+  l.cmds({"timestep 1.0e-8", "velocity all set 2500.0 0.0 0.0 units box",
+          "neigh_modify every 50 delay 0 check no", "fix 1 all nve", "thermo 1000", "run 0",
+          "run 200"});
+  auto *pair = LAMMPS_NS::PairPeriShale::lookup(l.lmp);
+  ASSERT_NE(pair, nullptr);
+  // (the plate moved 10 spacings: a quarter of it went through)
+  int wrapped = 0;
+  for (int i = 0; i < l.lmp->atom->nlocal; i++)
+    if (l.lmp->atom->x[i][0] < l.lmp->atom->x0[i][0]) wrapped++;
+  EXPECT_GT(wrapped, 150);
+  EXPECT_EQ(pair->particles_in_blocks(), 800);
+  EXPECT_EQ(pair->particle_steps_in_blocks(), 800L * 199);
+}
