@@ -2,10 +2,19 @@
 // a square (2d) or cubic (3d) lattice, horizon M spacings (families of
 // every site within it, in the order of the reference vectors), stretched by 1e-4
 // (no bond breaks), every row through bond_rows_force_* four rows a call,
-// as the pair style's kernel calls them. Prints ns per entry: the median
-// and the minimum of the repetitions (one repetition = every row once).
+// as the pair style's kernel calls them; then the same particles through
+// the bond blocks (peri_shale_lattice_blocks.h: eight at a time from a grid
+// copy of the positions, the copy included in the time), checked bitwise
+// against the rows. Prints ns per entry: the median and the minimum of the
+// repetitions (one repetition = every row once).
 // usage: rows_micro DIM NX NY [NZ=1] [REPS=40] [M=4]
 #include "peri_shale_bond_rows.h"
+// (an older version's sources, bench/rows.sh SRC, may have no blocks)
+#if __has_include("peri_shale_lattice_blocks.h")
+#include "peri_shale_bond_blocks.h"
+#include "peri_shale_lattice_blocks.h"
+#define PERI_SHALE_HAVE_BLOCKS 1
+#endif
 
 #include <algorithm>
 #include <chrono>
@@ -104,5 +113,73 @@ int main(int argc, char **argv)
               "%.3f (rows left to the exact loop %ld; checksum %.17g)\n",
               bond_row_isa(), dim, n, entries / static_cast<double>(n), s[reps / 2] * 1e9 / entries,
               s[0] * 1e9 / entries, nexact, sum);
+
+#ifndef PERI_SHALE_HAVE_BLOCKS
   return 0;
 }
+#else
+  // the blocks: along x, then along y for the rows x leaves out
+  std::vector<int> npartner(n), nbroken(n, 0);
+  std::vector<int *> plink(n);
+  std::vector<double *> pr0(n), pkb(n);
+  std::vector<double> smin(n, 0.01);
+  for (int i = 0; i < n; i++) {
+    const std::size_t e = static_cast<std::size_t>(i) * stride;
+    npartner[i] = static_cast<int>(fam[i].size());
+    plink[i] = &jl[e];
+    pr0[i] = &xi[e];
+    pkb[i] = &kb[e];
+  }
+  LatticeRowsView v;
+  v.nlocal = v.nall = n;
+  v.x0 = x0.data();
+  v.npartner = npartner.data();
+  v.link = plink.data();
+  v.r0 = pr0.data();
+  v.kbond = pkb.data();
+  v.nbroken = nbroken.data();
+  v.smin = smin.data();
+  LatticeBlocks lb[2];
+  build_lattice_blocks(v, lb[0]);
+  v.skip = lb[0].in_block.data();
+  v.fast_axis = 1;
+  build_lattice_blocks(v, lb[1]);
+  const BondBlockKernel kernel = bond_block_kernel(dim);
+  std::vector<double> fb(3 * n, 0.0);
+  long in_blocks = 0, block_entries = 0;
+  for (const auto &g : lb) {
+    in_blocks += g.rows_in_blocks;
+    block_entries += g.entries_in_blocks;
+  }
+  for (int rep = 0; rep < reps; rep++) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (auto &g : lb) {
+      for (const auto &c : g.copy)
+        for (int d = 0; d < 3; d++) g.grid[d][c.second] = x[3 * c.first + d];
+      const double *grid[3] = {g.grid[0].data(), g.grid[1].data(), g.grid[2].data()};
+      double out[3 * BLOCK_CELLS];
+      for (std::size_t b = 0; b < g.blocks.size(); b++) {
+        nexact += kernel(g.blocks[b], grid, 1.0e9, out) != 0;
+        for (int l = 0; l < BLOCK_CELLS; l++) {
+          const int i = g.cell_atom[b * BLOCK_CELLS + l];
+          if (i < 0) continue;
+          for (int c = 0; c < 3; c++) fb[3 * i + c] = out[c * BLOCK_CELLS + l];
+        }
+      }
+    }
+    t[rep] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  long differ = 0;
+  for (const auto &g : lb)
+    for (int i : g.cell_atom)
+      if (i >= 0)
+        for (int c = 0; c < dim; c++) differ += (fb[3 * i + c] != f[3 * i + c]);
+  s = t;
+  std::sort(s.begin(), s.end());
+  std::printf("blocks %s, %dd: %ld of %d particles: ns per entry median %.3f min %.3f (force "
+              "components differing from the rows': %ld)\n",
+              bond_block_isa(), dim, in_blocks, n, s[reps / 2] * 1e9 / block_entries,
+              s[0] * 1e9 / block_entries, differ);
+  return differ ? 1 : 0;
+}
+#endif
