@@ -44,8 +44,8 @@ void PairPeriShaleOMP::compute(int eflag, int vflag)
   double dissipated = 0.0;
   bigint lost = 0;
   if (contact_flag) update_contact_list();
-  split_bonds(nthreads);
   blocks_on = blocks_step(evflag);
+  split_bonds(nthreads);
 
 #if defined(_OPENMP)
 #pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(eflag, vflag) reduction(+ : dissipated, lost)
@@ -90,11 +90,24 @@ void PairPeriShaleOMP::compute(int eflag, int vflag)
 void PairPeriShaleOMP::split_bonds(int nthreads)
 {
   const int nlocal = atom->nlocal;
-  if (thr_refresh == bonds->refresh_count() && static_cast<int>(thr_first.size()) == nthreads + 1 &&
+  // (with bond blocks on this step the rows left to the threads are the
+  // others: a block particle weighs 1, its share of the blocks is split
+  // apart; the split is redone when the blocks were rebuilt)
+  const bigint stamp = blocks_on ? blocks_refresh : -2 - bonds->refresh_count();
+  if (thr_refresh == stamp && static_cast<int>(thr_first.size()) == nthreads + 1 &&
       thr_first[nthreads] == nlocal)
     return;
-  thr_refresh = bonds->refresh_count();
-  thr_first = PeriShale::balanced_ranges(bonds->npartner_of(), nlocal, nthreads);
+  thr_refresh = stamp;
+  const int *npartner = bonds->npartner_of();
+  if (!blocks_on) {
+    thr_first = PeriShale::balanced_ranges(npartner, nlocal, nthreads);
+    return;
+  }
+  const int *nbroken = bonds->nbroken_of();
+  thr_weight.resize(nlocal);
+  for (int i = 0; i < nlocal; i++)
+    thr_weight[i] = (blocks_nbroken[i] == nbroken[i]) ? 0 : npartner[i];
+  thr_first = PeriShale::balanced_ranges(thr_weight.data(), nlocal, nthreads);
 }
 
 /* ---------------------------------------------------------------------- */

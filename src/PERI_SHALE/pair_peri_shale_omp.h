@@ -32,6 +32,7 @@ class PairPeriShaleOMP : public PairPeriShale, public ThrOMP {
   // only some of its bonds, and how many depends on where it sits);
   // recomputed whenever the bond fix refreshes its lists
   std::vector<int> thr_first;
+  std::vector<int> thr_weight;    // per particle: its weight in the split
   bigint thr_refresh = -1;
   void split_bonds(int nthreads);
 };
