@@ -116,10 +116,10 @@ set_tests_properties(deck.s1_short PROPERTIES
 # blocks: the crack-tip logs the same bytes, the dissipated energy included
 # (summed in the order the bonds break)
 add_test(NAME deck.s1_blocks_same
-  COMMAND sh -c "for b in yes no; do '$<TARGET_FILE:lmp>' -in in.s1 -log none -screen none -var dx 1e-3 -var tend 30e-6 -var images 0 -var blocks $b -var out '${CMAKE_CURRENT_BINARY_DIR}/s1_blocks_'$b || exit 1; done; cmp '${CMAKE_CURRENT_BINARY_DIR}/s1_blocks_yes_tips.dat' '${CMAKE_CURRENT_BINARY_DIR}/s1_blocks_no_tips.dat' && grep -c . '${CMAKE_CURRENT_BINARY_DIR}/s1_blocks_yes_tips.dat' | sed 's/^/CHECK identical rows: /'"
+  COMMAND sh -c "B='${CMAKE_CURRENT_BINARY_DIR}/s1_blocks'; for b in yes no; do '$<TARGET_FILE:lmp>' -in in.s1 -log none -var dx 1e-3 -var tend 30e-6 -var images 0 -var blocks $b -var out \"$B\"_$b > \"$B\"_$b.screen || exit 1; done; grep -h 'bond blocks (.*) compute [1-9]' \"$B\"_yes.screen \"$B\"_no.screen; cmp \"$B\"_yes_tips.dat \"$B\"_no_tips.dat && grep -c . \"$B\"_yes_tips.dat | sed 's/^/CHECK identical rows: /'"
   WORKING_DIRECTORY ${EXAMPLES}/S1_notched_plate)
 set_tests_properties(deck.s1_blocks_same PROPERTIES
-  PASS_REGULAR_EXPRESSION "CHECK identical rows: [1-9][0-9]"
+  PASS_REGULAR_EXPRESSION "bond blocks \\([a-z0-9]+\\) compute [1-9][0-9]* of 4000 particles.*CHECK identical rows: [1-9][0-9]"
   FAIL_REGULAR_EXPRESSION "differ;ERROR")
 # the 3d slab of S1 (9 layers, periodic in z): load 8.5 MPa x 100 mm x 18 mm
 add_test(NAME deck.s1_slab_short
