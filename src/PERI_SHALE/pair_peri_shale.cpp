@@ -1035,6 +1035,8 @@ void PairPeriShale::write_restart_settings(FILE *fp)
   // number is the count of materials, >= 0) is recognised
   const int version = -RESTART_LAYOUT;
   fwrite(&version, sizeof(int), 1, fp);
+  // (layout 3 on)
+  fwrite(&blocks_flag, sizeof(int), 1, fp);
 }
 
 void PairPeriShale::read_restart_settings(FILE *fp)
@@ -1059,12 +1061,17 @@ void PairPeriShale::read_restart_settings(FILE *fp)
     utils::sfread(FLERR, &v, sizeof(int), 1, fp, nullptr, error);
     restart_layout = (v < 0) ? -v : 1;
     restart_nmat = (v < 0) ? -1 : v;
+    // (files of layouts 1 and 2 have no blocks setting: the default)
+    blocks_flag = 1;
+    if (restart_layout >= 3 && restart_layout <= RESTART_LAYOUT)
+      utils::sfread(FLERR, &blocks_flag, sizeof(int), 1, fp, nullptr, error);
   }
   MPI_Bcast(&restart_layout, 1, MPI_INT, 0, world);
   if (restart_layout > RESTART_LAYOUT)
     error->all(FLERR,
                "Pair style peri/shale: restart file layout {} is newer than this version's {}",
                restart_layout, RESTART_LAYOUT);
+  MPI_Bcast(&blocks_flag, 1, MPI_INT, 0, world);
   MPI_Bcast(&delta, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&imodel, 1, MPI_INT, 0, world);
   MPI_Bcast(&model_set, 1, MPI_INT, 0, world);
@@ -1270,6 +1277,7 @@ void PairPeriShale::update_blocks()
   const double *srow = bonds->row_min_stretch();
   blocks_smin.resize(nlocal);
   for (int i = 0; i < nlocal; i++) blocks_smin[i] = srow ? srow[i] : scrit_min[atom->type[i]];
+  blocks_kernel = PeriShale::bond_block_kernel(domain->dimension);
   PeriShale::LatticeRowsView v;
   v.nlocal = nlocal;
   v.nall = nall;
@@ -1353,7 +1361,7 @@ bool PairPeriShale::blocks_step(int evflag_now)
 
 void PairPeriShale::blocks_force(double **f, int part, int nparts)
 {
-  const PeriShale::BondBlockKernel kernel = PeriShale::bond_block_kernel(domain->dimension);
+  const PeriShale::BondBlockKernel kernel = blocks_kernel;
   const int *nbroken = bonds->nbroken_of();
   const double reach = bond_reach();
   constexpr int W = PeriShale::BLOCK_CELLS;

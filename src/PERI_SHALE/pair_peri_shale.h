@@ -135,8 +135,9 @@ class PairPeriShale : public Pair {
   std::vector<int> bed_set;
   std::vector<PeriShale::BeddingInput> bed_input;
   std::vector<PeriShale::Bedding> beds;
-  // restart files: layout 2 adds its number and the plies; 1 is read too
-  static constexpr int RESTART_LAYOUT = 2;
+  // restart files: layout 2 adds its number and the plies, 3 the blocks
+  // setting; 1 and 2 are read too
+  static constexpr int RESTART_LAYOUT = 3;
   int restart_layout = RESTART_LAYOUT, restart_nmat = -1;
   int reported;
   int dt_check;
@@ -223,6 +224,7 @@ class PairPeriShale : public Pair {
   PeriShale::LatticeBlocks lattice_blocks[2];
   std::vector<int> blocks_nbroken;    // per owned: broken entries at the build (-1: no block)
   bool blocks_any = false;
+  PeriShale::BondBlockKernel blocks_kernel = nullptr;    // (chosen at each build)
   bigint blocks_refresh = -1;
   bigint blocks_seen_step = -1;    // step of the last change of the partner indices
   // (a build's cost in steps of the blocks' saving, measured on S3 and

@@ -6,6 +6,7 @@
 #include "atom.h"
 #include "fix_peri_shale_bonds.h"
 #include "modify.h"
+#include "pair_peri_shale.h"
 
 #include "gtest/gtest.h"
 
@@ -229,4 +230,28 @@ TEST(Restart, FileHoldsTheTagsAndTheLengthsComeBackBitwise)
   EXPECT_EQ(compared, entries.size());
   EXPECT_EQ(tags_differ, 0U);
   EXPECT_EQ(lengths_differ, 0U);
+}
+
+// pair_style ... blocks no is a setting of the file like the others: the
+// continued run computes no particle in a block (it came back as the
+// default 'yes' before the file stored it)
+TEST(Restart, FileKeepsTheBlocksSetting)
+{
+  const std::string file = scratch_dir() + "/restart_blocks.peri_shale";
+  for (const char *setting : {"no", "yes"}) {
+    {
+      Lammps l;
+      l.cmds(plate_2d(24, 16, 5.0e-4, 2.0e-3, "s s p", 1, std::string("blocks ") + setting));
+      l.cmds({"pair_coeff * * " + potential_file() + " longmaxi", "fix 1 all nve", "thermo 100",
+              "run 50", "write_restart " + file});
+    }
+    Lammps l;
+    l.cmd("read_restart " + file);
+    l.cmds({"fix 1 all nve", "thermo 100", "run 50"});
+    const long steps = LAMMPS_NS::PairPeriShale::lookup(l.lmp)->particle_steps_in_blocks();
+    if (std::string(setting) == "no")
+      EXPECT_EQ(steps, 0);
+    else
+      EXPECT_GT(steps, 0);
+  }
 }
