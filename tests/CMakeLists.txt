@@ -3,7 +3,18 @@
 # built lmp (serial and under mpirun -np 2), and the plugin in a LAMMPS it was
 # not compiled into.
 
-find_package(GTest REQUIRED)
+# GoogleTest (libgtest-dev, libgmock-dev: `tools/install-deps.sh --tests`) is
+# needed by the unit, library-interface, MPI and harness tests only: without
+# it the deck, plugin, Python, valgrind and build tests still run (a machine
+# set up for the demo configures as it is)
+find_package(GTest QUIET)
+if(NOT TARGET GTest::gtest OR NOT TARGET GTest::gtest_main)
+  set(PERI_SHALE_GTEST OFF)
+  message(STATUS "PERI_SHALE: GoogleTest not found: the unit, library-interface, MPI and "
+                 "force-style harness tests are skipped (tools/install-deps.sh --tests installs it)")
+else()
+  set(PERI_SHALE_GTEST ON)
+endif()
 
 set(MPIEXEC_EXECUTABLE_FOR_TESTS ${MPIEXEC_EXECUTABLE})
 set(MPI_EXTRA_FLAGS --oversubscribe)
@@ -15,6 +26,7 @@ endif()
 set(PERI_SHALE_POTENTIALS ${PROJECT_SOURCE_DIR}/potentials)
 set(TEST_ENV "LAMMPS_POTENTIALS=${PERI_SHALE_POTENTIALS};OMP_NUM_THREADS=1;OMPI_MCA_rmaps_base_oversubscribe=1")
 
+if(PERI_SHALE_GTEST)
 # --- pure physics, no LAMMPS ---
 peri_shale_kernel_flags()
 add_executable(test_physics unit/test_physics.cpp unit/test_bond_rows.cpp unit/test_bond_blocks.cpp unit/test_bedding.cpp unit/test_geometry.cpp unit/test_cracks.cpp unit/test_strain.cpp ${PERI_SHALE_PURE_SOURCES})
@@ -58,6 +70,7 @@ target_link_libraries(test_reproducible PRIVATE peri_shale_testlib)
 add_test(NAME mpi.reproducible_1to4ranks
   COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 4 ${MPI_EXTRA_FLAGS} $<TARGET_FILE:test_reproducible>)
 set_tests_properties(mpi.reproducible_1to4ranks PROPERTIES ENVIRONMENT "${TEST_ENV}" PROCESSORS 2)
+endif()
 
 # --- decks run by lmp ---
 set(DECKS ${CMAKE_CURRENT_SOURCE_DIR}/decks)
@@ -217,6 +230,9 @@ if(VALGRIND)
       -var restart ${CMAKE_CURRENT_BINARY_DIR}/valgrind.restart)
   set_tests_properties(valgrind.memcheck_small_run PROPERTIES
     PASS_REGULAR_EXPRESSION "ERROR SUMMARY: 0 errors")
+else()
+  message(STATUS "PERI_SHALE: valgrind not found: the memcheck test is skipped "
+                 "(tools/install-deps.sh --tests installs it)")
 endif()
 
 # --- the build refuses a folder that is not LAMMPS, and a LAMMPS too old ---
@@ -236,6 +252,17 @@ add_test(NAME cmake.refuses_an_old_lammps
 set_tests_properties(cmake.refuses_an_old_lammps PROPERTIES
   PASS_REGULAR_EXPRESSION "version[ \n]+2[ \n]+Aug[ \n]+2023")
 
+# --- a machine set up for the demo only (no GoogleTest) configures the
+# project: the tests that need it are skipped with a message (both README
+# commands once failed on a fresh Debian 12 for want of GoogleMock) ---
+add_test(NAME cmake.configures_without_googletest
+  COMMAND ${CMAKE_COMMAND} -S ${PROJECT_SOURCE_DIR} -B ${CMAKE_CURRENT_BINARY_DIR}/no_gtest
+    -DLAMMPS_SOURCE_DIR=${LAMMPS_SOURCE_DIR} -DCMAKE_DISABLE_FIND_PACKAGE_GTest=ON
+    -DPERI_SHALE_PLAIN_LAMMPS=OFF -DPERI_SHALE_PLUGIN=OFF)
+set_tests_properties(cmake.configures_without_googletest PROPERTIES
+  PASS_REGULAR_EXPRESSION "GoogleTest not found.*force-style harness tests are skipped: no GoogleTest.*Build files have been written"
+  FAIL_REGULAR_EXPRESSION "CMake Error")
+
 # --- every source file follows the repository's (LAMMPS's) clang-format style ---
 find_program(CLANG_FORMAT clang-format)
 if(CLANG_FORMAT)
@@ -243,6 +270,9 @@ if(CLANG_FORMAT)
   set_tests_properties(format.clang_format PROPERTIES
     ENVIRONMENT "LAMMPS_SOURCE_DIR=${LAMMPS_SOURCE_DIR}"
     PASS_REGULAR_EXPRESSION "all files follow")
+else()
+  message(STATUS "PERI_SHALE: clang-format not found: the format check is skipped "
+                 "(tools/install-deps.sh --tests installs it)")
 endif()
 
 # --- LAMMPS's own force-style harness (unittest/force-styles of the LAMMPS
@@ -251,16 +281,40 @@ endif()
 # libyaml; the reference values in the YAML files come from `test_pair_style
 # -g` (see tests/force-styles/README) ---
 set(HARNESS ${LAMMPS_SOURCE_DIR}/unittest/force-styles)
+# the harness's shared sources: beside it up to LAMMPS 4 Feb 2025, one
+# folder up (unittest/) in later versions (4 Jul 2026)
+set(HARNESS_SHARED "")
+foreach(_d ${HARNESS} ${LAMMPS_SOURCE_DIR}/unittest)
+  if(NOT HARNESS_SHARED AND EXISTS ${_d}/yaml_writer.cpp AND EXISTS ${_d}/error_stats.cpp)
+    set(HARNESS_SHARED ${_d})
+  endif()
+endforeach()
 find_path(YAML_INCLUDE_DIR yaml.h)
 find_library(YAML_LIBRARY yaml)
-if(EXISTS ${HARNESS}/test_pair_style.cpp AND YAML_INCLUDE_DIR AND YAML_LIBRARY)
+set(_harness_missing "")
+if(NOT PERI_SHALE_GTEST)
+  list(APPEND _harness_missing "GoogleTest")
+elseif(TARGET GTest::gmock)
+  set(PERI_SHALE_GMOCK GTest::gmock)
+elseif(TARGET GTest::GMock)
+  set(PERI_SHALE_GMOCK GTest::GMock)
+else()
+  list(APPEND _harness_missing "GoogleMock (libgmock-dev)")
+endif()
+if(NOT YAML_INCLUDE_DIR OR NOT YAML_LIBRARY)
+  list(APPEND _harness_missing "libyaml (libyaml-dev)")
+endif()
+if(NOT EXISTS ${HARNESS}/test_pair_style.cpp OR NOT HARNESS_SHARED)
+  list(APPEND _harness_missing "the harness sources in ${LAMMPS_SOURCE_DIR}/unittest")
+endif()
+if(NOT _harness_missing)
   set(FORCE_STYLE_TESTS ${CMAKE_CURRENT_SOURCE_DIR}/force-styles)
-  add_library(peri_shale_style_tests STATIC ${HARNESS}/yaml_writer.cpp ${HARNESS}/error_stats.cpp
-    ${HARNESS}/test_config_reader.cpp ${HARNESS}/test_main.cpp)
+  add_library(peri_shale_style_tests STATIC ${HARNESS_SHARED}/yaml_writer.cpp
+    ${HARNESS_SHARED}/error_stats.cpp ${HARNESS}/test_config_reader.cpp ${HARNESS}/test_main.cpp)
   target_compile_definitions(peri_shale_style_tests PRIVATE TEST_INPUT_FOLDER=${FORCE_STYLE_TESTS})
-  target_include_directories(peri_shale_style_tests PUBLIC ${HARNESS} ${LAMMPS_SOURCE_DIR}
-    ${YAML_INCLUDE_DIR})
-  target_link_libraries(peri_shale_style_tests PUBLIC GTest::gmock lammps ${YAML_LIBRARY})
+  target_include_directories(peri_shale_style_tests PUBLIC ${HARNESS} ${HARNESS_SHARED}
+    ${LAMMPS_SOURCE_DIR} ${YAML_INCLUDE_DIR})
+  target_link_libraries(peri_shale_style_tests PUBLIC ${PERI_SHALE_GMOCK} lammps ${YAML_LIBRARY})
   add_executable(test_pair_style ${HARNESS}/test_pair_style.cpp)
   target_link_libraries(test_pair_style PRIVATE peri_shale_style_tests)
   add_executable(test_fix_timestep ${HARNESS}/test_fix_timestep.cpp)
@@ -278,6 +332,7 @@ if(EXISTS ${HARNESS}/test_pair_style.cpp AND YAML_INCLUDE_DIR AND YAML_LIBRARY)
     set_tests_properties(${tname} PROPERTIES ENVIRONMENT "${TEST_ENV};OMP_PROC_BIND=false")
   endforeach()
 else()
-  message(STATUS "PERI_SHALE: LAMMPS's force-style harness not built (needs "
-                 "${HARNESS} and libyaml)")
+  string(REPLACE ";" ", " _harness_missing "${_harness_missing}")
+  message(STATUS "PERI_SHALE: LAMMPS's force-style harness tests are skipped: no "
+                 "${_harness_missing} (tools/install-deps.sh --tests installs the packages)")
 endif()

@@ -46,7 +46,7 @@ if [ -z "$mirror" ]; then
 fi
 keyring=/usr/share/keyrings/debian-archive-keyring.gpg
 
-APTDIR="$CACHE/apt"
+APTDIR="$CACHE/apt-$SUITE"     # one apt state per suite (each update drops the lists of others)
 mkdir -p "$APTDIR/lists/partial" "$APTDIR/archives/partial" "$APTDIR/parts" "$CACHE/src"
 cat > "$APTDIR/sources.list.d.sources" <<SRC
 Types: deb-src
@@ -69,36 +69,59 @@ echo "fetch-lammps: apt-get source lammps=$VERSION from $SUITE" >&2
 apt-get "${APTOPTS[@]}" -qq update >&2
 cd "$CACHE/src"
 
-# Every file of the source package with its SHA256 from the signed index.
+# Every file of the source package with its hash from the signed index.
 # Files already in the cache with a good hash are not fetched again.
 uris=$(apt-get "${APTOPTS[@]}" -qq source --print-uris "lammps=$VERSION" 2>/dev/null | grep "^'" || true)
+if [ -z "$uris" ]; then
+  echo "fetch-lammps: the $SUITE index has no source package lammps=$VERSION" \
+       "(see LAMMPS_DEB_VERSION, LAMMPS_DEB_SUITE; or set LAMMPS_SOURCE_DIR)" >&2
+  exit 1
+fi
 if ! apt-get "${APTOPTS[@]}" -qq source --download-only "lammps=$VERSION" >&2 2>"$CACHE/src/apt-source.err"; then
-  # Some mirrors lack the .dsc; fetch the tarballs one by one, hash-checked by apt.
-  echo "fetch-lammps: apt-get source incomplete ($(tr '\n' ' ' < "$CACHE/src/apt-source.err")); fetching files separately" >&2
-  while read -r uri name size hash; do
+  # Some mirrors lack the .dsc or the Debian tarball (seen for sid); fetch
+  # the files one by one, each checked by apt against the signed index's hash.
+  echo "fetch-lammps: apt-get source incomplete; fetching the files one by one" >&2
+  while read -r uri name _size hash; do
     uri=${uri//\'/}
     case "$name" in *.dsc) continue ;; esac
     [ -f "$name" ] && continue
-    /usr/lib/apt/apt-helper -o "APT::Sandbox::User=$(id -un)" download-file "$uri" "$name" "$hash" >&2
+    /usr/lib/apt/apt-helper -o "APT::Sandbox::User=$(id -un)" download-file "$uri" "$name" "$hash" >&2 \
+      || echo "fetch-lammps: could not fetch $name" >&2
   done <<< "$uris"
 fi
 
-orig="lammps_${UPSTREAM}.orig.tar.xz"
-deb="lammps_${VERSION}.debian.tar.xz"
+# (the upstream tarball is .tar.xz in trixie, .tar.gz in sid)
+# (apt lists only the files not yet in the folder: look for them by name)
+orig=$(ls "lammps_${UPSTREAM}".orig.tar.* 2>/dev/null | head -1 || true)
+deb=$(ls "lammps_${VERSION}".debian.tar.* 2>/dev/null | head -1 || true)
 dsc="lammps_${VERSION}.dsc"
 rm -rf "$TREE.tmp"
-if [ -f "$dsc" ]; then
-  dpkg-source --no-check -x "$dsc" "$TREE.tmp" >&2
+if [ -f "$dsc" ] && dpkg-source --no-check -x "$dsc" "$TREE.tmp" >&2; then
+  :
 else
-  [ -f "$orig" ] && [ -f "$deb" ] || { echo "fetch-lammps: $orig or $deb missing" >&2; exit 1; }
+  [ -n "$orig" ] && [ -f "$orig" ] || { echo "fetch-lammps: the LAMMPS tarball ${orig:-(none listed)} could not be fetched" >&2; exit 1; }
+  rm -rf "$TREE.tmp"
   mkdir -p "$TREE.tmp"
-  tar -xJf "$orig" -C "$TREE.tmp" --strip-components=1
-  tar -xJf "$deb" -C "$TREE.tmp"
-  if [ -f "$TREE.tmp/debian/patches/series" ]; then
-    grep -v '^[[:space:]]*#' "$TREE.tmp/debian/patches/series" | while read -r patchfile _; do
-      [ -n "$patchfile" ] || continue
-      patch -d "$TREE.tmp" -p1 -s -N < "$TREE.tmp/debian/patches/$patchfile" >&2
-    done
+  # (trixie's tarball has one top folder, sid's none)
+  tar -xf "$orig" -C "$TREE.tmp"
+  if [ ! -d "$TREE.tmp/src" ]; then
+    top=$(find "$TREE.tmp" -mindepth 1 -maxdepth 1)
+    if [ "$(wc -l <<< "$top")" = 1 ] && [ -d "$top/src" ]; then
+      mv "$top" "$TREE.tmp.top" && rmdir "$TREE.tmp" && mv "$TREE.tmp.top" "$TREE.tmp"
+    fi
+  fi
+  if [ -n "$deb" ] && [ -f "$deb" ]; then
+    tar -xf "$deb" -C "$TREE.tmp"
+    if [ -f "$TREE.tmp/debian/patches/series" ]; then
+      grep -v '^[[:space:]]*#' "$TREE.tmp/debian/patches/series" | while read -r patchfile _; do
+        [ -n "$patchfile" ] || continue
+        patch -d "$TREE.tmp" -p1 -s -N < "$TREE.tmp/debian/patches/$patchfile" >&2
+      done
+    fi
+  else
+    # Debian's patches touch the packaging (install paths, docs), not the
+    # sources this package builds
+    echo "fetch-lammps: no Debian tarball for $VERSION on the mirror: using LAMMPS's own source without Debian's patches" >&2
   fi
 fi
 [ -f "$TREE.tmp/src/version.h" ] || { echo "fetch-lammps: unpacked tree has no src/version.h" >&2; exit 1; }

@@ -4,6 +4,9 @@ set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 BUILD=${PERI_SHALE_BUILD:-$ROOT/build}
 start=$(date +%s)
+# the test-only packages first (googletest, libyaml, valgrind, clang-format);
+# build.sh then finds them all present
+bash "$ROOT/tools/install-deps.sh" --tests
 bash "$ROOT/tools/build.sh"
 cd "$BUILD"
 # (serial programs without Open MPI's singleton helper daemon: 0.2 s less

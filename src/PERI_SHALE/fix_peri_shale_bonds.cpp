@@ -18,6 +18,7 @@
 #include "neigh_request.h"
 #include "neighbor.h"
 #include "peri_shale_bond_rows.h"
+#include "peri_shale_geometry.h"
 #include "peri_shale_physics.h"
 #include "peri_shale_zone_source.h"
 #include "update.h"
@@ -635,9 +636,7 @@ void FixPeriShaleBonds::forward_comm_vector3(std::vector<double> &v)
 
 void FixPeriShaleBonds::reference_minimum_image(double *d) const
 {
-  for (int k = 0; k < 3; k++)
-    if (domain->periodicity[k] && ref_prd[k] > 0.0)
-      d[k] -= ref_prd[k] * std::round(d[k] / ref_prd[k]);
+  PeriShale::periodic_minimum_image(d, ref_prd, domain->periodicity);
 }
 
 /* ----------------------------------------------------------------------
@@ -686,7 +685,7 @@ void FixPeriShaleBonds::check_displacement_room()
   tagint who = MAXTAGINT;
   for (int i = 0; i < atom->nlocal; i++) {
     double d[3] = {x[i][0] - x0[i][0], x[i][1] - x0[i][1], x[i][2] - x0[i][2]};
-    domain->minimum_image(d);
+    PeriShale::periodic_minimum_image(d, domain->prd, domain->periodicity);
     const double u = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
     if (u > umax) umax = u;
   }
@@ -696,7 +695,7 @@ void FixPeriShaleBonds::check_displacement_room()
   if (!(2.0 * uall > room)) return;
   for (int i = 0; i < atom->nlocal; i++) {
     double d[3] = {x[i][0] - x0[i][0], x[i][1] - x0[i][1], x[i][2] - x0[i][2]};
-    domain->minimum_image(d);
+    PeriShale::periodic_minimum_image(d, domain->prd, domain->periodicity);
     if (sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) == uall) who = MIN(who, atom->tag[i]);
   }
   tagint whoall = MAXTAGINT;

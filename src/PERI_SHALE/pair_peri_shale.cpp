@@ -11,6 +11,7 @@
 
 #include "pair_peri_shale_kernel.h"
 #include "peri_shale_bond_rows.h"
+#include "peri_shale_geometry.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -975,9 +976,7 @@ double PairPeriShale::init_one(int /*i*/, int /*j*/)
 
 void PairPeriShale::minimum_image(double *d) const
 {
-  if (domain->xperiodic) d[0] -= domain->xprd * std::round(d[0] / domain->xprd);
-  if (domain->yperiodic) d[1] -= domain->yprd * std::round(d[1] / domain->yprd);
-  if (domain->zperiodic) d[2] -= domain->zprd * std::round(d[2] / domain->zprd);
+  PeriShale::periodic_minimum_image(d, domain->prd, domain->periodicity);
 }
 
 /* ---------------------------------------------------------------------- */

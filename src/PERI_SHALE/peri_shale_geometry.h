@@ -9,9 +9,21 @@
 #define LMP_PERI_SHALE_GEOMETRY_H
 
 #include <Eigen/Core>
+#include <cmath>
 #include <vector>
 
 namespace PeriShale {
+
+// The nearest periodic image of a difference vector d in an orthogonal box
+// with edge lengths prd: along each periodic direction with a positive
+// length, d loses the whole number of lengths nearest to it (any distance,
+// unlike a single shift by one length). One definition for the pair style,
+// the bond fix and its reference box.
+inline void periodic_minimum_image(double *d, const double *prd, const int *periodic)
+{
+  for (int k = 0; k < 3; k++)
+    if (periodic[k] && prd[k] > 0.0) d[k] -= prd[k] * std::round(d[k] / prd[k]);
+}
 
 // A bond from p to q is cut by the crack segment a-b when p and q lie
 // strictly on opposite sides of the line through a and b, and a and b do
