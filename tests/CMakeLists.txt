@@ -87,6 +87,15 @@ set_tests_properties(deck.bond_count_serial deck.bond_count_mpi2 PROPERTIES
   PASS_REGULAR_EXPRESSION "CHECK bonds 4800 ok" FAIL_REGULAR_EXPRESSION "CHECK.*FAIL;ERROR")
 set_tests_properties(deck.bond_count_mpi2 PROPERTIES PROCESSORS 2)
 
+# the blocks stand aside on steps that tally energy or virial: the log says
+# so when most steps do (thermo 1), not otherwise (thermo 1000, the blocks
+# compute); the trajectory is the same bits either way
+add_test(NAME deck.blocks_tally_note
+  COMMAND sh -c "B='${CMAKE_CURRENT_BINARY_DIR}/blocks_tally'; for th in 1 1000; do '$<TARGET_FILE:lmp>' -in '${DECKS}/in.blocks_tally' -log none -var thermo $th -var pot '${PERI_SHALE_POTENTIALS}/shale.peri_shale' > \"$B\"_$th.screen || exit 1; done; grep -h 'stand aside on steps\\|bond blocks (' \"$B\"_1.screen \"$B\"_1000.screen; echo CHECK notes at thermo 1000: $(grep -c 'stand aside on steps' \"$B\"_1000.screen); a=$(grep 'CHECK blocks' \"$B\"_1.screen); b=$(grep 'CHECK blocks' \"$B\"_1000.screen); [ -n \"$a\" ] && [ \"$a\" = \"$b\" ] && echo \"CHECK same trajectory: $a\"")
+set_tests_properties(deck.blocks_tally_note PROPERTIES
+  PASS_REGULAR_EXPRESSION "tally energy or virial: [0-9]+ of the first 100 steps.*bond blocks \\([a-z0-9]+\\) compute [1-9][0-9]* of 800 particles.*CHECK notes at thermo 1000: 0.*CHECK same trajectory: CHECK blocks tally: 19200 bonds"
+  FAIL_REGULAR_EXPRESSION "ERROR")
+
 if(PERI_SHALE_PLUGIN AND TARGET lammps_plain)
   add_test(NAME plugin.load_in_plain_lammps
     COMMAND ${LMP_PLAIN} -in ${DECKS}/in.bond_count -log none
@@ -129,7 +138,7 @@ set_tests_properties(deck.s1_short PROPERTIES
 # blocks: the crack-tip logs the same bytes, the dissipated energy included
 # (summed in the order the bonds break)
 add_test(NAME deck.s1_blocks_same
-  COMMAND sh -c "B='${CMAKE_CURRENT_BINARY_DIR}/s1_blocks'; for b in yes no; do '$<TARGET_FILE:lmp>' -in in.s1 -log none -var dx 1e-3 -var tend 30e-6 -var images 0 -var blocks $b -var out \"$B\"_$b > \"$B\"_$b.screen || exit 1; done; grep -h 'bond blocks (.*) compute [1-9]' \"$B\"_yes.screen \"$B\"_no.screen; cmp \"$B\"_yes_tips.dat \"$B\"_no_tips.dat && grep -c . \"$B\"_yes_tips.dat | sed 's/^/CHECK identical rows: /'"
+  COMMAND sh -c "B='${CMAKE_CURRENT_BINARY_DIR}/s1_blocks'; for b in yes no; do '$<TARGET_FILE:lmp>' -in in.s1 -log none -var dx 1e-3 -var tend 30e-6 -var tipdt 2e-6 -var images 0 -var blocks $b -var out \"$B\"_$b > \"$B\"_$b.screen || exit 1; done; grep -h 'bond blocks (.*) compute [1-9]' \"$B\"_yes.screen \"$B\"_no.screen; cmp \"$B\"_yes_tips.dat \"$B\"_no_tips.dat && grep -c . \"$B\"_yes_tips.dat | sed 's/^/CHECK identical rows: /'"
   WORKING_DIRECTORY ${EXAMPLES}/S1_notched_plate)
 set_tests_properties(deck.s1_blocks_same PROPERTIES
   PASS_REGULAR_EXPRESSION "bond blocks \\([a-z0-9]+\\) compute [1-9][0-9]* of 4000 particles.*CHECK identical rows: [1-9][0-9]"

@@ -1338,6 +1338,7 @@ void PairPeriShale::report_blocks()
 bool PairPeriShale::blocks_step(int evflag_now)
 {
   // (energy and virial steps and minimization take the exact loop)
+  if (blocks_active() && update->whichflag == 1) note_tally_step(evflag_now);
   if (!blocks_active() || evflag_now || update->whichflag == 2) return false;
   update_blocks();
   if (blocks_report_pending) {
@@ -1356,6 +1357,34 @@ bool PairPeriShale::blocks_step(int evflag_now)
       lb.grid[2][c.second] = x[c.first][2];
     }
   return true;
+}
+
+/* ----------------------------------------------------------------------
+   the blocks compute no energy or virial: a step that tallies them takes
+   the exact rows (the same forces, several times the cost). LAMMPS asks
+   for them at thermo steps and for computes of pe or pressure; since
+   LAMMPS 4 Jul 2026 also at every step of a fix print or fix ave/time
+   (Modify::addstep_compute schedules every such compute, used or not).
+   When most of a run's steps tally, the log says so, once per run.
+------------------------------------------------------------------------- */
+
+void PairPeriShale::note_tally_step(int evflag_now)
+{
+  if (evflag_now)
+    blocks_tally_steps++;
+  else
+    blocks_plain_steps++;
+  const bigint n = blocks_tally_steps + blocks_plain_steps;
+  if (blocks_tally_noted || n < TALLY_NOTE_STEPS || 2 * blocks_tally_steps <= n) return;
+  blocks_tally_noted = true;
+  if (comm->me == 0)
+    utils::logmesg(lmp,
+                   "PERI_SHALE: bond blocks stand aside on steps that tally energy or virial: "
+                   "{} of the first {} steps of this run did (thermo output, computes of pe or "
+                   "pressure, and with LAMMPS 4 Jul 2026 or newer every step of a fix print or "
+                   "fix ave/time); those steps take the exact bond rows (the same results, "
+                   "slower): print less often to run faster\n",
+                   blocks_tally_steps, n);
 }
 
 void PairPeriShale::blocks_force(double **f, int part, int nparts)

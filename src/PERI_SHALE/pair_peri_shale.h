@@ -241,6 +241,12 @@ class PairPeriShale : public Pair {
   void report_blocks();
   int blocks_report_pending = 0;
   double blocks_reported = -1.0;
+  // steps of this run that tallied energy or virial (the exact rows compute
+  // them) and that did not; a log line when most steps tally
+  bigint blocks_tally_steps = 0, blocks_plain_steps = 0;
+  bool blocks_tally_noted = false;
+  static constexpr bigint TALLY_NOTE_STEPS = 100;
+  void note_tally_step(int evflag_now);
   // the blocks' forces of this step, part `part` of `nparts` of the blocks
   // (f of block particles; the others and those that may break are left to
   // the rows: blocks_exact)

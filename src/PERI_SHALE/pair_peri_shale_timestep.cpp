@@ -42,6 +42,8 @@ void PairPeriShale::setup()
   // (the bond blocks are logged at the run's first step that uses them:
   // built here they would be built again at the next re-neighboring)
   blocks_report_pending = 1;
+  blocks_tally_steps = blocks_plain_steps = 0;
+  blocks_tally_noted = false;
 }
 
 /* ----------------------------------------------------------------------
