@@ -68,6 +68,7 @@ set(PERI_SHALE_OMP_SOURCES ${PERI_SHALE_DIR}/pair_peri_shale_omp.cpp)
 list(REMOVE_ITEM PERI_SHALE_SOURCES ${PERI_SHALE_OMP_SOURCES})
 # sources that need no LAMMPS header (unit-tested on their own)
 set(PERI_SHALE_PURE_SOURCES ${PERI_SHALE_DIR}/peri_shale_physics.cpp
+                            ${PERI_SHALE_DIR}/peri_shale_numerics.cpp
                             ${PERI_SHALE_DIR}/peri_shale_material.cpp
                             ${PERI_SHALE_DIR}/peri_shale_geometry.cpp
                             ${PERI_SHALE_DIR}/peri_shale_cracks.cpp

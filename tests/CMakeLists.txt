@@ -33,6 +33,10 @@ add_executable(test_physics unit/test_physics.cpp unit/test_bond_rows.cpp unit/t
 target_include_directories(test_physics PRIVATE ${PERI_SHALE_DIR} ${LAMMPS_SOURCE_DIR}/src)
 target_link_libraries(test_physics PRIVATE GTest::gtest_main Eigen3::Eigen)
 add_test(NAME unit.physics COMMAND test_physics)
+add_executable(test_numerics unit/test_numerics.cpp ${PERI_SHALE_DIR}/peri_shale_numerics.cpp)
+target_include_directories(test_numerics PRIVATE ${PERI_SHALE_DIR})
+target_link_libraries(test_numerics PRIVATE GTest::gtest_main Eigen3::Eigen)
+add_test(NAME unit.numerics COMMAND test_numerics)
 
 # --- LAMMPS through its library interface ---
 add_library(peri_shale_testlib STATIC lammps_test_env.cpp)

@@ -19,6 +19,7 @@
 #include "neighbor.h"
 #include "peri_shale_bond_rows.h"
 #include "peri_shale_geometry.h"
+#include "peri_shale_numerics.h"
 #include "peri_shale_physics.h"
 #include "peri_shale_zone_source.h"
 #include "update.h"

@@ -46,7 +46,7 @@ PairPeriShale::PairPeriShale(LAMMPS *lmp) :
     cpeak(nullptr), scrit(nullptr), s0half_i(nullptr), s0half_j(nullptr), g0_iface(nullptr),
     e_iface(nullptr), reported(0), dt_check(TIMESTEP_WARN), dt_safety(1.0),
     dt_estimate(TIMESTEP_SILLING), contact_flag(0), contact_scale(15.0), contact_dx(0.0),
-    runaway(10.0), check_units(1), bonds(nullptr)
+    runaway(10.0), check_units(1), bonds(nullptr), blocks(lmp)
 {
   single_enable = 0;
   restartinfo = 1;
@@ -106,7 +106,7 @@ void PairPeriShale::compute(int eflag, int vflag)
   };
   if (contact_flag) update_contact_list();
   const int inum = contact_flag ? list->inum : 0;
-  blocks_on = blocks_step(evflag);
+  blocks_step(evflag);
   if (evflag && global_tally_only()) {
     GlobalTally sums;
     force_loops<1>(0, atom->nlocal, 0, inum, atom->f, sums, dissipated, lost);
@@ -1246,175 +1246,11 @@ void *PairPeriShale::extract(const char *str, int &dim)
 
 /* ---------------------------------------------------------------------- */
 
-/* ----------------------------------------------------------------------
-   the bond blocks for the current partner indices (rebuilt when they
-   change: at re-neighboring, or when atoms moved between runs)
-------------------------------------------------------------------------- */
-
-void PairPeriShale::update_blocks()
-{
-  const int nlocal = atom->nlocal, nall = atom->nlocal + atom->nghost;
-  if (blocks_refresh == bonds->refresh_count() && blocks_nlocal == nlocal && blocks_nall == nall)
-    return;
-  blocks_refresh = bonds->refresh_count();
-  blocks_nlocal = nlocal;
-  blocks_nall = nall;
-  // a build costs some 16 (2d) to 35 (3d) steps of what the blocks save:
-  // when LAMMPS re-neighbors more often than that, the rows compute
-  // everything until the next re-neighboring comes later (the results are
-  // the same bits either way)
-  const bigint step = update->ntimestep;
-  const bigint often = domain->dimension == 2 ? BLOCKS_MIN_INTERVAL_2D : BLOCKS_MIN_INTERVAL_3D;
-  const bool frequent = blocks_seen_step >= 0 && step - blocks_seen_step < often;
-  blocks_seen_step = step;
-  if (frequent) {
-    for (auto &lb : lattice_blocks) lb.clear();
-    blocks_nbroken.assign(nlocal, -1);
-    blocks_any = false;
-    return;
-  }
-  const double *srow = bonds->row_min_stretch();
-  blocks_smin.resize(nlocal);
-  for (int i = 0; i < nlocal; i++) blocks_smin[i] = srow ? srow[i] : scrit_min[atom->type[i]];
-  blocks_kernel = PeriShale::bond_block_kernel(domain->dimension);
-  PeriShale::LatticeRowsView v;
-  v.nlocal = nlocal;
-  v.nall = nall;
-  v.x0 = nall ? atom->x0[0] : nullptr;
-  v.npartner = bonds->npartner_of();
-  v.link = bonds->partner_index();
-  v.r0 = bonds->reference_length();
-  v.kbond = bonds->bond_stiffness();
-  v.nbroken = bonds->nbroken_of();
-  v.smin = blocks_smin.data();
-  v.x = nall ? atom->x[0] : nullptr;
-  for (int c = 0; c < 3; c++) {
-    v.prd[c] = bonds->reference_box_length(c);
-    v.periodic[c] = domain->periodicity[c];
-    v.box[c] = domain->prd[c];
-  }
-  // a broken entry's partner, for its offset (any image: only its
-  // reference position is read)
-  v.broken_partner = [this](int link) {
-    return (link < 0 && link != FixPeriShaleBonds::LOST_PARTNER) ? atom->map(-link) : -1;
-  };
-  // blocks along x, then the particles left (the edge columns, whose
-  // family shape changes along x) in blocks along y
-  PeriShale::build_lattice_blocks(v, lattice_blocks[0]);
-  v.skip = lattice_blocks[0].in_block.data();
-  v.fast_axis = 1;
-  PeriShale::build_lattice_blocks(v, lattice_blocks[1]);
-  // per owned particle: its broken entries when its block was built (-1:
-  // in no block); while they are the same, the block computes it
-  blocks_nbroken.assign(nlocal, -1);
-  for (const auto &lb : lattice_blocks)
-    for (std::size_t c = 0; c < lb.cell_atom.size(); c++)
-      if (lb.cell_atom[c] >= 0) blocks_nbroken[lb.cell_atom[c]] = lb.cell_nbroken[c];
-  blocks_any = !lattice_blocks[0].blocks.empty() || !lattice_blocks[1].blocks.empty();
-}
-
-void PairPeriShale::report_blocks()
-{
-  update_blocks();
-  const int *npartner = bonds->npartner_of();
-  double mine[4] = {0.0, static_cast<double>(atom->nlocal), 0.0, 0.0};
-  for (const auto &lb : lattice_blocks) {
-    mine[0] += lb.rows_in_blocks;
-    mine[2] += lb.entries_in_blocks;
-  }
-  for (int i = 0; i < atom->nlocal; i++) mine[3] += npartner[i];
-  double all[4];
-  MPI_Allreduce(mine, all, 4, MPI_DOUBLE, MPI_SUM, world);
-  const double share = all[3] > 0.0 ? all[2] / all[3] : 0.0;
-  if (share == blocks_reported) return;
-  blocks_reported = share;
-  if (comm->me == 0)
-    utils::logmesg(lmp,
-                   "PERI_SHALE: bond blocks ({}) compute {:.0f} of {:.0f} particles, {:.1f} % of "
-                   "the bond entries (the rest: bond rows)\n",
-                   PeriShale::bond_block_isa(), all[0], all[1], 100.0 * share);
-}
+/* ---------------------------------------------------------------------- */
 
 bool PairPeriShale::blocks_step(int evflag_now)
 {
-  // (energy and virial steps and minimization take the exact loop)
-  if (blocks_active() && update->whichflag == 1) note_tally_step(evflag_now);
-  if (!blocks_active() || evflag_now || update->whichflag == 2) return false;
-  update_blocks();
-  if (blocks_report_pending) {
-    blocks_report_pending = 0;
-    report_blocks();    // (collective: every rank is here at the same step)
-  }
-  if (!blocks_any) return false;
-  blocks_particle_steps += particles_in_blocks();
-  // (cleared by the row loop as it takes them)
-  blocks_exact.resize(atom->nlocal, 0);
-  double *const *x = atom->x;
-  for (auto &lb : lattice_blocks)
-    for (const auto &c : lb.copy) {
-      lb.grid[0][c.second] = x[c.first][0];
-      lb.grid[1][c.second] = x[c.first][1];
-      lb.grid[2][c.second] = x[c.first][2];
-    }
-  return true;
-}
-
-/* ----------------------------------------------------------------------
-   the blocks compute no energy or virial: a step that tallies them takes
-   the exact rows (the same forces, several times the cost). LAMMPS asks
-   for them at thermo steps and for computes of pe or pressure; since
-   LAMMPS 4 Jul 2026 also at every step of a fix print or fix ave/time
-   (Modify::addstep_compute schedules every such compute, used or not).
-   When most of a run's steps tally, the log says so, once per run.
-------------------------------------------------------------------------- */
-
-void PairPeriShale::note_tally_step(int evflag_now)
-{
-  if (evflag_now)
-    blocks_tally_steps++;
-  else
-    blocks_plain_steps++;
-  const bigint n = blocks_tally_steps + blocks_plain_steps;
-  if (blocks_tally_noted || n < TALLY_NOTE_STEPS || 2 * blocks_tally_steps <= n) return;
-  blocks_tally_noted = true;
-  if (comm->me == 0)
-    utils::logmesg(lmp,
-                   "PERI_SHALE: bond blocks stand aside on steps that tally energy or virial: "
-                   "{} of the first {} steps of this run did (thermo output, computes of pe or "
-                   "pressure, and with LAMMPS 4 Jul 2026 or newer every step of a fix print or "
-                   "fix ave/time); those steps take the exact bond rows (the same results, "
-                   "slower): print less often to run faster\n",
-                   blocks_tally_steps, n);
-}
-
-void PairPeriShale::blocks_force(double **f, int part, int nparts)
-{
-  const PeriShale::BondBlockKernel kernel = blocks_kernel;
-  const int *nbroken = bonds->nbroken_of();
-  const double reach = bond_reach();
-  constexpr int W = PeriShale::BLOCK_CELLS;
-  double out[3 * W];
-  for (auto &lb : lattice_blocks) {
-    const std::size_t nb = lb.blocks.size();
-    const double *g[3] = {lb.grid[0].data(), lb.grid[1].data(), lb.grid[2].data()};
-    for (std::size_t b = nb * part / nparts; b < nb * (part + 1) / nparts; b++) {
-      const unsigned suspect = kernel(lb.blocks[b], g, reach, out);
-      const int *atoms = lb.cell_atom.data() + b * W;
-      const int *nb0 = lb.cell_nbroken.data() + b * W;
-      for (int l = 0; l < W; l++) {
-        const int i = atoms[l];
-        // (a particle whose bond broke since the build is the rows')
-        if (i < 0 || nbroken[i] != nb0[l]) continue;
-        if ((suspect >> l) & 1u) {
-          blocks_exact[i] = 1;
-          continue;
-        }
-        f[i][0] += out[l];
-        f[i][1] += out[W + l];
-        f[i][2] += out[2 * W + l];
-      }
-    }
-  }
+  return blocks.step(blocks_active(), bonds, scrit_min.data(), evflag_now);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1422,15 +1258,7 @@ void PairPeriShale::blocks_force(double **f, int part, int nparts)
 double PairPeriShale::memory_usage()
 {
   const double n = atom->ntypes + 1;
-  double blocks = blocks_nbroken.capacity() * sizeof(int) + blocks_exact.capacity();
-  for (const auto &lb : lattice_blocks)
-    blocks += lb.blocks.capacity() * sizeof(PeriShale::BondBlock) +
-        (lb.cell_atom.capacity() + lb.cell_nbroken.capacity() + lb.in_block.capacity() / 4.0 +
-         lb.scratch_offsets.capacity()) *
-            sizeof(int) +
-        lb.copy.capacity() * 16.0 + lb.offsets.capacity() * sizeof(long) + lb.live.capacity() +
-        (lb.grid[0].capacity() * 3 + lb.xi.capacity() + lb.k.capacity() + lb.smin.capacity()) *
-            sizeof(double);
   return 8.0 * n * n * sizeof(double) + contact_first.capacity() * sizeof(int) +
-      contact_j.capacity() * sizeof(int) + contact_d.capacity() * sizeof(double) + blocks;
+      contact_j.capacity() * sizeof(int) + contact_d.capacity() * sizeof(double) +
+      blocks.memory_usage();
 }

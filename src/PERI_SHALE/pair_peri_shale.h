@@ -12,8 +12,8 @@ PairStyle(peri/shale,PairPeriShale);
 #define LMP_PAIR_PERI_SHALE_H
 
 #include "pair.h"
+#include "pair_peri_shale_blocks.h"
 #include "peri_shale_bedding.h"
-#include "peri_shale_lattice_blocks.h"
 #include "peri_shale_material.h"
 #include "peri_shale_physics.h"
 
@@ -100,13 +100,10 @@ class PairPeriShale : public Pair {
   double critical_stretch(int itype, int jtype) const { return scrit[itype][jtype]; }
   double peak_modulus(int itype, int jtype) const { return cpeak[itype][jtype]; }
   // owned particles the bond blocks computed at the last rebuild (this rank)
-  long particles_in_blocks() const
-  {
-    return lattice_blocks[0].rows_in_blocks + lattice_blocks[1].rows_in_blocks;
-  }
+  long particles_in_blocks() const { return blocks.particles_in_blocks(); }
   // owned particles times steps the blocks computed since the pair style
   // was defined (this rank)
-  bigint particle_steps_in_blocks() const { return blocks_particle_steps; }
+  bigint particle_steps_in_blocks() const { return blocks.particle_steps(); }
   // Young's modulus of the material of a type (0 for NULL types)
   double youngs_modulus_of(int itype) const
   {
@@ -209,48 +206,15 @@ class PairPeriShale : public Pair {
   bigint contact_ncalls = -1;
   void update_contact_list();
 
-  // bond blocks (peri_shale_lattice_blocks.h): the rows of particles on a
+  // bond blocks (pair_peri_shale_blocks.h): the rows of particles on a
   // lattice computed eight at a time from a grid copy of the positions;
-  // same bits as the rows. blocks_flag: the pair_style keyword (the OpenMP
-  // style computes every row with the rows); rebuilt whenever the partner
-  // indices change
+  // same bits as the rows. blocks_flag: the pair_style keyword
   int blocks_flag = 1;
   bool blocks_active() const { return blocks_flag != 0; }
-  bool blocks_on = false;    // the blocks compute this step (set by compute())
-  // before a step's loops (serial): whether the blocks compute this step;
-  // if so rebuilt when needed, their grids filled with the positions
+  PairPeriShaleBlocks blocks;
+  // before a step's loops (serial): whether the blocks compute this step
+  // (blocks.on() then says so to the loops)
   bool blocks_step(int evflag_now);
-  // [0]: blocks along x; [1]: along y, for the particles [0] leaves out
-  PeriShale::LatticeBlocks lattice_blocks[2];
-  std::vector<int> blocks_nbroken;    // per owned: broken entries at the build (-1: no block)
-  bool blocks_any = false;
-  PeriShale::BondBlockKernel blocks_kernel = nullptr;    // (chosen at each build)
-  bigint blocks_refresh = -1;
-  bigint blocks_seen_step = -1;    // step of the last change of the partner indices
-  // (a build's cost in steps of the blocks' saving, measured on S3 and
-  // the slab: about 16 in 2d, 35 in 3d)
-  static constexpr bigint BLOCKS_MIN_INTERVAL_2D = 20, BLOCKS_MIN_INTERVAL_3D = 40;
-  bigint blocks_particle_steps = 0;    // particles times steps the blocks computed
-  int blocks_nlocal = -1, blocks_nall = -1;
-  std::vector<double> blocks_smin;
-  std::vector<char> blocks_exact;    // per owned particle: a block's, left to the exact loop
-  void update_blocks();
-  // logs how many particles the blocks compute (collective; at the first
-  // step of a run that uses them, when the share changed since the last
-  // report)
-  void report_blocks();
-  int blocks_report_pending = 0;
-  double blocks_reported = -1.0;
-  // steps of this run that tallied energy or virial (the exact rows compute
-  // them) and that did not; a log line when most steps tally
-  bigint blocks_tally_steps = 0, blocks_plain_steps = 0;
-  bool blocks_tally_noted = false;
-  static constexpr bigint TALLY_NOTE_STEPS = 100;
-  void note_tally_step(int evflag_now);
-  // the blocks' forces of this step, part `part` of `nparts` of the blocks
-  // (f of block particles; the others and those that may break are left to
-  // the rows: blocks_exact)
-  void blocks_force(double **f, int part, int nparts);
   void bcast_material(PeriShale::Material &m);
   void update_reference_timestep(bool force_new);
   void check_timestep();

@@ -159,13 +159,13 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
   // threads, then a barrier: a thread's rows below read the flags any
   // thread's blocks set); they skip the rows unless a bond of theirs broke
   // since the blocks were built
-  if (blocks_on) {
+  if (blocks.on()) {
     int part = 0, nparts = 1;
 #if defined(_OPENMP)
     part = omp_get_thread_num();
     nparts = omp_get_num_threads();
 #endif
-    blocks_force(f, part, nparts);
+    blocks.force(bonds, reach, f, part, nparts);
     // (outside a parallel region this barrier binds to a team of one)
 #if defined(_OPENMP)
 #pragma omp barrier
@@ -173,7 +173,7 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
   }
   // (per owned particle: its broken entries when its block was built, -1
   // when in no block)
-  const int *in_block = blocks_on ? blocks_nbroken.data() : nullptr;
+  const int *in_block = blocks.on() ? blocks.nbroken_at_build() : nullptr;
   const int *nbroken = bonds->nbroken_of();
   constexpr int W = PeriShale::BOND_ROWS_PER_CALL;
   PeriShale::BondRow batch[W];
@@ -182,7 +182,7 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
   int exact[W];
   // (exact rows in increasing local index, as without blocks: the energy
   // they dissipate is summed in that order)
-  char *flagged = in_block ? blocks_exact.data() : nullptr;
+  char *flagged = in_block ? blocks.exact_flags() : nullptr;
   int i = ifrom;
   while (i < ito) {
     int nb = 0;

@@ -16,7 +16,7 @@
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "pair_peri_shale_kernel.h"
-#include "peri_shale_physics.h"
+#include "peri_shale_numerics.h"
 #include "suffix.h"
 
 #include "omp_compat.h"
@@ -44,7 +44,7 @@ void PairPeriShaleOMP::compute(int eflag, int vflag)
   double dissipated = 0.0;
   bigint lost = 0;
   if (contact_flag) update_contact_list();
-  blocks_on = blocks_step(evflag);
+  blocks_step(evflag);
   split_bonds(nthreads);
 
 #if defined(_OPENMP)
@@ -93,20 +93,20 @@ void PairPeriShaleOMP::split_bonds(int nthreads)
   // (with bond blocks on this step the rows left to the threads are the
   // others: a block particle weighs 1, its share of the blocks is split
   // apart; the split is redone when the blocks were rebuilt)
-  const bigint stamp = blocks_on ? blocks_refresh : -2 - bonds->refresh_count();
+  const bigint stamp = blocks.on() ? blocks.build_stamp() : -2 - bonds->refresh_count();
   if (thr_refresh == stamp && static_cast<int>(thr_first.size()) == nthreads + 1 &&
       thr_first[nthreads] == nlocal)
     return;
   thr_refresh = stamp;
   const int *npartner = bonds->npartner_of();
-  if (!blocks_on) {
+  if (!blocks.on()) {
     thr_first = PeriShale::balanced_ranges(npartner, nlocal, nthreads);
     return;
   }
   const int *nbroken = bonds->nbroken_of();
+  const int *in_block = blocks.nbroken_at_build();
   thr_weight.resize(nlocal);
-  for (int i = 0; i < nlocal; i++)
-    thr_weight[i] = (blocks_nbroken[i] == nbroken[i]) ? 0 : npartner[i];
+  for (int i = 0; i < nlocal; i++) thr_weight[i] = (in_block[i] == nbroken[i]) ? 0 : npartner[i];
   thr_first = PeriShale::balanced_ranges(thr_weight.data(), nlocal, nthreads);
 }
 

@@ -18,6 +18,7 @@
 #include "fix_peri_shale_bonds.h"
 #include "fix_peri_shale_timestep.h"
 #include "modify.h"
+#include "peri_shale_numerics.h"
 #include "peri_shale_physics.h"
 #include "platform.h"
 #include "update.h"
@@ -41,9 +42,7 @@ void PairPeriShale::setup()
   check_timestep();
   // (the bond blocks are logged at the run's first step that uses them:
   // built here they would be built again at the next re-neighboring)
-  blocks_report_pending = 1;
-  blocks_tally_steps = blocks_plain_steps = 0;
-  blocks_tally_noted = false;
+  blocks.run_setup();
 }
 
 /* ----------------------------------------------------------------------

@@ -3,8 +3,9 @@
 
    The physics of the package as small pure functions: micro-modulus and
    critical stretch calibration, the two-parallel-bond inter-layer rule,
-   fracture energy from toughness. No LAMMPS header is needed here, so every
-   formula is unit tested on its own and called from one place only.
+   fracture energy from toughness, the stable time step. No LAMMPS header is
+   needed here, so every formula is unit tested on its own and called from
+   one place only. (Numerical helpers that are not physics: numerics.h.)
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_PERI_SHALE_PHYSICS_H
@@ -131,48 +132,12 @@ double stable_time_step_directional(double density, const double *t6);
 // dynamical matrix; HUGE_VAL for a network without stiffness.
 double velocity_verlet_limit(double lambda_max);
 
-// Largest eigenvalue of the symmetric tridiagonal matrix with diagonal
-// alpha[0..n-1] and off-diagonal beta[0..n-2] (the Lanczos matrix), by
-// Eigen's tridiagonal QR. 0 for an empty matrix.
-double tridiagonal_max_eigenvalue(const std::vector<double> &alpha,
-                                  const std::vector<double> &beta);
-
-// Fixed-point accumulation of doubles: each term is rounded once to a
-// multiple of 2^-shift and summed as a 64-bit integer, so the sum is the
-// same whatever the order of the terms and however they are split between
-// ranks (integer addition is associative), unlike a floating-point sum.
-// fixed_point_shift(max |term|, number of terms) picks the finest scale
-// that cannot overflow; with it the sum is exact to n 2^-shift.
-int fixed_point_shift(double max_abs_term, double nterms);
-long long to_fixed_point(double term, int shift);
-double from_fixed_point(long long sum, int shift);
-
-// A reproducible pseudo-random number in [-1, 1) from 64 bits of input
-// (splitmix64): the same on every rank and every machine.
-double hash_uniform(unsigned long long key);
-
 // Damage phi = 1 - (intact partner volume) / (reference family volume),
 // 0 for a particle without a family.
 inline double damage(double v_intact, double v_family)
 {
   return (v_family > 0.0) ? 1.0 - v_intact / v_family : 0.0;
 }
-
-// Linear partial-volume weight of a partner at distance xi of a particle
-// with lattice spacing dx: 1 inside delta - dx/2, falls linearly to 1/2 at delta.
-double partial_volume_weight(double xi, double delta, double dx);
-
-// Split items 0..n-1 into nparts contiguous ranges of about equal weight,
-// item i weighing w[i] + 1 (the +1 for per-item work): returns the nparts + 1
-// range starts (first = 0, last = n). Every range's weight differs from the
-// mean by at most the largest item weight. Used to give threads equal bond work.
-std::vector<int> balanced_ranges(const int *w, int n, int nparts);
-
-// The largest change of a coordinate that LAMMPS's conversion of positions
-// to box fractions and back (balance and fix balance, shift style) can
-// make, for a coordinate near `scale` = |box lo| + |box hi| + |coordinate|
-// (a few rounding errors of that size; 64 ulps, far below any real move).
-double position_rounding(double scale);
 
 }    // namespace PeriShale
 

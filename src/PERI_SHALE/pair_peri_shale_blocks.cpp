@@ -1,0 +1,214 @@
+/* ----------------------------------------------------------------------
+   PERI_SHALE: bond-based peridynamics for layered rock, a LAMMPS package.
+
+   The bond blocks' schedule of pair peri/shale (see the header).
+------------------------------------------------------------------------- */
+
+#include "pair_peri_shale_blocks.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "fix_peri_shale_bonds.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+
+/* ---------------------------------------------------------------------- */
+
+void PairPeriShaleBlocks::run_setup()
+{
+  report_pending = 1;
+  tally_steps = plain_steps = 0;
+  tally_noted = false;
+}
+
+/* ----------------------------------------------------------------------
+   the bond blocks for the current partner indices (rebuilt when they
+   change: at re-neighboring, or when atoms moved between runs)
+------------------------------------------------------------------------- */
+
+void PairPeriShaleBlocks::rebuild_if_needed(FixPeriShaleBonds *bonds, const double *smin)
+{
+  const int nlocal = atom->nlocal, nall = atom->nlocal + atom->nghost;
+  if (refresh == bonds->refresh_count() && built_nlocal == nlocal && built_nall == nall) return;
+  refresh = bonds->refresh_count();
+  built_nlocal = nlocal;
+  built_nall = nall;
+  // a build costs some 16 (2d) to 35 (3d) steps of what the blocks save:
+  // when LAMMPS re-neighbors more often than that, the rows compute
+  // everything until the next re-neighboring comes later (the results are
+  // the same bits either way)
+  const bigint now = update->ntimestep;
+  const bigint often = domain->dimension == 2 ? MIN_INTERVAL_2D : MIN_INTERVAL_3D;
+  const bool frequent = seen_step >= 0 && now - seen_step < often;
+  seen_step = now;
+  if (frequent) {
+    for (auto &lb : lattice) lb.clear();
+    nbroken.assign(nlocal, -1);
+    any = false;
+    return;
+  }
+  const double *srow = bonds->row_min_stretch();
+  smin_row.resize(nlocal);
+  for (int i = 0; i < nlocal; i++) smin_row[i] = srow ? srow[i] : smin[atom->type[i]];
+  kernel = PeriShale::bond_block_kernel(domain->dimension);
+  PeriShale::LatticeRowsView v;
+  v.nlocal = nlocal;
+  v.nall = nall;
+  v.x0 = nall ? atom->x0[0] : nullptr;
+  v.npartner = bonds->npartner_of();
+  v.link = bonds->partner_index();
+  v.r0 = bonds->reference_length();
+  v.kbond = bonds->bond_stiffness();
+  v.nbroken = bonds->nbroken_of();
+  v.smin = smin_row.data();
+  v.x = nall ? atom->x[0] : nullptr;
+  for (int c = 0; c < 3; c++) {
+    v.prd[c] = bonds->reference_box_length(c);
+    v.periodic[c] = domain->periodicity[c];
+    v.box[c] = domain->prd[c];
+  }
+  // a broken entry's partner, for its offset (any image: only its
+  // reference position is read)
+  v.broken_partner = [this](int link) {
+    return (link < 0 && link != FixPeriShaleBonds::LOST_PARTNER) ? atom->map(-link) : -1;
+  };
+  // blocks along x, then the particles left (the edge columns, whose
+  // family shape changes along x) in blocks along y
+  PeriShale::build_lattice_blocks(v, lattice[0]);
+  v.skip = lattice[0].in_block.data();
+  v.fast_axis = 1;
+  PeriShale::build_lattice_blocks(v, lattice[1]);
+  // per owned particle: its broken entries when its block was built (-1:
+  // in no block); while they are the same, the block computes it
+  nbroken.assign(nlocal, -1);
+  for (const auto &lb : lattice)
+    for (std::size_t c = 0; c < lb.cell_atom.size(); c++)
+      if (lb.cell_atom[c] >= 0) nbroken[lb.cell_atom[c]] = lb.cell_nbroken[c];
+  any = !lattice[0].blocks.empty() || !lattice[1].blocks.empty();
+}
+
+void PairPeriShaleBlocks::report(FixPeriShaleBonds *bonds, const double *smin)
+{
+  rebuild_if_needed(bonds, smin);
+  const int *npartner = bonds->npartner_of();
+  double mine[4] = {0.0, static_cast<double>(atom->nlocal), 0.0, 0.0};
+  for (const auto &lb : lattice) {
+    mine[0] += lb.rows_in_blocks;
+    mine[2] += lb.entries_in_blocks;
+  }
+  for (int i = 0; i < atom->nlocal; i++) mine[3] += npartner[i];
+  double all[4];
+  MPI_Allreduce(mine, all, 4, MPI_DOUBLE, MPI_SUM, world);
+  const double share = all[3] > 0.0 ? all[2] / all[3] : 0.0;
+  if (share == reported) return;
+  reported = share;
+  if (comm->me == 0)
+    utils::logmesg(lmp,
+                   "PERI_SHALE: bond blocks ({}) compute {:.0f} of {:.0f} particles, {:.1f} % of "
+                   "the bond entries (the rest: bond rows)\n",
+                   PeriShale::bond_block_isa(), all[0], all[1], 100.0 * share);
+}
+
+bool PairPeriShaleBlocks::step(bool enabled, FixPeriShaleBonds *bonds, const double *smin,
+                               int evflag_now)
+{
+  // (energy and virial steps and minimization take the exact loop)
+  computing = false;
+  if (!enabled) return false;
+  if (update->whichflag == 1) note_tally_step(evflag_now);
+  if (evflag_now || update->whichflag == 2) return false;
+  rebuild_if_needed(bonds, smin);
+  if (report_pending) {
+    report_pending = 0;
+    report(bonds, smin);    // (collective: every rank is here at the same step)
+  }
+  if (!any) return false;
+  steps_in_blocks += particles_in_blocks();
+  // (cleared by the row loop as it takes them)
+  exact.resize(atom->nlocal, 0);
+  double *const *x = atom->x;
+  for (auto &lb : lattice)
+    for (const auto &c : lb.copy) {
+      lb.grid[0][c.second] = x[c.first][0];
+      lb.grid[1][c.second] = x[c.first][1];
+      lb.grid[2][c.second] = x[c.first][2];
+    }
+  computing = true;
+  return true;
+}
+
+/* ----------------------------------------------------------------------
+   the blocks compute no energy or virial: a step that tallies them takes
+   the exact rows (the same forces, several times the cost). LAMMPS asks
+   for them at thermo steps and for computes of pe or pressure; since
+   LAMMPS 4 Jul 2026 also at every step of a fix print or fix ave/time
+   (Modify::addstep_compute schedules every such compute, used or not).
+   When most of a run's steps tally, the log says so, once per run.
+------------------------------------------------------------------------- */
+
+void PairPeriShaleBlocks::note_tally_step(int evflag_now)
+{
+  if (evflag_now)
+    tally_steps++;
+  else
+    plain_steps++;
+  const bigint n = tally_steps + plain_steps;
+  if (tally_noted || n < TALLY_NOTE_STEPS || 2 * tally_steps <= n) return;
+  tally_noted = true;
+  if (comm->me == 0)
+    utils::logmesg(lmp,
+                   "PERI_SHALE: bond blocks stand aside on steps that tally energy or virial: "
+                   "{} of the first {} steps of this run did (thermo output, computes of pe or "
+                   "pressure, and with LAMMPS 4 Jul 2026 or newer every step of a fix print or "
+                   "fix ave/time); those steps take the exact bond rows (the same results, "
+                   "slower): print less often to run faster\n",
+                   tally_steps, n);
+}
+
+void PairPeriShaleBlocks::force(const FixPeriShaleBonds *bonds, double reach, double **f, int part,
+                                int nparts)
+{
+  const PeriShale::BondBlockKernel kern = kernel;
+  const int *nbroken_now = bonds->nbroken_of();
+  constexpr int W = PeriShale::BLOCK_CELLS;
+  double out[3 * W];
+  for (auto &lb : lattice) {
+    const std::size_t nb = lb.blocks.size();
+    const double *g[3] = {lb.grid[0].data(), lb.grid[1].data(), lb.grid[2].data()};
+    for (std::size_t b = nb * part / nparts; b < nb * (part + 1) / nparts; b++) {
+      const unsigned suspect = kern(lb.blocks[b], g, reach, out);
+      const int *atoms = lb.cell_atom.data() + b * W;
+      const int *nb0 = lb.cell_nbroken.data() + b * W;
+      for (int l = 0; l < W; l++) {
+        const int i = atoms[l];
+        // (a particle whose bond broke since the build is the rows')
+        if (i < 0 || nbroken_now[i] != nb0[l]) continue;
+        if ((suspect >> l) & 1u) {
+          exact[i] = 1;
+          continue;
+        }
+        f[i][0] += out[l];
+        f[i][1] += out[W + l];
+        f[i][2] += out[2 * W + l];
+      }
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairPeriShaleBlocks::memory_usage() const
+{
+  double bytes = nbroken.capacity() * sizeof(int) + exact.capacity();
+  for (const auto &lb : lattice)
+    bytes += lb.blocks.capacity() * sizeof(PeriShale::BondBlock) +
+        (lb.cell_atom.capacity() + lb.cell_nbroken.capacity() + lb.in_block.capacity() / 4.0 +
+         lb.scratch_offsets.capacity()) *
+            sizeof(int) +
+        lb.copy.capacity() * 16.0 + lb.offsets.capacity() * sizeof(long) + lb.live.capacity() +
+        (lb.grid[0].capacity() * 3 + lb.xi.capacity() + lb.k.capacity() + lb.smin.capacity()) *
+            sizeof(double);
+  return bytes;
+}

@@ -1,0 +1,97 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   PERI_SHALE: bond-based peridynamics for layered rock, a LAMMPS package.
+
+   The bond blocks' schedule of pair peri/shale: when the blocks compute
+   (not on steps that tally energy or virial, not while LAMMPS
+   re-neighbors often, not under minimize), for which particles (rebuilt
+   whenever the partner indices change), the grid copy of the positions at
+   every step, the blocks' forces, and what the log says of them. The
+   blocks themselves are pure (peri_shale_lattice_blocks.h,
+   peri_shale_bond_blocks.h); the pair style and its OpenMP variant call
+   this class and keep none of its state.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_PAIR_PERI_SHALE_BLOCKS_H
+#define LMP_PAIR_PERI_SHALE_BLOCKS_H
+
+#include "peri_shale_bond_blocks.h"
+#include "peri_shale_lattice_blocks.h"
+#include "pointers.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class FixPeriShaleBonds;
+
+class PairPeriShaleBlocks : protected Pointers {
+ public:
+  explicit PairPeriShaleBlocks(class LAMMPS *lmp) : Pointers(lmp) {}
+
+  // at the setup of every run: the share of the blocks is logged at the
+  // run's first step that uses them, the steps that tally are counted anew
+  void run_setup();
+  // before a step's loops (serial, every rank at the same step): whether
+  // the blocks compute this step (never when not enabled, the pair_style
+  // keyword); if so rebuilt when needed and their grids filled with the
+  // positions. smin: per type the smallest breaking stretch of its bonds
+  // (isotropic types; the plies' rows have their own)
+  bool step(bool enabled, FixPeriShaleBonds *bonds, const double *smin, int evflag);
+  // whether the blocks compute this step (the last step() said so)
+  bool on() const { return computing; }
+  // the blocks' forces of this step, part `part` of `nparts` of the blocks
+  // (f of block particles; the others and those that may break are left
+  // to the rows: exact_flags())
+  void force(const FixPeriShaleBonds *bonds, double reach, double **f, int part, int nparts);
+  // per owned particle: its broken entries when its block was built (-1:
+  // in no block); while they are the same, the blocks compute it
+  const int *nbroken_at_build() const { return nbroken.data(); }
+  // per owned particle: 1 when a block left it to the exact loop this step
+  // (cleared by the row loop as it takes them)
+  char *exact_flags() { return exact.data(); }
+  // changes whenever the blocks were rebuilt
+  bigint build_stamp() const { return refresh; }
+  // owned particles the blocks computed at the last rebuild (this rank)
+  long particles_in_blocks() const { return lattice[0].rows_in_blocks + lattice[1].rows_in_blocks; }
+  // owned particles times steps the blocks computed (this rank)
+  bigint particle_steps() const { return steps_in_blocks; }
+  double memory_usage() const;
+
+  // (a build's cost in steps of the blocks' saving, measured on S3 and
+  // the slab: about 16 in 2d, 35 in 3d)
+  static constexpr bigint MIN_INTERVAL_2D = 20, MIN_INTERVAL_3D = 40;
+  // the log's note on steps that tally comes after this many steps of a run
+  static constexpr bigint TALLY_NOTE_STEPS = 100;
+
+ private:
+  // [0]: blocks along x; [1]: along y, for the particles [0] leaves out
+  PeriShale::LatticeBlocks lattice[2];
+  std::vector<int> nbroken;
+  bool computing = false;
+  bool any = false;
+  PeriShale::BondBlockKernel kernel = nullptr;    // (chosen at each build)
+  bigint refresh = -1;
+  bigint seen_step = -1;    // step of the last change of the partner indices
+  bigint steps_in_blocks = 0;
+  int built_nlocal = -1, built_nall = -1;
+  std::vector<double> smin_row;
+  std::vector<char> exact;
+  int report_pending = 0;
+  double reported = -1.0;
+  // steps of this run that tallied energy or virial (the exact rows compute
+  // them) and that did not; a log line when most steps tally
+  bigint tally_steps = 0, plain_steps = 0;
+  bool tally_noted = false;
+
+  // (re)builds the blocks when the partner indices changed
+  void rebuild_if_needed(FixPeriShaleBonds *bonds, const double *smin);
+  // logs how many particles the blocks compute (collective; at the first
+  // step of a run that uses them, when the share changed since the last
+  // report)
+  void report(FixPeriShaleBonds *bonds, const double *smin);
+  void note_tally_step(int evflag);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

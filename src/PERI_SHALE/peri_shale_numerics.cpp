@@ -1,0 +1,76 @@
+/* ----------------------------------------------------------------------
+   PERI_SHALE: bond-based peridynamics for layered rock, a LAMMPS package.
+------------------------------------------------------------------------- */
+
+#include "peri_shale_numerics.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace PeriShale {
+
+double tridiagonal_max_eigenvalue(const std::vector<double> &alpha, const std::vector<double> &beta)
+{
+  const int n = static_cast<int>(alpha.size());
+  if (n == 0) return 0.0;
+  if (n == 1) return alpha[0];
+  Eigen::VectorXd d = Eigen::Map<const Eigen::VectorXd>(alpha.data(), n);
+  Eigen::VectorXd e = Eigen::Map<const Eigen::VectorXd>(beta.data(), n - 1);
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver;
+  solver.computeFromTridiagonal(d, e, Eigen::EigenvaluesOnly);
+  return solver.eigenvalues().maxCoeff();
+}
+
+int fixed_point_shift(double max_abs_term, double nterms)
+{
+  if (!(max_abs_term > 0.0) || !std::isfinite(max_abs_term)) return 0;
+  // |term| < 2^e, n terms < 2^b: keep the sum below 2^62
+  const int e = std::ilogb(max_abs_term) + 1;
+  const int b = std::ilogb(std::max(nterms, 1.0)) + 2;
+  return 62 - b - e;
+}
+
+long long to_fixed_point(double term, int shift)
+{
+  return std::llround(std::ldexp(term, shift));
+}
+
+double from_fixed_point(long long sum, int shift)
+{
+  return std::ldexp(static_cast<double>(sum), -shift);
+}
+
+double hash_uniform(unsigned long long key)
+{
+  unsigned long long z = key + 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  z ^= z >> 31;
+  // 53 random bits -> [0, 1) -> [-1, 1)
+  return 2.0 * std::ldexp(static_cast<double>(z >> 11), -53) - 1.0;
+}
+
+std::vector<int> balanced_ranges(const int *w, int n, int nparts)
+{
+  std::vector<int> first(nparts + 1, n);
+  first[0] = 0;
+  double total = 0.0;
+  for (int i = 0; i < n; i++) total += w[i] + 1.0;
+  double sum = 0.0;
+  int t = 1;
+  for (int i = 0; i < n && t < nparts; i++) {
+    while (t < nparts && sum >= total * t / nparts) first[t++] = i;
+    sum += w[i] + 1.0;
+  }
+  return first;
+}
+
+double position_rounding(double scale)
+{
+  return 64.0 * std::numeric_limits<double>::epsilon() * scale;
+}
+
+}    // namespace PeriShale
