@@ -1,10 +1,13 @@
 #!/bin/bash
-# The paper's scenes with two versions side by side: each version's own
-# decks (examples/ of its tree) run with its own build, alternating, in one
-# invocation. Prints, per scene, whether the crack-tip histories are
-# identical (every number of every row) and each version's median loop time.
-# A feature that a scene does not use must leave both unchanged.
+# The scenes with two versions side by side: each version's own decks
+# (examples/ of its tree) run with its own build, alternating, in one
+# invocation. Prints, per scene, whether the histories are identical (every
+# number of every row of the scene's history file: S1-S3 crack tips, S4
+# platen loads, S5 crack growth; every thermo row; every CHECK and "done"
+# line of the log) and each version's median loop time. A feature that a
+# scene does not use must leave both unchanged.
 # usage: scenes_unchanged.sh OLD_TREE NEW_TREE [REPS=3]
+#   SCENES="s1 s2 s3 s4 s5 bedding" (the default) to choose
 #   (each tree with its lmp in TREE/build/lmp; e.g. an older commit checked
 #   out with `git worktree add` and built with PERI_SHALE_BUILD=TREE/build)
 set -euo pipefail
@@ -22,33 +25,57 @@ run() {    # tree tag scene rep
     s1) dir=S1_notched_plate deck=in.s1 ;;
     s2) dir=S2_sandstone deck=in.s2 ;;
     s3) dir=S3_two_ply deck=in.s3 args=(-var beta 30) ;;
+    s4) dir=S4_brazilian_disc deck=in.s4 ;;
+    s5) dir=S5_3d_block deck=in.s5 ;;
+    bedding) dir=bedding deck=in.bedding ;;
   esac
+  # (the bedding deck always writes its picture: into the scratch folder)
   (cd "$tree/examples/$dir" && "$tree/build/lmp" -in $deck -log "$out/log.$tag.$scene.$rep" \
      -screen none -var images 0 -var out "$out/$tag.$scene.$rep" "${args[@]}")
 }
 
+SCENES=${SCENES:-s1 s2 s3 s4 s5 bedding}
 for rep in $(seq "$REPS"); do
-  for scene in s1 s2 s3; do
+  for scene in $SCENES; do
     run "$OLD" old $scene "$rep"
     run "$NEW" new $scene "$rep"
   done
 done
 
-python3 - "$out" "$REPS" <<'PY'
-import re, statistics, sys
-out, reps = sys.argv[1], int(sys.argv[2])
+python3 - "$out" "$REPS" $SCENES <<'PY'
+import os, re, statistics, sys
+out, reps, scenes = sys.argv[1], int(sys.argv[2]), sys.argv[3:]
+HISTORY = {'s1': '_tips.dat', 's2': '_tips.dat', 's3': '_tips.dat', 's4': '_load.dat',
+           's5': '_growth.dat'}
+
+def log_rows(tag, scene, rep):
+    # thermo rows (between a header that starts with Step and the Loop time
+    # line) and the CHECK / done lines
+    rows, inside = [], False
+    for l in open('%s/log.%s.%s.%d' % (out, tag, scene, rep)):
+        w = l.split()
+        if w and w[0] == 'Step':
+            inside = True
+        elif l.startswith('Loop time'):
+            inside = False
+        elif inside or l.startswith('CHECK') or ' done' in l[:20]:
+            # (a warning names the source line it comes from)
+            rows.append(re.sub(r' \(\S+:[0-9]+\)$', '', l.rstrip()))
+    return rows
 
 def loop(tag, scene, rep):
     text = open('%s/log.%s.%s.%d' % (out, tag, scene, rep)).read()
     return sum(float(t) for t in re.findall(r'Loop time of ([0-9.eE+-]+) on', text))
 
 def rows(tag, scene, rep):
-    return [l.split() for l in open('%s/%s.%s.%d_tips.dat' % (out, tag, scene, rep))
+    if scene not in HISTORY:
+        return []
+    return [l.split() for l in open('%s/%s.%s.%d%s' % (out, tag, scene, rep, HISTORY[scene]))
             if l.strip() and not l.startswith('#')]
 
-print('| scene | crack-tip history | rows | old loop time (s) | new loop time (s) | new / old |')
-print('|---|---|---|---|---|---|')
-for scene in ('s1', 's2', 's3'):
+print('| scene | history | rows | log rows | old loop time (s) | new loop time (s) | new / old |')
+print('|---|---|---|---|---|---|---|')
+for scene in scenes:
     a, b = rows('old', scene, 1), rows('new', scene, 1)
     # rows by their time to 12 digits (LAMMPS adds the time up run by run,
     # so a deck cut into other runs prints other last digits, and a row
@@ -64,8 +91,13 @@ for scene in ('s1', 's2', 's3'):
             if ka[t] != kb[t]:
                 same = 'differs from t = %g' % t
                 break
+    la, lb = log_rows('old', scene, 1), log_rows('new', scene, 1)
+    if la != lb:
+        k = next((i for i in range(min(len(la), len(lb))) if la[i] != lb[i]), min(len(la), len(lb)))
+        same += '; log differs at row %d' % k
     to = statistics.median(loop('old', scene, r) for r in range(1, reps + 1))
     tn = statistics.median(loop('new', scene, r) for r in range(1, reps + 1))
-    print('| %s | %s | %d | %.2f | %.2f | %.3f |' % (scene, same, len(b), to, tn, tn / to))
+    print('| %s | %s | %d | %d | %.2f | %.2f | %.3f |' % (scene, same, len(b), len(lb), to, tn,
+                                                         tn / to))
 PY
-rm -rf "$out"
+[ -n "${KEEP:-}" ] || rm -rf "$out"; [ -n "${KEEP:-}" ] && echo "outputs kept in $out"
