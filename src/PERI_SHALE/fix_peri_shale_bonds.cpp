@@ -8,7 +8,6 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
-#include "fix_peri_shale_crack.h"
 #include "force.h"
 #include "input.h"
 #include "memory.h"
@@ -18,10 +17,10 @@
 #include "neigh_request.h"
 #include "neighbor.h"
 #include "peri_shale_bond_rows.h"
+#include "peri_shale_family_shaper.h"
 #include "peri_shale_geometry.h"
 #include "peri_shale_numerics.h"
 #include "peri_shale_physics.h"
-#include "peri_shale_zone_source.h"
 #include "update.h"
 
 #include <algorithm>
@@ -365,7 +364,7 @@ void FixPeriShaleBonds::setup_post_neighbor()
   // no-fail zones are a property of the reference configuration: each load
   // fix marks its zone once (and keeps it across migration and restarts)
   for (auto *f : modify->get_fix_list())
-    if (auto *zone = dynamic_cast<PeriShaleZoneSource *>(f)) zone->mark_zone(this);
+    if (auto *shaper = dynamic_cast<PeriShaleFamilyShaper *>(f)) shaper->mark_zone(this);
   update_nofail();
   update_bond_constants();
 }
@@ -487,8 +486,8 @@ void FixPeriShaleBonds::update_nofail()
 {
   std::vector<const int *> zones;
   for (auto *f : modify->get_fix_list())
-    if (auto *zone = dynamic_cast<PeriShaleZoneSource *>(f))
-      if (const int *z = zone->zone_flags()) zones.push_back(z);
+    if (auto *shaper = dynamic_cast<PeriShaleFamilyShaper *>(f))
+      if (const int *z = shaper->zone_flags()) zones.push_back(z);
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
   int local = 0;
@@ -749,9 +748,11 @@ void FixPeriShaleBonds::build_families()
   const double delta = cfg.horizon;
   const double cut = delta * (1.0 + 1.0e-10);    // lattice points exactly on the horizon bond
 
-  std::vector<FixPeriShaleCrack *> cracks;
-  for (auto *f : modify->get_fix_by_style("^peri/shale/crack"))
-    cracks.push_back(dynamic_cast<FixPeriShaleCrack *>(f));
+  // the fixes that cut bonds (pre-cracks), in the order they were defined
+  std::vector<const PeriShaleFamilyShaper *> cracks;
+  for (auto *f : modify->get_fix_list())
+    if (auto *shaper = dynamic_cast<const PeriShaleFamilyShaper *>(f))
+      if (shaper->cuts_bonds()) cracks.push_back(shaper);
   std::vector<bigint> cut_by(cracks.size(), 0), cut_by_all(cracks.size(), 0);
 
   // candidates of each particle, sorted; duplicates (periodic images of one
@@ -891,7 +892,7 @@ void FixPeriShaleBonds::build_families()
         error->warning(FLERR,
                        "Fix peri/shale/crack {} cuts no bond: its cracks miss the body (they "
                        "are in box units, reference positions)",
-                       cracks[c]->id);
+                       cracks[c]->shaper_id());
   }
   if (nbonds == 0 && nmat > 0)
     error->all(FLERR,
@@ -906,7 +907,7 @@ void FixPeriShaleBonds::build_families()
 ------------------------------------------------------------------------- */
 
 int FixPeriShaleBonds::bond_state(const double *xi, const double *d,
-                                  const std::vector<FixPeriShaleCrack *> &cracks,
+                                  const std::vector<const PeriShaleFamilyShaper *> &cracks,
                                   bigint *cut_by) const
 {
   if (cracks.empty()) return BOND;

@@ -294,7 +294,8 @@ class FixPeriShaleBonds : public Fix {
 
   enum { BOND, CUT_COUNTED, CUT_IGNORED };
   int bond_state(const double *xi, const double *d,
-                 const std::vector<class FixPeriShaleCrack *> &cracks, bigint *cut_by) const;
+                 const std::vector<const class PeriShaleFamilyShaper *> &cracks,
+                 bigint *cut_by) const;
   void build_families();
   void check_displacement_room();
   void follow_renumbering();

@@ -12,6 +12,7 @@ FixStyle(peri/shale/crack,FixPeriShaleCrack);
 #define LMP_FIX_PERI_SHALE_CRACK_H
 
 #include "fix.h"
+#include "peri_shale_family_shaper.h"
 #include "peri_shale_geometry.h"
 
 #include <vector>
@@ -21,16 +22,19 @@ namespace LAMMPS_NS {
 // Pre-existing cracks of a peri/shale body: segments (2D) or planar
 // polygons (3D) across which no bond is created when the families are
 // built at the first run.
-class FixPeriShaleCrack : public Fix {
+class FixPeriShaleCrack : public Fix, public PeriShaleFamilyShaper {
  public:
   FixPeriShaleCrack(class LAMMPS *, int, char **);
   int setmask() override { return 0; }
   void init() override;
 
-  // does any crack of this fix cut the bond from p to q (reference positions)?
-  bool cuts(const double *p, const double *q) const;
-  // do bonds it cuts count as broken in the damage?
-  bool counts_in_damage() const { return damage_flag != 0; }
+  // the family shaper (peri_shale_family_shaper.h): does any crack of this
+  // fix cut the bond from p to q (reference positions)? do the bonds it
+  // cuts count as broken in the damage?
+  bool cuts_bonds() const override { return true; }
+  bool cuts(const double *p, const double *q) const override;
+  bool counts_in_damage() const override { return damage_flag != 0; }
+  const char *shaper_id() const override { return id; }
 
  private:
   int damage_flag;

@@ -12,7 +12,7 @@ FixStyle(peri/shale/load,FixPeriShaleLoad);
 #define LMP_FIX_PERI_SHALE_LOAD_H
 
 #include "fix.h"
-#include "peri_shale_zone_source.h"
+#include "peri_shale_family_shaper.h"
 
 #include <string>
 
@@ -21,7 +21,7 @@ namespace LAMMPS_NS {
 // Boundary traction on a layer of particles, applied as a body force density
 // T/L (L the layer thickness); a step in time (the paper's Fig. 6), with an
 // optional start time, linear ramp, or equal-style variables.
-class FixPeriShaleLoad : public Fix, public PeriShaleZoneSource {
+class FixPeriShaleLoad : public Fix, public PeriShaleFamilyShaper {
  public:
   FixPeriShaleLoad(class LAMMPS *, int, char **);
   ~FixPeriShaleLoad() override;
@@ -53,6 +53,7 @@ class FixPeriShaleLoad : public Fix, public PeriShaleZoneSource {
   double memory_usage() override;
   // zone flags of the local atoms, nullptr without a zone
   const int *zone_flags() const override { return nofail_flag ? zone : nullptr; }
+  const char *shaper_id() const override { return id; }
   // mark the zone if it is not marked yet (at setup, families built)
   void mark_zone(class FixPeriShaleBonds *bonds) override;
 
