@@ -100,6 +100,17 @@ set_tests_properties(deck.blocks_tally_note PROPERTIES
   PASS_REGULAR_EXPRESSION "tally energy or virial: [0-9]+ of the first 100 steps.*bond blocks \\([a-z0-9]+\\) compute [1-9][0-9]* of 800 particles.*CHECK notes at thermo 1000: 0.*CHECK same trajectory: CHECK blocks tally: 19200 bonds"
   FAIL_REGULAR_EXPRESSION "ERROR")
 
+# the blocks stand aside when a build would not fit in the memory a rank
+# may take (PERI_SHALE_BLOCKS_MEMORY: GB per node, here 100 kB for the
+# 2 ranks): the log says so on 2 of 2 ranks, the rows compute every
+# particle, the trajectory the same bits as with the blocks on one rank
+string(REPLACE ";" " " _mpi_flags "${MPI_EXTRA_FLAGS}")
+add_test(NAME mpi.blocks_memory_rule
+  COMMAND sh -c "B='${CMAKE_CURRENT_BINARY_DIR}/blocks_memory'; '$<TARGET_FILE:lmp>' -in '${DECKS}/in.blocks_tally' -log none -var thermo 1000 -var pot '${PERI_SHALE_POTENTIALS}/shale.peri_shale' > \"$B\"_free.screen || exit 1; PERI_SHALE_BLOCKS_MEMORY=0.0001 ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${_mpi_flags} '$<TARGET_FILE:lmp>' -in '${DECKS}/in.blocks_tally' -log none -var thermo 1000 -var pot '${PERI_SHALE_POTENTIALS}/shale.peri_shale' > \"$B\"_tight.screen || exit 1; grep -h 'for memory\\|bond blocks (' \"$B\"_free.screen \"$B\"_tight.screen; a=$(grep 'CHECK blocks' \"$B\"_free.screen); b=$(grep 'CHECK blocks' \"$B\"_tight.screen); [ -n \"$a\" ] && [ \"$a\" = \"$b\" ] && echo \"CHECK same trajectory: $a\"")
+set_tests_properties(mpi.blocks_memory_rule PROPERTIES
+  PASS_REGULAR_EXPRESSION "compute 800 of 800 particles.*stand aside on 2 of 2 ranks for memory.*compute 0 of 800 particles.*CHECK same trajectory: CHECK blocks tally: 19200 bonds"
+  FAIL_REGULAR_EXPRESSION "ERROR" PROCESSORS 2)
+
 if(PERI_SHALE_PLUGIN AND TARGET lammps_plain)
   add_test(NAME plugin.load_in_plain_lammps
     COMMAND ${LMP_PLAIN} -in ${DECKS}/in.bond_count -log none

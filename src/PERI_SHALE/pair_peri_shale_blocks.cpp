@@ -12,12 +12,42 @@
 #include "fix_peri_shale_bonds.h"
 #include "update.h"
 
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
 using namespace LAMMPS_NS;
+
+namespace {
+// MemAvailable of /proc/meminfo in bytes (Linux); a negative value where it
+// cannot be read
+double available_memory()
+{
+  FILE *fp = fopen("/proc/meminfo", "r");
+  if (!fp) return -1.0;
+  char line[256];
+  double kb = -1.0;
+  while (fgets(line, sizeof(line), fp))
+    if (strncmp(line, "MemAvailable:", 13) == 0) {
+      kb = atof(line + 13);
+      break;
+    }
+  fclose(fp);
+  return kb < 0.0 ? -1.0 : 1024.0 * kb;
+}
+}    // namespace
 
 /* ---------------------------------------------------------------------- */
 
 void PairPeriShaleBlocks::run_setup()
 {
+  // (collective: the pair's setup runs on every rank)
+  if (node_ranks == 0) {
+    MPI_Comm node;
+    MPI_Comm_split_type(world, MPI_COMM_TYPE_SHARED, comm->me, MPI_INFO_NULL, &node);
+    MPI_Comm_size(node, &node_ranks);
+    MPI_Comm_free(&node);
+  }
   report_pending = 1;
   tally_steps = plain_steps = 0;
   tally_noted = false;
@@ -44,6 +74,13 @@ void PairPeriShaleBlocks::rebuild_if_needed(FixPeriShaleBonds *bonds, const doub
   const bool frequent = seen_step >= 0 && now - seen_step < often;
   seen_step = now;
   if (frequent) {
+    memory_refused = 0;
+    for (auto &lb : lattice) lb.clear();
+    nbroken.assign(nlocal, -1);
+    any = false;
+    return;
+  }
+  if (!memory_allows(bonds)) {
     for (auto &lb : lattice) lb.clear();
     nbroken.assign(nlocal, -1);
     any = false;
@@ -102,6 +139,20 @@ void PairPeriShaleBlocks::report(FixPeriShaleBonds *bonds, const double *smin)
   double all[4];
   MPI_Allreduce(mine, all, 4, MPI_DOUBLE, MPI_SUM, world);
   const double share = all[3] > 0.0 ? all[2] / all[3] : 0.0;
+  // (the memory rule's verdicts of the last builds)
+  double mem[3] = {static_cast<double>(memory_refused), memory_refused ? memory_wanted : 0.0,
+                   memory_refused ? memory_allowed : 0.0};
+  double memall[3];
+  MPI_Allreduce(mem, memall, 1, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(mem + 1, memall + 1, 2, MPI_DOUBLE, MPI_MAX, world);
+  if (memall[0] > 0.0 && comm->me == 0)
+    utils::logmesg(lmp,
+                   "PERI_SHALE: bond blocks stand aside on {:.0f} of {} ranks for memory: a "
+                   "build would take {:.3g} GB more there, {:.3g} GB is that rank's share of the "
+                   "node's memory ({:.0f} % of MemAvailable, or PERI_SHALE_BLOCKS_MEMORY GB per "
+                   "node); the bond rows compute those particles (the same results)\n",
+                   memall[0], comm->nprocs, memall[1] / 1.0e9, memall[2] / 1.0e9,
+                   100.0 * MEMORY_SHARE);
   if (share == reported) return;
   reported = share;
   if (comm->me == 0)
@@ -195,6 +246,46 @@ void PairPeriShaleBlocks::force(const FixPeriShaleBonds *bonds, double reach, do
       }
     }
   }
+}
+
+/* ----------------------------------------------------------------------
+   the blocks take some 16 to 20 bytes per bond entry on top of the bond
+   lists (S5 at 5 million particles: 10 GB): before a build, the memory it
+   would add beyond what the blocks hold already must fit in this rank's
+   share of the node's available memory (MEMORY_SHARE of MemAvailable,
+   split evenly among the node's ranks; the environment variable
+   PERI_SHALE_BLOCKS_MEMORY, in GB per node, sets the node's amount
+   instead). Otherwise the blocks stand aside until the next build (the
+   rows compute every particle: the same results) and the log says so.
+------------------------------------------------------------------------- */
+
+bool PairPeriShaleBlocks::memory_allows(const FixPeriShaleBonds *bonds)
+{
+  const int nlocal = atom->nlocal, nall = atom->nlocal + atom->nghost;
+  const int *npartner = bonds->npartner_of();
+  double entries = 0.0;
+  for (int i = 0; i < nlocal; i++) entries += npartner[i];
+  const double wanted = BYTES_PER_ENTRY * entries + BYTES_PER_PARTICLE * nall - memory_usage();
+  double node_bytes = -1.0;
+  const char *env = getenv("PERI_SHALE_BLOCKS_MEMORY");
+  if (env && *env) {
+    char *end = nullptr;
+    const double gb = strtod(env, &end);
+    if (end != env && gb >= 0.0) node_bytes = gb * 1.0e9;
+  }
+  if (node_bytes < 0.0) {
+    const double avail = available_memory();
+    if (avail < 0.0) {
+      memory_refused = 0;    // (unknown: no rule)
+      return true;
+    }
+    node_bytes = MEMORY_SHARE * avail;
+  }
+  const double allowed = node_bytes / MAX(node_ranks, 1);
+  memory_refused = (wanted > allowed) ? 1 : 0;
+  memory_wanted = wanted;
+  memory_allowed = allowed;
+  return !memory_refused;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -62,6 +62,12 @@ class PairPeriShaleBlocks : protected Pointers {
   static constexpr bigint MIN_INTERVAL_2D = 20, MIN_INTERVAL_3D = 40;
   // the log's note on steps that tally comes after this many steps of a run
   static constexpr bigint TALLY_NOTE_STEPS = 100;
+  // what a build may take (an upper estimate): bytes per bond entry (the
+  // lengths and stiffnesses by lane, the offsets) and per owned or ghost
+  // particle (the grids, the copy list, the cells); the share of the
+  // node's available memory the blocks may take
+  static constexpr double BYTES_PER_ENTRY = 20.0, BYTES_PER_PARTICLE = 64.0;
+  static constexpr double MEMORY_SHARE = 0.8;
 
  private:
   // [0]: blocks along x; [1]: along y, for the particles [0] leaves out
@@ -82,6 +88,15 @@ class PairPeriShaleBlocks : protected Pointers {
   // them) and that did not; a log line when most steps tally
   bigint tally_steps = 0, plain_steps = 0;
   bool tally_noted = false;
+  // the memory rule: ranks on this node (0: not counted yet); the last
+  // build's verdict (1: the blocks would not fit and stand aside) with the
+  // bytes it wanted beyond what the blocks hold and the bytes it had
+  int node_ranks = 0;
+  int memory_refused = 0;
+  double memory_wanted = 0.0, memory_allowed = 0.0;
+  // whether a build for these bond lists fits in this rank's share of the
+  // node's available memory (no communication: ranks decide alone)
+  bool memory_allows(const FixPeriShaleBonds *bonds);
 
   // (re)builds the blocks when the partner indices changed
   void rebuild_if_needed(FixPeriShaleBonds *bonds, const double *smin);
