@@ -111,6 +111,15 @@ set_tests_properties(mpi.blocks_memory_rule PROPERTIES
   PASS_REGULAR_EXPRESSION "compute 800 of 800 particles.*stand aside on 2 of 2 ranks for memory.*compute 0 of 800 particles.*CHECK same trajectory: CHECK blocks tally: 19200 bonds"
   FAIL_REGULAR_EXPRESSION "ERROR" PROCESSORS 2)
 
+# a restart file of a body with a NULL type runs on, with the same bonds
+add_test(NAME deck.restart_null_type
+  COMMAND $<TARGET_FILE:lmp> -in ${DECKS}/in.restart_null_type -log none
+    -var pot ${PERI_SHALE_POTENTIALS}/shale.peri_shale
+    -var restart ${CMAKE_CURRENT_BINARY_DIR}/restart_null_type.restart)
+set_tests_properties(deck.restart_null_type PROPERTIES
+  PASS_REGULAR_EXPRESSION "CHECK bonds before: 1854.*CHECK bonds after: 1854"
+  FAIL_REGULAR_EXPRESSION "ERROR")
+
 if(PERI_SHALE_PLUGIN AND TARGET lammps_plain)
   add_test(NAME plugin.load_in_plain_lammps
     COMMAND ${LMP_PLAIN} -in ${DECKS}/in.bond_count -log none

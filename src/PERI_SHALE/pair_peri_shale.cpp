@@ -245,11 +245,12 @@ void PairPeriShale::allocate()
   memory->create(e_iface, n, n, "pair:e_iface");
   for (int i = 0; i < n; i++)
     for (int j = 0; j < n; j++) {
-      setflag[i][j] = 0;
+      setflag[i][j] = 1;
       cpeak[i][j] = scrit[i][j] = s0half_i[i][j] = s0half_j[i][j] = 0.0;
       g0_iface[i][j] = e_iface[i][j] = 0.0;
     }
   type2mat.assign(n, -1);
+  type_given.assign(n, 0);
 }
 
 /* ----------------------------------------------------------------------
@@ -446,11 +447,10 @@ void PairPeriShale::set_type_material(int ilo, int ihi, const Material &m)
   } else {
     materials[index] = m;
   }
-  for (int i = ilo; i <= ihi; i++) type2mat[i] = index;
-  const int ntypes = atom->ntypes;
-  for (int i = 1; i <= ntypes; i++)
-    for (int j = 1; j <= ntypes; j++)
-      if (type2mat[i] >= 0 && type2mat[j] >= 0) setflag[i][j] = 1;
+  for (int i = ilo; i <= ihi; i++) {
+    type2mat[i] = index;
+    type_given[i] = 1;
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -521,8 +521,7 @@ void PairPeriShale::read_file(const std::string &file, int nnames, char **names)
     set_type_material(itype, itype, *hit);
   }
   // every type is accounted for (NULL types simply have no bonds)
-  for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = 1; j <= atom->ntypes; j++) setflag[i][j] = 1;
+  for (int i = 1; i <= atom->ntypes; i++) type_given[i] = 1;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -536,6 +535,26 @@ void PairPeriShale::init_style()
                "Pair style peri/shale cannot be a sub-style of pair_style {}; use it as the "
                "only pair style (it has its own contact force: keyword contact)",
                force->pair_style);
+  // a horizon that spans the whole box is a slip of units (2 for 2 mm):
+  // say so before LAMMPS's neighbor bins refuse it without a reason
+  {
+    const int dim = domain->dimension;
+    double longest = 0.0;
+    for (int d = 0; d < dim; d++) longest = MAX(longest, domain->prd[d]);
+    if (longest > 0.0 && delta >= longest)
+      error->all(FLERR,
+                 "Pair peri/shale: horizon {:.6g} m is as long as the whole box or longer (its "
+                 "longest edge {:.6g} m); the horizon is a length in the units of the deck (m "
+                 "with units si: 0.002 for 2 mm), a few particle spacings",
+                 delta, longest);
+  }
+  for (int i = 1; i <= atom->ntypes; i++)
+    if (!type_given[i])
+      error->all(FLERR,
+                 "Pair peri/shale: type {} has no material: give it one (pair_coeff {} {} E "
+                 "value G0 value, or pair_coeff * * file name ... with a name per type), or "
+                 "NULL in pair_coeff * * file ... for particles without bonds",
+                 i, i, i);
   if (!atom->peri_flag || !atom->vfrac_flag || !atom->rmass_flag)
     error->all(FLERR, "Pair style peri/shale requires atom style peri, but atom style is {}",
                atom->get_style());
@@ -1220,9 +1239,8 @@ void PairPeriShale::read_restart(FILE *fp)
       for (int d = 0; d < 3; d++) bed_input[i].normal[d] = v[4 + d];
     }
   }
-  for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = 1; j <= atom->ntypes; j++)
-      setflag[i][j] = (type2mat[i] >= 0 && type2mat[j] >= 0) ? 1 : 0;
+  // (a NULL type is given too: it was, in the run that wrote the file)
+  for (int i = 1; i <= atom->ntypes; i++) type_given[i] = 1;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -119,7 +119,11 @@ class PairPeriShale : public Pair {
   double thick_user, thick;
 
   std::vector<PeriShale::Material> materials;
-  std::vector<int> type2mat;        // -1 = NULL (no bonds)
+  std::vector<int> type2mat;    // -1 = NULL (no bonds)
+  // per type: pair_coeff (or a restart file) gave it a material or NULL;
+  // init_style() names a type left out (LAMMPS's own check, on setflag,
+  // names none: setflag is 1 throughout)
+  std::vector<char> type_given;
   double **cpeak;                   // c0 of a bond between two types
   double **scrit;                   // breaking stretch of that bond
   std::vector<double> scrit_min;    // per type: the smallest breaking stretch of its bonds

@@ -61,6 +61,13 @@ TEST(BadInput, Horizon)
   expect_error(c, "pair_style peri/shale 0", {"peri/shale", "horizon", "0"});
   expect_error(c, "pair_style peri/shale", {"peri/shale"});
   expect_error(c, "pair_style peri/shale abc", {"abc"});
+  // metres for millimetres: a horizon longer than the 5 mm plate is named
+  // with the box, not left to LAMMPS's neighbor bins
+  auto d = plate();
+  d.pop_back();
+  d.emplace_back("pair_style peri/shale 2");
+  d.emplace_back("pair_coeff * * " + potential_file() + " longmaxi");
+  expect_error(d, "run 0", {"peri/shale", "horizon 2 m", "0.002 for 2 mm"});
 }
 
 TEST(BadInput, Keywords)
@@ -87,9 +94,9 @@ TEST(BadInput, ExplicitCoefficients)
   expect_error(c, "pair_coeff 1 1 E 8.58e9 G0 30 nu 0.3", {"pair_coeff peri/shale", "nu"});
   expect_error(c, "pair_coeff 1 2 E 8.58e9 G0 30", {"pair_coeff peri/shale", "per type", "1 2"});
   expect_error(c, "pair_coeff 3 3 E 8.58e9 G0 30", {"3"});
-  // a type left without material
+  // a type left without material: named
   c.emplace_back("pair_coeff 1 1 E 8.58e9 G0 30");
-  expect_error(c, "run 0", {"pair coeffs are not set"});
+  expect_error(c, "run 0", {"peri/shale", "type 2 has no material", "pair_coeff 2 2", "NULL"});
 }
 
 TEST(BadInput, MaterialFile)
