@@ -753,7 +753,11 @@ void FixPeriShaleBonds::build_families()
   for (auto *f : modify->get_fix_list())
     if (auto *shaper = dynamic_cast<const PeriShaleFamilyShaper *>(f))
       if (shaper->cuts_bonds()) cracks.push_back(shaper);
-  std::vector<bigint> cut_by(cracks.size(), 0), cut_by_all(cracks.size(), 0);
+  // per crack fix: the bonds it cut, then the particles lying on its cracks
+  // (their bonds cross none of its sides), then the smallest ID of those
+  const std::size_t ncr = cracks.size();
+  std::vector<bigint> cut_by(3 * ncr, 0), cut_by_all(3 * ncr, 0);
+  for (std::size_t c = 0; c < ncr; c++) cut_by[2 * ncr + c] = MAXTAGINT;
 
   // candidates of each particle, sorted; duplicates (periodic images of one
   // partner) dropped
@@ -771,6 +775,11 @@ void FixPeriShaleBonds::build_families()
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     if (!forms_bonds(type[i])) continue;
+    for (std::size_t c = 0; c < cracks.size(); c++)
+      if (cracks[c]->touches(x0[i])) {
+        cut_by[ncr + c]++;
+        cut_by[2 * ncr + c] = MIN(cut_by[2 * ncr + c], static_cast<bigint>(tag[i]));
+      }
     const int *jlist = list->firstneigh[i];
     const int jnum = list->numneigh[i];
     row.clear();
@@ -861,9 +870,12 @@ void FixPeriShaleBonds::build_families()
 
   bigint nbonds = 0, nmat_local = 0, nmat = 0, ncut = 0;
   MPI_Allreduce(&ncut_local, &ncut, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  if (!cracks.empty())
-    MPI_Allreduce(cut_by.data(), cut_by_all.data(), static_cast<int>(cracks.size()), MPI_LMP_BIGINT,
-                  MPI_SUM, world);
+  if (!cracks.empty()) {
+    const int nc = static_cast<int>(ncr);
+    MPI_Allreduce(cut_by.data(), cut_by_all.data(), 2 * nc, MPI_LMP_BIGINT, MPI_SUM, world);
+    MPI_Allreduce(cut_by.data() + 2 * nc, cut_by_all.data() + 2 * nc, nc, MPI_LMP_BIGINT, MPI_MIN,
+                  world);
+  }
   int nmin = 0;
   for (int i = 0; i < nlocal; i++)
     if (forms_bonds(type[i])) nmat_local++;
@@ -893,6 +905,14 @@ void FixPeriShaleBonds::build_families()
                        "Fix peri/shale/crack {} cuts no bond: its cracks miss the body (they "
                        "are in box units, reference positions)",
                        cracks[c]->shaper_id());
+    for (std::size_t c = 0; c < cracks.size(); c++)
+      if (cut_by_all[ncr + c] > 0)
+        error->warning(FLERR,
+                       "Fix peri/shale/crack {}: {} particles lie on its cracks (e.g. ID {}); "
+                       "their bonds cross none of its sides and stay, so a crack along a row of "
+                       "particles cuts about half the bonds of one between rows: shift it by half "
+                       "a spacing",
+                       cracks[c]->shaper_id(), cut_by_all[ncr + c], cut_by_all[2 * ncr + c]);
   }
   if (nbonds == 0 && nmat > 0)
     error->all(FLERR,

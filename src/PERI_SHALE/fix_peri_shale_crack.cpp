@@ -106,3 +106,19 @@ bool FixPeriShaleCrack::cuts(const double *p, const double *q) const
   }
   return false;
 }
+
+/* ---------------------------------------------------------------------- */
+
+bool FixPeriShaleCrack::touches(const double *p) const
+{
+  constexpr double REL = 1.0e-9;
+  const Eigen::Vector2d p2(p[0], p[1]);
+  for (std::size_t k = 0; k < seg_a.size(); k++)
+    if (PeriShale::segment_touches_point(seg_a[k], seg_b[k], p2,
+                                         REL * (seg_b[k] - seg_a[k]).norm()))
+      return true;
+  const Eigen::Vector3d p3(p[0], p[1], p[2]);
+  for (const auto &poly : polygons)
+    if (poly.touches_point(p3, REL * poly.size())) return true;
+  return false;
+}

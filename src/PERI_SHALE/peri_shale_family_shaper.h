@@ -26,6 +26,9 @@ class PeriShaleFamilyShaper {
   virtual bool cuts(const double * /*p*/, const double * /*q*/) const { return false; }
   // do the bonds it cuts count as broken in the damage?
   virtual bool counts_in_damage() const { return false; }
+  // does the point p (a reference position) lie on one of its cracks? Its
+  // bonds then cross no crack and stay (the bond fix warns)
+  virtual bool touches(const double * /*p*/) const { return false; }
   // the fix's ID, for the log
   virtual const char *shaper_id() const = 0;
 

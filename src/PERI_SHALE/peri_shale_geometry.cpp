@@ -25,6 +25,17 @@ bool segment_cuts_bond(const Eigen::Vector2d &a, const Eigen::Vector2d &b, const
   return !((sa > 0.0 && sb > 0.0) || (sa < 0.0 && sb < 0.0));
 }
 
+bool segment_touches_point(const Eigen::Vector2d &a, const Eigen::Vector2d &b,
+                           const Eigen::Vector2d &p, double tol)
+{
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  if (!(len2 > 0.0)) return (p - a).norm() <= tol;
+  const double t = (p - a).dot(ab) / len2;
+  const double lo = -tol / std::sqrt(len2), hi = 1.0 - lo;
+  return t >= lo && t <= hi && std::fabs(cross2(ab, p - a)) <= tol * std::sqrt(len2);
+}
+
 bool point_in_polygon(const std::vector<Eigen::Vector2d> &poly, const Eigen::Vector2d &pt,
                       double tol)
 {
@@ -79,6 +90,20 @@ bool CrackPolygon::cuts_bond(const Eigen::Vector3d &p, const Eigen::Vector3d &q)
   const Eigen::Vector3d x = p + (q - p) * (dp / (dp - dq));
   const Eigen::Vector2d x2((x - origin).dot(e1), (x - origin).dot(e2));
   return point_in_polygon(poly2d, x2, 1e-12 * (q - p).norm());
+}
+
+bool CrackPolygon::touches_point(const Eigen::Vector3d &p, double tol) const
+{
+  if (std::fabs((p - origin).dot(n)) > tol) return false;
+  const Eigen::Vector2d p2((p - origin).dot(e1), (p - origin).dot(e2));
+  return point_in_polygon(poly2d, p2, tol);
+}
+
+double CrackPolygon::size() const
+{
+  double r = 0.0;
+  for (const auto &v : poly2d) r = std::fmax(r, (v - poly2d[0]).norm());
+  return r;
 }
 
 }    // namespace PeriShale

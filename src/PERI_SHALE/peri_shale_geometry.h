@@ -33,6 +33,13 @@ inline void periodic_minimum_image(double *d, const double *prd, const int *peri
 bool segment_cuts_bond(const Eigen::Vector2d &a, const Eigen::Vector2d &b, const Eigen::Vector2d &p,
                        const Eigen::Vector2d &q);
 
+// Does the point p lie on the crack segment a-b, within a distance tol of
+// it? Such a point's bonds are cut by none of the segment's sides (see
+// segment_cuts_bond): a crack along a row of particles cuts only the bonds
+// that cross it between the rows beside it.
+bool segment_touches_point(const Eigen::Vector2d &a, const Eigen::Vector2d &b,
+                           const Eigen::Vector2d &p, double tol);
+
 // A planar crack polygon in 3D (vertices in order, at least 3, coplanar).
 class CrackPolygon {
  public:
@@ -43,6 +50,11 @@ class CrackPolygon {
   // inside the polygon or on its boundary
   bool cuts_bond(const Eigen::Vector3d &p, const Eigen::Vector3d &q) const;
   const Eigen::Vector3d &normal() const { return n; }
+  // p within tol of the polygon's plane and inside it (or on its boundary):
+  // a particle that lies on the crack, whose bonds it does not cut
+  bool touches_point(const Eigen::Vector3d &p, double tol) const;
+  // the largest distance of a vertex from the first one (m)
+  double size() const;
 
  private:
   std::vector<Eigen::Vector2d> poly2d;    // vertices in the plane's basis

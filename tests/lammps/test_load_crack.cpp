@@ -329,6 +329,52 @@ TEST(Crack, PreCutBondsInTheDamage)
   }
 }
 
+// A crack along a row of particles cuts only the bonds that cross it
+// between the rows beside it: the log warns, naming the fix and how many
+// particles lie on it; a crack between rows draws no warning. (Counted
+// directly: partners within the horizon one to four rows up of a particle
+// below the line, for the row on the line none.)
+TEST(Crack, WarnsWhenParticlesLieOnIt)
+{
+  // (y <= 0: no crack)
+  auto run = [](double y, const std::string &name) {
+    const std::string log = scratch_dir() + "/" + name;
+    double removed = 0.0;
+    {
+      Lammps l(MPI_COMM_WORLD, log);
+      l.cmds(plate(20, 20));
+      char buf[200];
+      snprintf(buf, sizeof(buf), "fix notch all peri/shale/crack segment -0.001 %.17g 0.02 %.17g",
+               y, y);
+      if (y > 0.0) l.cmd(buf);
+      l.cmds({"compute nb all peri/shale/bonds", "thermo_style custom step c_nb[3]", "run 0"});
+      removed = l.eval("c_nb[3]");
+    }
+    return std::make_pair(removed, read_file(log));
+  };
+  const double none = run(-1.0, "crack_none.log").first;
+  const auto between = run(10.5 * DX, "crack_between_rows.log");
+  const auto on = run(10.0 * DX, "crack_on_a_row.log");
+  EXPECT_EQ(between.second.find("lie on its cracks"), std::string::npos);
+  EXPECT_NE(on.second.find("Fix peri/shale/crack notch: 21 particles lie on its cracks"),
+            std::string::npos);
+  // the bonds each crack removes, counted on the 21 x 21 lattice: rows j <
+  // m within the horizon (4 spacings), cut when j < y < m strictly (a bond
+  // with an end on the crack line is not cut)
+  auto expected = [](double yrow) {
+    long n = 0;
+    for (int i = 0; i <= 20; i++)
+      for (int j = 0; j <= 20; j++)
+        for (int k = 0; k <= 20; k++)
+          for (int m = j + 1; m <= 20; m++)
+            if ((k - i) * (k - i) + (m - j) * (m - j) <= 16 && j < yrow && yrow < m) n++;
+    return n;
+  };
+  EXPECT_EQ(none - between.first, (double) expected(10.5));
+  EXPECT_EQ(none - on.first, (double) expected(10.0));
+  EXPECT_GT(expected(10.5), 1.8 * expected(10.0));    // about half as many on the row
+}
+
 TEST(Crack, BadInput)
 {
   auto c = plate(10, 10);

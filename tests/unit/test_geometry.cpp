@@ -3,12 +3,14 @@
 
 #include "gtest/gtest.h"
 
+#include <cmath>
 #include <stdexcept>
 
 using Eigen::Vector2d;
 using Eigen::Vector3d;
 using PeriShale::CrackPolygon;
 using PeriShale::segment_cuts_bond;
+using PeriShale::segment_touches_point;
 
 TEST(Geometry, SegmentCrossing)
 {
@@ -27,6 +29,30 @@ TEST(Geometry, SegmentCrossing)
   const Vector2d c(0, 0), d(1, 1);
   EXPECT_TRUE(segment_cuts_bond(c, d, {0.6, 0.4}, {0.4, 0.6}));
   EXPECT_FALSE(segment_cuts_bond(c, d, {1.6, 1.4}, {1.4, 1.6}));
+}
+
+// A point on a crack: within tol of the segment (ends included), not
+// beside it or beyond its tips; and on a polygon: within tol of its plane
+// and inside it.
+TEST(Geometry, PointsOnACrack)
+{
+  const Vector2d a(0, 0), b(2, 0);
+  const double tol = 1e-9;
+  EXPECT_TRUE(segment_touches_point(a, b, {1.0, 0.0}, tol));
+  EXPECT_TRUE(segment_touches_point(a, b, {1.0, 0.5e-9}, tol));
+  EXPECT_TRUE(segment_touches_point(a, b, {0.0, 0.0}, tol));    // a tip
+  EXPECT_FALSE(segment_touches_point(a, b, {1.0, 2e-9}, tol));
+  EXPECT_FALSE(segment_touches_point(a, b, {2.1, 0.0}, tol));    // beyond the tip
+  EXPECT_FALSE(segment_touches_point(a, b, {-0.1, 0.0}, tol));
+  // oblique: the midpoint of (0,0)-(1,1), and a point half a unit off it
+  EXPECT_TRUE(segment_touches_point({0, 0}, {1, 1}, {0.5, 0.5}, tol));
+  EXPECT_FALSE(segment_touches_point({0, 0}, {1, 1}, {0.5, 0.0}, tol));
+  const CrackPolygon sq({{0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}});
+  EXPECT_DOUBLE_EQ(sq.size(), std::sqrt(2.0));
+  EXPECT_TRUE(sq.touches_point({0.5, 0.5, 1.0}, tol));
+  EXPECT_TRUE(sq.touches_point({1.0, 0.5, 1.0}, tol));    // on an edge
+  EXPECT_FALSE(sq.touches_point({0.5, 0.5, 1.0 + 1e-6}, tol));
+  EXPECT_FALSE(sq.touches_point({1.5, 0.5, 1.0}, tol));
 }
 
 TEST(Geometry, PolygonCrossing)
