@@ -9,6 +9,7 @@
 #include "atom.h"
 #include "comm.h"
 #include "domain.h"
+#include "error.h"
 #include "fix_peri_shale_bonds.h"
 #include "update.h"
 
@@ -47,6 +48,21 @@ void PairPeriShaleBlocks::run_setup()
     MPI_Comm_split_type(world, MPI_COMM_TYPE_SHARED, comm->me, MPI_INFO_NULL, &node);
     MPI_Comm_size(node, &node_ranks);
     MPI_Comm_free(&node);
+  }
+  // the memory the blocks may take on a node (GB), read at every run: a
+  // value that is not a number >= 0 is an error, not a silent default
+  env_node_bytes = -1.0;
+  const char *env = getenv("PERI_SHALE_BLOCKS_MEMORY");
+  if (env && *env) {
+    char *end = nullptr;
+    const double gb = strtod(env, &end);
+    while (end && (*end == ' ' || *end == '\t')) end++;
+    if (end == env || (end && *end) || !(gb >= 0.0))
+      error->all(FLERR,
+                 "Pair peri/shale: PERI_SHALE_BLOCKS_MEMORY={} is not a memory in GB per node "
+                 "(a number >= 0, e.g. 8)",
+                 env);
+    env_node_bytes = gb * 1.0e9;
   }
   report_pending = 1;
   tally_steps = plain_steps = 0;
@@ -266,13 +282,7 @@ bool PairPeriShaleBlocks::memory_allows(const FixPeriShaleBonds *bonds)
   double entries = 0.0;
   for (int i = 0; i < nlocal; i++) entries += npartner[i];
   const double wanted = BYTES_PER_ENTRY * entries + BYTES_PER_PARTICLE * nall - memory_usage();
-  double node_bytes = -1.0;
-  const char *env = getenv("PERI_SHALE_BLOCKS_MEMORY");
-  if (env && *env) {
-    char *end = nullptr;
-    const double gb = strtod(env, &end);
-    if (end != env && gb >= 0.0) node_bytes = gb * 1.0e9;
-  }
+  double node_bytes = env_node_bytes;
   if (node_bytes < 0.0) {
     const double avail = available_memory();
     if (avail < 0.0) {

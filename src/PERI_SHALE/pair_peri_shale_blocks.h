@@ -92,6 +92,7 @@ class PairPeriShaleBlocks : protected Pointers {
   // build's verdict (1: the blocks would not fit and stand aside) with the
   // bytes it wanted beyond what the blocks hold and the bytes it had
   int node_ranks = 0;
+  double env_node_bytes = -1.0;    // PERI_SHALE_BLOCKS_MEMORY in bytes (-1: not set)
   int memory_refused = 0;
   double memory_wanted = 0.0, memory_allowed = 0.0;
   // whether a build for these bond lists fits in this rank's share of the

@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -292,6 +293,21 @@ TEST(BadInput, Catalogue)
     }
     expect_error(c, row.command, row.needles);
   }
+}
+
+// The blocks' memory allowance from the environment: a value that is not a
+// number of GB >= 0 stops the run naming it (it was silently ignored).
+TEST(BadInput, BlocksMemoryEnvironment)
+{
+  for (const char *bad : {"lots", "-2", "8GB"}) {
+    setenv("PERI_SHALE_BLOCKS_MEMORY", bad, 1);
+    auto c = plate();
+    c.emplace_back("pair_coeff * * " + potential_file() + " longmaxi");
+    c.emplace_back("fix 1 all nve");
+    c.emplace_back("timestep 1e-8");
+    expect_error(c, "run 0", {"PERI_SHALE_BLOCKS_MEMORY", bad, "GB"});
+  }
+  unsetenv("PERI_SHALE_BLOCKS_MEMORY");
 }
 
 // In 2d the bond loop leaves z out: a particle moved off the plane z = 0
