@@ -73,6 +73,14 @@ def rows(tag, scene, rep):
     return [l.split() for l in open('%s/%s.%s.%d%s' % (out, tag, scene, rep, HISTORY[scene]))
             if l.strip() and not l.startswith('#')]
 
+def header(scene):
+    # the column names of the history file's last comment line
+    names = []
+    for l in open('%s/%s.%s.1%s' % (out, 'old', scene, HISTORY[scene])):
+        if l.startswith('#'):
+            names = l[1:].split()
+    return names
+
 print('| scene | history | rows | log rows | old loop time (s) | new loop time (s) | new / old |')
 print('|---|---|---|---|---|---|---|')
 for scene in scenes:
@@ -91,10 +99,26 @@ for scene in scenes:
             if ka[t] != kb[t]:
                 same = 'differs from t = %g' % t
                 break
+        if same != 'identical':
+            # which columns, by how much (relative to the column's largest
+            # value): a last-bit change in an energy is told apart from a
+            # changed trajectory
+            names = header(scene)
+            worst = {}
+            for t in ka:
+                for c, (u, v) in enumerate(zip(ka[t], kb[t])):
+                    if u != v:
+                        scale = max(abs(r[c]) for r in ka.values()) or 1.0
+                        worst[c] = max(worst.get(c, 0.0), abs(u - v) / scale)
+            same += ' (' + ', '.join('%s by %.1e' % (names[c + 1] if c + 1 < len(names)
+                                                     else 'column %d' % (c + 2), d)
+                                     for c, d in sorted(worst.items())) + ')'
     la, lb = log_rows('old', scene, 1), log_rows('new', scene, 1)
     if la != lb:
         k = next((i for i in range(min(len(la), len(lb))) if la[i] != lb[i]), min(len(la), len(lb)))
         same += '; log differs at row %d' % k
+        if k < min(len(la), len(lb)):
+            same += ' (%s | %s)' % (' '.join(la[k].split()[:8]), ' '.join(lb[k].split()[:8]))
     to = statistics.median(loop('old', scene, r) for r in range(1, reps + 1))
     tn = statistics.median(loop('new', scene, r) for r in range(1, reps + 1))
     print('| %s | %s | %d | %d | %.2f | %.2f | %.3f |' % (scene, same, len(b), len(lb), to, tn,

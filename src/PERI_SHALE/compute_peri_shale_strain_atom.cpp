@@ -78,7 +78,7 @@ void ComputePeriShaleStrainAtom::compute_peratom()
       const Eigen::Vector3d xi(d0[0], d0[1], d0[2]);
       const Eigen::Vector3d y(x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]);
       // conical influence, like the micro-modulus
-      shape.add_bond(xi, y, (1.0 - xi.norm() / delta) * vfrac[j]);
+      shape.add_bond(xi, y, PeriShale::conical_shape(xi.norm(), delta) * vfrac[j]);
     }
     Eigen::Matrix3d F;
     if (!shape.deformation_gradient(F)) continue;

@@ -167,19 +167,14 @@ void FixPeriShaleBonds::init()
 
 void FixPeriShaleBonds::configure(const Settings &s)
 {
-  const std::size_t n = static_cast<std::size_t>(atom->ntypes) + 1;
-  if (s.forms_bonds.size() != n || s.peak_modulus.size() != n * n || !(s.horizon > 0.0) ||
+  if (s.model.ntypes() != atom->ntypes || !(s.horizon > 0.0) || s.model.horizon() != s.horizon ||
       !(s.list_cutoff >= s.horizon) || !(s.thickness > 0.0))
     error->all(FLERR,
                "Fix {}: inconsistent settings from the pair style (horizon {}, "
                "thickness {}, {} types for {})",
-               style, s.horizon, s.thickness, s.forms_bonds.size(), n);
-  if (!s.has_bedding.empty() &&
-      (s.has_bedding.size() != n || s.bedding.size() != n || s.crit_stretch.size() != n * n ||
-       s.interface_pair.size() != n * n))
-    error->all(FLERR, "Fix {}: inconsistent bedding settings from the pair style", style);
+               style, s.horizon, s.thickness, s.model.ntypes(), atom->ntypes);
   cfg = s;
-  bedding_on = s.has_bedding.empty() ? 0 : 1;
+  bedding_on = s.model.any_ply() ? 1 : 0;
   configured = 1;
 }
 
@@ -390,7 +385,7 @@ void FixPeriShaleBonds::update_bond_constants()
   const int *type = atom->type;
   const double *vfrac = atom->vfrac;
   const double inv_h = 1.0 / cfg.thickness;
-  const double delta = cfg.horizon;
+  const PeriShale::BondModel &model = cfg.model;
   if (bedding_on) {
     update_bedding_constants();
     return;
@@ -403,9 +398,7 @@ void FixPeriShaleBonds::update_bond_constants()
         kbond[i][k] = 0.0;
         continue;
       }
-      const double xi = r0[i][k];
-      const double c = peak_modulus(itype, type[j]) * (1.0 - xi / delta);
-      kbond[i][k] = c * (vfrac[j] * inv_h) / xi;
+      kbond[i][k] = model.entry_stiffness(itype, type[j], r0[i][k], vfrac[j] * inv_h);
     }
   }
 }
@@ -426,8 +419,7 @@ void FixPeriShaleBonds::update_bedding_constants()
   const double *vfrac = atom->vfrac;
   double **x0 = atom->x0;
   const double inv_h = 1.0 / cfg.thickness;
-  const double delta = cfg.horizon;
-  const std::size_t nt = cfg.forms_bonds.size();
+  const PeriShale::BondModel &model = cfg.model;
   if (bed_rows < nrows || bed_width != maxpartner) {
     memory->destroy(gbond);
     memory->destroy(sbond);
@@ -450,26 +442,12 @@ void FixPeriShaleBonds::update_bedding_constants()
         continue;
       }
       const int jtype = type[j];
-      const std::size_t ij = static_cast<std::size_t>(itype) * nt + jtype;
-      PeriShale::BondFactors fac;
-      if (!cfg.interface_pair[ij] && (cfg.has_bedding[itype] || cfg.has_bedding[jtype])) {
-        double d[3] = {x0[j][0] - x0[i][0], x0[j][1] - x0[i][1], x0[j][2] - x0[i][2]};
-        reference_minimum_image(d);
-        PeriShale::BondFactors fi, fj;
-        if (cfg.has_bedding[itype]) fi = PeriShale::bedding_factors(cfg.bedding[itype], d);
-        if (cfg.has_bedding[jtype]) fj = PeriShale::bedding_factors(cfg.bedding[jtype], d);
-        if (itype == jtype) {
-          fac = fi;
-        } else {
-          fac.g = 0.5 * (fi.g + fj.g);
-          fac.q = 0.5 * (fi.q + fj.q);
-        }
-      }
-      const double xi = r0[i][k];
-      const double c = (peak_modulus(itype, jtype) * fac.g) * (1.0 - xi / delta);
-      kbond[i][k] = c * (vfrac[j] * inv_h) / xi;
+      double d[3] = {x0[j][0] - x0[i][0], x0[j][1] - x0[i][1], x0[j][2] - x0[i][2]};
+      reference_minimum_image(d);
+      const PeriShale::BondFactors fac = model.factors(itype, jtype, d);
+      kbond[i][k] = model.entry_stiffness(itype, jtype, r0[i][k], vfrac[j] * inv_h, fac.g);
       gbond[i][k] = fac.g;
-      sbond[i][k] = cfg.crit_stretch[ij] * fac.q;
+      sbond[i][k] = model.entry_breaking_stretch(itype, jtype, fac.q);
       smin = MIN(smin, sbond[i][k]);
     }
     smin_row[i] = smin;

@@ -13,7 +13,7 @@ FixStyle(PERI_SHALE_BONDS,FixPeriShaleBonds);
 
 #include "fix.h"
 #include "lmptype.h"
-#include "peri_shale_bedding.h"
+#include "peri_shale_bond_model.h"
 
 #include <string>
 #include <vector>
@@ -194,17 +194,9 @@ class FixPeriShaleBonds : public Fix {
     double thickness = 1.0;      // 2d thickness (m; 1 in 3d)
     double runaway = 0.0;        // blow-up limit in sizes of the body (0: off)
     bool contact = false;        // the pair has a contact force (for messages)
-    // per type 0..ntypes: 1 when particles of the type form bonds
-    std::vector<char> forms_bonds;
-    // per type pair, row-major (ntypes+1)^2: c0 of the conical micro-modulus
-    std::vector<double> peak_modulus;
-    // anisotropic plies (empty when no type has one): per type its bedding
-    // (has_bedding 0: isotropic), per type pair the breaking stretch and
-    // whether an interface overrides the plies' direction factors
-    std::vector<char> has_bedding;
-    std::vector<PeriShale::Bedding> bedding;
-    std::vector<double> crit_stretch;
-    std::vector<char> interface_pair;
+    // the bond model, calibrated: which types form bonds, each entry's
+    // stiffness, direction factors and breaking stretch
+    PeriShale::BondModel model;
   };
   void configure(const Settings &s);
 
@@ -286,11 +278,7 @@ class FixPeriShaleBonds : public Fix {
   class NeighList *list;
   Settings cfg;          // from the pair style (configure())
   int configured = 0;    // configure() was called since the last init()
-  bool forms_bonds(int itype) const { return cfg.forms_bonds[itype] != 0; }
-  double peak_modulus(int itype, int jtype) const
-  {
-    return cfg.peak_modulus[static_cast<std::size_t>(itype) * cfg.forms_bonds.size() + jtype];
-  }
+  bool forms_bonds(int itype) const { return cfg.model.forms_bonds(itype); }
 
   enum { BOND, CUT_COUNTED, CUT_IGNORED };
   int bond_state(const double *xi, const double *d,

@@ -43,10 +43,9 @@ using PeriShale::Model;
 PairPeriShale::PairPeriShale(LAMMPS *lmp) :
     Pair(lmp), delta(0.0), dim_model(Model::PLANE_STRESS), model_set(0),
     rule(PeriShale::InterlayerRule::MIN), thickness_box(1), thick_user(0.0), thick(1.0),
-    cpeak(nullptr), scrit(nullptr), s0half_i(nullptr), s0half_j(nullptr), g0_iface(nullptr),
-    e_iface(nullptr), reported(0), dt_check(TIMESTEP_WARN), dt_safety(1.0),
-    dt_estimate(TIMESTEP_SILLING), contact_flag(0), contact_scale(15.0), contact_dx(0.0),
-    runaway(10.0), check_units(1), bonds(nullptr), blocks(lmp)
+    reported(0), dt_check(TIMESTEP_WARN), dt_safety(1.0), dt_estimate(TIMESTEP_SILLING),
+    contact_flag(0), contact_scale(15.0), contact_dx(0.0), runaway(10.0), check_units(1),
+    bonds(nullptr), blocks(lmp)
 {
   single_enable = 0;
   restartinfo = 1;
@@ -64,12 +63,6 @@ PairPeriShale::~PairPeriShale()
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
-    memory->destroy(cpeak);
-    memory->destroy(scrit);
-    memory->destroy(s0half_i);
-    memory->destroy(s0half_j);
-    memory->destroy(g0_iface);
-    memory->destroy(e_iface);
   }
 }
 
@@ -237,18 +230,10 @@ void PairPeriShale::allocate()
   const int n = atom->ntypes + 1;
   memory->create(setflag, n, n, "pair:setflag");
   memory->create(cutsq, n, n, "pair:cutsq");
-  memory->create(cpeak, n, n, "pair:cpeak");
-  memory->create(scrit, n, n, "pair:scrit");
-  memory->create(s0half_i, n, n, "pair:s0half_i");
-  memory->create(s0half_j, n, n, "pair:s0half_j");
-  memory->create(g0_iface, n, n, "pair:g0_iface");
-  memory->create(e_iface, n, n, "pair:e_iface");
   for (int i = 0; i < n; i++)
-    for (int j = 0; j < n; j++) {
-      setflag[i][j] = 1;
-      cpeak[i][j] = scrit[i][j] = s0half_i[i][j] = s0half_j[i][j] = 0.0;
-      g0_iface[i][j] = e_iface[i][j] = 0.0;
-    }
+    for (int j = 0; j < n; j++) setflag[i][j] = 1;
+  bmodel.resize(atom->ntypes);
+  extract_views();
   type2mat.assign(n, -1);
   type_given.assign(n, 0);
 }
@@ -342,8 +327,7 @@ void PairPeriShale::coeff_interface(int narg, char **arg)
   for (int i = ilo; i <= ihi; i++)
     for (int j = jlo; j <= jhi; j++) {
       if (i == j) continue;
-      g0_iface[i][j] = g0_iface[j][i] = g0;
-      e_iface[i][j] = e_iface[j][i] = e;
+      bmodel.set_interface(i, j, g0, e);
       count++;
     }
   if (!count)
@@ -418,20 +402,13 @@ void PairPeriShale::coeff_bedding(int narg, char **arg)
     if (!(*target > 0.0) || !std::isfinite(*target))
       error->all(FLERR, "pair_coeff peri/shale bedding {} must be > 0, got {}", key, arg[iarg + 1]);
   }
-  bed_set.resize(atom->ntypes + 1, 0);
-  bed_input.resize(atom->ntypes + 1);
-  for (int i = ilo; i <= ihi; i++) {
-    bed_set[i] = 1;
-    bed_input[i] = in;
-  }
+  for (int i = ilo; i <= ihi; i++) bmodel.set_ply(i, in);
   reported = 0;
 }
 
 bool PairPeriShale::any_bedding() const
 {
-  for (int s : bed_set)
-    if (s) return true;
-  return false;
+  return bmodel.any_ply();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -668,57 +645,36 @@ void PairPeriShale::init_style()
 void PairPeriShale::setup_tables()
 {
   const int ntypes = atom->ntypes;
-  // anisotropic plies: their equivalent isotropic constants and factors
-  bed_set.resize(ntypes + 1, 0);
-  bed_input.resize(ntypes + 1);
-  beds.assign(ntypes + 1, PeriShale::Bedding());
+  std::vector<char> forms(ntypes + 1, 0);
   std::vector<PeriShale::BondMaterial> bm(ntypes + 1, PeriShale::BondMaterial{0.0, 0.0});
   for (int i = 1; i <= ntypes; i++) {
     if (!has_material(i)) continue;
     const Material &m = materials[type2mat[i]];
+    forms[i] = 1;
     bm[i] = PeriShale::BondMaterial{m.youngs_modulus, m.g0(dim_model)};
-    if (!bed_set[i]) continue;
-    PeriShale::BeddingInput in = bed_input[i];
-    in.e_along = m.youngs_modulus;
-    in.g0_across = m.g0(dim_model);
-    if (!(in.e_normal > 0.0)) in.e_normal = in.e_along;
-    if (!(in.g0_along > 0.0)) in.g0_along = in.g0_across;
-    try {
-      beds[i] = PeriShale::bedding_constants(dim_model, in);
-    } catch (std::exception &e) {
-      error->all(FLERR, "pair_coeff peri/shale bedding for type {} (material {}): {}", i, m.name,
-                 e.what());
-    }
-    bm[i] = PeriShale::BondMaterial{beds[i].e_equiv, beds[i].g0_equiv};
   }
-  for (int i = 1; i <= ntypes; i++)
-    for (int j = 1; j <= ntypes; j++) {
-      if (!has_material(i) || !has_material(j)) {
-        cpeak[i][j] = scrit[i][j] = s0half_i[i][j] = s0half_j[i][j] = 0.0;
-        continue;
-      }
-      const auto b = PeriShale::bond_constants(dim_model, bm[i], bm[j], delta, rule);
-      cpeak[i][j] = b.c0;
-      scrit[i][j] = b.sc;
-      s0half_i[i][j] = b.s0_i;
-      s0half_j[i][j] = b.s0_j;
-      if (g0_iface[i][j] > 0.0) {
-        // a bedding plane: its own stiffness (or the plies' mean) and the
-        // stretch that makes breaking the bonds across it cost its G0
-        if (e_iface[i][j] > 0.0)
-          cpeak[i][j] = PeriShale::conical_c0(dim_model, e_iface[i][j], delta);
-        scrit[i][j] =
-            PeriShale::plane_critical_stretch(dim_model, cpeak[i][j], g0_iface[i][j], delta);
-      }
-    }
-  // per type, the smallest breaking stretch of its bonds: a row stretched
-  // less than that everywhere breaks nothing (the vectorised row force)
-  scrit_min.assign(ntypes + 1, 0.0);
-  for (int i = 1; i <= ntypes; i++) {
-    double smin = HUGE_VAL;
-    for (int j = 1; j <= ntypes; j++)
-      if (has_material(i) && has_material(j)) smin = MIN(smin, scrit[i][j]);
-    scrit_min[i] = has_material(i) ? smin : 0.0;
+  try {
+    bmodel.calibrate(dim_model, delta, rule, forms, bm);
+  } catch (PeriShale::PlyError &e) {
+    error->all(FLERR, "pair_coeff peri/shale bedding for type {} (material {}): {}", e.itype,
+               materials[type2mat[e.itype]].name, e.what());
+  }
+  extract_views();
+}
+
+/* ----------------------------------------------------------------------
+   the model's per-pair tables as LAMMPS's extract() gives them (rows of
+   a 2d array)
+------------------------------------------------------------------------- */
+
+void PairPeriShale::extract_views()
+{
+  const int n = atom->ntypes + 1;
+  const double *tab[4] = {bmodel.peak_modulus_table(), bmodel.breaking_stretch_table(),
+                          bmodel.half_stretch_i_table(), bmodel.half_stretch_j_table()};
+  for (int t = 0; t < 4; t++) {
+    extract_rows[t].resize(n);
+    for (int i = 0; i < n; i++) extract_rows[t][i] = const_cast<double *>(tab[t]) + i * n;
   }
 }
 
@@ -735,27 +691,7 @@ void PairPeriShale::push_bond_settings()
   s.thickness = thick;
   s.runaway = runaway;
   s.contact = contact_flag != 0;
-  s.forms_bonds.assign(ntypes + 1, 0);
-  s.peak_modulus.assign(static_cast<std::size_t>(ntypes + 1) * (ntypes + 1), 0.0);
-  for (int i = 1; i <= ntypes; i++) {
-    s.forms_bonds[i] = has_material(i) ? 1 : 0;
-    for (int j = 1; j <= ntypes; j++)
-      s.peak_modulus[static_cast<std::size_t>(i) * (ntypes + 1) + j] = cpeak[i][j];
-  }
-  if (any_bedding()) {
-    const std::size_t n = ntypes + 1;
-    s.has_bedding.assign(n, 0);
-    s.bedding = beds;
-    s.crit_stretch.assign(n * n, 0.0);
-    s.interface_pair.assign(n * n, 0);
-    for (int i = 1; i <= ntypes; i++) {
-      s.has_bedding[i] = (bed_set[i] && has_material(i)) ? 1 : 0;
-      for (int j = 1; j <= ntypes; j++) {
-        s.crit_stretch[i * n + j] = scrit[i][j];
-        s.interface_pair[i * n + j] = (g0_iface[i][j] > 0.0) ? 1 : 0;
-      }
-    }
-  }
+  s.model = bmodel;
   bonds->configure(s);
 }
 
@@ -799,9 +735,9 @@ void PairPeriShale::report()
                         m.fracture == PeriShale::FractureInput::KIC
                             ? fmt::format(" (from KIC = {:.6g} Pa m^0.5)", m.fracture_value)
                             : "",
-                        cpeak[i][i], scrit[i][i]);
-    if (i < static_cast<int>(bed_set.size()) && bed_set[i] && beds[i].dim == 3) {
-      const PeriShale::Bedding &b = beds[i];
+                        bmodel.peak_modulus(i, i), bmodel.breaking_stretch(i, i));
+    if (bmodel.ply_given(i) && bmodel.ply(i).dim == 3) {
+      const PeriShale::Bedding &b = bmodel.ply(i);
       mesg += fmt::format(
           "    bedding normal ({:.4g} {:.4g} {:.4g}): g = 1 + {:.6g} P2(mu), s_c^2 ~ (1 + {:.6g} "
           "P2(mu))/g, mu = cos(bond, normal) (E_eq = {:.6g} Pa, G0_eq = {:.6g} J/m^2; c0 and "
@@ -812,8 +748,8 @@ void PairPeriShale::report()
           b.nrm[0], b.nrm[1], b.nrm[2], b.a, b.r2, b.e_equiv, b.g0_equiv, b.c11, b.c33, b.c13,
           b.c12, PeriShale::bedding_fracture_energy(b, 0.5 * MathConst::MY_PI),
           PeriShale::bedding_fracture_energy(b, 0.0));
-    } else if (i < static_cast<int>(bed_set.size()) && bed_set[i]) {
-      const PeriShale::Bedding &b = beds[i];
+    } else if (bmodel.ply_given(i)) {
+      const PeriShale::Bedding &b = bmodel.ply(i);
       const double g_along = PeriShale::bedding_fracture_energy(b, 0.5 * MathConst::MY_PI);
       const double g_across = PeriShale::bedding_fracture_energy(b, 0.0);
       mesg += fmt::format(
@@ -822,32 +758,35 @@ void PairPeriShale::report()
           "above are the equivalent isotropic ones)\n"
           "    model stiffness: C11 = {:.6g}, C22 = {:.6g}, C12 = C66 = {:.6g} Pa, so nu12 = "
           "{:.4g}, G12 = {:.6g} Pa{}; G0 across / along the bedding {:.6g} / {:.6g} J/m^2\n",
-          bed_input[i].angle_deg, b.a, b.b, b.r2, b.e_equiv, b.g0_equiv, b.c11, b.c22, b.c12,
+          bmodel.ply_input(i).angle_deg, b.a, b.b, b.r2, b.e_equiv, b.g0_equiv, b.c11, b.c22, b.c12,
           b.nu12, b.g12,
-          bed_input[i].nu12 > 0.0 ? " (as given)" : " (implied: bond-based PD has C66 = C12)",
+          bmodel.ply_input(i).nu12 > 0.0 ? " (as given)"
+                                         : " (implied: bond-based PD has C66 = C12)",
           g_across, g_along);
     }
   }
   for (int i = 1; i <= ntypes; i++)
     for (int j = i + 1; j <= ntypes; j++) {
       if (!has_material(i) || !has_material(j)) continue;
-      if (g0_iface[i][j] > 0.0) {
+      if (bmodel.is_interface(i, j)) {
+        const double e = bmodel.interface_modulus(i, j);
         mesg += fmt::format("  types {}-{} interface: G0 = {:.6g} J/m^2, c0 = {:.6g} ({}), breaks "
                             "at s = {:.6g}\n",
-                            i, j, g0_iface[i][j], cpeak[i][j],
-                            e_iface[i][j] > 0.0 ? fmt::format("E = {:.6g} Pa", e_iface[i][j])
-                                                : std::string("mean of the two types"),
-                            scrit[i][j]);
+                            i, j, bmodel.interface_fracture_energy(i, j), bmodel.peak_modulus(i, j),
+                            e > 0.0 ? fmt::format("E = {:.6g} Pa", e)
+                                    : std::string("mean of the two types"),
+                            bmodel.breaking_stretch(i, j));
         continue;
       }
       if (type2mat[i] == type2mat[j]) continue;
       mesg += fmt::format(
           "  types {}-{} inter-layer: c0 = {:.6g} (halves {:.6g} + {:.6g}), "
           "s0 halves {:.6g} / {:.6g}, breaks together at s = {:.6g} ({})\n",
-          i, j, cpeak[i][j],
+          i, j, bmodel.peak_modulus(i, j),
           0.5 * PeriShale::conical_c0(dim_model, materials[type2mat[i]].youngs_modulus, delta),
           0.5 * PeriShale::conical_c0(dim_model, materials[type2mat[j]].youngs_modulus, delta),
-          s0half_i[i][j], s0half_j[i][j], scrit[i][j], PeriShale::interlayer_rule_name(rule));
+          bmodel.half_stretch_i(i, j), bmodel.half_stretch_j(i, j), bmodel.breaking_stretch(i, j),
+          PeriShale::interlayer_rule_name(rule));
     }
   utils::logmesg(lmp, mesg);
 }
@@ -950,17 +889,19 @@ void PairPeriShale::check_plausible_materials()
 {
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i + 1; j <= atom->ntypes; j++) {
-      if (!(g0_iface[i][j] > 0.0)) continue;
-      if (g0_iface[i][j] < 1.0e-2 || g0_iface[i][j] > 1.0e7)
+      if (!bmodel.is_interface(i, j)) continue;
+      const double g0 = bmodel.interface_fracture_energy(i, j);
+      const double e = bmodel.interface_modulus(i, j);
+      if (g0 < 1.0e-2 || g0 > 1.0e7)
         error->all(FLERR,
                    "Pair style peri/shale, interface {}-{}: G0 = {} J/m^2 is outside 0.01 to "
                    "1e7 J/m^2 (pair_style keyword check_units no accepts it)",
-                   i, j, g0_iface[i][j]);
-      if (e_iface[i][j] > 0.0 && (e_iface[i][j] < 1.0e6 || e_iface[i][j] > 1.0e13))
+                   i, j, g0);
+      if (e > 0.0 && (e < 1.0e6 || e > 1.0e13))
         error->all(FLERR,
                    "Pair style peri/shale, interface {}-{}: E = {} Pa is outside 1 MPa to 10 TPa "
                    "(si units take E in Pa; pair_style keyword check_units no accepts it)",
-                   i, j, e_iface[i][j]);
+                   i, j, e);
     }
   for (int i = 1; i <= atom->ntypes; i++) {
     if (!has_material(i)) continue;
@@ -1024,8 +965,7 @@ double PairPeriShale::grid_spacing() const
 
 double PairPeriShale::bond_energy(int itype, int jtype, double r, double r0, double g) const
 {
-  const double c = (cpeak[itype][jtype] * g) * (1.0 - r0 / delta);
-  return PeriShale::bond_energy(c, PeriShale::bond_stretch(r, r0), r0);
+  return bmodel.energy(itype, jtype, r, r0, g);
 }
 
 /* ----------------------------------------------------------------------
@@ -1145,13 +1085,18 @@ void PairPeriShale::write_restart(FILE *fp)
   }
   for (int i = 1; i <= atom->ntypes; i++) fwrite(&type2mat[i], sizeof(int), 1, fp);
   for (int i = 1; i <= atom->ntypes; i++) {
-    fwrite(&g0_iface[i][1], sizeof(double), atom->ntypes, fp);
-    fwrite(&e_iface[i][1], sizeof(double), atom->ntypes, fp);
+    std::vector<double> g0(atom->ntypes), e(atom->ntypes);
+    for (int j = 1; j <= atom->ntypes; j++) {
+      g0[j - 1] = bmodel.interface_fracture_energy(i, j);
+      e[j - 1] = bmodel.interface_modulus(i, j);
+    }
+    fwrite(g0.data(), sizeof(double), atom->ntypes, fp);
+    fwrite(e.data(), sizeof(double), atom->ntypes, fp);
   }
   // layout 2: the anisotropic plies
   for (int i = 1; i <= atom->ntypes; i++) {
-    const int set = (i < static_cast<int>(bed_set.size())) ? bed_set[i] : 0;
-    const PeriShale::BeddingInput in = set ? bed_input[i] : PeriShale::BeddingInput();
+    const int set = bmodel.ply_given(i) ? 1 : 0;
+    const PeriShale::BeddingInput in = set ? bmodel.ply_input(i) : PeriShale::BeddingInput();
     const double v[7] = {in.angle_deg, in.e_normal,  in.g0_along, in.nu12,
                          in.normal[0], in.normal[1], in.normal[2]};
     fwrite(&set, sizeof(int), 1, fp);
@@ -1212,15 +1157,16 @@ void PairPeriShale::read_restart(FILE *fp)
       error->all(FLERR, "Pair style peri/shale: corrupt restart type map");
   }
   for (int i = 1; i <= atom->ntypes; i++) {
+    std::vector<double> g0(atom->ntypes), e(atom->ntypes);
     if (me == 0) {
-      utils::sfread(FLERR, &g0_iface[i][1], sizeof(double), atom->ntypes, fp, nullptr, error);
-      utils::sfread(FLERR, &e_iface[i][1], sizeof(double), atom->ntypes, fp, nullptr, error);
+      utils::sfread(FLERR, g0.data(), sizeof(double), atom->ntypes, fp, nullptr, error);
+      utils::sfread(FLERR, e.data(), sizeof(double), atom->ntypes, fp, nullptr, error);
     }
-    MPI_Bcast(&g0_iface[i][1], atom->ntypes, MPI_DOUBLE, 0, world);
-    MPI_Bcast(&e_iface[i][1], atom->ntypes, MPI_DOUBLE, 0, world);
+    MPI_Bcast(g0.data(), atom->ntypes, MPI_DOUBLE, 0, world);
+    MPI_Bcast(e.data(), atom->ntypes, MPI_DOUBLE, 0, world);
+    for (int j = 1; j <= atom->ntypes; j++)
+      if (j != i) bmodel.set_interface(i, j, g0[j - 1], e[j - 1]);
   }
-  bed_set.assign(atom->ntypes + 1, 0);
-  bed_input.assign(atom->ntypes + 1, PeriShale::BeddingInput());
   if (restart_layout >= 2) {
     for (int i = 1; i <= atom->ntypes; i++) {
       int set = 0;
@@ -1231,12 +1177,14 @@ void PairPeriShale::read_restart(FILE *fp)
       }
       MPI_Bcast(&set, 1, MPI_INT, 0, world);
       MPI_Bcast(v, 7, MPI_DOUBLE, 0, world);
-      bed_set[i] = set ? 1 : 0;
-      bed_input[i].angle_deg = v[0];
-      bed_input[i].e_normal = v[1];
-      bed_input[i].g0_along = v[2];
-      bed_input[i].nu12 = v[3];
-      for (int d = 0; d < 3; d++) bed_input[i].normal[d] = v[4 + d];
+      if (!set) continue;
+      PeriShale::BeddingInput in;
+      in.angle_deg = v[0];
+      in.e_normal = v[1];
+      in.g0_along = v[2];
+      in.nu12 = v[3];
+      for (int d = 0; d < 3; d++) in.normal[d] = v[4 + d];
+      bmodel.set_ply(i, in);
     }
   }
   // (a NULL type is given too: it was, in the run that wrote the file)
@@ -1255,10 +1203,10 @@ void *PairPeriShale::extract(const char *str, int &dim)
     return (void *) &dt_crit_cache;
   }
   dim = 2;
-  if (strcmp(str, "c0") == 0) return (void *) cpeak;
-  if (strcmp(str, "sc") == 0) return (void *) scrit;
-  if (strcmp(str, "s0_i") == 0) return (void *) s0half_i;
-  if (strcmp(str, "s0_j") == 0) return (void *) s0half_j;
+  if (strcmp(str, "c0") == 0) return (void *) extract_rows[0].data();
+  if (strcmp(str, "sc") == 0) return (void *) extract_rows[1].data();
+  if (strcmp(str, "s0_i") == 0) return (void *) extract_rows[2].data();
+  if (strcmp(str, "s0_j") == 0) return (void *) extract_rows[3].data();
   return nullptr;
 }
 
@@ -1268,7 +1216,7 @@ void *PairPeriShale::extract(const char *str, int &dim)
 
 bool PairPeriShale::blocks_step(int evflag_now)
 {
-  return blocks.step(blocks_active(), bonds, scrit_min.data(), evflag_now);
+  return blocks.step(blocks_active(), bonds, bmodel.min_breaking_stretches(), evflag_now);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1276,7 +1224,7 @@ bool PairPeriShale::blocks_step(int evflag_now)
 double PairPeriShale::memory_usage()
 {
   const double n = atom->ntypes + 1;
-  return 8.0 * n * n * sizeof(double) + contact_first.capacity() * sizeof(int) +
-      contact_j.capacity() * sizeof(int) + contact_d.capacity() * sizeof(double) +
-      blocks.memory_usage();
+  return 8.0 * n * n * sizeof(double) + 4.0 * n * sizeof(double *) +
+      contact_first.capacity() * sizeof(int) + contact_j.capacity() * sizeof(int) +
+      contact_d.capacity() * sizeof(double) + blocks.memory_usage();
 }

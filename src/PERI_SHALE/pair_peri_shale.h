@@ -13,7 +13,7 @@ PairStyle(peri/shale,PairPeriShale);
 
 #include "pair.h"
 #include "pair_peri_shale_blocks.h"
-#include "peri_shale_bedding.h"
+#include "peri_shale_bond_model.h"
 #include "peri_shale_material.h"
 #include "peri_shale_physics.h"
 
@@ -86,7 +86,7 @@ class PairPeriShale : public Pair {
   double sortbin_set = 0.0;    // the sort bin size this pair style set (0: none)
   double contact_stiffness(int itype, int jtype) const
   {
-    return contact_flag ? contact_scale * cpeak[itype][jtype] / delta : 0.0;
+    return contact_flag ? contact_scale * bmodel.peak_modulus(itype, jtype) / delta : 0.0;
   }
   // a particle farther than this many body sizes from its reference
   // position stops the run (0: never)
@@ -97,8 +97,13 @@ class PairPeriShale : public Pair {
   // bond energy density w (J/m^6, J/m^4 in 2D) of a bond of types it-jt;
   // g: the bond's direction factor of an anisotropic ply (exactly 1 otherwise)
   double bond_energy(int itype, int jtype, double r, double r0, double g = 1.0) const;
-  double critical_stretch(int itype, int jtype) const { return scrit[itype][jtype]; }
-  double peak_modulus(int itype, int jtype) const { return cpeak[itype][jtype]; }
+  double critical_stretch(int itype, int jtype) const
+  {
+    return bmodel.breaking_stretch(itype, jtype);
+  }
+  double peak_modulus(int itype, int jtype) const { return bmodel.peak_modulus(itype, jtype); }
+  // the bond model every loop reads (calibrated at each init)
+  const PeriShale::BondModel &bond_model() const { return bmodel; }
   // owned particles the bond blocks computed at the last rebuild (this rank)
   long particles_in_blocks() const { return blocks.particles_in_blocks(); }
   // owned particles times steps the blocks computed since the pair style
@@ -124,18 +129,12 @@ class PairPeriShale : public Pair {
   // init_style() names a type left out (LAMMPS's own check, on setflag,
   // names none: setflag is 1 throughout)
   std::vector<char> type_given;
-  double **cpeak;                   // c0 of a bond between two types
-  double **scrit;                   // breaking stretch of that bond
-  std::vector<double> scrit_min;    // per type: the smallest breaking stretch of its bonds
-  double **s0half_i, **s0half_j;
-  // bedding planes: bonds between two types given their own fracture energy
-  // (and optionally Young's modulus) with pair_coeff I J interface; 0 = none
-  double **g0_iface, **e_iface;
-  // anisotropic plies: per type, what pair_coeff I I bedding gave (the
-  // material's E and G0 are filled in at init) and the constants from it
-  std::vector<int> bed_set;
-  std::vector<PeriShale::BeddingInput> bed_input;
-  std::vector<PeriShale::Bedding> beds;
+  // the bond model: pair_coeff's interfaces and plies, and the constants
+  // of every type pair once calibrated (setup_tables, at each init)
+  PeriShale::BondModel bmodel;
+  // its tables as rows for extract(): c0, sc, s0_i, s0_j
+  std::vector<double *> extract_rows[4];
+  void extract_views();
   // restart files: layout 2 adds its number and the plies, 3 the blocks
   // setting; 1 and 2 are read too
   static constexpr int RESTART_LAYOUT = 3;

@@ -71,7 +71,7 @@ void PairPeriShale::update_contact_list()
     cands.clear();
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      if (cpeak[type[i]][type[j]] <= 0.0) continue;
+      if (bmodel.peak_modulus(type[i], type[j]) <= 0.0) continue;
       const double delx = x[i][0] - x[j][0];
       const double dely = x[i][1] - x[j][1];
       const double delz = x[i][2] - x[j][2];

@@ -55,7 +55,6 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
   const int *nofail = bonds->nofail_flags();
   int *const *jlocal = bonds->partner_index();
   const double inv_h = inv_thickness();
-  const double inv_delta = 1.0 / delta;
   // bonds do not break while minimize searches for an equilibrium: its
   // trial configurations are not a history
   const bool freeze = (update->whichflag == 2);
@@ -75,7 +74,7 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
     const double *ir0 = r0[i];
     const double *ik = kbond[i];
     const int jnum = npartner[i];
-    const double *scrit_i = scrit[type[i]];
+    const int it = type[i];
     const double *sb = sbreak ? sbreak[i] : nullptr;
     const double *gb = gfac ? gfac[i] : nullptr;
     const int inofail = nofail[i];
@@ -101,14 +100,12 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
         continue;
       }
       const int jt = type[j];
-      const double sck = sb ? sb[k] : scrit_i[jt];
+      const double sck = sb ? sb[k] : bmodel.breaking_stretch(it, jt);
       if (r > ir0[k] + sck * ir0[k] && !(inofail | nofail[j]) && !freeze) {
         // both parallel halves of the bond break together; the other end
         // computes the same numbers and breaks its copy in the same step
         const double ai = vfrac[i] * inv_h, aj = vfrac[j] * inv_h;
-        const double c = (gb ? cpeak[type[i]][type[j]] * gb[k] : cpeak[type[i]][type[j]]) *
-            (1.0 - xi * inv_delta);
-        const double w = PeriShale::bond_energy(c, PeriShale::bond_stretch(r, xi), xi);
+        const double w = bmodel.energy(it, jt, r, xi, gb ? gb[k] : 1.0);
         dissipated += 0.5 * w * ai * aj;
         ij[k] = -static_cast<int>(ids[j]);
         changed = true;
@@ -124,10 +121,8 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
         const double delz = TWOD ? 0.0 : xx[3 * j + 2] - xi2;
         const double fk = (r > 0.0) ? ik[k] * (r - xi) / r : 0.0;
         const double ai = vfrac[i] * inv_h, aj = vfrac[j] * inv_h;
-        const double c = (gb ? cpeak[type[i]][type[j]] * gb[k] : cpeak[type[i]][type[j]]) *
-            (1.0 - xi * inv_delta);
         const double evdwl =
-            eflag_either ? 0.5 * PeriShale::bond_energy(c, (r - xi) / xi, xi) * (ai + aj) : 0.0;
+            eflag_either ? 0.5 * bmodel.energy(it, jt, r, xi, gb ? gb[k] : 1.0) * (ai + aj) : 0.0;
         tally(i, evdwl, -fk * ai, -delx, -dely, -delz);
       }
     }
@@ -195,9 +190,14 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
         continue;
       }
       rows[nb] = i;
-      batch[nb++] = {
-          npartner[i], jlocal[i], r0[i], kbond[i], xx, i, srow ? srow[i] : scrit_min[type[i]],
-          reach};
+      batch[nb++] = {npartner[i],
+                     jlocal[i],
+                     r0[i],
+                     kbond[i],
+                     xx,
+                     i,
+                     srow ? srow[i] : bmodel.min_breaking_stretch(type[i]),
+                     reach};
     }
     if (!nb) continue;
     const int nexact = TWOD
@@ -260,7 +260,7 @@ void PairPeriShale::contact_kernel(int iifrom, int iito, double **f, Tally &tall
       const double dij = cd[m];
       const double r = sqrt(rsq);
       if (r >= dij || r <= 0.0) return;
-      const double k = contact_scale * cpeak[itype][jtype] / delta;
+      const double k = contact_scale * bmodel.peak_modulus(itype, jtype) / delta;
       const double fpair = k * (dij - r) / r;    // repulsive, per partner area
       const double aj = vfrac[j] * inv_h;
       fi0 += delx * fpair * aj;

@@ -71,8 +71,9 @@ double PairPeriShale::family_timestep(bool directional) const
       const int j = jlocal[i][k];
       if (j < 0) continue;
       const double xi = r0[i][k];
-      const double c0 = peak_modulus(type[i], type[j]);
-      const double c = PeriShale::conical_kernel(gfac ? c0 * gfac[i][k] : c0, xi, delta);
+      // (a partner at the horizon's rounding counts zero)
+      const double c =
+          std::max(0.0, bmodel.micro_modulus(type[i], type[j], xi, gfac ? gfac[i][k] : 1.0));
       const double kb = vfrac[j] * inv_h * c / xi;
       sum += kb;
       if (directional) {
@@ -254,15 +255,7 @@ static const char *estimate_name(int estimate)
 void PairPeriShale::update_reference_timestep(bool force_new)
 {
   auto ref = bonds->reference_timesteps();
-  std::vector<double> now;
-  const int ntypes = atom->ntypes;
-  for (int i = 1; i <= ntypes; i++)
-    for (int j = 1; j <= ntypes; j++) now.push_back(peak_modulus(i, j));
-  now.push_back(horizon());
-  now.push_back(inv_thickness());
-  // anisotropic plies: their stiffness factors too (none without plies)
-  for (int i = 1; i <= ntypes && any_bedding(); i++)
-    if (bed_set[i]) now.insert(now.end(), {beds[i].a, beds[i].b, beds[i].dir[0], beds[i].dir[1]});
+  const std::vector<double> now = bmodel.timestep_constants(inv_thickness());
   if (!force_new) {
     if (now == ref.constants) return;
     if (ref.constants.empty() && ref.silling > 0.0) {

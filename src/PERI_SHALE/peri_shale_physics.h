@@ -62,10 +62,18 @@ double plane_critical_stretch(Model model, double c0, double g0, double delta);
 double classical_isotropic_energy_density(Model model, double youngs_modulus, double s);
 double pd_isotropic_energy_density(Model model, double c0, double delta, double s);
 
+// The conical shape 1 - xi/delta of the micro-modulus c(xi) = c0 (1 -
+// xi/delta): the one place it is written (conical_kernel() and the bond
+// model's micro-modulus use it).
+inline double conical_shape(double xi, double delta)
+{
+  return 1.0 - xi / delta;
+}
+
 // Conical kernel value at reference bond length xi (0 outside the horizon).
 inline double conical_kernel(double c0, double xi, double delta)
 {
-  return (xi < delta) ? c0 * (1.0 - xi / delta) : 0.0;
+  return (xi < delta) ? c0 * conical_shape(xi, delta) : 0.0;
 }
 
 // Bond stretch from current and reference length.

@@ -408,6 +408,53 @@ TEST(PairPeriShale, InterlayerBondBreaksTogetherAtTheRuleStretch)
   }
 }
 
+// The energy the kernel tallies (pe) and the energy a breaking bond
+// dissipates use the same micro-modulus as the force: the bond model's,
+// bit for bit (they used 1 - xi * (1/delta), the stiffness 1 - xi/delta,
+// which differ in the last bit for some lengths, e.g. 0.45, 0.9, 1.3 mm
+// at delta = 2 mm).
+TEST(PairPeriShale, EnergiesUseTheForcesMicroModulusBitForBit)
+{
+  int checked = 0;
+  for (int k = 1; k < 40; k++) {
+    for (const double factor : {0.5, 1.001}) {
+      char buf[160];
+      Lammps l;
+      l.cmds({"units si", "dimension 2", "boundary f f p", "atom_style peri",
+              "atom_modify map array", "region box block 0 0.01 0 0.01 -0.00025 0.00025",
+              "create_box 1 box", "create_atoms 1 single 0.004 0.005 0"});
+      snprintf(buf, sizeof(buf), "create_atoms 1 single %.17g 0.005 0", 0.004 + k * 0.00005);
+      l.cmd(buf);
+      l.cmds({"set group all density 2486", "set group all volume 1.25e-10",
+              "pair_style peri/shale 0.002", "pair_coeff * * " + potential_file() + " shale_ply1",
+              "run 0"});
+      auto *fix = bonds_of(l);
+      auto *pair = pair_of(l);
+      if (fix->npartner_of()[0] != 1) continue;    // beyond the horizon
+      const double xi = fix->reference_length()[0][0];
+      l.cmd("group right id 2");
+      snprintf(buf, sizeof(buf), "displace_atoms right move %.17g 0 0 units box",
+               xi * factor * pair->critical_stretch(1, 1));
+      l.cmd(buf);
+      l.cmds({"thermo_style custom step pe", "run 0"});
+      const double r = l.lmp->atom->x[1][0] - l.lmp->atom->x[0][0];
+      const double a = l.lmp->atom->vfrac[0] * pair->inv_thickness();
+      const double w = pair->bond_energy(1, 1, r, xi);
+      if (factor < 1.0) {
+        // pe: each end tallies half of 0.5 w (a_i + a_j)
+        EXPECT_EQ(l.eval("pe"), 0.5 * w * (a + a)) << "xi " << xi;
+      } else {
+        EXPECT_EQ(fix->npartner_of()[0], 1);
+        EXPECT_LT(fix->partner_tag(0, 0), 0) << "xi " << xi;
+        // each end dissipates half of w a_i a_j
+        EXPECT_EQ(fix->dissipated_energy(), 0.5 * w * a * a + 0.5 * w * a * a) << "xi " << xi;
+      }
+      checked++;
+    }
+  }
+  EXPECT_EQ(checked, 2 * 39);
+}
+
 // Equal materials on two types give exactly the inner-layer bond.
 TEST(PairPeriShale, EqualMaterialsGiveInnerLayerBond)
 {

@@ -1,0 +1,144 @@
+/* ----------------------------------------------------------------------
+   PERI_SHALE: bond-based peridynamics for layered rock, a LAMMPS package.
+   The bond model (see peri_shale_bond_model.h).
+------------------------------------------------------------------------- */
+
+#include "peri_shale_bond_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace PeriShale {
+
+void BondModel::resize(int ntypes)
+{
+  nt = ntypes + 1;
+  const std::size_t n = static_cast<std::size_t>(nt);
+  g0_iface.assign(n * n, 0.0);
+  e_iface.assign(n * n, 0.0);
+  ply_set.assign(n, 0);
+  ply_in.assign(n, BeddingInput());
+  forms.assign(n, 0);
+  plies.assign(n, Bedding());
+  c0.assign(n * n, 0.0);
+  sc.assign(n * n, 0.0);
+  s0i.assign(n * n, 0.0);
+  s0j.assign(n * n, 0.0);
+  sc_min.assign(n, 0.0);
+}
+
+void BondModel::set_interface(int i, int j, double g0, double e)
+{
+  g0_iface[at(i, j)] = g0_iface[at(j, i)] = g0;
+  e_iface[at(i, j)] = e_iface[at(j, i)] = e;
+}
+
+void BondModel::set_ply(int i, const BeddingInput &in)
+{
+  ply_set[i] = 1;
+  ply_in[i] = in;
+}
+
+bool BondModel::any_ply() const
+{
+  return std::any_of(ply_set.begin(), ply_set.end(), [](char s) {
+    return s != 0;
+  });
+}
+
+/* ----------------------------------------------------------------------
+   the constants of every type pair: a ply's equivalent isotropic material
+   first, then the conical c0 and the breaking stretch of each pair (one
+   material, or the two parallel bonds of an inter-layer bond with the
+   rule's stretch), a bedding plane's own c0 and stretch where one is given
+------------------------------------------------------------------------- */
+
+void BondModel::calibrate(Model model, double horizon, InterlayerRule rule,
+                          const std::vector<char> &forms_in,
+                          const std::vector<BondMaterial> &materials)
+{
+  dim_model = model;
+  delta = horizon;
+  forms = forms_in;
+  forms.resize(nt, 0);
+  plies.assign(nt, Bedding());
+  std::vector<BondMaterial> bm(nt, BondMaterial{0.0, 0.0});
+  for (int i = 1; i < nt; i++) {
+    if (!forms[i]) continue;
+    bm[i] = materials[i];
+    if (!ply_set[i]) continue;
+    BeddingInput in = ply_in[i];
+    in.e_along = materials[i].youngs_modulus;
+    in.g0_across = materials[i].g0;
+    if (!(in.e_normal > 0.0)) in.e_normal = in.e_along;
+    if (!(in.g0_along > 0.0)) in.g0_along = in.g0_across;
+    try {
+      plies[i] = bedding_constants(model, in);
+    } catch (std::exception &e) {
+      throw PlyError(i, e.what());
+    }
+    bm[i] = BondMaterial{plies[i].e_equiv, plies[i].g0_equiv};
+  }
+  for (int i = 1; i < nt; i++)
+    for (int j = 1; j < nt; j++) {
+      const std::size_t ij = at(i, j);
+      if (!forms[i] || !forms[j]) {
+        c0[ij] = sc[ij] = s0i[ij] = s0j[ij] = 0.0;
+        continue;
+      }
+      const BondConstants b = bond_constants(model, bm[i], bm[j], delta, rule);
+      c0[ij] = b.c0;
+      sc[ij] = b.sc;
+      s0i[ij] = b.s0_i;
+      s0j[ij] = b.s0_j;
+      if (g0_iface[ij] > 0.0) {
+        // a bedding plane: its own stiffness (or the plies' mean) and the
+        // stretch that makes breaking the bonds across it cost its G0
+        if (e_iface[ij] > 0.0) c0[ij] = conical_c0(model, e_iface[ij], delta);
+        sc[ij] = plane_critical_stretch(model, c0[ij], g0_iface[ij], delta);
+      }
+    }
+  // per type, the smallest breaking stretch of its bonds: a row stretched
+  // less than that everywhere breaks nothing (the vectorised rows)
+  for (int i = 1; i < nt; i++) {
+    double smin = HUGE_VAL;
+    for (int j = 1; j < nt; j++)
+      if (forms[i] && forms[j]) smin = std::min(smin, sc[at(i, j)]);
+    sc_min[i] = forms[i] ? smin : 0.0;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   a bond between two plies takes the mean of its ends' factors, a bond
+   across an interface none (the interface's own constants)
+------------------------------------------------------------------------- */
+
+BondFactors BondModel::factors(int i, int j, const double *d) const
+{
+  BondFactors fac;
+  if (is_interface(i, j) || !(has_ply(i) || has_ply(j))) return fac;
+  BondFactors fi, fj;
+  if (has_ply(i)) fi = bedding_factors(plies[i], d);
+  if (has_ply(j)) fj = bedding_factors(plies[j], d);
+  if (i == j) return fi;
+  fac.g = 0.5 * (fi.g + fj.g);
+  fac.q = 0.5 * (fi.q + fj.q);
+  return fac;
+}
+
+std::vector<double> BondModel::timestep_constants(double inv_thickness) const
+{
+  std::vector<double> v;
+  for (int i = 1; i < nt; i++)
+    for (int j = 1; j < nt; j++) v.push_back(c0[at(i, j)]);
+  v.push_back(delta);
+  v.push_back(inv_thickness);
+  // anisotropic plies: their stiffness factors too (none without plies)
+  if (any_ply())
+    for (int i = 1; i < nt; i++)
+      if (ply_set[i]) v.insert(v.end(), {plies[i].a, plies[i].b, plies[i].dir[0], plies[i].dir[1]});
+  return v;
+}
+
+}    // namespace PeriShale

@@ -1,0 +1,147 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   PERI_SHALE: bond-based peridynamics for layered rock, a LAMMPS package.
+
+   The bond model: what one bond between two particle types is, in one
+   value type free of LAMMPS (after the per-type-pair model objects of
+   LAMMPS's GRANULAR package and CabanaPD's force models, which keep the
+   law apart from the loops that apply it).
+
+   It holds what pair_coeff gives per type and per type pair (the rock
+   material of each type, bedding planes between two types, anisotropic
+   plies), calibrates the constants of every type pair from it (the conical
+   micro-modulus, the breaking stretch, the two-parallel-bond inter-layer
+   rule) and answers, per bond entry: the micro-modulus, the stiffness the
+   force loops use, the breaking stretch, the energy. These are the one
+   definition of each: the pair style parses into the model, and the bond
+   fix, the force kernels (rows, blocks, exact row), the computes and the
+   time-step estimates read it.
+
+   A new bond law is a new model (see the developer page): it adds its
+   inputs here, its calibration in calibrate() and its per-entry answers;
+   the loops that read the model do not change.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_PERI_SHALE_BOND_MODEL_H
+#define LMP_PERI_SHALE_BOND_MODEL_H
+
+#include "peri_shale_bedding.h"
+#include "peri_shale_physics.h"
+
+#include <cstddef>
+#include <stdexcept>
+#include <vector>
+
+namespace PeriShale {
+
+// A ply that calibrate() could not reach: the type and why.
+class PlyError : public std::invalid_argument {
+ public:
+  PlyError(int type, const std::string &why) : std::invalid_argument(why), itype(type) {}
+  int itype;
+};
+
+class BondModel {
+ public:
+  // ---- inputs (types 1..ntypes; resize() clears them all) ----
+  void resize(int ntypes);
+  int ntypes() const { return nt - 1; }
+  // a bedding plane between two different types: its fracture energy g0
+  // (J/m^2) and optionally its Young's modulus e (Pa; 0: the two plies'
+  // mean stiffness, as an inter-layer bond); symmetric
+  void set_interface(int i, int j, double g0, double e);
+  double interface_fracture_energy(int i, int j) const { return g0_iface[at(i, j)]; }
+  double interface_modulus(int i, int j) const { return e_iface[at(i, j)]; }
+  bool is_interface(int i, int j) const { return g0_iface[at(i, j)] > 0.0; }
+  // an anisotropic ply for type i (its material gives E and G0 along)
+  void set_ply(int i, const BeddingInput &in);
+  bool ply_given(int i) const { return ply_set[i] != 0; }
+  const BeddingInput &ply_input(int i) const { return ply_in[i]; }
+  // some type was given a ply (then the bond entries carry their own
+  // direction factor and breaking stretch)
+  bool any_ply() const;
+
+  // ---- calibration ----
+  // materials[t]: E (Pa) and G0 (J/m^2, for this model) of type t's
+  // material; forms[t] 0 for a type without bonds (NULL). Throws PlyError
+  // for a ply the model cannot reach.
+  void calibrate(Model model, double delta, InterlayerRule rule, const std::vector<char> &forms,
+                 const std::vector<BondMaterial> &materials);
+
+  // ---- per type and type pair (after calibrate) ----
+  Model model() const { return dim_model; }
+  double horizon() const { return delta; }
+  bool forms_bonds(int i) const { return forms[i] != 0; }
+  // a type with a ply (given and with a material)
+  bool has_ply(int i) const { return ply_set[i] && forms[i]; }
+  // the ply's constants (the isotropic default for a type without one)
+  const Bedding &ply(int i) const { return plies[i]; }
+  // c0 of the conical micro-modulus of a bond between types i and j
+  // (Pa/m^3 in 2d, Pa/m^4 in 3d; 0 when one type forms no bonds)
+  double peak_modulus(int i, int j) const { return c0[at(i, j)]; }
+  // the stretch at which such a bond breaks (times the entry's q factor
+  // for a ply), and each parallel half's own critical stretch
+  double breaking_stretch(int i, int j) const { return sc[at(i, j)]; }
+  double half_stretch_i(int i, int j) const { return s0i[at(i, j)]; }
+  double half_stretch_j(int i, int j) const { return s0j[at(i, j)]; }
+  // per type: the smallest breaking stretch of its bonds (0 for NULL)
+  double min_breaking_stretch(int i) const { return sc_min[i]; }
+  const double *min_breaking_stretches() const { return sc_min.data(); }
+
+  // the per-pair tables, row-major (ntypes + 1)^2 (for the pair style's
+  // extract())
+  const double *peak_modulus_table() const { return c0.data(); }
+  const double *breaking_stretch_table() const { return sc.data(); }
+  const double *half_stretch_i_table() const { return s0i.data(); }
+  const double *half_stretch_j_table() const { return s0j.data(); }
+
+  // ---- per bond entry ----
+  // the direction factors (g, q) of a bond between types i and j with
+  // reference vector d (partner minus particle): the plies' (the mean of
+  // the two ends' between two plies), exactly 1 for isotropic types and
+  // across an interface
+  BondFactors factors(int i, int j, const double *d) const;
+  // the micro-modulus c(xi) = c0 g (1 - xi/delta) of the entry
+  double micro_modulus(int i, int j, double xi, double g = 1.0) const
+  {
+    return (c0[at(i, j)] * g) * conical_shape(xi, delta);
+  }
+  // the stiffness the force loops use, K = c(xi) A_j / xi: the force
+  // density per unit of (r - xi) / r along the bond, for a partner of area
+  // (2d) or volume (3d) a_j
+  double entry_stiffness(int i, int j, double xi, double a_j, double g = 1.0) const
+  {
+    return micro_modulus(i, j, xi, g) * a_j / xi;
+  }
+  // the entry's breaking stretch (q: its factor from factors())
+  double entry_breaking_stretch(int i, int j, double q) const { return sc[at(i, j)] * q; }
+  // the micro-potential w = c s^2 xi / 2 of a bond stretched to length r
+  // (J/m^6, J/m^4 in 2d)
+  double energy(int i, int j, double r, double xi, double g = 1.0) const
+  {
+    return bond_energy(micro_modulus(i, j, xi, g), bond_stretch(r, xi), xi);
+  }
+
+  // the numbers the stable time step depends on, with the 2d thickness's
+  // inverse (when they change, the reference estimates are computed again)
+  std::vector<double> timestep_constants(double inv_thickness) const;
+
+ private:
+  std::size_t at(int i, int j) const
+  {
+    return static_cast<std::size_t>(i) * static_cast<std::size_t>(nt) + static_cast<std::size_t>(j);
+  }
+  int nt = 1;    // ntypes + 1
+  Model dim_model = Model::PLANE_STRESS;
+  double delta = 0.0;
+  std::vector<double> g0_iface, e_iface;    // per pair
+  std::vector<char> ply_set;                // per type
+  std::vector<BeddingInput> ply_in;
+  std::vector<char> forms;
+  std::vector<Bedding> plies;
+  std::vector<double> c0, sc, s0i, s0j;    // per pair
+  std::vector<double> sc_min;              // per type
+};
+
+}    // namespace PeriShale
+
+#endif
