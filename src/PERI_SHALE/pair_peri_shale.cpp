@@ -43,9 +43,8 @@ using PeriShale::Model;
 PairPeriShale::PairPeriShale(LAMMPS *lmp) :
     Pair(lmp), delta(0.0), dim_model(Model::PLANE_STRESS), model_set(0),
     rule(PeriShale::InterlayerRule::MIN), thickness_box(1), thick_user(0.0), thick(1.0),
-    reported(0), dt_check(TIMESTEP_WARN), dt_safety(1.0), dt_estimate(TIMESTEP_SILLING),
-    contact_flag(0), contact_scale(15.0), contact_dx(0.0), runaway(10.0), check_units(1),
-    bonds(nullptr), blocks(lmp)
+    reported(0), dtpolicy(lmp), contact_flag(0), contact_scale(15.0), contact_dx(0.0),
+    runaway(10.0), check_units(1), bonds(nullptr), contact(lmp), blocks(lmp)
 {
   single_enable = 0;
   restartinfo = 1;
@@ -97,22 +96,51 @@ void PairPeriShale::compute(int eflag, int vflag)
   auto tally = [this](int i, double evdwl, double fpair, double delx, double dely, double delz) {
     ev_tally_full(i, evdwl, 0.0, fpair, delx, dely, delz);
   };
-  if (contact_flag) update_contact_list();
+  if (contact_flag) contact.update(list, bonds, bmodel, contact_dx);
   const int inum = contact_flag ? list->inum : 0;
   blocks_step(evflag);
+  const PairPeriShaleLoops run = loops();
   if (evflag && global_tally_only()) {
-    GlobalTally sums;
-    force_loops<1>(0, atom->nlocal, 0, inum, atom->f, sums, dissipated, lost);
+    PairPeriShaleGlobalTally sums;
+    run.run<1>(0, atom->nlocal, 0, inum, atom->f, sums, dissipated, lost);
     if (eflag_global) eng_vdwl += sums.e;
     if (vflag_global)
       for (int k = 0; k < 6; k++) virial[k] += sums.v[k];
   } else if (evflag) {
-    force_loops<1>(0, atom->nlocal, 0, inum, atom->f, tally, dissipated, lost);
+    run.run<1>(0, atom->nlocal, 0, inum, atom->f, tally, dissipated, lost);
   } else {
-    force_loops<0>(0, atom->nlocal, 0, inum, atom->f, tally, dissipated, lost);
+    run.run<0>(0, atom->nlocal, 0, inum, atom->f, tally, dissipated, lost);
   }
   bonds->add_dissipated(dissipated);
   if (lost) bonds->add_lost(lost);
+}
+
+/* ----------------------------------------------------------------------
+   what the loops read for this force call
+------------------------------------------------------------------------- */
+
+PairPeriShaleLoops PairPeriShale::loops() const
+{
+  PairPeriShaleLoops l;
+  l.x = atom->x[0];
+  l.xrows = atom->x;
+  l.type = atom->type;
+  l.vfrac = atom->vfrac;
+  l.bonds = bonds;
+  l.blocks = const_cast<PairPeriShaleBlocks *>(&blocks);
+  l.model = &bmodel;
+  if (contact_flag) {
+    l.contact = &contact;
+    l.ilist = list->ilist;
+  }
+  l.contact_scale = contact_scale;
+  l.contact_dx = contact_dx;
+  l.inv_h = inv_thickness();
+  l.reach = bond_reach();
+  l.freeze = (update->whichflag == 2);
+  l.eflag = eflag_either != 0;
+  l.dimension = domain->dimension;
+  return l;
 }
 
 /* ----------------------------------------------------------------------
@@ -130,9 +158,7 @@ void PairPeriShale::settings(int narg, char **arg)
   rule = PeriShale::InterlayerRule::MIN;
   thickness_box = 1;
   thick_user = 0.0;
-  dt_check = TIMESTEP_WARN;
-  dt_safety = 1.0;
-  dt_estimate = TIMESTEP_SILLING;
+  dtpolicy.reset();
   contact_flag = 0;
   contact_scale = 15.0;
   runaway = 10.0;
@@ -163,32 +189,8 @@ void PairPeriShale::settings(int narg, char **arg)
         if (!(thick_user > 0.0))
           error->all(FLERR, "Pair style peri/shale thickness must be > 0 or 'box', got {}", val);
       }
-    } else if (key == "timestep_check") {
-      if (val == "no")
-        dt_check = TIMESTEP_NO;
-      else if (val == "warn")
-        dt_check = TIMESTEP_WARN;
-      else if (val == "error")
-        dt_check = TIMESTEP_ERROR;
-      else
-        error->all(FLERR, "Pair style peri/shale timestep_check must be no, warn or error, got {}",
-                   val);
-    } else if (key == "timestep_safety") {
-      dt_safety = utils::numeric(FLERR, val, false, lmp);
-      if (!(dt_safety > 0.0))
-        error->all(FLERR, "Pair style peri/shale timestep_safety must be > 0, got {}", val);
-    } else if (key == "timestep_estimate") {
-      if (val == "silling")
-        dt_estimate = TIMESTEP_SILLING;
-      else if (val == "directional")
-        dt_estimate = TIMESTEP_DIRECTIONAL;
-      else if (val == "network")
-        dt_estimate = TIMESTEP_NETWORK;
-      else
-        error->all(FLERR,
-                   "Pair style peri/shale timestep_estimate must be silling, directional or "
-                   "network, got {}",
-                   val);
+    } else if (dtpolicy.keyword(key, val)) {
+      // (timestep_check, timestep_safety, timestep_estimate)
     } else if (key == "contact") {
       contact_flag = utils::logical(FLERR, val, false, lmp);
     } else if (key == "contact_scale") {
@@ -981,14 +983,14 @@ void PairPeriShale::write_restart_settings(FILE *fp)
   fwrite(&irule, sizeof(int), 1, fp);
   fwrite(&thickness_box, sizeof(int), 1, fp);
   fwrite(&thick_user, sizeof(double), 1, fp);
-  fwrite(&dt_check, sizeof(int), 1, fp);
-  fwrite(&dt_safety, sizeof(double), 1, fp);
+  fwrite(&dtpolicy.check, sizeof(int), 1, fp);
+  fwrite(&dtpolicy.safety, sizeof(double), 1, fp);
   fwrite(&contact_flag, sizeof(int), 1, fp);
   fwrite(&contact_scale, sizeof(double), 1, fp);
   fwrite(&runaway, sizeof(double), 1, fp);
   fwrite(&check_units, sizeof(int), 1, fp);
   fwrite(&contact_dx, sizeof(double), 1, fp);
-  fwrite(&dt_estimate, sizeof(int), 1, fp);
+  fwrite(&dtpolicy.estimate, sizeof(int), 1, fp);
   // the layout's version, negative so that a file without it (whose next
   // number is the count of materials, >= 0) is recognised
   const int version = -RESTART_LAYOUT;
@@ -1007,14 +1009,14 @@ void PairPeriShale::read_restart_settings(FILE *fp)
     utils::sfread(FLERR, &irule, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &thickness_box, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &thick_user, sizeof(double), 1, fp, nullptr, error);
-    utils::sfread(FLERR, &dt_check, sizeof(int), 1, fp, nullptr, error);
-    utils::sfread(FLERR, &dt_safety, sizeof(double), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &dtpolicy.check, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &dtpolicy.safety, sizeof(double), 1, fp, nullptr, error);
     utils::sfread(FLERR, &contact_flag, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &contact_scale, sizeof(double), 1, fp, nullptr, error);
     utils::sfread(FLERR, &runaway, sizeof(double), 1, fp, nullptr, error);
     utils::sfread(FLERR, &check_units, sizeof(int), 1, fp, nullptr, error);
     utils::sfread(FLERR, &contact_dx, sizeof(double), 1, fp, nullptr, error);
-    utils::sfread(FLERR, &dt_estimate, sizeof(int), 1, fp, nullptr, error);
+    utils::sfread(FLERR, &dtpolicy.estimate, sizeof(int), 1, fp, nullptr, error);
     int v = 0;
     utils::sfread(FLERR, &v, sizeof(int), 1, fp, nullptr, error);
     restart_layout = (v < 0) ? -v : 1;
@@ -1036,14 +1038,14 @@ void PairPeriShale::read_restart_settings(FILE *fp)
   MPI_Bcast(&irule, 1, MPI_INT, 0, world);
   MPI_Bcast(&thickness_box, 1, MPI_INT, 0, world);
   MPI_Bcast(&thick_user, 1, MPI_DOUBLE, 0, world);
-  MPI_Bcast(&dt_check, 1, MPI_INT, 0, world);
-  MPI_Bcast(&dt_safety, 1, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&dtpolicy.check, 1, MPI_INT, 0, world);
+  MPI_Bcast(&dtpolicy.safety, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&contact_flag, 1, MPI_INT, 0, world);
   MPI_Bcast(&contact_scale, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&runaway, 1, MPI_DOUBLE, 0, world);
   MPI_Bcast(&check_units, 1, MPI_INT, 0, world);
   MPI_Bcast(&contact_dx, 1, MPI_DOUBLE, 0, world);
-  MPI_Bcast(&dt_estimate, 1, MPI_INT, 0, world);
+  MPI_Bcast(&dtpolicy.estimate, 1, MPI_INT, 0, world);
   if (imodel < 0 || imodel > 2 || irule < 0 || irule > 2 || !(delta > 0.0))
     error->all(FLERR, "Pair style peri/shale: corrupt restart settings");
   dim_model = static_cast<Model>(imodel);
@@ -1212,6 +1214,31 @@ void *PairPeriShale::extract(const char *str, int &dim)
 
 /* ---------------------------------------------------------------------- */
 
+/* ----------------------------------------------------------------------
+   at the setup of every run, after the bond fix has built or refreshed the
+   families (setup_post_neighbor) and before the first force call
+------------------------------------------------------------------------- */
+
+void PairPeriShale::setup()
+{
+  if (!bonds || !bonds->built()) return;
+  dtpolicy.run_setup(timestep_context());
+  // (the bond blocks are logged at the run's first step that uses them:
+  // built here they would be built again at the next re-neighboring)
+  blocks.run_setup();
+}
+
+PairPeriShaleTimestep::Context PairPeriShale::timestep_context() const
+{
+  PairPeriShaleTimestep::Context c;
+  c.bonds = bonds;
+  c.model = &bmodel;
+  c.inv_thickness = inv_thickness();
+  c.contact_reach = contact_flag ? contact_reach() : -1.0;
+  c.contact_scale = contact_scale;
+  return c;
+}
+
 /* ---------------------------------------------------------------------- */
 
 bool PairPeriShale::blocks_step(int evflag_now)
@@ -1224,7 +1251,6 @@ bool PairPeriShale::blocks_step(int evflag_now)
 double PairPeriShale::memory_usage()
 {
   const double n = atom->ntypes + 1;
-  return 8.0 * n * n * sizeof(double) + 4.0 * n * sizeof(double *) +
-      contact_first.capacity() * sizeof(int) + contact_j.capacity() * sizeof(int) +
-      contact_d.capacity() * sizeof(double) + blocks.memory_usage();
+  return 8.0 * n * n * sizeof(double) + 4.0 * n * sizeof(double *) + contact.memory_usage() +
+      blocks.memory_usage();
 }

@@ -13,6 +13,8 @@ PairStyle(peri/shale,PairPeriShale);
 
 #include "pair.h"
 #include "pair_peri_shale_blocks.h"
+#include "pair_peri_shale_contact.h"
+#include "pair_peri_shale_timestep.h"
 #include "peri_shale_bond_model.h"
 #include "peri_shale_material.h"
 #include "peri_shale_physics.h"
@@ -56,25 +58,15 @@ class PairPeriShale : public Pair {
   void minimum_image(double *d) const;
   // lattice spacing: from the lattice if one is defined, else from particle volumes
   double grid_spacing() const;
-  enum { TIMESTEP_NO, TIMESTEP_WARN, TIMESTEP_ERROR };
-  int timestep_check() const { return dt_check; }
-  double timestep_safety() const { return dt_safety; }
-  // which estimate dt_crit is (timestep_estimate): Silling and Askari's,
-  // the directional bound, or the limit of the bond network (Lanczos)
-  enum { TIMESTEP_SILLING, TIMESTEP_DIRECTIONAL, TIMESTEP_NETWORK };
-  int timestep_estimate() const { return dt_estimate; }
-  // the time-step policy (pair_peri_shale_timestep.cpp): at the setup of
-  // every run the reference stable time steps (computed once, stored in the
-  // bond fix), the check of the time step and fix peri/shale/timestep
+  // the time-step policy (pair_peri_shale_timestep.h): its settings, and
+  // at the setup of every run the reference stable time steps (computed
+  // once, stored in the bond fix), fix peri/shale/timestep and the check
+  const PairPeriShaleTimestep &timestep_policy() const { return dtpolicy; }
   void setup() override;
   // the stable time step of the estimate in use (s; 0 before the families)
-  double stable_timestep() const;
-  // Silling and Askari's or the directional estimate from the bonds intact
-  // now (all ranks, collective)
-  double family_timestep(bool directional) const;
-  // the stability limit of velocity Verlet on the intact bonds now (all
-  // ranks, collective; bitwise the same on any decomposition)
-  double network_timestep(int *iterations = nullptr);
+  double stable_timestep() const { return dtpolicy.stable(bonds); }
+  // what the policy and its estimates read
+  PairPeriShaleTimestep::Context timestep_context() const;
   bool contact_enabled() const { return contact_flag != 0; }
   // contact: the largest contact distance (m) and the radial stiffness
   // k c0 / delta of a closed contact between types i and j (force density
@@ -140,9 +132,7 @@ class PairPeriShale : public Pair {
   static constexpr int RESTART_LAYOUT = 3;
   int restart_layout = RESTART_LAYOUT, restart_nmat = -1;
   int reported;
-  int dt_check;
-  double dt_safety;
-  int dt_estimate;
+  PairPeriShaleTimestep dtpolicy;
   int contact_flag;
   double contact_scale;
   double contact_dx;
@@ -152,62 +142,12 @@ class PairPeriShale : public Pair {
 
   class FixPeriShaleBonds *bonds;
 
-  // the bond and contact loops over particles [ifrom, ito) (list entries
-  // for contact), adding forces to f (row i only) and calling tally(i,
-  // evdwl, fpair, delx, dely, delz) for particle i's half of each pair when
-  // EVFLAG; defined in pair_peri_shale_kernel.h
-  // tally of the global energy and virial only (what thermo asks for): the
-  // loops add into these sums, which are added to the pair's totals once;
-  // weights as Pair::ev_tally (half for an end that is a ghost, newton off)
-  // (each end of a pair tallies its half, as Pair::ev_tally_full does)
-  struct GlobalTally {
-    double e = 0.0;
-    double v[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-    void operator()(int, double evdwl, double fpair, double delx, double dely, double delz)
-    {
-      const double w = 0.5;
-      e += w * evdwl;
-      const double wf = w * fpair;
-      v[0] += delx * delx * wf;
-      v[1] += dely * dely * wf;
-      v[2] += delz * delz * wf;
-      v[3] += delx * dely * wf;
-      v[4] += delx * delz * wf;
-      v[5] += dely * delz * wf;
-    }
-  };
+  // the bond and contact loops (pair_peri_shale_kernel.h) with what they
+  // read for this force call
+  struct PairPeriShaleLoops loops() const;
   bool global_tally_only() const { return !eflag_atom && !vflag_atom && !cvflag_atom; }
-
-  template <int EVFLAG, int TWOD, class Tally>
-  void bond_kernel(int ifrom, int ito, double **f, Tally &tally, double &dissipated, bigint &lost);
-  template <int EVFLAG, class Tally>
-  void contact_kernel(int iifrom, int iito, double **f, Tally &tally);
-  // both loops for particles [ifrom, ito) and contact-list entries
-  // [cfrom, cto): the bond loop (its 2d or 3d variant), then contact, after
-  // a barrier when called by threads (the contact loop reads the bond states
-  // every thread's bond loop leaves)
-  template <int EVFLAG, class Tally>
-  void force_loops(int ifrom, int ito, int cfrom, int cto, double **f, Tally &tally,
-                   double &dissipated, bigint &lost);
-
-  // contact candidates of each contact-list entry ii: the partners within
-  // the contact reach plus the neighbor skin (contact_j[contact_first[ii] ..
-  // contact_first[ii + 1]]) with their contact distance; trimmed from the
-  // horizon-sized list whenever LAMMPS re-neighbors, so the per-step loop
-  // visits a few partners per particle instead of the whole horizon
-  std::vector<int> contact_first, contact_j;
-  std::vector<double> contact_d;
-  // the candidate's entry in the particle's bond row when they were bonded
-  // at the last rebuild (-1 otherwise): no contact while that bond is intact
-  std::vector<int> contact_k;
-  // the candidates without an intact bond at the last rebuild (indices into
-  // contact_j, in order: contact_free[contact_free_first[ii] ..
-  // contact_free_first[ii + 1]]), and the particle's number of broken
-  // entries then: while it is unchanged, these are all its candidates that
-  // can touch (bonds never heal), and the loop visits only them
-  std::vector<int> contact_free_first, contact_free, contact_nbroken;
-  bigint contact_ncalls = -1;
-  void update_contact_list();
+  // contact candidates (contact yes), updated at each force call
+  PairPeriShaleContact contact;
 
   // bond blocks (pair_peri_shale_blocks.h): the rows of particles on a
   // lattice computed eight at a time from a grid copy of the positions;
@@ -219,8 +159,6 @@ class PairPeriShale : public Pair {
   // (blocks.on() then says so to the loops)
   bool blocks_step(int evflag_now);
   void bcast_material(PeriShale::Material &m);
-  void update_reference_timestep(bool force_new);
-  void check_timestep();
 
   void allocate();
   void read_file(const std::string &file, int narg, char **arg);

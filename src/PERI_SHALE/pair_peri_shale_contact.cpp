@@ -1,17 +1,16 @@
 /* ----------------------------------------------------------------------
    PERI_SHALE: bond-based peridynamics for layered rock, a LAMMPS package.
 
-   Contact of pair peri/shale (keyword contact): the candidate pairs,
-   rebuilt at re-neighboring. The force loop is contact_kernel() in
-   pair_peri_shale_kernel.h, shared with the OpenMP style.
+   The contact candidates of pair peri/shale (see pair_peri_shale_contact.h).
 ------------------------------------------------------------------------- */
 
-#include "pair_peri_shale.h"
+#include "pair_peri_shale_contact.h"
 
 #include "atom.h"
 #include "fix_peri_shale_bonds.h"
 #include "neigh_list.h"
 #include "neighbor.h"
+#include "peri_shale_bond_model.h"
 
 #include <algorithm>
 #include <cmath>
@@ -27,12 +26,13 @@ using namespace LAMMPS_NS;
    (from the reference positions) is computed here once.
 ------------------------------------------------------------------------- */
 
-void PairPeriShale::update_contact_list()
+void PairPeriShaleContact::update(NeighList *list, const FixPeriShaleBonds *bonds,
+                                  const PeriShale::BondModel &model, double contact_dx)
 {
-  if (neighbor->ago != 0 && contact_ncalls == neighbor->ncalls &&
-      static_cast<int>(contact_first.size()) == list->inum + 1)
+  if (neighbor->ago != 0 && ncalls == neighbor->ncalls &&
+      static_cast<int>(first.size()) == list->inum + 1)
     return;
-  contact_ncalls = neighbor->ncalls;
+  ncalls = neighbor->ncalls;
 
   double **x = atom->x;
   double **x0 = atom->x0;
@@ -51,32 +51,32 @@ void PairPeriShale::update_contact_list()
     int j;
   };
   std::vector<Cand> cands;
-  contact_first.resize(inum + 1);
-  contact_free_first.resize(inum + 1);
-  contact_nbroken.resize(inum);
-  contact_j.clear();
-  contact_d.clear();
-  contact_k.clear();
-  contact_free.clear();
+  first.resize(inum + 1);
+  free_first.resize(inum + 1);
+  nbroken.resize(inum);
+  j.clear();
+  d.clear();
+  k.clear();
+  free.clear();
   const int *npartner = bonds->npartner_of();
-  const int *nbroken = bonds->nbroken_of();
+  const int *nbroken_now = bonds->nbroken_of();
   int *const *jlocal = bonds->partner_index();
   for (int ii = 0; ii < inum; ii++) {
-    contact_first[ii] = static_cast<int>(contact_j.size());
-    contact_free_first[ii] = static_cast<int>(contact_free.size());
+    first[ii] = static_cast<int>(j.size());
+    free_first[ii] = static_cast<int>(free.size());
     const int i = list->ilist[ii];
-    contact_nbroken[ii] = nbroken[i];
+    nbroken[ii] = nbroken_now[i];
     const int *jlist = list->firstneigh[i];
     const int jnum = list->numneigh[i];
     cands.clear();
     for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      if (bmodel.peak_modulus(type[i], type[j]) <= 0.0) continue;
-      const double delx = x[i][0] - x[j][0];
-      const double dely = x[i][1] - x[j][1];
-      const double delz = x[i][2] - x[j][2];
+      const int jn = jlist[jj] & NEIGHMASK;
+      if (model.peak_modulus(type[i], type[jn]) <= 0.0) continue;
+      const double delx = x[i][0] - x[jn][0];
+      const double dely = x[i][1] - x[jn][1];
+      const double delz = x[i][2] - x[jn][2];
       if (delx * delx + dely * dely + delz * delz >= reachsq) continue;
-      Cand c{{x0[j][0] - x0[i][0], x0[j][1] - x0[i][1], x0[j][2] - x0[i][2]}, tag[j], j};
+      Cand c{{x0[jn][0] - x0[i][0], x0[jn][1] - x0[i][1], x0[jn][2] - x0[i][2]}, tag[jn], jn};
       bonds->reference_minimum_image(c.d);
       cands.push_back(c);
     }
@@ -88,15 +88,23 @@ void PairPeriShale::update_contact_list()
     });
     for (const auto &c : cands) {
       const double r0ref = sqrt(c.d[0] * c.d[0] + c.d[1] * c.d[1] + c.d[2] * c.d[2]);
-      contact_j.push_back(c.j);
-      contact_d.push_back(MIN(0.9 * r0ref, dmax));
+      j.push_back(c.j);
+      d.push_back(MIN(0.9 * r0ref, dmax));
       int kb = -1;
-      for (int k = 0; k < npartner[i] && kb < 0; k++)
-        if (jlocal[i][k] == c.j) kb = k;
-      if (kb < 0) contact_free.push_back(static_cast<int>(contact_k.size()));
-      contact_k.push_back(kb);
+      for (int kk = 0; kk < npartner[i] && kb < 0; kk++)
+        if (jlocal[i][kk] == c.j) kb = kk;
+      if (kb < 0) free.push_back(static_cast<int>(k.size()));
+      k.push_back(kb);
     }
   }
-  contact_first[inum] = static_cast<int>(contact_j.size());
-  contact_free_first[inum] = static_cast<int>(contact_free.size());
+  first[inum] = static_cast<int>(j.size());
+  free_first[inum] = static_cast<int>(free.size());
+}
+
+double PairPeriShaleContact::memory_usage() const
+{
+  return (first.capacity() + j.capacity() + k.capacity() + free_first.capacity() + free.capacity() +
+          nbroken.capacity()) *
+      sizeof(int) +
+      d.capacity() * sizeof(double);
 }

@@ -22,13 +22,12 @@
 #ifndef LMP_PAIR_PERI_SHALE_KERNEL_H
 #define LMP_PAIR_PERI_SHALE_KERNEL_H
 
-#include "atom.h"
-#include "domain.h"
 #include "fix_peri_shale_bonds.h"
-#include "neigh_list.h"
-#include "pair_peri_shale.h"
+#include "lmptype.h"
+#include "pair_peri_shale_blocks.h"
+#include "pair_peri_shale_contact.h"
+#include "peri_shale_bond_model.h"
 #include "peri_shale_bond_rows.h"
-#include "update.h"
 
 #include <cmath>
 #include <limits>
@@ -40,13 +39,69 @@
 
 namespace LAMMPS_NS {
 
+// The tally of the global energy and virial only (what thermo asks for):
+// the loops add into these sums, which the pair adds to its totals once;
+// each end of a pair tallies its half, as Pair::ev_tally_full does.
+struct PairPeriShaleGlobalTally {
+  double e = 0.0;
+  double v[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  void operator()(int, double evdwl, double fpair, double delx, double dely, double delz)
+  {
+    const double w = 0.5;
+    e += w * evdwl;
+    const double wf = w * fpair;
+    v[0] += delx * delx * wf;
+    v[1] += dely * dely * wf;
+    v[2] += delz * delz * wf;
+    v[3] += delx * dely * wf;
+    v[4] += delx * delz * wf;
+    v[5] += dely * delz * wf;
+  }
+};
+
+// What the loops read, set up by the pair style for each force call; the
+// loops write forces (row i only), break bonds (through the bond fix) and
+// call tally(i, evdwl, fpair, delx, dely, delz) for particle i's half of
+// each pair when EVFLAG.
+struct PairPeriShaleLoops {
+  const double *x = nullptr;    // positions, 3 per atom (one contiguous block)
+  double *const *xrows = nullptr;
+  const int *type = nullptr;
+  const double *vfrac = nullptr;
+  FixPeriShaleBonds *bonds = nullptr;
+  PairPeriShaleBlocks *blocks = nullptr;
+  const PeriShale::BondModel *model = nullptr;
+  // contact (nullptr when off): the candidates, the neighbor list's
+  // particles, the stiffness scale and the lattice spacing
+  const PairPeriShaleContact *contact = nullptr;
+  const int *ilist = nullptr;
+  double contact_scale = 0.0, contact_dx = 0.0;
+  double inv_h = 1.0;     // 1 / 2d thickness
+  double reach = 0.0;     // an intact bond longer than this is lost
+  bool freeze = false;    // minimize: bonds do not break
+  bool eflag = false;     // energies asked for
+  int dimension = 3;
+
+  // the bond loop over particles [ifrom, ito) (its 2d or 3d variant),
+  // then contact over list entries [cfrom, cto), after a barrier when
+  // called by threads (the contact loop reads the bond states every
+  // thread's bond loop leaves)
+  template <int EVFLAG, class Tally>
+  void run(int ifrom, int ito, int cfrom, int cto, double **f, Tally &tally, double &dissipated,
+           bigint &lost) const;
+  template <int EVFLAG, int TWOD, class Tally>
+  void bond_loop(int ifrom, int ito, double **f, Tally &tally, double &dissipated,
+                 bigint &lost) const;
+  template <int EVFLAG, class Tally>
+  void contact_loop(int iifrom, int iito, double **f, Tally &tally) const;
+};
+
 template <int EVFLAG, int TWOD, class Tally>
-void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, double &dissipated,
-                                bigint &lost)
+void PairPeriShaleLoops::bond_loop(int ifrom, int ito, double **f, Tally &tally, double &dissipated,
+                                   bigint &lost) const
 {
-  const double *const xx = atom->x[0];    // (LAMMPS's x is one contiguous block)
-  const int *type = atom->type;
-  const double *vfrac = atom->vfrac;
+  const double *const xx = x;
+  const PeriShale::BondModel &bmodel = *model;
 
   const int *npartner = bonds->npartner_of();
   const tagint *ids = bonds->list_ids();
@@ -54,11 +109,8 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
   double *const *kbond = bonds->bond_stiffness();
   const int *nofail = bonds->nofail_flags();
   int *const *jlocal = bonds->partner_index();
-  const double inv_h = inv_thickness();
-  // bonds do not break while minimize searches for an equilibrium: its
-  // trial configurations are not a history
-  const bool freeze = (update->whichflag == 2);
-  const double reach = bond_reach();
+  // (bonds do not break while minimize searches for an equilibrium: its
+  // trial configurations are not a history)
   // one row through the exact loop: bonds break and are lost here
   // anisotropic plies: per-entry direction factor and breaking stretch
   double *const *gfac = bonds->bond_factor();
@@ -122,7 +174,7 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
         const double fk = (r > 0.0) ? ik[k] * (r - xi) / r : 0.0;
         const double ai = vfrac[i] * inv_h, aj = vfrac[j] * inv_h;
         const double evdwl =
-            eflag_either ? 0.5 * bmodel.energy(it, jt, r, xi, gb ? gb[k] : 1.0) * (ai + aj) : 0.0;
+            eflag ? 0.5 * bmodel.energy(it, jt, r, xi, gb ? gb[k] : 1.0) * (ai + aj) : 0.0;
         tally(i, evdwl, -fk * ai, -delx, -dely, -delz);
       }
     }
@@ -154,13 +206,13 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
   // threads, then a barrier: a thread's rows below read the flags any
   // thread's blocks set); they skip the rows unless a bond of theirs broke
   // since the blocks were built
-  if (blocks.on()) {
+  if (blocks->on()) {
     int part = 0, nparts = 1;
 #if defined(_OPENMP)
     part = omp_get_thread_num();
     nparts = omp_get_num_threads();
 #endif
-    blocks.force(bonds, reach, f, part, nparts);
+    blocks->force(bonds, reach, f, part, nparts);
     // (outside a parallel region this barrier binds to a team of one)
 #if defined(_OPENMP)
 #pragma omp barrier
@@ -168,7 +220,7 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
   }
   // (per owned particle: its broken entries when its block was built, -1
   // when in no block)
-  const int *in_block = blocks.on() ? blocks.nbroken_at_build() : nullptr;
+  const int *in_block = blocks->on() ? blocks->nbroken_at_build() : nullptr;
   const int *nbroken = bonds->nbroken_of();
   constexpr int W = PeriShale::BOND_ROWS_PER_CALL;
   PeriShale::BondRow batch[W];
@@ -177,7 +229,7 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
   int exact[W];
   // (exact rows in increasing local index, as without blocks: the energy
   // they dissipate is summed in that order)
-  char *flagged = in_block ? blocks.exact_flags() : nullptr;
+  char *flagged = in_block ? blocks->exact_flags() : nullptr;
   int i = ifrom;
   while (i < ito) {
     int nb = 0;
@@ -225,27 +277,27 @@ void PairPeriShale::bond_kernel(int ifrom, int ito, double **f, Tally &tally, do
 ------------------------------------------------------------------------- */
 
 template <int EVFLAG, class Tally>
-void PairPeriShale::contact_kernel(int iifrom, int iito, double **f, Tally &tally)
+void PairPeriShaleLoops::contact_loop(int iifrom, int iito, double **f, Tally &tally) const
 {
-  double **x = atom->x;
-  const int *type = atom->type;
-  const double *vfrac = atom->vfrac;
-  const double inv_h = inv_thickness();
+  double *const *x = xrows;
+  const PeriShale::BondModel &bmodel = *model;
+  const double delta = bmodel.horizon();
   const double dmax = 1.35 * contact_dx;
-  const int *first = contact_first.data();
-  const int *cj = contact_j.data();
-  const double *cd = contact_d.data();
-  const int *ck = contact_k.data();
+  const int *first = contact->first.data();
+  const int *cj = contact->j.data();
+  const double *cd = contact->d.data();
+  const int *ck = contact->k.data();
   int *const *jlocal = bonds->partner_index();
 
   const int *nbroken = bonds->nbroken_of();
-  const int *free_first = contact_free_first.data();
-  const int *cfree = contact_free.data();
+  const int *free_first = contact->free_first.data();
+  const int *cfree = contact->free.data();
+  const int *nbroken_then = contact->nbroken.data();
 
   // each particle sums its own contacts, in the canonical order of its
   // candidates, and adds the sum to its force once
   for (int ii = iifrom; ii < iito; ii++) {
-    const int i = list->ilist[ii];
+    const int i = ilist[ii];
     const int itype = type[i];
     const double ai = vfrac[i] * inv_h;
     double fi0 = 0.0, fi1 = 0.0, fi2 = 0.0;
@@ -267,11 +319,11 @@ void PairPeriShale::contact_kernel(int iifrom, int iito, double **f, Tally &tall
       fi1 += dely * fpair * aj;
       fi2 += delz * fpair * aj;
       if (EVFLAG) {
-        const double evdwl = eflag_either ? 0.25 * k * (dij - r) * (dij - r) * (ai + aj) : 0.0;
+        const double evdwl = eflag ? 0.25 * k * (dij - r) * (dij - r) * (ai + aj) : 0.0;
         tally(i, evdwl, fpair * ai * aj, delx, dely, delz);
       }
     };
-    if (nbroken[i] == contact_nbroken[ii]) {
+    if (nbroken[i] == nbroken_then[ii]) {
       // no bond of i broke since the rebuild: its candidates that can touch
       // are those without a bond then (the same ones, in the same order, as
       // the full loop below visits)
@@ -291,19 +343,19 @@ void PairPeriShale::contact_kernel(int iifrom, int iito, double **f, Tally &tall
 }
 
 template <int EVFLAG, class Tally>
-void PairPeriShale::force_loops(int ifrom, int ito, int cfrom, int cto, double **f, Tally &tally,
-                                double &dissipated, bigint &lost)
+void PairPeriShaleLoops::run(int ifrom, int ito, int cfrom, int cto, double **f, Tally &tally,
+                             double &dissipated, bigint &lost) const
 {
-  if (domain->dimension == 2)
-    bond_kernel<EVFLAG, 1>(ifrom, ito, f, tally, dissipated, lost);
+  if (dimension == 2)
+    bond_loop<EVFLAG, 1>(ifrom, ito, f, tally, dissipated, lost);
   else
-    bond_kernel<EVFLAG, 0>(ifrom, ito, f, tally, dissipated, lost);
-  if (!contact_flag) return;
+    bond_loop<EVFLAG, 0>(ifrom, ito, f, tally, dissipated, lost);
+  if (!contact) return;
     // (outside a parallel region this barrier binds to a team of one)
 #if defined(_OPENMP)
 #pragma omp barrier
 #endif
-  contact_kernel<EVFLAG>(cfrom, cto, f, tally);
+  contact_loop<EVFLAG>(cfrom, cto, f, tally);
 }
 
 }    // namespace LAMMPS_NS

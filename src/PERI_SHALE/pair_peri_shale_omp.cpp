@@ -43,12 +43,13 @@ void PairPeriShaleOMP::compute(int eflag, int vflag)
   const int inum = contact_flag ? list->inum : 0;
   double dissipated = 0.0;
   bigint lost = 0;
-  if (contact_flag) update_contact_list();
+  if (contact_flag) contact.update(list, bonds, bmodel, contact_dx);
   blocks_step(evflag);
   split_bonds(nthreads);
+  const PairPeriShaleLoops run = loops();
 
 #if defined(_OPENMP)
-#pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(eflag, vflag) reduction(+ : dissipated, lost)
+#pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(eflag, vflag, run) reduction(+ : dissipated, lost)
 #endif
   {
     int ifrom, ito, tid;
@@ -66,14 +67,14 @@ void PairPeriShaleOMP::compute(int eflag, int vflag)
     int cfrom = 0, cto = 0;
     if (contact_flag) loop_setup_thr(cfrom, cto, tid, inum, nthreads);
     if (evflag && global_tally_only()) {
-      GlobalTally sums;
-      force_loops<1>(ifrom, ito, cfrom, cto, f, sums, dissipated, lost);
+      PairPeriShaleGlobalTally sums;
+      run.run<1>(ifrom, ito, cfrom, cto, f, sums, dissipated, lost);
       e_tally_thr(this, 0, 0, nlocal, 1, sums.e, 0.0, thr);
       v_tally_thr(this, 0, 0, nlocal, 1, sums.v, thr);
     } else if (evflag) {
-      force_loops<1>(ifrom, ito, cfrom, cto, f, tally, dissipated, lost);
+      run.run<1>(ifrom, ito, cfrom, cto, f, tally, dissipated, lost);
     } else {
-      force_loops<0>(ifrom, ito, cfrom, cto, f, tally, dissipated, lost);
+      run.run<0>(ifrom, ito, cfrom, cto, f, tally, dissipated, lost);
     }
     thr->timer(Timer::PAIR);
     reduce_thr(this, eflag, vflag, thr);

@@ -1,15 +1,10 @@
 /* ----------------------------------------------------------------------
    PERI_SHALE: bond-based peridynamics for layered rock, a LAMMPS package.
 
-   The time-step policy of pair peri/shale: the reference stable time
-   steps (Silling and Askari's, the directional bound, the network limit),
-   when they are computed, the check of the time step in use and fix
-   peri/shale/timestep. The bond fix stores the values (and writes them to
-   restart files) and communicates for the Lanczos iteration; the policy
-   lives here.
+   The time-step policy of pair peri/shale (see pair_peri_shale_timestep.h).
 ------------------------------------------------------------------------- */
 
-#include "pair_peri_shale.h"
+#include "pair_peri_shale_timestep.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -18,6 +13,7 @@
 #include "fix_peri_shale_bonds.h"
 #include "fix_peri_shale_timestep.h"
 #include "modify.h"
+#include "peri_shale_bond_model.h"
 #include "peri_shale_numerics.h"
 #include "peri_shale_physics.h"
 #include "platform.h"
@@ -31,18 +27,49 @@
 using namespace LAMMPS_NS;
 
 /* ----------------------------------------------------------------------
-   at the setup of every run, after the bond fix has built or refreshed the
-   families (setup_post_neighbor) and before the first force call
+   pair_style keywords timestep_check, timestep_safety, timestep_estimate
 ------------------------------------------------------------------------- */
 
-void PairPeriShale::setup()
+bool PairPeriShaleTimestep::keyword(const std::string &key, const std::string &val)
 {
-  if (!bonds || !bonds->built()) return;
-  update_reference_timestep(bonds->built_at_this_setup());
-  check_timestep();
-  // (the bond blocks are logged at the run's first step that uses them:
-  // built here they would be built again at the next re-neighboring)
-  blocks.run_setup();
+  if (key == "timestep_check") {
+    if (val == "no")
+      check = CHECK_NO;
+    else if (val == "warn")
+      check = CHECK_WARN;
+    else if (val == "error")
+      check = CHECK_ERROR;
+    else
+      error->all(FLERR, "Pair style peri/shale timestep_check must be no, warn or error, got {}",
+                 val);
+  } else if (key == "timestep_safety") {
+    safety = utils::numeric(FLERR, val, false, lmp);
+    if (!(safety > 0.0))
+      error->all(FLERR, "Pair style peri/shale timestep_safety must be > 0, got {}", val);
+  } else if (key == "timestep_estimate") {
+    if (val == "silling")
+      estimate = SILLING;
+    else if (val == "directional")
+      estimate = DIRECTIONAL;
+    else if (val == "network")
+      estimate = NETWORK;
+    else
+      error->all(FLERR,
+                 "Pair style peri/shale timestep_estimate must be silling, directional or "
+                 "network, got {}",
+                 val);
+  } else {
+    return false;
+  }
+  return true;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairPeriShaleTimestep::run_setup(const Context &c)
+{
+  update_reference(c, c.bonds->built_at_this_setup());
+  check_timestep(c);
 }
 
 /* ----------------------------------------------------------------------
@@ -50,8 +77,10 @@ void PairPeriShale::setup()
    particle's sum in the canonical order of its entries
 ------------------------------------------------------------------------- */
 
-double PairPeriShale::family_timestep(bool directional) const
+double PairPeriShaleTimestep::family_timestep(const Context &c, bool directional) const
 {
+  const FixPeriShaleBonds *bonds = c.bonds;
+  const PeriShale::BondModel &bmodel = *c.model;
   double *const *gfac = bonds->bond_factor();    // anisotropic plies (else nullptr)
   const int *npartner = bonds->npartner_of();
   int *const *jlocal = bonds->partner_index();
@@ -61,8 +90,7 @@ double PairPeriShale::family_timestep(bool directional) const
   const double *vfrac = atom->vfrac;
   const double *rmass = atom->rmass;
   double **x = atom->x;
-  const double inv_h = inv_thickness();
-  const double delta = horizon();
+  const double inv_h = c.inv_thickness;
   double dtmin = HUGE_VAL;
   for (int i = 0; i < nlocal; i++) {
     double sum = 0.0;
@@ -72,9 +100,9 @@ double PairPeriShale::family_timestep(bool directional) const
       if (j < 0) continue;
       const double xi = r0[i][k];
       // (a partner at the horizon's rounding counts zero)
-      const double c =
+      const double cxi =
           std::max(0.0, bmodel.micro_modulus(type[i], type[j], xi, gfac ? gfac[i][k] : 1.0));
-      const double kb = vfrac[j] * inv_h * c / xi;
+      const double kb = vfrac[j] * inv_h * cxi / xi;
       sum += kb;
       if (directional) {
         double e[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
@@ -99,13 +127,13 @@ double PairPeriShale::family_timestep(bool directional) const
   return all;
 }
 
-double PairPeriShale::stable_timestep() const
+double PairPeriShaleTimestep::stable(const FixPeriShaleBonds *bonds) const
 {
   if (!bonds) return 0.0;
-  switch (dt_estimate) {
-    case TIMESTEP_DIRECTIONAL:
+  switch (estimate) {
+    case DIRECTIONAL:
       return bonds->directional_timestep();
-    case TIMESTEP_NETWORK:
+    case NETWORK:
       return bonds->network_limit_timestep();
     default:
       return bonds->silling_askari_timestep();
@@ -127,8 +155,10 @@ double PairPeriShale::stable_timestep() const
    where the limit is then overestimated by less than 0.1 %.
 ------------------------------------------------------------------------- */
 
-double PairPeriShale::network_timestep(int *iterations)
+double PairPeriShaleTimestep::network_timestep(const Context &c, int *iterations) const
 {
+  FixPeriShaleBonds *bonds = c.bonds;
+  const PeriShale::BondModel &bmodel = *c.model;
   const int *npartner = bonds->npartner_of();
   int *const *jlocal = bonds->partner_index();
   double *const *kbond = bonds->bond_stiffness();
@@ -139,7 +169,7 @@ double PairPeriShale::network_timestep(int *iterations)
   const double *vfrac = atom->vfrac;
   const double *rmass = atom->rmass;
   double **x = atom->x;
-  const double inv_h = inv_thickness();
+  const double inv_h = c.inv_thickness;
   const int ndim = (domain->dimension == 2) ? 2 : 3;
   constexpr int MAXITER = 200;
   constexpr double TOL = 2.0e-5;
@@ -188,7 +218,8 @@ double PairPeriShale::network_timestep(int *iterations)
   // the larger of its bond's stiffness and the radial stiffness of a closed
   // contact (particles touch only once their bond is broken, so a pair has
   // one or the other: a bound for every state of the bonds)
-  const double contact_xi = contact_enabled() ? contact_reach() / 0.9 : -1.0;
+  const double contact_xi = (c.contact_reach > 0.0) ? c.contact_reach / 0.9 : -1.0;
+  const double delta = bmodel.horizon();
   std::vector<double> alpha, beta;
   double theta = 0.0;
   int it = 0;
@@ -208,7 +239,9 @@ double PairPeriShale::network_timestep(int *iterations)
         const double *qj = &lanczos[3 * j];
         double kb = kbond[i][k];
         if (r0[i][k] <= contact_xi)
-          kb = MAX(kb, contact_stiffness(type[i], type[j]) * vfrac[j] * inv_h);
+          kb = MAX(kb,
+                   c.contact_scale * bmodel.peak_modulus(type[i], type[j]) / delta * vfrac[j] *
+                       inv_h);
         const double s =
             kb * ((qi[0] - qj[0]) * e[0] + (qi[1] - qj[1]) * e[1] + (qi[2] - qj[2]) * e[2]) / rsq;
         acc[0] += s * e[0];
@@ -237,9 +270,9 @@ double PairPeriShale::network_timestep(int *iterations)
 static const char *estimate_name(int estimate)
 {
   switch (estimate) {
-    case PairPeriShale::TIMESTEP_DIRECTIONAL:
+    case PairPeriShaleTimestep::DIRECTIONAL:
       return "directional bound";
-    case PairPeriShale::TIMESTEP_NETWORK:
+    case PairPeriShaleTimestep::NETWORK:
       return "network limit";
     default:
       return "Silling-Askari";
@@ -252,10 +285,11 @@ static const char *estimate_name(int estimate)
    (from the bonds intact then) only if the bond constants change
 ------------------------------------------------------------------------- */
 
-void PairPeriShale::update_reference_timestep(bool force_new)
+void PairPeriShaleTimestep::update_reference(const Context &c, bool force_new)
 {
+  FixPeriShaleBonds *bonds = c.bonds;
   auto ref = bonds->reference_timesteps();
-  const std::vector<double> now = bmodel.timestep_constants(inv_thickness());
+  const std::vector<double> now = c.model->timestep_constants(c.inv_thickness);
   if (!force_new) {
     if (now == ref.constants) return;
     if (ref.constants.empty() && ref.silling > 0.0) {
@@ -266,8 +300,8 @@ void PairPeriShale::update_reference_timestep(bool force_new)
     }
   }
   const bool changed = !force_new && !ref.constants.empty();
-  ref.silling = family_timestep(false);
-  ref.directional = family_timestep(true);
+  ref.silling = family_timestep(c, false);
+  ref.directional = family_timestep(c, true);
   ref.network = 0.0;
   ref.constants = now;
   bonds->set_reference_timesteps(ref);
@@ -277,15 +311,16 @@ void PairPeriShale::update_reference_timestep(bool force_new)
                    "the intact bonds\n");
 }
 
-void PairPeriShale::check_timestep()
+void PairPeriShaleTimestep::check_timestep(const Context &c)
 {
+  FixPeriShaleBonds *bonds = c.bonds;
   auto ref = bonds->reference_timesteps();
-  if (dt_estimate == TIMESTEP_NETWORK && !(ref.network > 0.0)) {
+  if (estimate == NETWORK && !(ref.network > 0.0)) {
     // only when asked for (it costs some tens of force evaluations)
     int iterations = 0;
     const bool reference = !(bonds->dissipated_energy() > 0.0) && bonds->lost_bonds() == 0;
     const double t0 = platform::walltime();
-    ref.network = network_timestep(&iterations);
+    ref.network = network_timestep(c, &iterations);
     bonds->set_reference_timesteps(ref);
     if (comm->me == 0)
       utils::logmesg(lmp,
@@ -294,23 +329,21 @@ void PairPeriShale::check_timestep()
                      ref.network, iterations, platform::walltime() - t0,
                      reference ? "" : ", from the bonds intact now");
   }
-  const double dtcrit = stable_timestep();
+  const double dtcrit = stable(bonds);
   for (auto *f : modify->get_fix_by_style("^peri/shale/timestep"))
     dynamic_cast<FixPeriShaleTimestep *>(f)->apply(dtcrit);
   if (!std::isfinite(dtcrit) || !(dtcrit > 0.0)) return;
   const double dt = update->dt;
-  const double safety = dt_safety;
   if (comm->me == 0)
     utils::logmesg(lmp,
                    "PERI_SHALE stable time step: dt_crit = {:.6g} s ({}; Silling-Askari {:.6g} s, "
                    "directional bound {:.6g} s); timestep {:.6g} s = {:.4g} dt_crit\n",
-                   dtcrit, estimate_name(dt_estimate), ref.silling, ref.directional, dt,
-                   dt / dtcrit);
+                   dtcrit, estimate_name(estimate), ref.silling, ref.directional, dt, dt / dtcrit);
   if (dt > safety * dtcrit) {
     const auto mesg = fmt::format("Pair peri/shale: timestep {:.6g} s exceeds {} x the stable "
                                   "time step {:.6g} s ({}); the run is unstable",
-                                  dt, safety, dtcrit, estimate_name(dt_estimate));
-    if (dt_check == TIMESTEP_ERROR) error->all(FLERR, mesg);
-    if (dt_check == TIMESTEP_WARN && comm->me == 0) error->warning(FLERR, mesg);
+                                  dt, safety, dtcrit, estimate_name(estimate));
+    if (check == CHECK_ERROR) error->all(FLERR, mesg);
+    if (check == CHECK_WARN && comm->me == 0) error->warning(FLERR, mesg);
   }
 }
