@@ -44,8 +44,6 @@ using namespace FixConst;
 static constexpr int RESTART_VERSION = 5;
 
 namespace {
-// doubles of an exchange record besides the partner tags
-constexpr int EXCHANGE_FIXED = 7;
 // doubles that hold n partner tags in a restart file of format 5
 constexpr bool TWO_TAGS_PER_DOUBLE = sizeof(tagint) == 4;
 int tag_words(int n)
@@ -71,6 +69,24 @@ FixPeriShaleBonds::FixPeriShaleBonds(LAMMPS *lmp, int narg, char **arg) :
   create_attribute = 1;
   wd_header = 1;
 
+  // the rows: per entry the partner and the reference length (kept when the
+  // rows widen), the kernel's stiffness (computed at re-neighboring); per
+  // particle the entry count, the family volumes (with the particle and in
+  // restart files), the kept position (with the particle) and the bond-state
+  // summary (recounted where it is)
+  using Store = PeriShale::BondStore;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  field.link = store.add_entry_int("partner", Store::WIDENS);
+  field.r0 = store.add_entry_double("reference_length", Store::WIDENS);
+  field.kbond = store.add_entry_double("stiffness", 0);
+  field.npartner = store.add_row_int("entries", 0, 0);
+  field.vfamily = store.add_row_double("family_volume", Store::TRAVELS | Store::RESTART, 0.0);
+  field.vprecut = store.add_row_double("precut_volume", Store::TRAVELS | Store::RESTART, 0.0);
+  field.xkeep = store.add_row_double("kept_position", Store::TRAVELS, nan, 3);
+  field.nbroken = store.add_row_int("broken", 0, 0);
+  field.nintact = store.add_row_int("intact", 0, 0);
+  field.vintact = store.add_row_double("intact_volume", 0, 0.0);
+  sync_views();
   grow_arrays(atom->nmax);
   ensure_rows(atom->nlocal);
   atom->add_callback(Atom::GROW);
@@ -85,21 +101,11 @@ FixPeriShaleBonds::~FixPeriShaleBonds()
   atom->delete_callback(id, Atom::GROW);
   atom->delete_callback(id, Atom::RESTART);
   atom->delete_callback(id, Atom::BORDER);
-  memory->destroy(npartner);
-  memory->destroy(link);
-  memory->destroy(r0);
-  memory->destroy(kbond);
   memory->destroy(gbond);
   memory->destroy(sbond);
   memory->destroy(smin_row);
-  memory->destroy(vfamily);
   memory->destroy(nofail);
   memory->destroy(tag0);
-  memory->destroy(xkeep);
-  memory->destroy(vprecut);
-  memory->destroy(nbroken);
-  memory->destroy(nintact);
-  memory->destroy(vintact);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -156,7 +162,7 @@ void FixPeriShaleBonds::init()
   if (!built_flag)
     neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL)
         ->set_cutoff(cfg.list_cutoff);
-  maxexchange = EXCHANGE_FIXED + tag_words(maxpartner);
+  maxexchange = exchange_fixed() + tag_words(maxpartner);
   // positions before anything of this run rounds them (fix balance at the
   // set-up), unless the last run's end kept them
   keep_each_step = modify->get_fix_by_style("^balance$").empty() ? 0 : 1;
@@ -829,7 +835,7 @@ void FixPeriShaleBonds::build_families()
   built_flag = 1;
   ref_delta = delta;
   ref_thick = cfg.thickness;
-  maxexchange = EXCHANGE_FIXED + tag_words(maxpartner);
+  maxexchange = exchange_fixed() + tag_words(maxpartner);
 
   // the size of the reference body, for the blow-up check
   double ext[6] = {HUGE_VAL, HUGE_VAL, HUGE_VAL, HUGE_VAL, HUGE_VAL, HUGE_VAL}, extall[6];
@@ -1311,29 +1317,34 @@ void FixPeriShaleBonds::reallocate_partners(int newmax)
   const int nlocal = atom->nlocal;
   const int nkeep = MIN(nrows, nlocal);
   const int nmax = MIN(nlocal + nlocal / 64 + 16, atom->nmax);
-  int **p = nullptr;
-  double **r = nullptr;
-  memory->create(p, nmax, newmax, "peri/shale:link");
-  memory->create(r, nmax, newmax, "peri/shale:r0");
-  memory->destroy(kbond);
-  memory->create(kbond, nmax, newmax, "peri/shale:kbond");
   const int ncopy = MIN(newmax, maxpartner);
-  for (int i = 0; i < nkeep; i++) {
-    const int n = MIN(npartner[i], ncopy);
-    for (int k = 0; k < n; k++) {
-      p[i][k] = link[i][k];
-      r[i][k] = r0[i][k];
-    }
-    npartner[i] = n;
-  }
-  memory->destroy(link);
-  memory->destroy(r0);
-  link = p;
-  r0 = r;
+  for (int i = 0; i < nkeep; i++) npartner[i] = MIN(npartner[i], ncopy);
+  store.rewidth(newmax, nmax, nkeep);
+  sync_views();
   maxpartner = newmax;
-  // the per-particle numbers follow the rows
-  nrows = nkeep;
-  resize_numbers(nmax);
+  nrows = nmax;
+}
+
+// the row pointers of the store's fields (after every change of its shape)
+void FixPeriShaleBonds::sync_views()
+{
+  link = store.entry_int(field.link);
+  r0 = store.entry_double(field.r0);
+  kbond = store.entry_double(field.kbond);
+  npartner = store.row_int(field.npartner);
+  vfamily = store.row_double(field.vfamily);
+  vprecut = store.row_double(field.vprecut);
+  xkeep = store.row_double_rows(field.xkeep);
+  nbroken = store.row_int(field.nbroken);
+  nintact = store.row_int(field.nintact);
+  vintact = store.row_double(field.vintact);
+}
+
+// doubles of an exchange record besides the partner tags: the entry count,
+// the fields that travel, the ID the lists know
+int FixPeriShaleBonds::exchange_fixed() const
+{
+  return 2 + store.row_record_size(PeriShale::BondStore::TRAVELS);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1365,35 +1376,9 @@ void FixPeriShaleBonds::ensure_rows(int n)
   int want = MAX(n, nrows + nrows / 8 + 64);
   want = MIN(want, atom->nmax);
   want = MAX(want, n);
-  memory->grow(link, want, maxpartner, "peri/shale:link");
-  memory->grow(r0, want, maxpartner, "peri/shale:r0");
-  memory->grow(kbond, want, maxpartner, "peri/shale:kbond");
-  resize_numbers(want);
-}
-
-// the per-particle numbers of rows [0, n), new ones empty
-void FixPeriShaleBonds::resize_numbers(int n)
-{
-  memory->grow(npartner, n, "peri/shale:npartner");
-  memory->grow(vfamily, n, "peri/shale:vfamily");
-  memory->grow(vprecut, n, "peri/shale:vprecut");
-  memory->grow(nbroken, n, "peri/shale:nbroken");
-  memory->grow(nintact, n, "peri/shale:nintact");
-  memory->grow(vintact, n, "peri/shale:vintact");
-  memory->grow(xkeep, n, 3, "peri/shale:xkeep");
-  for (int i = nrows; i < n; i++) clear_row(i);
-  nrows = n;
-}
-
-void FixPeriShaleBonds::clear_row(int i)
-{
-  npartner[i] = 0;
-  vfamily[i] = 0.0;
-  vprecut[i] = 0.0;
-  nbroken[i] = 0;
-  nintact[i] = 0;
-  vintact[i] = 0.0;
-  for (int d = 0; d < 3; d++) xkeep[i][d] = std::numeric_limits<double>::quiet_NaN();
+  store.resize_rows(want);
+  sync_views();
+  nrows = want;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1402,20 +1387,9 @@ void FixPeriShaleBonds::copy_arrays(int i, int j, int /*delflag*/)
 {
   mark_atoms_moved();
   ensure_rows(j + 1);
-  npartner[j] = npartner[i];
-  for (int k = 0; k < npartner[i]; k++) {
-    link[j][k] = link[i][k];
-    r0[j][k] = r0[i][k];
-    kbond[j][k] = kbond[i][k];
-  }
-  vfamily[j] = vfamily[i];
-  vprecut[j] = vprecut[i];
+  store.copy_row(i, j, npartner[i]);
   tag0[j] = tag0[i];
-  for (int d = 0; d < 3; d++) xkeep[j][d] = xkeep[i][d];
   nofail[j] = nofail[i];
-  nbroken[j] = nbroken[i];
-  nintact[j] = nintact[i];
-  vintact[j] = vintact[i];
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1425,7 +1399,7 @@ void FixPeriShaleBonds::set_arrays(int i)
   // a new local atom: an empty row and no identity in any list yet
   mark_atoms_moved();
   ensure_rows(i + 1);
-  clear_row(i);
+  store.clear_row(i);
   nofail[i] = 0;
   tag0[i] = 0;
 }
@@ -1439,10 +1413,8 @@ int FixPeriShaleBonds::pack_exchange(int i, double *buf)
   links_to_tags();
   int m = 0;
   buf[m++] = npartner[i];
-  buf[m++] = vfamily[i];
-  buf[m++] = vprecut[i];
+  m += store.pack_row_fields(i, PeriShale::BondStore::TRAVELS, buf + m);
   buf[m++] = ubuf(tag0[i]).d;
-  for (int d = 0; d < 3; d++) buf[m++] = xkeep[i][d];
   m += pack_tags(i, buf + m);
   return m;
 }
@@ -1454,11 +1426,10 @@ int FixPeriShaleBonds::unpack_exchange(int nlocal, double *buf)
   mark_atoms_moved();
   ensure_rows(nlocal + 1);
   int m = 0;
+  store.clear_row(nlocal);
   npartner[nlocal] = static_cast<int>(buf[m++]);
-  vfamily[nlocal] = buf[m++];
-  vprecut[nlocal] = buf[m++];
+  m += store.unpack_row_fields(nlocal, PeriShale::BondStore::TRAVELS, buf + m);
   tag0[nlocal] = (tagint) ubuf(buf[m++]).i;
-  for (int d = 0; d < 3; d++) xkeep[nlocal][d] = buf[m++];
   nofail[nlocal] = 0;    // (set again after re-neighboring)
   m += unpack_tags(nlocal, npartner[nlocal], buf + m);
   return m;
@@ -1567,7 +1538,7 @@ void FixPeriShaleBonds::restart(char *buf)
   dissipated_local = 0.0;
   lost_local = 0;
   reallocate_partners(newmax);
-  maxexchange = EXCHANGE_FIXED + tag_words(maxpartner);
+  maxexchange = exchange_fixed() + tag_words(maxpartner);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1578,8 +1549,7 @@ int FixPeriShaleBonds::pack_restart(int i, double *buf)
   int m = 0;
   buf[m++] = size_restart(i);
   buf[m++] = n;
-  buf[m++] = vfamily[i];
-  buf[m++] = vprecut[i];
+  m += store.pack_row_fields(i, PeriShale::BondStore::RESTART, buf + m);
   buf[m++] = ubuf(tag0[i]).d;
   m += pack_tags(i, buf + m);
   return m;
@@ -1598,11 +1568,12 @@ void FixPeriShaleBonds::unpack_restart(int nlocal, int nth)
   if (n > maxpartner || n < 0)
     error->one(FLERR, "Fix {}: restart atom has {} partners, more than the {} declared", style, n,
                maxpartner);
+  // (what the record holds: the entry count, the restart fields of format
+  // 5, which formats 3 and 4 had too, the ID, the entries)
+  store.clear_row(nlocal);
   npartner[nlocal] = n;
-  vfamily[nlocal] = extra[nlocal][m++];
-  vprecut[nlocal] = extra[nlocal][m++];
+  m += store.unpack_row_fields(nlocal, PeriShale::BondStore::RESTART, &extra[nlocal][m]);
   tag0[nlocal] = (tagint) ubuf(extra[nlocal][m++]).i;
-  for (int d = 0; d < 3; d++) xkeep[nlocal][d] = std::numeric_limits<double>::quiet_NaN();
   links_to_tags();
   if (restart_layout < 5) {
     int *t = link[nlocal];
@@ -1620,14 +1591,14 @@ void FixPeriShaleBonds::unpack_restart(int nlocal, int nth)
 
 int FixPeriShaleBonds::size_restart(int nlocal)
 {
-  return 5 + tag_words(npartner[nlocal]);
+  return 3 + store.row_record_size(PeriShale::BondStore::RESTART) + tag_words(npartner[nlocal]);
 }
 
 /* ---------------------------------------------------------------------- */
 
 int FixPeriShaleBonds::maxsize_restart()
 {
-  return 5 + tag_words(maxpartner);
+  return 3 + store.row_record_size(PeriShale::BondStore::RESTART) + tag_words(maxpartner);
 }
 
 /* ----------------------------------------------------------------------

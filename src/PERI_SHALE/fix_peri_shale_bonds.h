@@ -14,6 +14,7 @@ FixStyle(PERI_SHALE_BONDS,FixPeriShaleBonds);
 #include "fix.h"
 #include "lmptype.h"
 #include "peri_shale_bond_model.h"
+#include "peri_shale_bond_store.h"
 
 #include <string>
 #include <vector>
@@ -303,8 +304,15 @@ class FixPeriShaleBonds : public Fix {
   void update_bedding_constants();
   void reallocate_partners(int newmax);
   void ensure_rows(int n);
-  void resize_numbers(int n);
-  void clear_row(int i);
+  // the rows (per-bond storage): a new per-bond or per-particle array is a
+  // field declared in the constructor; the members below are views of
+  // them, set again whenever the rows change shape (sync_views)
+  PeriShale::BondStore store;
+  struct {
+    int link, r0, kbond, npartner, vfamily, vprecut, xkeep, nbroken, nintact, vintact;
+  } field{};
+  void sync_views();
+  int exchange_fixed() const;
 };
 
 }    // namespace LAMMPS_NS
