@@ -17,6 +17,7 @@
 #include "neigh_request.h"
 #include "neighbor.h"
 #include "peri_shale_bond_rows.h"
+#include "peri_shale_family_builder.h"
 #include "peri_shale_family_shaper.h"
 #include "peri_shale_geometry.h"
 #include "peri_shale_numerics.h"
@@ -626,306 +627,69 @@ void FixPeriShaleBonds::reference_minimum_image(double *d) const
 /* ----------------------------------------------------------------------
    the families, from the reference positions: every partner within the
    horizon whose bond no pre-crack cuts, in the canonical order (by the
-   reference vector to the partner)
+   reference vector to the partner); the builder collects the candidates,
+   the rows are filled here
 ------------------------------------------------------------------------- */
-
-namespace {
-// a neighbor within the horizon, while its particle's row is sorted
-struct Candidate {
-  double d[3];
-  double r;
-  tagint tag;
-  int j;
-};
-// what the families keep of it until the rows are allocated (16 bytes: the
-// build's peak memory is this array, about as large as the bond lists)
-struct Kept {
-  double r;
-  int j;        // local index (owned or ghost) during the build
-  int state;    // BOND or a pre-crack's verdict
-};
-bool canonical_before(const Candidate &a, const Candidate &b)
-{
-  if (a.d[0] != b.d[0]) return a.d[0] < b.d[0];
-  if (a.d[1] != b.d[1]) return a.d[1] < b.d[1];
-  if (a.d[2] != b.d[2]) return a.d[2] < b.d[2];
-  return a.tag < b.tag;
-}
-}    // namespace
-
-/* ----------------------------------------------------------------------
-   the families' neighbor list is built on the current positions, the
-   families on the reference ones: the list reaches the skin beyond the
-   horizon, so two particles moved apart by more than that since their
-   reference positions (displace_atoms, change_box ... remap before the
-   first run) would miss their bond: warn when the displacements allow it
-------------------------------------------------------------------------- */
-
-void FixPeriShaleBonds::check_displacement_room()
-{
-  double **x = atom->x;
-  double **x0 = atom->x0;
-  double umax = 0.0;
-  tagint who = MAXTAGINT;
-  for (int i = 0; i < atom->nlocal; i++) {
-    double d[3] = {x[i][0] - x0[i][0], x[i][1] - x0[i][1], x[i][2] - x0[i][2]};
-    PeriShale::periodic_minimum_image(d, domain->prd, domain->periodicity);
-    const double u = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-    if (u > umax) umax = u;
-  }
-  double uall = 0.0;
-  MPI_Allreduce(&umax, &uall, 1, MPI_DOUBLE, MPI_MAX, world);
-  const double room = cfg.list_cutoff - cfg.horizon;
-  if (!(2.0 * uall > room)) return;
-  for (int i = 0; i < atom->nlocal; i++) {
-    double d[3] = {x[i][0] - x0[i][0], x[i][1] - x0[i][1], x[i][2] - x0[i][2]};
-    PeriShale::periodic_minimum_image(d, domain->prd, domain->periodicity);
-    if (sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) == uall) who = MIN(who, atom->tag[i]);
-  }
-  tagint whoall = MAXTAGINT;
-  MPI_Allreduce(&who, &whoall, 1, MPI_LMP_TAGINT, MPI_MIN, world);
-  // (a bound: a uniform compression moves particles far but brings
-  // neighbors closer, so this warns, it does not stop)
-  if (comm->me == 0)
-    error->warning(FLERR,
-                   "Pair style peri/shale: particle {} is {:.6g} m from its reference position "
-                   "when the bond families are built; two particles moved apart by more than the "
-                   "neighbor skin {:.6g} m since their reference positions would not find their "
-                   "bond. If the body was stretched before the first run, raise the skin "
-                   "(neighbor command) above {:.6g} m for that run, or build the bonds (run 0) "
-                   "before moving the particles",
-                   whoall, uall, room, 2.0 * uall);
-}
 
 void FixPeriShaleBonds::build_families()
 {
-  // the families come from a neighbor list: an excluded pair would silently
-  // get no bond (two plies with neigh_modify exclude type 1 2 would not be
-  // bonded at all)
-  if (neighbor->exclude)
-    error->all(FLERR,
-               "Pair style peri/shale: neigh_modify exclude is set before the bond families "
-               "exist; they are built from the neighbor list, so the excluded pairs would get "
-               "no bond. Remove the exclusion, or set it after the first run (it then only "
-               "switches contact off between the excluded particles)");
-  if (neighbor->includegroup)
-    error->all(FLERR,
-               "Pair style peri/shale: neigh_modify include is set before the bond families "
-               "exist; they are built from the neighbor list, so particles outside the group "
-               "would get no bonds (remove it)");
-  check_displacement_room();
-  // (partner IDs are kept in ints)
-  const tagint maxid = atom->map_tag_max;
-  if (maxid >= static_cast<tagint>(MAXSMALLINT))
-    error->all(FLERR,
-               "Pair style peri/shale: atom ID {} is too large; the bond lists store partner "
-               "IDs up to {} (renumber with reset_atoms id)",
-               maxid, MAXSMALLINT - 1);
-  neighbor->build_one(list);
+  using Builder = PeriShaleFamilyBuilder;
   for (int k = 0; k < 3; k++) ref_prd[k] = domain->prd[k];
+  Builder builder(lmp);
+  Builder::Inputs in;
+  in.model = &cfg.model;
+  in.horizon = cfg.horizon;
+  in.list_cutoff = cfg.list_cutoff;
+  in.ref_prd = ref_prd;
+  const int globalmax = builder.collect(list, in);
 
   const int nlocal = atom->nlocal;
   const tagint *tag = atom->tag;
   const int *type = atom->type;
   const double *vfrac = atom->vfrac;
-  double **x0 = atom->x0;
-  const double delta = cfg.horizon;
-  const double cut = delta * (1.0 + 1.0e-10);    // lattice points exactly on the horizon bond
-
-  // the fixes that cut bonds (pre-cracks), in the order they were defined
-  std::vector<const PeriShaleFamilyShaper *> cracks;
-  for (auto *f : modify->get_fix_list())
-    if (auto *shaper = dynamic_cast<const PeriShaleFamilyShaper *>(f))
-      if (shaper->cuts_bonds()) cracks.push_back(shaper);
-  // per crack fix: the bonds it cut, then the particles lying on its cracks
-  // (their bonds cross none of its sides), then the smallest ID of those
-  const std::size_t ncr = cracks.size();
-  std::vector<bigint> cut_by(3 * ncr, 0), cut_by_all(3 * ncr, 0);
-  for (std::size_t c = 0; c < ncr; c++) cut_by[2 * ncr + c] = MAXTAGINT;
-
-  // candidates of each particle, sorted; duplicates (periodic images of one
-  // partner) dropped
-
-  // (all particles' candidates in one array, particle i's from first[i])
-  std::vector<Kept> cands;
-  std::vector<Candidate> row;
-  std::vector<std::size_t> first(nlocal + 1, 0), count(nlocal, 0);
-  // (room for every neighbor at once: growing the array step by step cost
-  // a quarter of S3's set-up in copies and page faults)
-  std::size_t nall = 0;
-  for (int ii = 0; ii < list->inum; ii++) nall += list->numneigh[list->ilist[ii]];
-  cands.reserve(nall);
-  int localmax = 0;
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    if (!forms_bonds(type[i])) continue;
-    for (std::size_t c = 0; c < cracks.size(); c++)
-      if (cracks[c]->touches(x0[i])) {
-        cut_by[ncr + c]++;
-        cut_by[2 * ncr + c] = MIN(cut_by[2 * ncr + c], static_cast<bigint>(tag[i]));
-      }
-    const int *jlist = list->firstneigh[i];
-    const int jnum = list->numneigh[i];
-    row.clear();
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      if (!forms_bonds(type[j])) continue;
-      Candidate cd;
-      for (int d = 0; d < 3; d++) cd.d[d] = x0[j][d] - x0[i][d];
-      reference_minimum_image(cd.d);
-      cd.r = PeriShale::bond_vector_length(cd.d);
-      if (cd.r > cut || cd.r == 0.0) continue;
-      cd.tag = tag[j];
-      cd.j = j;
-      row.push_back(cd);
-    }
-    std::sort(row.begin(), row.end(), canonical_before);
-    first[i] = cands.size();
-    int nb = 0;
-    for (std::size_t k = 0; k < row.size(); k++) {
-      if (k > 0 && row[k].tag == row[k - 1].tag) continue;    // another image of the same partner
-      const Candidate &cd = row[k];
-      const int state = bond_state(x0[i], cd.d, cracks, cut_by.data());
-      if (state == BOND) nb++;
-      cands.push_back({cd.r, cd.j, state});
-    }
-    count[i] = cands.size() - first[i];
-    localmax = MAX(localmax, nb);
-  }
-  // the list is done with (the candidates keep local indices): its pages go
-  // back before the rows are allocated, which is the set-up's peak of memory
-  // (one page is kept; a list copied from another has none of its own)
-  if (list->ipage && !list->copy)
-    for (int t = 0; t < comm->nthreads; t++)
-      list->ipage[t].init(neighbor->oneatom, neighbor->pgsize);
-  int globalmax = 0;
-  MPI_Allreduce(&localmax, &globalmax, 1, MPI_INT, MPI_MAX, world);
   reallocate_partners(MAX(globalmax, 1));
   ensure_rows(nlocal);
   links_local = 0;
 
-  bigint nbonds_local = 0, ncut_local = 0;
+  Builder::Totals totals;
   int nmin_local = INT_MAX;
   for (int i = 0; i < nlocal; i++) {
     npartner[i] = 0;
     vfamily[i] = 0.0;
     vprecut[i] = 0.0;
     tag0[i] = tag[i];
-    for (std::size_t m = first[i]; m < first[i] + count[i]; m++) {
-      const Kept &cd = cands[m];
+    for (std::size_t m = builder.first(i); m < builder.first(i) + builder.count(i); m++) {
+      const Builder::Kept &cd = builder.kept(m);
       const double v = vfrac[cd.j];
-      if (cd.state == BOND) {
+      if (cd.state == Builder::BOND) {
         const int k = npartner[i]++;
         link[i][k] = static_cast<int>(tag[cd.j]);
         r0[i][k] = cd.r;
         vfamily[i] += v;
       } else {
-        ncut_local++;
-        if (cd.state == CUT_COUNTED) {
+        totals.cut++;
+        if (cd.state == Builder::CUT_COUNTED) {
           vfamily[i] += v;
           vprecut[i] += v;
         }
       }
     }
     if (!forms_bonds(type[i])) continue;
-    nbonds_local += npartner[i];
+    totals.entries += npartner[i];
+    totals.particles++;
     nmin_local = MIN(nmin_local, npartner[i]);
   }
+  builder.release();
+  totals.min_entries = nmin_local;
 
   built_flag = 1;
-  ref_delta = delta;
+  ref_delta = cfg.horizon;
   ref_thick = cfg.thickness;
   maxexchange = exchange_fixed() + tag_words(maxpartner);
-
   // the size of the reference body, for the blow-up check
-  double ext[6] = {HUGE_VAL, HUGE_VAL, HUGE_VAL, HUGE_VAL, HUGE_VAL, HUGE_VAL}, extall[6];
-  for (int i = 0; i < nlocal; i++)
-    for (int d = 0; d < 3; d++) {
-      ext[d] = MIN(ext[d], x0[i][d]);
-      ext[3 + d] = MIN(ext[3 + d], -x0[i][d]);
-    }
-  MPI_Allreduce(ext, extall, 6, MPI_DOUBLE, MPI_MIN, world);
-  ref_extent = 0.0;
-  for (int d = 0; d < 3; d++) {
-    const double len = -extall[3 + d] - extall[d];
-    if (std::isfinite(len)) ref_extent += len * len;
-  }
-  ref_extent = sqrt(ref_extent);
-
-  bigint nbonds = 0, nmat_local = 0, nmat = 0, ncut = 0;
-  MPI_Allreduce(&ncut_local, &ncut, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  if (!cracks.empty()) {
-    const int nc = static_cast<int>(ncr);
-    MPI_Allreduce(cut_by.data(), cut_by_all.data(), 2 * nc, MPI_LMP_BIGINT, MPI_SUM, world);
-    MPI_Allreduce(cut_by.data() + 2 * nc, cut_by_all.data() + 2 * nc, nc, MPI_LMP_BIGINT, MPI_MIN,
-                  world);
-  }
-  int nmin = 0;
-  for (int i = 0; i < nlocal; i++)
-    if (forms_bonds(type[i])) nmat_local++;
-  MPI_Allreduce(&nbonds_local, &nbonds, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  MPI_Allreduce(&nmat_local, &nmat, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  MPI_Allreduce(&nmin_local, &nmin, 1, MPI_INT, MPI_MIN, world);
-  double bytes_local = memory_usage(), bytes = 0.0;
-  MPI_Allreduce(&bytes_local, &bytes, 1, MPI_DOUBLE, MPI_SUM, world);
-  if (comm->me == 0) {
-    const double mean = nmat ? static_cast<double>(nbonds) / nmat : 0.0;
-    utils::logmesg(lmp,
-                   "PERI_SHALE bond families: {} particles, {} bonds ({} entries, per particle: "
-                   "mean {:.2f}, min {}, max {})\n",
-                   nmat, nbonds / 2, nbonds, mean, nmat ? nmin : 0, maxpartner);
-    if (nbonds > 0)
-      utils::logmesg(lmp,
-                     "PERI_SHALE bond lists: {:.3g} MB on all ranks, {:.1f} bytes per entry "
-                     "({} per slot; each row holds the longest family)\n",
-                     bytes / 1048576.0, bytes / static_cast<double>(nbonds),
-                     sizeof(int) + 2 * sizeof(double));
-    if (!cracks.empty())
-      utils::logmesg(lmp, "PERI_SHALE pre-cracks: {} bonds not created ({} fixes)\n", ncut / 2,
-                     cracks.size());
-    for (std::size_t c = 0; c < cracks.size(); c++)
-      if (cut_by_all[c] == 0)
-        error->warning(FLERR,
-                       "Fix peri/shale/crack {} cuts no bond: its cracks miss the body (they "
-                       "are in box units, reference positions)",
-                       cracks[c]->shaper_id());
-    for (std::size_t c = 0; c < cracks.size(); c++)
-      if (cut_by_all[ncr + c] > 0)
-        error->warning(FLERR,
-                       "Fix peri/shale/crack {}: {} particles lie on its cracks (e.g. ID {}); "
-                       "their bonds cross none of its sides and stay, so a crack along a row of "
-                       "particles cuts about half the bonds of one between rows: shift it by half "
-                       "a spacing",
-                       cracks[c]->shaper_id(), cut_by_all[ncr + c], cut_by_all[2 * ncr + c]);
-  }
-  if (nbonds == 0 && nmat > 0)
-    error->all(FLERR,
-               "Pair peri/shale: no bonds were created; the horizon {} m must be larger than "
-               "the particle spacing",
-               delta);
-}
-
-/* ----------------------------------------------------------------------
-   is the bond from reference position xi along d cut by a pre-crack?
-   (counts the bond against every crack fix that cuts it)
-------------------------------------------------------------------------- */
-
-int FixPeriShaleBonds::bond_state(const double *xi, const double *d,
-                                  const std::vector<const PeriShaleFamilyShaper *> &cracks,
-                                  bigint *cut_by) const
-{
-  if (cracks.empty()) return BOND;
-  const double q[3] = {xi[0] + d[0], xi[1] + d[1], xi[2] + d[2]};
-  int state = BOND;
-  for (std::size_t c = 0; c < cracks.size(); c++)
-    if (cracks[c]->cuts(xi, q)) {
-      cut_by[c]++;
-      if (cracks[c]->counts_in_damage())
-        state = CUT_COUNTED;
-      else if (state == BOND)
-        state = CUT_IGNORED;
-    }
-  return state;
+  ref_extent = builder.reference_extent();
+  totals.bytes = memory_usage();
+  builder.report(totals, maxpartner, sizeof(int) + 2 * sizeof(double));
 }
 
 /* ----------------------------------------------------------------------

@@ -281,12 +281,7 @@ class FixPeriShaleBonds : public Fix {
   int configured = 0;    // configure() was called since the last init()
   bool forms_bonds(int itype) const { return cfg.model.forms_bonds(itype); }
 
-  enum { BOND, CUT_COUNTED, CUT_IGNORED };
-  int bond_state(const double *xi, const double *d,
-                 const std::vector<const class PeriShaleFamilyShaper *> &cracks,
-                 bigint *cut_by) const;
   void build_families();
-  void check_displacement_room();
   void follow_renumbering();
   void check_consistency();
   void check_volumes();

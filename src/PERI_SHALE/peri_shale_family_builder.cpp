@@ -1,0 +1,312 @@
+/* ----------------------------------------------------------------------
+   PERI_SHALE: bond-based peridynamics for layered rock, a LAMMPS package.
+   Building the bond families (see peri_shale_family_builder.h).
+------------------------------------------------------------------------- */
+
+#include "peri_shale_family_builder.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix.h"
+#include "modify.h"
+#include "my_page.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "peri_shale_bond_model.h"
+#include "peri_shale_bond_rows.h"
+#include "peri_shale_family_shaper.h"
+#include "peri_shale_geometry.h"
+
+#include <algorithm>
+#include <cmath>
+
+using namespace LAMMPS_NS;
+
+namespace {
+// a neighbor within the horizon, while its particle's row is sorted
+struct Candidate {
+  double d[3];
+  double r;
+  tagint tag;
+  int j;
+};
+bool canonical_before(const Candidate &a, const Candidate &b)
+{
+  if (a.d[0] != b.d[0]) return a.d[0] < b.d[0];
+  if (a.d[1] != b.d[1]) return a.d[1] < b.d[1];
+  if (a.d[2] != b.d[2]) return a.d[2] < b.d[2];
+  return a.tag < b.tag;
+}
+}    // namespace
+
+void PeriShaleFamilyBuilder::minimum_image(double *d) const
+{
+  PeriShale::periodic_minimum_image(d, in.ref_prd, domain->periodicity);
+}
+
+/* ----------------------------------------------------------------------
+   what would make the list miss bonds
+------------------------------------------------------------------------- */
+
+void PeriShaleFamilyBuilder::check_list(NeighList *) const
+{
+  // the families come from a neighbor list: an excluded pair would silently
+  // get no bond (two plies with neigh_modify exclude type 1 2 would not be
+  // bonded at all)
+  if (neighbor->exclude)
+    error->all(FLERR,
+               "Pair style peri/shale: neigh_modify exclude is set before the bond families "
+               "exist; they are built from the neighbor list, so the excluded pairs would get "
+               "no bond. Remove the exclusion, or set it after the first run (it then only "
+               "switches contact off between the excluded particles)");
+  if (neighbor->includegroup)
+    error->all(FLERR,
+               "Pair style peri/shale: neigh_modify include is set before the bond families "
+               "exist; they are built from the neighbor list, so particles outside the group "
+               "would get no bonds (remove it)");
+  check_displacement_room();
+  // (partner IDs are kept in ints)
+  const tagint maxid = atom->map_tag_max;
+  if (maxid >= static_cast<tagint>(MAXSMALLINT))
+    error->all(FLERR,
+               "Pair style peri/shale: atom ID {} is too large; the bond lists store partner "
+               "IDs up to {} (renumber with reset_atoms id)",
+               maxid, MAXSMALLINT - 1);
+}
+
+/* ----------------------------------------------------------------------
+   the families' neighbor list is built on the current positions, the
+   families on the reference ones: the list reaches the skin beyond the
+   horizon, so two particles moved apart by more than that since their
+   reference positions (displace_atoms, change_box ... remap before the
+   first run) would miss their bond: warn when the displacements allow it
+------------------------------------------------------------------------- */
+
+void PeriShaleFamilyBuilder::check_displacement_room() const
+{
+  double **x = atom->x;
+  double **x0 = atom->x0;
+  double umax = 0.0;
+  tagint who = MAXTAGINT;
+  for (int i = 0; i < atom->nlocal; i++) {
+    double d[3] = {x[i][0] - x0[i][0], x[i][1] - x0[i][1], x[i][2] - x0[i][2]};
+    PeriShale::periodic_minimum_image(d, domain->prd, domain->periodicity);
+    const double u = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    if (u > umax) umax = u;
+  }
+  double uall = 0.0;
+  MPI_Allreduce(&umax, &uall, 1, MPI_DOUBLE, MPI_MAX, world);
+  const double room = in.list_cutoff - in.horizon;
+  if (!(2.0 * uall > room)) return;
+  for (int i = 0; i < atom->nlocal; i++) {
+    double d[3] = {x[i][0] - x0[i][0], x[i][1] - x0[i][1], x[i][2] - x0[i][2]};
+    PeriShale::periodic_minimum_image(d, domain->prd, domain->periodicity);
+    if (sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]) == uall) who = MIN(who, atom->tag[i]);
+  }
+  tagint whoall = MAXTAGINT;
+  MPI_Allreduce(&who, &whoall, 1, MPI_LMP_TAGINT, MPI_MIN, world);
+  // (a bound: a uniform compression moves particles far but brings
+  // neighbors closer, so this warns, it does not stop)
+  if (comm->me == 0)
+    error->warning(FLERR,
+                   "Pair style peri/shale: particle {} is {:.6g} m from its reference position "
+                   "when the bond families are built; two particles moved apart by more than the "
+                   "neighbor skin {:.6g} m since their reference positions would not find their "
+                   "bond. If the body was stretched before the first run, raise the skin "
+                   "(neighbor command) above {:.6g} m for that run, or build the bonds (run 0) "
+                   "before moving the particles",
+                   whoall, uall, room, 2.0 * uall);
+}
+
+/* ----------------------------------------------------------------------
+   the candidates: every partner within the horizon, in the canonical
+   order, with the verdict of the fixes that cut bonds
+------------------------------------------------------------------------- */
+
+int PeriShaleFamilyBuilder::collect(NeighList *list, const Inputs &inputs)
+{
+  in = inputs;
+  check_list(list);
+  neighbor->build_one(list);
+
+  const int nlocal = atom->nlocal;
+  const tagint *tag = atom->tag;
+  const int *type = atom->type;
+  double **x0 = atom->x0;
+  const PeriShale::BondModel &model = *in.model;
+  const double cut = in.horizon * (1.0 + 1.0e-10);    // lattice points exactly on the horizon bond
+
+  cracks.clear();
+  for (auto *f : modify->get_fix_list())
+    if (auto *shaper = dynamic_cast<const PeriShaleFamilyShaper *>(f))
+      if (shaper->cuts_bonds()) cracks.push_back(shaper);
+  const std::size_t ncr = cracks.size();
+  cut_by.assign(3 * ncr, 0);
+  for (std::size_t c = 0; c < ncr; c++) cut_by[2 * ncr + c] = MAXTAGINT;
+
+  // candidates of each particle, sorted; duplicates (periodic images of one
+  // partner) dropped (all particles' candidates in one array, particle i's
+  // from first(i))
+  std::vector<Candidate> row;
+  firsts.assign(nlocal + 1, 0);
+  counts.assign(nlocal, 0);
+  cands.clear();
+  // (room for every neighbor at once: growing the array step by step cost
+  // a quarter of S3's set-up in copies and page faults)
+  std::size_t nall = 0;
+  for (int ii = 0; ii < list->inum; ii++) nall += list->numneigh[list->ilist[ii]];
+  cands.reserve(nall);
+  int localmax = 0;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    if (!model.forms_bonds(type[i])) continue;
+    for (std::size_t c = 0; c < cracks.size(); c++)
+      if (cracks[c]->touches(x0[i])) {
+        cut_by[ncr + c]++;
+        cut_by[2 * ncr + c] = MIN(cut_by[2 * ncr + c], static_cast<bigint>(tag[i]));
+      }
+    const int *jlist = list->firstneigh[i];
+    const int jnum = list->numneigh[i];
+    row.clear();
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (!model.forms_bonds(type[j])) continue;
+      Candidate cd;
+      for (int d = 0; d < 3; d++) cd.d[d] = x0[j][d] - x0[i][d];
+      minimum_image(cd.d);
+      cd.r = PeriShale::bond_vector_length(cd.d);
+      if (cd.r > cut || cd.r == 0.0) continue;
+      cd.tag = tag[j];
+      cd.j = j;
+      row.push_back(cd);
+    }
+    std::sort(row.begin(), row.end(), canonical_before);
+    firsts[i] = cands.size();
+    int nb = 0;
+    for (std::size_t k = 0; k < row.size(); k++) {
+      if (k > 0 && row[k].tag == row[k - 1].tag) continue;    // another image of the same partner
+      const Candidate &cd = row[k];
+      const int state = verdict(x0[i], cd.d);
+      if (state == BOND) nb++;
+      cands.push_back({cd.r, cd.j, state});
+    }
+    counts[i] = cands.size() - firsts[i];
+    localmax = MAX(localmax, nb);
+  }
+  // the list is done with (the candidates keep local indices): its pages go
+  // back before the rows are allocated, which is the set-up's peak of memory
+  // (one page is kept; a list copied from another has none of its own)
+  if (list->ipage && !list->copy)
+    for (int t = 0; t < comm->nthreads; t++)
+      list->ipage[t].init(neighbor->oneatom, neighbor->pgsize);
+  int globalmax = 0;
+  MPI_Allreduce(&localmax, &globalmax, 1, MPI_INT, MPI_MAX, world);
+  return globalmax;
+}
+
+/* ----------------------------------------------------------------------
+   is the bond from reference position xi along d cut by a pre-crack?
+   (counts the bond against every crack fix that cuts it)
+------------------------------------------------------------------------- */
+
+int PeriShaleFamilyBuilder::verdict(const double *xi, const double *d)
+{
+  if (cracks.empty()) return BOND;
+  const double q[3] = {xi[0] + d[0], xi[1] + d[1], xi[2] + d[2]};
+  int state = BOND;
+  for (std::size_t c = 0; c < cracks.size(); c++)
+    if (cracks[c]->cuts(xi, q)) {
+      cut_by[c]++;
+      if (cracks[c]->counts_in_damage())
+        state = CUT_COUNTED;
+      else if (state == BOND)
+        state = CUT_IGNORED;
+    }
+  return state;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PeriShaleFamilyBuilder::reference_extent() const
+{
+  double **x0 = atom->x0;
+  double ext[6] = {HUGE_VAL, HUGE_VAL, HUGE_VAL, HUGE_VAL, HUGE_VAL, HUGE_VAL}, extall[6];
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int d = 0; d < 3; d++) {
+      ext[d] = MIN(ext[d], x0[i][d]);
+      ext[3 + d] = MIN(ext[3 + d], -x0[i][d]);
+    }
+  MPI_Allreduce(ext, extall, 6, MPI_DOUBLE, MPI_MIN, world);
+  double extent = 0.0;
+  for (int d = 0; d < 3; d++) {
+    const double len = -extall[3 + d] - extall[d];
+    if (std::isfinite(len)) extent += len * len;
+  }
+  return sqrt(extent);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PeriShaleFamilyBuilder::report(const Totals &local, int maxpartner,
+                                    std::size_t slot_bytes) const
+{
+  bigint nbonds = 0, nmat = 0, ncut = 0;
+  MPI_Allreduce(&local.cut, &ncut, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  const std::size_t ncr = cracks.size();
+  std::vector<bigint> cut_by_all(3 * ncr, 0);
+  if (!cracks.empty()) {
+    const int nc = static_cast<int>(ncr);
+    MPI_Allreduce(cut_by.data(), cut_by_all.data(), 2 * nc, MPI_LMP_BIGINT, MPI_SUM, world);
+    MPI_Allreduce(cut_by.data() + 2 * nc, cut_by_all.data() + 2 * nc, nc, MPI_LMP_BIGINT, MPI_MIN,
+                  world);
+  }
+  int nmin = 0;
+  MPI_Allreduce(&local.entries, &nbonds, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  MPI_Allreduce(&local.particles, &nmat, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  MPI_Allreduce(&local.min_entries, &nmin, 1, MPI_INT, MPI_MIN, world);
+  double bytes = 0.0;
+  MPI_Allreduce(&local.bytes, &bytes, 1, MPI_DOUBLE, MPI_SUM, world);
+  if (comm->me == 0) {
+    const double mean = nmat ? static_cast<double>(nbonds) / nmat : 0.0;
+    utils::logmesg(lmp,
+                   "PERI_SHALE bond families: {} particles, {} bonds ({} entries, per particle: "
+                   "mean {:.2f}, min {}, max {})\n",
+                   nmat, nbonds / 2, nbonds, mean, nmat ? nmin : 0, maxpartner);
+    if (nbonds > 0)
+      utils::logmesg(lmp,
+                     "PERI_SHALE bond lists: {:.3g} MB on all ranks, {:.1f} bytes per entry "
+                     "({} per slot; each row holds the longest family)\n",
+                     bytes / 1048576.0, bytes / static_cast<double>(nbonds), slot_bytes);
+    if (!cracks.empty())
+      utils::logmesg(lmp, "PERI_SHALE pre-cracks: {} bonds not created ({} fixes)\n", ncut / 2,
+                     cracks.size());
+    for (std::size_t c = 0; c < cracks.size(); c++)
+      if (cut_by_all[c] == 0)
+        error->warning(FLERR,
+                       "Fix peri/shale/crack {} cuts no bond: its cracks miss the body (they "
+                       "are in box units, reference positions)",
+                       cracks[c]->shaper_id());
+    for (std::size_t c = 0; c < cracks.size(); c++)
+      if (cut_by_all[ncr + c] > 0)
+        error->warning(FLERR,
+                       "Fix peri/shale/crack {}: {} particles lie on its cracks (e.g. ID {}); "
+                       "their bonds cross none of its sides and stay, so a crack along a row of "
+                       "particles cuts about half the bonds of one between rows: shift it by half "
+                       "a spacing",
+                       cracks[c]->shaper_id(), cut_by_all[ncr + c], cut_by_all[2 * ncr + c]);
+  }
+  if (nbonds == 0 && nmat > 0)
+    error->all(FLERR,
+               "Pair peri/shale: no bonds were created; the horizon {} m must be larger than "
+               "the particle spacing",
+               in.horizon);
+}
+
+void PeriShaleFamilyBuilder::release()
+{
+  std::vector<Kept>().swap(cands);
+  std::vector<std::size_t>().swap(firsts);
+  std::vector<std::size_t>().swap(counts);
+}
