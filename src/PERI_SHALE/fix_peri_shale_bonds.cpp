@@ -16,6 +16,7 @@
 #include "neigh_list.h"
 #include "neigh_request.h"
 #include "neighbor.h"
+#include "peri_shale_bond_checks.h"
 #include "peri_shale_bond_rows.h"
 #include "peri_shale_family_builder.h"
 #include "peri_shale_family_shaper.h"
@@ -166,8 +167,8 @@ void FixPeriShaleBonds::init()
   maxexchange = exchange_fixed() + tag_words(maxpartner);
   // positions before anything of this run rounds them (fix balance at the
   // set-up), unless the last run's end kept them
-  keep_each_step = modify->get_fix_by_style("^balance$").empty() ? 0 : 1;
-  if (!kept) keep_positions();
+  positions.keep_each_step = modify->get_fix_by_style("^balance$").empty() ? 0 : 1;
+  if (!positions.kept) keep_positions();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -218,10 +219,17 @@ void FixPeriShaleBonds::pre_exchange()
 void FixPeriShaleBonds::keep_positions()
 {
   ensure_rows(atom->nlocal);
-  double **x = atom->x;
-  for (int i = 0; i < atom->nlocal; i++)
-    for (int d = 0; d < 3; d++) xkeep[i][d] = x[i][d];
-  kept = 1;
+  positions.keep(xkeep);
+}
+
+void FixPeriShaleBonds::restore_kept_positions(bool at_setup)
+{
+  nrestored += positions.restore(xkeep, at_setup, built_flag != 0);
+}
+
+void FixPeriShaleBonds::check_runaway()
+{
+  if (built_flag) positions.check_runaway(cfg.runaway, MAX(ref_extent, cfg.horizon));
 }
 
 void FixPeriShaleBonds::post_integrate()
@@ -229,10 +237,10 @@ void FixPeriShaleBonds::post_integrate()
   // (before this step's pre_exchange, where fix balance acts; without a fix
   // balance the kept positions are no longer those of the particles: a run
   // without set-up, 'run ... pre no', must not put them back)
-  if (keep_each_step)
+  if (positions.keep_each_step)
     keep_positions();
   else
-    kept = 0;
+    positions.kept = 0;
 }
 
 void FixPeriShaleBonds::setup_pre_neighbor()
@@ -243,103 +251,6 @@ void FixPeriShaleBonds::setup_pre_neighbor()
 void FixPeriShaleBonds::pre_neighbor()
 {
   restore_kept_positions(false);
-}
-
-void FixPeriShaleBonds::restore_kept_positions(bool at_setup)
-{
-  // (kept positions are those of the particles until the next step moves
-  // them, see post_integrate())
-  if (!kept) return;
-  kept = 0;
-  double **x = atom->x;
-  bigint n = 0, all = 0, nmoved = 0, allmoved = 0;
-  // the largest real move since the positions were kept, and its atom
-  struct {
-    double d;
-    int id;
-  } moved{0.0, 0}, worst{0.0, 0};
-  for (int i = 0; i < atom->nlocal; i++) {
-    bool differs = false, within = true;
-    double d2 = 0.0;
-    for (int d = 0; d < 3; d++) {
-      const double was = xkeep[i][d];
-      if (x[i][d] == was) continue;
-      differs = true;
-      // a box-fraction round trip moves a coordinate by a few ulps of the
-      // box's coordinates: put back. Anything else (displace_atoms, set,
-      // change_box with remap, a periodic wrap) is real and stays; a wrap
-      // across a periodic boundary is no move
-      double delta = x[i][d] - was;
-      const double scale =
-          std::fabs(domain->boxlo[d]) + std::fabs(domain->boxhi[d]) + std::fabs(was);
-      if (std::fabs(delta) <= PeriShale::position_rounding(scale)) continue;
-      within = false;
-      if (domain->periodicity[d]) {
-        const double prd = domain->prd[d];
-        delta -= std::nearbyint(delta / prd) * prd;
-        if (std::fabs(delta) <= PeriShale::position_rounding(scale + prd)) delta = 0.0;
-      }
-      d2 += delta * delta;
-    }
-    if (differs && within) {
-      for (int d = 0; d < 3; d++) x[i][d] = xkeep[i][d];
-      n++;
-    } else if (d2 > 0.0 && std::isfinite(d2)) {
-      nmoved++;
-      if (std::sqrt(d2) > moved.d) moved = {std::sqrt(d2), static_cast<int>(atom->tag[i])};
-    }
-  }
-  MPI_Allreduce(&n, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  // the ghosts were made from the rounded positions
-  if (all) comm->forward_comm();
-  nrestored += all;
-  if (!at_setup || !built_flag) return;
-  // say what moved between the runs (displace_atoms, set, change_box with
-  // remap: the bonds stretch with them; on shrink-wrapped boundaries even a
-  // change_box that keeps the box size moves the particles, by LAMMPS's
-  // margin of the wrapped box)
-  MPI_Allreduce(&nmoved, &allmoved, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  MPI_Allreduce(&moved, &worst, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
-  if (allmoved && comm->me == 0)
-    utils::logmesg(lmp,
-                   "PERI_SHALE: {} particles moved since the last run (largest move {:.6g} m, "
-                   "atom {}); their bonds stretch with them\n",
-                   allmoved, worst.d, worst.id);
-}
-
-void FixPeriShaleBonds::check_runaway()
-{
-  if (!built_flag) return;
-  const double factor = cfg.runaway;
-  if (!(factor > 0.0)) return;
-  const double limit = factor * MAX(ref_extent, cfg.horizon);
-  double **x = atom->x;
-  double **x0 = atom->x0;
-  const imageint *image = atom->image;
-  const tagint *tag = atom->tag;
-  double worst[2] = {0.0, 0.0}, all[2] = {0.0, 0.0};
-  for (int i = 0; i < atom->nlocal; i++) {
-    double xu[3];
-    domain->unmap(x[i], image[i], xu);
-    const double d2 = (xu[0] - x0[i][0]) * (xu[0] - x0[i][0]) +
-        (xu[1] - x0[i][1]) * (xu[1] - x0[i][1]) + (xu[2] - x0[i][2]) * (xu[2] - x0[i][2]);
-    if (!(d2 <= worst[0])) {    // (a NaN is the worst)
-      worst[0] = std::isfinite(d2) ? d2 : HUGE_VAL;
-      worst[1] = static_cast<double>(tag[i]);
-    }
-  }
-  // the largest displacement and (on ties, the larger) particle ID
-  MPI_Allreduce(&worst[0], &all[0], 1, MPI_DOUBLE, MPI_MAX, world);
-  if (all[0] <= limit * limit) return;
-  double mine = (worst[0] == all[0]) ? worst[1] : -1.0;
-  MPI_Allreduce(&mine, &all[1], 1, MPI_DOUBLE, MPI_MAX, world);
-  error->all(FLERR,
-             "Pair peri/shale: particle {} is {:.4g} m from its reference position, more "
-             "than {} x the size of the body ({:.4g} m): the run has blown up. Check the "
-             "time step against the stable one, the units of the material (si: E in Pa, "
-             "not GPa) and the loads; pair_style keyword 'runaway' sets the limit",
-             static_cast<bigint>(all[1]), std::isfinite(all[0]) ? sqrt(all[0]) : all[0], factor,
-             MAX(ref_extent, cfg.horizon));
 }
 
 /* ----------------------------------------------------------------------
@@ -357,8 +268,10 @@ void FixPeriShaleBonds::setup_post_neighbor()
     follow_renumbering();
   refresh_local_indices();
   if (!fresh) {
-    check_consistency();
-    check_volumes();
+    PeriShaleBondChecks checks(lmp);
+    const PeriShaleRowsView rows = rows_view();
+    checks.consistency(rows);
+    checks.volumes(rows);
   }
   // (the reference time steps: the pair style's setup(), next)
   fresh_setup = fresh ? 1 : 0;
@@ -381,9 +294,13 @@ void FixPeriShaleBonds::post_neighbor()
 }
 
 /* ----------------------------------------------------------------------
-   per-entry stiffness of the kernel, from the types and volumes of both
-   ends (the breaking length is computed in the kernel: storing it cost 8
-   bytes per entry for no measurable speed)
+   per-entry constants of the kernel from the bond model: the stiffness
+   from the types and volumes of both ends (the breaking length is
+   computed in the kernel: storing it cost 8 bytes per entry for no
+   measurable speed); with anisotropic plies each entry's direction
+   factors from its reference vector, its breaking stretch and each row's
+   smallest one (for the kernel's vectorised rows). With isotropic factors
+   (exactly 1) the stiffness is bitwise the one without plies.
 ------------------------------------------------------------------------- */
 
 void FixPeriShaleBonds::update_bond_constants()
@@ -391,43 +308,10 @@ void FixPeriShaleBonds::update_bond_constants()
   const int nlocal = atom->nlocal;
   const int *type = atom->type;
   const double *vfrac = atom->vfrac;
-  const double inv_h = 1.0 / cfg.thickness;
-  const PeriShale::BondModel &model = cfg.model;
-  if (bedding_on) {
-    update_bedding_constants();
-    return;
-  }
-  for (int i = 0; i < nlocal; i++) {
-    const int itype = type[i];
-    for (int k = 0; k < npartner[i]; k++) {
-      const int j = link[i][k];
-      if (j < 0) {
-        kbond[i][k] = 0.0;
-        continue;
-      }
-      kbond[i][k] = model.entry_stiffness(itype, type[j], r0[i][k], vfrac[j] * inv_h);
-    }
-  }
-}
-
-/* ----------------------------------------------------------------------
-   the same with anisotropic plies: each entry's direction factors from its
-   reference vector (a bond between two plies takes the mean of its ends'
-   factors, an interface none), the stiffness with g, the breaking stretch
-   with q, and each row's smallest breaking stretch (for the kernel's
-   vectorised rows). With isotropic factors (exactly 1) the stiffness is
-   bitwise the one above.
-------------------------------------------------------------------------- */
-
-void FixPeriShaleBonds::update_bedding_constants()
-{
-  const int nlocal = atom->nlocal;
-  const int *type = atom->type;
-  const double *vfrac = atom->vfrac;
   double **x0 = atom->x0;
   const double inv_h = 1.0 / cfg.thickness;
   const PeriShale::BondModel &model = cfg.model;
-  if (bed_rows < nrows || bed_width != maxpartner) {
+  if (bedding_on && (bed_rows < nrows || bed_width != maxpartner)) {
     memory->destroy(gbond);
     memory->destroy(sbond);
     memory->destroy(smin_row);
@@ -444,11 +328,17 @@ void FixPeriShaleBonds::update_bedding_constants()
       const int j = link[i][k];
       if (j < 0) {
         kbond[i][k] = 0.0;
-        gbond[i][k] = 0.0;
-        sbond[i][k] = HUGE_VAL;
+        if (bedding_on) {
+          gbond[i][k] = 0.0;
+          sbond[i][k] = HUGE_VAL;
+        }
         continue;
       }
       const int jtype = type[j];
+      if (!bedding_on) {
+        kbond[i][k] = model.entry_stiffness(itype, jtype, r0[i][k], vfrac[j] * inv_h);
+        continue;
+      }
       double d[3] = {x0[j][0] - x0[i][0], x0[j][1] - x0[i][1], x0[j][2] - x0[i][2]};
       reference_minimum_image(d);
       const PeriShale::BondFactors fac = model.factors(itype, jtype, d);
@@ -457,7 +347,7 @@ void FixPeriShaleBonds::update_bedding_constants()
       sbond[i][k] = model.entry_breaking_stretch(itype, jtype, fac.q);
       smin = MIN(smin, sbond[i][k]);
     }
-    smin_row[i] = smin;
+    if (bedding_on) smin_row[i] = smin;
   }
 }
 
@@ -782,41 +672,6 @@ void FixPeriShaleBonds::follow_renumbering()
    lists and the atoms no longer belong together
 ------------------------------------------------------------------------- */
 
-void FixPeriShaleBonds::check_consistency()
-{
-  const int nlocal = atom->nlocal;
-  double **x0 = atom->x0;
-  const tagint *tag = atom->tag;
-  bigint bad = 0, allbad = 0;
-  double example[4] = {0.0, 0.0, 0.0, 0.0};
-  for (int i = 0; i < nlocal; i++)
-    for (int k = 0; k < npartner[i]; k++) {
-      const int j = link[i][k];
-      if (j < 0) continue;
-      double d[3] = {x0[j][0] - x0[i][0], x0[j][1] - x0[i][1], x0[j][2] - x0[i][2]};
-      reference_minimum_image(d);
-      const double r = PeriShale::bond_vector_length(d);
-      if (fabs(r - r0[i][k]) > 1.0e-9 * r0[i][k]) {
-        if (!bad) {
-          example[0] = static_cast<double>(tag[i]);
-          example[1] = static_cast<double>(tag0[j]);
-          example[2] = r0[i][k];
-          example[3] = r;
-        }
-        bad++;
-      }
-    }
-  allbad = count_with_example(bad, example, 4);
-  if (!allbad) return;
-  error->all(FLERR,
-             "Pair peri/shale: {} bond ends no longer match their particles' reference "
-             "positions (e.g. particles {} and {}: bond length {:.6g} m, reference positions "
-             "{:.6g} m apart); atom IDs or reference positions were changed after the bonds "
-             "were built",
-             allbad, static_cast<bigint>(example[0]), static_cast<bigint>(example[1]), example[2],
-             example[3]);
-}
-
 /* ----------------------------------------------------------------------
    the particle volumes are part of the bonds (family volumes, damage, the
    stiffness): a particle whose partners are all within reach must find
@@ -832,79 +687,6 @@ void FixPeriShaleBonds::check_consistency()
    zero, the example of the first rank with one is sent to every rank (for
    an error message that all ranks give)
 ------------------------------------------------------------------------- */
-
-bigint FixPeriShaleBonds::count_with_example(bigint bad, double *example, int n) const
-{
-  bigint all = 0;
-  MPI_Allreduce(&bad, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  if (!all) return 0;
-  int rank = bad ? comm->me : comm->nprocs, first = 0;
-  MPI_Allreduce(&rank, &first, 1, MPI_INT, MPI_MIN, world);
-  MPI_Bcast(example, n, MPI_DOUBLE, first, world);
-  return all;
-}
-
-void FixPeriShaleBonds::check_volumes()
-{
-  const int nlocal = atom->nlocal;
-  const double *vfrac = atom->vfrac;
-  const tagint *tag = atom->tag;
-  const int *type = atom->type;
-  // a particle with intact bonds must still be of a type with a material
-  // (set ... type to a NULL type after the first run broke all its bonds at
-  // once, as if the material had no strength)
-  tagint who = MAXTAGINT, whoall = MAXTAGINT;
-  int whotype = 0;
-  for (int i = 0; i < nlocal; i++)
-    if (!forms_bonds(type[i]) && npartner[i] > nbroken[i] && tag[i] < who) {
-      who = tag[i];
-      whotype = type[i];
-    }
-  MPI_Allreduce(&who, &whoall, 1, MPI_LMP_TAGINT, MPI_MIN, world);
-  if (whoall != MAXTAGINT) {
-    int t = (who == whoall) ? whotype : 0, tall = 0;
-    MPI_Allreduce(&t, &tall, 1, MPI_INT, MPI_MAX, world);
-    error->all(FLERR,
-               "Pair peri/shale: particle {} has bonds but is now of type {}, which has no "
-               "material (NULL in pair_coeff); a particle that forms bonds cannot change to a "
-               "type without one after the first run (set types before it)",
-               static_cast<bigint>(whoall), tall);
-  }
-  bigint bad = 0, allbad = 0;
-  double example[3] = {0.0, 0.0, 0.0};
-  for (int i = 0; i < nlocal; i++) {
-    if (npartner[i] == 0) continue;
-    double sum = 0.0;
-    bool all_there = true;
-    for (int k = 0; k < npartner[i] && all_there; k++) {
-      int j = link[i][k];
-      if (j < 0) {
-        // (a broken entry: its partner, if it is still within reach)
-        j = (j == static_cast<int>(LOST_PARTNER)) ? -1 : atom->map(-j);
-        if (j < 0) all_there = false;
-      }
-      if (j >= 0) sum += vfrac[j];
-    }
-    if (!all_there) continue;
-    const double ref = vfamily[i] - vprecut[i];
-    if (fabs(sum - ref) > 1.0e-9 * ref) {
-      if (!bad) {
-        example[0] = static_cast<double>(tag[i]);
-        example[1] = ref;
-        example[2] = sum;
-      }
-      bad++;
-    }
-  }
-  allbad = count_with_example(bad, example, 3);
-  if (!allbad) return;
-  error->all(FLERR,
-             "Pair peri/shale: the volumes of {} particles' bond partners changed since the "
-             "bonds were built (e.g. particle {}: its partners' volumes summed to {:.6g} m^3 "
-             "then and {:.6g} m^3 now); particle volumes are part of the bonds, set them "
-             "before the first run",
-             allbad, static_cast<bigint>(example[0]), example[1], example[2]);
-}
 
 /* ---------------------------------------------------------------------- */
 
@@ -1087,6 +869,23 @@ void FixPeriShaleBonds::reallocate_partners(int newmax)
   sync_views();
   maxpartner = newmax;
   nrows = nmax;
+}
+
+// the rows as the checks read them
+PeriShaleRowsView FixPeriShaleBonds::rows_view() const
+{
+  PeriShaleRowsView v;
+  v.npartner = npartner;
+  v.link = link;
+  v.r0 = r0;
+  v.vfamily = vfamily;
+  v.vprecut = vprecut;
+  v.nbroken = nbroken;
+  v.tag0 = tag0;
+  v.model = &cfg.model;
+  v.ref_prd = ref_prd;
+  v.lost_partner = LOST_PARTNER;
+  return v;
 }
 
 // the row pointers of the store's fields (after every change of its shape)

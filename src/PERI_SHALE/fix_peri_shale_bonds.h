@@ -15,6 +15,7 @@ FixStyle(PERI_SHALE_BONDS,FixPeriShaleBonds);
 #include "lmptype.h"
 #include "peri_shale_bond_model.h"
 #include "peri_shale_bond_store.h"
+#include "peri_shale_positions.h"
 
 #include <string>
 #include <vector>
@@ -250,16 +251,10 @@ class FixPeriShaleBonds : public Fix {
     atoms_moved = 1;
     ghosts_rebuilt = 0;
   }
-  // Positions kept across LAMMPS's rounding of them: balance and fix
-  // balance with the shift style convert every position to a box fraction
-  // and back, which moves particles by an ulp. The positions are kept at the
-  // end of each run (and at each step's post_integrate while a fix balance
-  // exists), travel with the atoms, and are put back at the next
-  // re-neighboring where the difference is no more than that rounding.
+  // positions kept across LAMMPS's rounding of them (peri_shale_positions.h)
   double **xkeep = nullptr;
-  int kept = 0;              // xkeep holds the positions of every local atom
-  int keep_each_step = 0;    // a fix balance exists
-  bigint nrestored = 0;      // positions put back (all ranks), for the tests
+  PeriShalePositions positions{lmp};
+  bigint nrestored = 0;    // positions put back (all ranks), for the tests
   void keep_positions();
   void restore_kept_positions(bool at_setup);
   int nrows = 0;         // atoms with a row (partner list and numbers; local atoms need one)
@@ -283,9 +278,7 @@ class FixPeriShaleBonds : public Fix {
 
   void build_families();
   void follow_renumbering();
-  void check_consistency();
-  void check_volumes();
-  bigint count_with_example(bigint bad, double *example, int n) const;
+  struct PeriShaleRowsView rows_view() const;
   void restore_reference_lengths();
   void links_to_tags();
   int pack_tags(int i, double *buf) const;
@@ -296,7 +289,6 @@ class FixPeriShaleBonds : public Fix {
   void check_runaway();
   void refresh_local_indices();
   void update_bond_constants();
-  void update_bedding_constants();
   void reallocate_partners(int newmax);
   void ensure_rows(int n);
   // the rows (per-bond storage): a new per-bond or per-particle array is a

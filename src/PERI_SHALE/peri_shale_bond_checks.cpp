@@ -1,0 +1,142 @@
+/* ----------------------------------------------------------------------
+   PERI_SHALE: bond-based peridynamics for layered rock, a LAMMPS package.
+   Checks of the bond rows against the particles (see
+   peri_shale_bond_checks.h).
+------------------------------------------------------------------------- */
+
+#include "peri_shale_bond_checks.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "peri_shale_bond_model.h"
+#include "peri_shale_bond_rows.h"
+#include "peri_shale_geometry.h"
+
+#include <cmath>
+
+using namespace LAMMPS_NS;
+
+/* ----------------------------------------------------------------------
+   the number of particles found bad on all ranks, and the example of the
+   lowest rank that has one on every rank
+------------------------------------------------------------------------- */
+
+bigint PeriShaleBondChecks::count_with_example(bigint bad, double *example, int n) const
+{
+  bigint all = 0;
+  MPI_Allreduce(&bad, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (!all) return 0;
+  int rank = bad ? comm->me : comm->nprocs, first = 0;
+  MPI_Allreduce(&rank, &first, 1, MPI_INT, MPI_MIN, world);
+  MPI_Bcast(example, n, MPI_DOUBLE, first, world);
+  return all;
+}
+
+/* ----------------------------------------------------------------------
+   every intact entry's reference length against its particles' reference
+   positions (atom IDs or reference positions changed after the build)
+------------------------------------------------------------------------- */
+
+void PeriShaleBondChecks::consistency(const PeriShaleRowsView &v) const
+{
+  const int nlocal = atom->nlocal;
+  double **x0 = atom->x0;
+  const tagint *tag = atom->tag;
+  bigint bad = 0, allbad = 0;
+  double example[4] = {0.0, 0.0, 0.0, 0.0};
+  for (int i = 0; i < nlocal; i++)
+    for (int k = 0; k < v.npartner[i]; k++) {
+      const int j = v.link[i][k];
+      if (j < 0) continue;
+      double d[3] = {x0[j][0] - x0[i][0], x0[j][1] - x0[i][1], x0[j][2] - x0[i][2]};
+      PeriShale::periodic_minimum_image(d, v.ref_prd, domain->periodicity);
+      const double r = PeriShale::bond_vector_length(d);
+      if (fabs(r - v.r0[i][k]) > 1.0e-9 * v.r0[i][k]) {
+        if (!bad) {
+          example[0] = static_cast<double>(tag[i]);
+          example[1] = static_cast<double>(v.tag0[j]);
+          example[2] = v.r0[i][k];
+          example[3] = r;
+        }
+        bad++;
+      }
+    }
+  allbad = count_with_example(bad, example, 4);
+  if (!allbad) return;
+  error->all(FLERR,
+             "Pair peri/shale: {} bond ends no longer match their particles' reference "
+             "positions (e.g. particles {} and {}: bond length {:.6g} m, reference positions "
+             "{:.6g} m apart); atom IDs or reference positions were changed after the bonds "
+             "were built",
+             allbad, static_cast<bigint>(example[0]), static_cast<bigint>(example[1]), example[2],
+             example[3]);
+}
+
+/* ----------------------------------------------------------------------
+   the types and volumes the bonds were built with: a particle with bonds
+   of a type without a material, partner volumes that changed
+------------------------------------------------------------------------- */
+
+void PeriShaleBondChecks::volumes(const PeriShaleRowsView &v) const
+{
+  const int nlocal = atom->nlocal;
+  const double *vfrac = atom->vfrac;
+  const tagint *tag = atom->tag;
+  const int *type = atom->type;
+  // a particle with intact bonds must still be of a type with a material
+  // (set ... type to a NULL type after the first run broke all its bonds at
+  // once, as if the material had no strength)
+  tagint who = MAXTAGINT, whoall = MAXTAGINT;
+  int whotype = 0;
+  for (int i = 0; i < nlocal; i++)
+    if (!v.model->forms_bonds(type[i]) && v.npartner[i] > v.nbroken[i] && tag[i] < who) {
+      who = tag[i];
+      whotype = type[i];
+    }
+  MPI_Allreduce(&who, &whoall, 1, MPI_LMP_TAGINT, MPI_MIN, world);
+  if (whoall != MAXTAGINT) {
+    int t = (who == whoall) ? whotype : 0, tall = 0;
+    MPI_Allreduce(&t, &tall, 1, MPI_INT, MPI_MAX, world);
+    error->all(FLERR,
+               "Pair peri/shale: particle {} has bonds but is now of type {}, which has no "
+               "material (NULL in pair_coeff); a particle that forms bonds cannot change to a "
+               "type without one after the first run (set types before it)",
+               static_cast<bigint>(whoall), tall);
+  }
+  bigint bad = 0, allbad = 0;
+  double example[3] = {0.0, 0.0, 0.0};
+  for (int i = 0; i < nlocal; i++) {
+    if (v.npartner[i] == 0) continue;
+    double sum = 0.0;
+    bool all_there = true;
+    for (int k = 0; k < v.npartner[i] && all_there; k++) {
+      int j = v.link[i][k];
+      if (j < 0) {
+        // (a broken entry: its partner, if it is still within reach)
+        j = (j == static_cast<int>(v.lost_partner)) ? -1 : atom->map(-j);
+        if (j < 0) all_there = false;
+      }
+      if (j >= 0) sum += vfrac[j];
+    }
+    if (!all_there) continue;
+    const double ref = v.vfamily[i] - v.vprecut[i];
+    if (fabs(sum - ref) > 1.0e-9 * ref) {
+      if (!bad) {
+        example[0] = static_cast<double>(tag[i]);
+        example[1] = ref;
+        example[2] = sum;
+      }
+      bad++;
+    }
+  }
+  allbad = count_with_example(bad, example, 3);
+  if (!allbad) return;
+  error->all(FLERR,
+             "Pair peri/shale: the volumes of {} particles' bond partners changed since the "
+             "bonds were built (e.g. particle {}: its partners' volumes summed to {:.6g} m^3 "
+             "then and {:.6g} m^3 now); particle volumes are part of the bonds, set them "
+             "before the first run",
+             allbad, static_cast<bigint>(example[0]), example[1], example[2]);
+}
