@@ -29,7 +29,7 @@ set(TEST_ENV "LAMMPS_POTENTIALS=${PERI_SHALE_POTENTIALS};OMP_NUM_THREADS=1;OMPI_
 if(PERI_SHALE_GTEST)
 # --- pure physics, no LAMMPS ---
 peri_shale_kernel_flags()
-add_executable(test_physics unit/test_physics.cpp unit/test_bond_model.cpp unit/test_bond_store.cpp unit/test_bond_rows.cpp unit/test_bond_blocks.cpp unit/test_bedding.cpp unit/test_geometry.cpp unit/test_cracks.cpp unit/test_strain.cpp ${PERI_SHALE_PURE_SOURCES})
+add_executable(test_physics unit/test_physics.cpp unit/test_bond_model.cpp unit/test_bond_store.cpp unit/test_record.cpp unit/test_bond_rows.cpp unit/test_bond_blocks.cpp unit/test_bedding.cpp unit/test_geometry.cpp unit/test_cracks.cpp unit/test_strain.cpp ${PERI_SHALE_PURE_SOURCES})
 target_include_directories(test_physics PRIVATE ${PERI_SHALE_DIR} ${LAMMPS_SOURCE_DIR}/src)
 target_link_libraries(test_physics PRIVATE GTest::gtest_main Eigen3::Eigen)
 add_test(NAME unit.physics COMMAND test_physics)
@@ -119,6 +119,27 @@ add_test(NAME deck.restart_null_type
 set_tests_properties(deck.restart_null_type PROPERTIES
   PASS_REGULAR_EXPRESSION "CHECK bonds before: 1854.*CHECK bonds after: 1854"
   FAIL_REGULAR_EXPRESSION "ERROR")
+
+# restart files: a straight run against one cut by write_restart and
+# read_restart (the tagged records of this version), and files written by
+# earlier versions (tests/data) continued on 1 and 2 ranks, bitwise the
+# lines their straight run printed
+add_test(NAME deck.restart_straight_vs_cut
+  COMMAND sh -c "R='${CMAKE_CURRENT_BINARY_DIR}/restart_formats.restart'; a=$('$<TARGET_FILE:lmp>' -in '${DECKS}/in.restart_formats' -log none -var restart \"$R\" -var pot '${PERI_SHALE_POTENTIALS}/shale.peri_shale' | grep ^CHECK); b=$('$<TARGET_FILE:lmp>' -in '${DECKS}/in.restart_formats' -log none -var mode read -var restart \"$R\" -var pot '${PERI_SHALE_POTENTIALS}/shale.peri_shale' | grep ^CHECK); echo \"$a\"; echo \"$b\"; [ -n \"$a\" ] && [ \"$a\" = \"$b\" ] && echo 'CHECK cut run bitwise the straight one'")
+set_tests_properties(deck.restart_straight_vs_cut PROPERTIES
+  PASS_REGULAR_EXPRESSION "CHECK cut run bitwise the straight one" FAIL_REGULAR_EXPRESSION "ERROR")
+foreach(f pair3_bonds5_load2 tagged_pair4)
+  add_test(NAME deck.restart_file_${f}
+    COMMAND sh ${DECKS}/restart_file.sh ${CMAKE_CURRENT_SOURCE_DIR}/data/restart_${f}.restart
+      ${PERI_SHALE_POTENTIALS}/shale.peri_shale $<TARGET_FILE:lmp>)
+  add_test(NAME deck.restart_file_${f}_mpi2
+    COMMAND sh ${DECKS}/restart_file.sh ${CMAKE_CURRENT_SOURCE_DIR}/data/restart_${f}.restart
+      ${PERI_SHALE_POTENTIALS}/shale.peri_shale ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2
+      ${MPI_EXTRA_FLAGS} $<TARGET_FILE:lmp>)
+  set_tests_properties(deck.restart_file_${f} deck.restart_file_${f}_mpi2 PROPERTIES
+    PASS_REGULAR_EXPRESSION "CHECK restart file continues bitwise" FAIL_REGULAR_EXPRESSION "ERROR")
+  set_tests_properties(deck.restart_file_${f}_mpi2 PROPERTIES PROCESSORS 2)
+endforeach()
 
 if(PERI_SHALE_PLUGIN AND TARGET lammps_plain)
   add_test(NAME plugin.load_in_plain_lammps

@@ -23,6 +23,7 @@
 #include "peri_shale_geometry.h"
 #include "peri_shale_numerics.h"
 #include "peri_shale_physics.h"
+#include "peri_shale_record.h"
 #include "update.h"
 
 #include <algorithm>
@@ -39,11 +40,13 @@ using namespace FixConst;
 
 /* ---------------------------------------------------------------------- */
 
-// format 5: per particle only the partner tags (two to a double when tags
-// are 32-bit), the reference lengths restored from the reference positions
-// at the next set-up; format 4 stored each entry's tag and length (two
-// doubles), format 3 is format 4 without the network limit
-static constexpr int RESTART_VERSION = 5;
+// per-atom restart data, format 5: per particle only the partner tags (two
+// to a double when tags are 32-bit), the reference lengths restored from
+// the reference positions at the next set-up; format 4 stored each entry's
+// tag and length (two doubles), format 3 is format 4 without the network
+// limit (formats 3 to 5 had their global state as a list of numbers, now a
+// tagged record)
+static constexpr int ATOM_FORMAT = 5;
 
 namespace {
 // doubles that hold n partner tags in a restart file of format 5
@@ -1040,63 +1043,101 @@ int FixPeriShaleBonds::unpack_tags(int i, int n, const double *buf)
 }
 
 /* ----------------------------------------------------------------------
-   global state: format, built flag, max partners, dissipated energy, lost
-   bonds, reference box, reference stable time step and body size
+   global state (one tagged record, peri_shale_record.h): built flag, row
+   width, dissipated energy, lost bonds, reference box, stable time steps,
+   body size, horizon and thickness of the build, and the layout of the
+   per-atom data (format 5: the entry count, the row fields named, the ID,
+   the partner tags). Files of formats 3 to 5 (a list of numbers) read too.
 ------------------------------------------------------------------------- */
 
 void FixPeriShaleBonds::write_restart(FILE *fp)
 {
   const double dissipated = dissipated_energy();
   const bigint lost = lost_bonds();
-  if (comm->me == 0) {
-    double list[14] = {static_cast<double>(RESTART_VERSION),
-                       static_cast<double>(built_flag),
-                       static_cast<double>(maxpartner),
-                       dissipated,
-                       ubuf(lost).d,
-                       ref_prd[0],
-                       ref_prd[1],
-                       ref_prd[2],
-                       ref_dtcrit,
-                       ref_extent,
-                       ref_delta,
-                       ref_thick,
-                       ref_dtcrit_dir,
-                       ref_dtcrit_net};
-    int size = 14 * sizeof(double);
-    fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 14, fp);
-  }
+  if (comm->me != 0) return;
+  PeriShale::Record r;
+  r.put("built", built_flag);
+  r.put("row_width", maxpartner);
+  r.put("dissipated", dissipated);
+  r.put("lost", static_cast<double>(lost));
+  r.put("reference_box", {ref_prd[0], ref_prd[1], ref_prd[2]});
+  r.put("timestep_silling", ref_dtcrit);
+  r.put("timestep_directional", ref_dtcrit_dir);
+  r.put("timestep_network", ref_dtcrit_net);
+  r.put("body_size", ref_extent);
+  r.put("horizon", ref_delta);
+  r.put("thickness", ref_thick);
+  r.put("atom_format", ATOM_FORMAT);
+  std::string names;
+  for (const auto &n : store.row_record_names(PeriShale::BondStore::RESTART))
+    names += (names.empty() ? "" : " ") + n;
+  r.put_text("atom_fields", names);
+  const std::vector<char> bytes = r.bytes();
+  int size = static_cast<int>(bytes.size());
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(bytes.data(), 1, bytes.size(), fp);
 }
 
 /* ---------------------------------------------------------------------- */
 
 void FixPeriShaleBonds::restart(char *buf)
 {
-  auto *list = (double *) buf;
-  const int version = static_cast<int>(list[0]);
-  if (version != RESTART_VERSION && version != 4 && version != 3)
-    error->all(FLERR,
-               "Fix {}: the restart file has bond-family format {}, this PERI_SHALE reads "
-               "format {} (restart files of earlier versions cannot be continued; start again "
-               "from the input deck)",
-               style, version, RESTART_VERSION);
-  built_flag = static_cast<int>(list[1]);
-  const int newmax = static_cast<int>(list[2]);
+  PeriShale::Record r;
+  if (PeriShale::Record::starts_record(buf, 8)) {
+    try {
+      r = PeriShale::Record::parse(buf);
+    } catch (std::exception &e) {
+      error->all(FLERR, "Fix {}: corrupt restart data: {}", style, e.what());
+    }
+    std::string names;
+    for (const auto &n : store.row_record_names(PeriShale::BondStore::RESTART))
+      names += (names.empty() ? "" : " ") + n;
+    const int format = static_cast<int>(r.value("atom_format", 0.0));
+    if (format != ATOM_FORMAT || r.text("atom_fields") != names)
+      error->all(FLERR,
+                 "Fix {}: the restart file's per-atom bond data (format {}: {}) is not what this "
+                 "PERI_SHALE reads (format {}: {})",
+                 style, format, r.text("atom_fields"), ATOM_FORMAT, names);
+  } else {
+    // formats 3 to 5: a list of numbers
+    auto *list = (double *) buf;
+    const int version = static_cast<int>(list[0]);
+    if (version != 5 && version != 4 && version != 3)
+      error->all(FLERR,
+                 "Fix {}: the restart file has bond-family format {}, this PERI_SHALE reads "
+                 "formats 3 to 5 and tagged records (restart files of earlier versions cannot be "
+                 "continued; start again from the input deck)",
+                 style, version);
+    r.put("built", list[1]);
+    r.put("row_width", list[2]);
+    r.put("dissipated", list[3]);
+    r.put("lost", static_cast<double>(ubuf(list[4]).i));
+    r.put("reference_box", {list[5], list[6], list[7]});
+    r.put("timestep_silling", list[8]);
+    r.put("body_size", list[9]);
+    r.put("horizon", list[10]);
+    r.put("thickness", list[11]);
+    r.put("timestep_directional", list[12]);
+    r.put("timestep_network", (version >= 4) ? list[13] : 0.0);
+    r.put("atom_format", version);
+  }
+  built_flag = static_cast<int>(r.value("built", 0.0));
+  const int newmax = static_cast<int>(r.value("row_width", 0.0));
   if (newmax < 1)
     error->all(FLERR, "Fix {}: restart file has invalid partner count {}", style, newmax);
   // the energy dissipated before the restart is counted once, on rank 0
-  dissipated_restart = (comm->me == 0) ? list[3] : 0.0;
-  lost_restart = (comm->me == 0) ? (bigint) ubuf(list[4]).i : 0;
-  for (int k = 0; k < 3; k++) ref_prd[k] = list[5 + k];
-  ref_dtcrit = list[8];
-  ref_extent = list[9];
-  ref_delta = list[10];
-  ref_thick = list[11];
-  ref_dtcrit_dir = list[12];
-  ref_dtcrit_net = (version >= 4) ? list[13] : 0.0;
-  restart_layout = version;
-  lengths_pending = (version >= 5) ? 1 : 0;
+  dissipated_restart = (comm->me == 0) ? r.value("dissipated", 0.0) : 0.0;
+  lost_restart = (comm->me == 0) ? static_cast<bigint>(r.value("lost", 0.0)) : 0;
+  const auto &box = r.values("reference_box");
+  for (int k = 0; k < 3; k++) ref_prd[k] = (box.size() == 3) ? box[k] : 0.0;
+  ref_dtcrit = r.value("timestep_silling", 0.0);
+  ref_dtcrit_dir = r.value("timestep_directional", 0.0);
+  ref_dtcrit_net = r.value("timestep_network", 0.0);
+  ref_extent = r.value("body_size", 0.0);
+  ref_delta = r.value("horizon", 0.0);
+  ref_thick = r.value("thickness", 0.0);
+  restart_layout = static_cast<int>(r.value("atom_format", 0.0));
+  lengths_pending = (restart_layout >= 5) ? 1 : 0;
   dt_constants.clear();
   dissipated_local = 0.0;
   lost_local = 0;

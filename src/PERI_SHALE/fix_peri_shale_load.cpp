@@ -21,6 +21,7 @@
 #include "memory.h"
 #include "modify.h"
 #include "pair_peri_shale.h"
+#include "peri_shale_record.h"
 #include "respa.h"
 #include "update.h"
 #include "variable.h"
@@ -440,35 +441,49 @@ double FixPeriShaleLoad::compute_vector(int n)
 
 void FixPeriShaleLoad::write_restart(FILE *fp)
 {
-  if (comm->me == 0) {
-    // layout 2: a NaN first (layout 1 began with the work, never NaN), then
-    // layout 1's seven values, then the clock's anchor
-    constexpr int N = 12;
-    double list[N] = {std::numeric_limits<double>::quiet_NaN(),
-                      work,
-                      bprev[0],
-                      bprev[1],
-                      bprev[2],
-                      static_cast<double>(have_prev),
-                      static_cast<double>(zone_marked),
-                      layer_used,
-                      static_cast<double>(clock_set),
-                      clock_t0,
-                      static_cast<double>(clock_s0),
-                      clock_dt};
-    int size = N * sizeof(double);
-    fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), N, fp);
-  }
+  if (comm->me != 0) return;
+  // one tagged record (peri_shale_record.h); layouts 1 and 2 (lists of
+  // numbers, layout 2 after a NaN) read too
+  PeriShale::Record r;
+  r.put("work", work);
+  r.put("previous_traction", {bprev[0], bprev[1], bprev[2]});
+  r.put("have_previous", have_prev);
+  r.put("zone_marked", zone_marked);
+  r.put("layer", layer_used);
+  r.put("clock",
+        {static_cast<double>(clock_set), clock_t0, static_cast<double>(clock_s0), clock_dt});
+  const std::vector<char> bytes = r.bytes();
+  int size = static_cast<int>(bytes.size());
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(bytes.data(), 1, bytes.size(), fp);
 }
 
 void FixPeriShaleLoad::restart(char *buf)
 {
+  if (PeriShale::Record::starts_record(buf, 8)) {
+    PeriShale::Record r;
+    try {
+      r = PeriShale::Record::parse(buf);
+    } catch (std::exception &e) {
+      error->all(FLERR, "Fix {} {}: corrupt restart data: {}", style, id, e.what());
+    }
+    work = r.value("work", 0.0);
+    // the zone itself comes with the atoms (per-atom restart data)
+    zone_marked = nofail_flag ? static_cast<int>(r.value("zone_marked", 0.0)) : 0;
+    layer_used = r.value("layer", 0.0);
+    const auto &clock = r.values("clock");
+    if (clock.size() == 4) {
+      clock_set = static_cast<int>(clock[0]);
+      clock_t0 = clock[1];
+      clock_s0 = static_cast<bigint>(clock[2]);
+      clock_dt = clock[3];
+    }
+    return;
+  }
   auto *list = (double *) buf;
   const int layout2 = std::isnan(list[0]);
   if (layout2) list++;
   work = list[0];
-  // the zone itself comes with the atoms (per-atom restart data)
   zone_marked = nofail_flag ? static_cast<int>(list[5]) : 0;
   layer_used = list[6];
   if (layout2) {

@@ -12,6 +12,7 @@
 #include "pair_peri_shale_kernel.h"
 #include "peri_shale_bond_rows.h"
 #include "peri_shale_geometry.h"
+#include "peri_shale_pair_record.h"
 
 #include "atom.h"
 #include "comm.h"
@@ -31,6 +32,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <stdexcept>
 
@@ -971,85 +973,216 @@ double PairPeriShale::bond_energy(int itype, int jtype, double r, double r0, dou
 }
 
 /* ----------------------------------------------------------------------
-   restart: settings, then materials and the type map
+   restart: one tagged record (peri_shale_record.h) of the settings, the
+   materials, the type map, the interfaces and the plies; files of layouts
+   1 to 3 read too (peri_shale_pair_record.h)
 ------------------------------------------------------------------------- */
 
-void PairPeriShale::write_restart_settings(FILE *fp)
+PeriShale::Record PairPeriShale::settings_record() const
 {
-  int imodel = static_cast<int>(dim_model), irule = static_cast<int>(rule);
-  fwrite(&delta, sizeof(double), 1, fp);
-  fwrite(&imodel, sizeof(int), 1, fp);
-  fwrite(&model_set, sizeof(int), 1, fp);
-  fwrite(&irule, sizeof(int), 1, fp);
-  fwrite(&thickness_box, sizeof(int), 1, fp);
-  fwrite(&thick_user, sizeof(double), 1, fp);
-  fwrite(&dtpolicy.check, sizeof(int), 1, fp);
-  fwrite(&dtpolicy.safety, sizeof(double), 1, fp);
-  fwrite(&contact_flag, sizeof(int), 1, fp);
-  fwrite(&contact_scale, sizeof(double), 1, fp);
-  fwrite(&runaway, sizeof(double), 1, fp);
-  fwrite(&check_units, sizeof(int), 1, fp);
-  fwrite(&contact_dx, sizeof(double), 1, fp);
-  fwrite(&dtpolicy.estimate, sizeof(int), 1, fp);
-  // the layout's version, negative so that a file without it (whose next
-  // number is the count of materials, >= 0) is recognised
-  const int version = -RESTART_LAYOUT;
-  fwrite(&version, sizeof(int), 1, fp);
-  // (layout 3 on)
-  fwrite(&blocks_flag, sizeof(int), 1, fp);
+  PeriShale::Record r;
+  r.put("layout", PeriShale::PAIR_RECORD_LAYOUT);
+  r.put("horizon", delta);
+  r.put("model", static_cast<int>(dim_model));
+  r.put("model_set", model_set);
+  r.put("interlayer", static_cast<int>(rule));
+  r.put("thickness_box", thickness_box);
+  r.put("thickness", thick_user);
+  r.put("timestep_check", dtpolicy.check);
+  r.put("timestep_safety", dtpolicy.safety);
+  r.put("timestep_estimate", dtpolicy.estimate);
+  r.put("contact", contact_flag);
+  r.put("contact_scale", contact_scale);
+  r.put("runaway", runaway);
+  r.put("check_units", check_units);
+  r.put("contact_dx", contact_dx);
+  r.put("blocks", blocks_flag);
+  return r;
 }
 
-void PairPeriShale::read_restart_settings(FILE *fp)
+void PairPeriShale::apply_settings(const PeriShale::Record &r)
 {
-  int imodel = 0, irule = 0;
-  if (comm->me == 0) {
-    utils::sfread(FLERR, &delta, sizeof(double), 1, fp, nullptr, error);
-    utils::sfread(FLERR, &imodel, sizeof(int), 1, fp, nullptr, error);
-    utils::sfread(FLERR, &model_set, sizeof(int), 1, fp, nullptr, error);
-    utils::sfread(FLERR, &irule, sizeof(int), 1, fp, nullptr, error);
-    utils::sfread(FLERR, &thickness_box, sizeof(int), 1, fp, nullptr, error);
-    utils::sfread(FLERR, &thick_user, sizeof(double), 1, fp, nullptr, error);
-    utils::sfread(FLERR, &dtpolicy.check, sizeof(int), 1, fp, nullptr, error);
-    utils::sfread(FLERR, &dtpolicy.safety, sizeof(double), 1, fp, nullptr, error);
-    utils::sfread(FLERR, &contact_flag, sizeof(int), 1, fp, nullptr, error);
-    utils::sfread(FLERR, &contact_scale, sizeof(double), 1, fp, nullptr, error);
-    utils::sfread(FLERR, &runaway, sizeof(double), 1, fp, nullptr, error);
-    utils::sfread(FLERR, &check_units, sizeof(int), 1, fp, nullptr, error);
-    utils::sfread(FLERR, &contact_dx, sizeof(double), 1, fp, nullptr, error);
-    utils::sfread(FLERR, &dtpolicy.estimate, sizeof(int), 1, fp, nullptr, error);
-    int v = 0;
-    utils::sfread(FLERR, &v, sizeof(int), 1, fp, nullptr, error);
-    restart_layout = (v < 0) ? -v : 1;
-    restart_nmat = (v < 0) ? -1 : v;
-    // (files of layouts 1 and 2 have no blocks setting: the default)
-    blocks_flag = 1;
-    if (restart_layout >= 3 && restart_layout <= RESTART_LAYOUT)
-      utils::sfread(FLERR, &blocks_flag, sizeof(int), 1, fp, nullptr, error);
-  }
-  MPI_Bcast(&restart_layout, 1, MPI_INT, 0, world);
-  if (restart_layout > RESTART_LAYOUT)
-    error->all(FLERR,
-               "Pair style peri/shale: restart file layout {} is newer than this version's {}",
-               restart_layout, RESTART_LAYOUT);
-  MPI_Bcast(&blocks_flag, 1, MPI_INT, 0, world);
-  MPI_Bcast(&delta, 1, MPI_DOUBLE, 0, world);
-  MPI_Bcast(&imodel, 1, MPI_INT, 0, world);
-  MPI_Bcast(&model_set, 1, MPI_INT, 0, world);
-  MPI_Bcast(&irule, 1, MPI_INT, 0, world);
-  MPI_Bcast(&thickness_box, 1, MPI_INT, 0, world);
-  MPI_Bcast(&thick_user, 1, MPI_DOUBLE, 0, world);
-  MPI_Bcast(&dtpolicy.check, 1, MPI_INT, 0, world);
-  MPI_Bcast(&dtpolicy.safety, 1, MPI_DOUBLE, 0, world);
-  MPI_Bcast(&contact_flag, 1, MPI_INT, 0, world);
-  MPI_Bcast(&contact_scale, 1, MPI_DOUBLE, 0, world);
-  MPI_Bcast(&runaway, 1, MPI_DOUBLE, 0, world);
-  MPI_Bcast(&check_units, 1, MPI_INT, 0, world);
-  MPI_Bcast(&contact_dx, 1, MPI_DOUBLE, 0, world);
-  MPI_Bcast(&dtpolicy.estimate, 1, MPI_INT, 0, world);
+  delta = r.value("horizon", 0.0);
+  const int imodel = static_cast<int>(r.value("model", -1.0));
+  const int irule = static_cast<int>(r.value("interlayer", -1.0));
   if (imodel < 0 || imodel > 2 || irule < 0 || irule > 2 || !(delta > 0.0))
     error->all(FLERR, "Pair style peri/shale: corrupt restart settings");
   dim_model = static_cast<Model>(imodel);
   rule = static_cast<PeriShale::InterlayerRule>(irule);
+  model_set = static_cast<int>(r.value("model_set", 0.0));
+  thickness_box = static_cast<int>(r.value("thickness_box", 1.0));
+  thick_user = r.value("thickness", 0.0);
+  dtpolicy.check = static_cast<int>(r.value("timestep_check", PairPeriShaleTimestep::CHECK_WARN));
+  dtpolicy.safety = r.value("timestep_safety", 1.0);
+  dtpolicy.estimate = static_cast<int>(r.value("timestep_estimate", 0.0));
+  contact_flag = static_cast<int>(r.value("contact", 0.0));
+  contact_scale = r.value("contact_scale", 15.0);
+  runaway = r.value("runaway", 10.0);
+  check_units = static_cast<int>(r.value("check_units", 1.0));
+  contact_dx = r.value("contact_dx", 0.0);
+  blocks_flag = static_cast<int>(r.value("blocks", 1.0));
+}
+
+PeriShale::Record PairPeriShale::restart_record() const
+{
+  PeriShale::Record r = settings_record();
+  const int ntypes = atom->ntypes;
+  r.put("materials", static_cast<double>(materials.size()));
+  for (std::size_t m = 0; m < materials.size(); m++) {
+    std::vector<double> v(PeriShale::MATERIAL_RECORD);
+    PeriShale::material_to_record(materials[m], v.data());
+    r.put("material." + std::to_string(m), v);
+    r.put_text("material." + std::to_string(m) + ".name", materials[m].name);
+  }
+  std::vector<double> tmap, g0, e, set, ply;
+  for (int i = 1; i <= ntypes; i++) {
+    tmap.push_back(type2mat[i]);
+    for (int j = 1; j <= ntypes; j++) {
+      g0.push_back(bmodel.interface_fracture_energy(i, j));
+      e.push_back(bmodel.interface_modulus(i, j));
+    }
+    const bool given = bmodel.ply_given(i);
+    const PeriShale::BeddingInput in = given ? bmodel.ply_input(i) : PeriShale::BeddingInput();
+    set.push_back(given ? 1.0 : 0.0);
+    ply.insert(ply.end(),
+               {in.angle_deg, in.e_normal, in.g0_along, in.nu12, in.normal[0], in.normal[1],
+                in.normal[2]});
+  }
+  r.put("type_material", tmap);
+  r.put("interface_g0", g0);
+  r.put("interface_E", e);
+  r.put("ply_set", set);
+  r.put("ply", ply);
+  return r;
+}
+
+void PairPeriShale::apply_materials(const PeriShale::Record &r)
+{
+  const int ntypes = atom->ntypes;
+  const int n = static_cast<int>(r.value("materials", -1.0));
+  if (n < 0 || n > 100000) error->all(FLERR, "Pair style peri/shale: corrupt restart materials");
+  materials.assign(n, Material());
+  for (int m = 0; m < n; m++) {
+    const auto &v = r.values("material." + std::to_string(m));
+    if (static_cast<int>(v.size()) != PeriShale::MATERIAL_RECORD)
+      error->all(FLERR, "Pair style peri/shale: corrupt restart materials");
+    materials[m].name = r.text("material." + std::to_string(m) + ".name");
+    PeriShale::material_from_record(materials[m], v.data());
+    try {
+      PeriShale::validate_material(materials[m]);
+    } catch (std::exception &e) {
+      error->all(FLERR, "Pair style peri/shale: restart material {}: {}", materials[m].name,
+                 e.what());
+    }
+  }
+  const auto &tmap = r.values("type_material");
+  const auto &g0 = r.values("interface_g0");
+  const auto &e = r.values("interface_E");
+  const auto &set = r.values("ply_set");
+  const auto &ply = r.values("ply");
+  const std::size_t nt = ntypes;
+  if (tmap.size() != nt || g0.size() != nt * nt || e.size() != nt * nt || set.size() != nt ||
+      ply.size() != 7 * nt)
+    error->all(FLERR,
+               "Pair style peri/shale: the restart file's type tables are for another number "
+               "of types than {}",
+               ntypes);
+  for (int i = 1; i <= ntypes; i++) {
+    type2mat[i] = static_cast<int>(tmap[i - 1]);
+    if (type2mat[i] >= n || type2mat[i] < -1)
+      error->all(FLERR, "Pair style peri/shale: corrupt restart type map");
+    for (int j = 1; j <= ntypes; j++)
+      if (j != i) bmodel.set_interface(i, j, g0[(i - 1) * nt + j - 1], e[(i - 1) * nt + j - 1]);
+    if (!(set[i - 1] > 0.0)) continue;
+    const double *v = &ply[7 * (i - 1)];
+    PeriShale::BeddingInput in;
+    in.angle_deg = v[0];
+    in.e_normal = v[1];
+    in.g0_along = v[2];
+    in.nu12 = v[3];
+    for (int d = 0; d < 3; d++) in.normal[d] = v[4 + d];
+    bmodel.set_ply(i, in);
+  }
+  // (a NULL type is given too: it was, in the run that wrote the file)
+  for (int i = 1; i <= ntypes; i++) type_given[i] = 1;
+}
+
+/* ----------------------------------------------------------------------
+   the record on rank 0 from a tagged record or a file of an old layout,
+   then on every rank (settings_only: a tagged record only)
+------------------------------------------------------------------------- */
+
+PeriShale::Record PairPeriShale::read_record(FILE *fp, bool settings_only)
+{
+  std::vector<char> bytes;
+  if (comm->me == 0) {
+    double head = 0.0;
+    utils::sfread(FLERR, &head, sizeof(double), 1, fp, nullptr, error);
+    if (PeriShale::Record::starts_record(reinterpret_cast<char *>(&head), 8)) {
+      std::uint32_t len = 0;
+      utils::sfread(FLERR, &len, sizeof(len), 1, fp, nullptr, error);
+      if (len < 16 || len > (1u << 30))
+        error->one(FLERR, "Pair style peri/shale: corrupt restart record of {} bytes", len);
+      bytes.resize(len);
+      std::memcpy(bytes.data(), &head, 8);
+      std::memcpy(bytes.data() + 8, &len, 4);
+      utils::sfread(FLERR, bytes.data() + 12, 1, len - 12, fp, nullptr, error);
+    } else if (settings_only) {
+      error->one(FLERR, "Pair style peri/shale: restart settings of an old layout");
+    } else {
+      auto read = [&](void *ptr, std::size_t size, std::size_t count) {
+        utils::sfread(FLERR, ptr, size, count, fp, nullptr, error);
+      };
+      try {
+        bytes = PeriShale::read_pair_layouts_1_to_3(head, atom->ntypes, read).bytes();
+      } catch (std::exception &e) {
+        error->one(FLERR, "Pair style peri/shale: {}", e.what());
+      }
+    }
+  }
+  int len = static_cast<int>(bytes.size());
+  MPI_Bcast(&len, 1, MPI_INT, 0, world);
+  bytes.resize(len);
+  MPI_Bcast(bytes.data(), len, MPI_CHAR, 0, world);
+  try {
+    return PeriShale::Record::parse(bytes.data(), bytes.size());
+  } catch (std::exception &e) {
+    error->all(FLERR, "Pair style peri/shale: corrupt restart record: {}", e.what());
+  }
+  return {};
+}
+
+void PairPeriShale::write_restart_settings(FILE *fp)
+{
+  const std::vector<char> bytes = settings_record().bytes();
+  fwrite(bytes.data(), 1, bytes.size(), fp);
+}
+
+void PairPeriShale::read_restart_settings(FILE *fp)
+{
+  apply_settings(read_record(fp, true));
+}
+
+void PairPeriShale::write_restart(FILE *fp)
+{
+  const std::vector<char> bytes = restart_record().bytes();
+  fwrite(bytes.data(), 1, bytes.size(), fp);
+}
+
+void PairPeriShale::read_restart(FILE *fp)
+{
+  // A file written in the middle of a run (the restart command) holds the
+  // simulated time as of that run's start plus the steps since (atime at
+  // atimestep, and the current step); the next run's Integrate::init() sets
+  // the reference step to the current one without adding those steps, so
+  // the time (and with it a load's start and ramp) would go back to the run's
+  // start. Add them now, as the run would have at its end; a file written
+  // between runs has atimestep = the current step, and nothing changes.
+  update->update_time();
+  const PeriShale::Record r = read_record(fp, false);
+  apply_settings(r);
+  allocate();
+  apply_materials(r);
 }
 
 /* ----------------------------------------------------------------------
@@ -1068,129 +1201,6 @@ void PairPeriShale::bcast_material(PeriShale::Material &m)
   PeriShale::material_to_record(m, v);
   MPI_Bcast(v, PeriShale::MATERIAL_RECORD, MPI_DOUBLE, 0, world);
   PeriShale::material_from_record(m, v);
-}
-
-/* ---------------------------------------------------------------------- */
-
-void PairPeriShale::write_restart(FILE *fp)
-{
-  write_restart_settings(fp);
-  int n = materials.size();
-  fwrite(&n, sizeof(int), 1, fp);
-  for (const auto &m : materials) {
-    int len = m.name.size();
-    fwrite(&len, sizeof(int), 1, fp);
-    fwrite(m.name.data(), sizeof(char), len, fp);
-    double v[PeriShale::MATERIAL_RECORD];
-    PeriShale::material_to_record(m, v);
-    fwrite(v, sizeof(double), PeriShale::MATERIAL_RECORD, fp);
-  }
-  for (int i = 1; i <= atom->ntypes; i++) fwrite(&type2mat[i], sizeof(int), 1, fp);
-  for (int i = 1; i <= atom->ntypes; i++) {
-    std::vector<double> g0(atom->ntypes), e(atom->ntypes);
-    for (int j = 1; j <= atom->ntypes; j++) {
-      g0[j - 1] = bmodel.interface_fracture_energy(i, j);
-      e[j - 1] = bmodel.interface_modulus(i, j);
-    }
-    fwrite(g0.data(), sizeof(double), atom->ntypes, fp);
-    fwrite(e.data(), sizeof(double), atom->ntypes, fp);
-  }
-  // layout 2: the anisotropic plies
-  for (int i = 1; i <= atom->ntypes; i++) {
-    const int set = bmodel.ply_given(i) ? 1 : 0;
-    const PeriShale::BeddingInput in = set ? bmodel.ply_input(i) : PeriShale::BeddingInput();
-    const double v[7] = {in.angle_deg, in.e_normal,  in.g0_along, in.nu12,
-                         in.normal[0], in.normal[1], in.normal[2]};
-    fwrite(&set, sizeof(int), 1, fp);
-    fwrite(v, sizeof(double), 7, fp);
-  }
-}
-
-void PairPeriShale::read_restart(FILE *fp)
-{
-  // A file written in the middle of a run (the restart command) holds the
-  // simulated time as of that run's start plus the steps since (atime at
-  // atimestep, and the current step); the next run's Integrate::init() sets
-  // the reference step to the current one without adding those steps, so
-  // the time (and with it a load's start and ramp) would go back to the run's
-  // start. Add them now, as the run would have at its end; a file written
-  // between runs has atimestep = the current step, and nothing changes.
-  update->update_time();
-  read_restart_settings(fp);
-  allocate();
-  const int me = comm->me;
-  int n = 0;
-  if (me == 0) {
-    if (restart_nmat >= 0)
-      n = restart_nmat;    // (a file without a layout number: already read)
-    else
-      utils::sfread(FLERR, &n, sizeof(int), 1, fp, nullptr, error);
-  }
-  MPI_Bcast(&n, 1, MPI_INT, 0, world);
-  if (n < 0 || n > 100000) error->all(FLERR, "Pair style peri/shale: corrupt restart materials");
-  materials.assign(n, Material());
-  for (auto &m : materials) {
-    // read on rank 0, then the same broadcast as for a material file
-    if (me == 0) {
-      int len = 0;
-      utils::sfread(FLERR, &len, sizeof(int), 1, fp, nullptr, error);
-      if (len < 0 || len > 4096)
-        error->one(FLERR, "Pair style peri/shale: corrupt restart materials");
-      std::vector<char> buf(len);
-      if (len) utils::sfread(FLERR, buf.data(), sizeof(char), len, fp, nullptr, error);
-      m.name.assign(buf.begin(), buf.end());
-      double v[PeriShale::MATERIAL_RECORD];
-      utils::sfread(FLERR, v, sizeof(double), PeriShale::MATERIAL_RECORD, fp, nullptr, error);
-      PeriShale::material_from_record(m, v);
-    }
-    bcast_material(m);
-    try {
-      PeriShale::validate_material(m);
-    } catch (std::exception &e) {
-      error->all(FLERR, "Pair style peri/shale: restart material {}: {}", m.name, e.what());
-    }
-  }
-  for (int i = 1; i <= atom->ntypes; i++) {
-    if (me == 0) utils::sfread(FLERR, &type2mat[i], sizeof(int), 1, fp, nullptr, error);
-  }
-  MPI_Bcast(&type2mat[1], atom->ntypes, MPI_INT, 0, world);
-  for (int i = 1; i <= atom->ntypes; i++) {
-    if (type2mat[i] >= n || type2mat[i] < -1)
-      error->all(FLERR, "Pair style peri/shale: corrupt restart type map");
-  }
-  for (int i = 1; i <= atom->ntypes; i++) {
-    std::vector<double> g0(atom->ntypes), e(atom->ntypes);
-    if (me == 0) {
-      utils::sfread(FLERR, g0.data(), sizeof(double), atom->ntypes, fp, nullptr, error);
-      utils::sfread(FLERR, e.data(), sizeof(double), atom->ntypes, fp, nullptr, error);
-    }
-    MPI_Bcast(g0.data(), atom->ntypes, MPI_DOUBLE, 0, world);
-    MPI_Bcast(e.data(), atom->ntypes, MPI_DOUBLE, 0, world);
-    for (int j = 1; j <= atom->ntypes; j++)
-      if (j != i) bmodel.set_interface(i, j, g0[j - 1], e[j - 1]);
-  }
-  if (restart_layout >= 2) {
-    for (int i = 1; i <= atom->ntypes; i++) {
-      int set = 0;
-      double v[7] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0};
-      if (me == 0) {
-        utils::sfread(FLERR, &set, sizeof(int), 1, fp, nullptr, error);
-        utils::sfread(FLERR, v, sizeof(double), 7, fp, nullptr, error);
-      }
-      MPI_Bcast(&set, 1, MPI_INT, 0, world);
-      MPI_Bcast(v, 7, MPI_DOUBLE, 0, world);
-      if (!set) continue;
-      PeriShale::BeddingInput in;
-      in.angle_deg = v[0];
-      in.e_normal = v[1];
-      in.g0_along = v[2];
-      in.nu12 = v[3];
-      for (int d = 0; d < 3; d++) in.normal[d] = v[4 + d];
-      bmodel.set_ply(i, in);
-    }
-  }
-  // (a NULL type is given too: it was, in the run that wrote the file)
-  for (int i = 1; i <= atom->ntypes; i++) type_given[i] = 1;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -18,6 +18,7 @@ PairStyle(peri/shale,PairPeriShale);
 #include "peri_shale_bond_model.h"
 #include "peri_shale_material.h"
 #include "peri_shale_physics.h"
+#include "peri_shale_record.h"
 
 #include <string>
 #include <vector>
@@ -127,10 +128,12 @@ class PairPeriShale : public Pair {
   // its tables as rows for extract(): c0, sc, s0_i, s0_j
   std::vector<double *> extract_rows[4];
   void extract_views();
-  // restart files: layout 2 adds its number and the plies, 3 the blocks
-  // setting; 1 and 2 are read too
-  static constexpr int RESTART_LAYOUT = 3;
-  int restart_layout = RESTART_LAYOUT, restart_nmat = -1;
+  // restart files: one tagged record (layout 4); layouts 1 to 3 read too
+  PeriShale::Record settings_record() const;
+  PeriShale::Record restart_record() const;
+  void apply_settings(const PeriShale::Record &r);
+  void apply_materials(const PeriShale::Record &r);
+  PeriShale::Record read_record(FILE *fp, bool settings_only);
   int reported;
   PairPeriShaleTimestep dtpolicy;
   int contact_flag;
