@@ -22,6 +22,7 @@
 #include "peri_shale_family_shaper.h"
 #include "peri_shale_geometry.h"
 #include "peri_shale_numerics.h"
+#include "peri_shale_partner_links.h"
 #include "peri_shale_physics.h"
 #include "peri_shale_record.h"
 #include "update.h"
@@ -47,15 +48,6 @@ using namespace FixConst;
 // limit (formats 3 to 5 had their global state as a list of numbers, now a
 // tagged record)
 static constexpr int ATOM_FORMAT = 5;
-
-namespace {
-// doubles that hold n partner tags in a restart file of format 5
-constexpr bool TWO_TAGS_PER_DOUBLE = sizeof(tagint) == 4;
-int tag_words(int n)
-{
-  return TWO_TAGS_PER_DOUBLE ? (n + 1) / 2 : n;
-}
-}    // namespace
 
 FixPeriShaleBonds::FixPeriShaleBonds(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), built_flag(0), maxpartner(1), npartner(nullptr), link(nullptr),
@@ -167,7 +159,7 @@ void FixPeriShaleBonds::init()
   if (!built_flag)
     neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL)
         ->set_cutoff(cfg.list_cutoff);
-  maxexchange = exchange_fixed() + tag_words(maxpartner);
+  maxexchange = exchange_fixed() + PeriShalePartnerLinks::id_words(maxpartner);
   // positions before anything of this run rounds them (fix balance at the
   // set-up), unless the last run's end kept them
   positions.keep_each_step = modify->get_fix_by_style("^balance$").empty() ? 0 : 1;
@@ -434,64 +426,45 @@ int FixPeriShaleBonds::unpack_border(int n, int first, double *buf)
   links_to_tags();    // (before the ghosts' IDs are overwritten)
   if (first + n > nmax_atoms) grow_arrays(atom->nmax);
   for (int k = 0; k < n; k++) tag0[first + k] = (tagint) ubuf(buf[k]).i;
-  ghosts_rebuilt = 1;
+  links.ghosts_rebuilt = 1;
   return n;
 }
 
 /* ----------------------------------------------------------------------
-   the partner indices for a reader outside the force loop (computes): in
-   a run they are those of the last re-neighboring. Between runs LAMMPS
-   commands may have moved atoms (balance, write_restart, delete_atoms,
-   displace_atoms, ...): after a rebuild of the ghosts (which also resets
-   LAMMPS's ID map) the indices are looked up again from the partner IDs,
-   without changing any bond state (a partner out of reach is only absent
-   from this view; the next run's set-up decides); after atoms moved with
-   no rebuild of the ghosts there is nothing valid to look up, and the
-   reader stops with a message.
+   the partner links (peri_shale_partner_links.h): refreshed to local
+   indices at re-neighboring, then each particle's summary; rows read or
+   received since get their reference lengths
 ------------------------------------------------------------------------- */
+
+void FixPeriShaleBonds::refresh_local_indices()
+{
+  ensure_rows(atom->nlocal);
+  lost_local += links.refresh(link_rows());
+  for (int i = 0; i < atom->nlocal; i++) recount_row(i);
+  if (links.lengths_pending) restore_reference_lengths();
+}
+
+void FixPeriShaleBonds::follow_renumbering()
+{
+  lost_local += links.follow_renumbering(link_rows(), LOST_PARTNER, [this]() {
+    comm_mode = 1;
+    comm->forward_comm(this);
+    comm_mode = 0;
+  });
+}
 
 int *const *FixPeriShaleBonds::current_partner_index(const char *who)
 {
-  const int mine = ((atoms_moved || counts_changed()) && !ghosts_rebuilt) ? 1 : 0;
-  int any = 0;
-  MPI_Allreduce(&mine, &any, 1, MPI_INT, MPI_MAX, world);
-  if (any)
-    error->all(FLERR,
-               "{}: particles were moved, deleted or exchanged between ranks since the last "
-               "run (balance, delete_atoms, displace_atoms, ...) and their bond partners are not "
-               "known again until the next run's set-up; use 'run 0' first",
-               who);
-  // the ghosts were rebuilt (and LAMMPS's ID map with them): look the
-  // partners up, if every intact one is there (nothing may change a bond's
-  // state here: a partner out of reach is for the next set-up to decide)
-  int absent = 0, anyabsent = 0;
-  if (!links_local) {
-    for (int i = 0; i < atom->nlocal && !absent; i++)
-      for (int k = 0; k < npartner[i]; k++) {
-        const int t = link[i][k];
-        if (t > 0 && atom->map(t) < 0) absent = 1;
-      }
-  }
-  MPI_Allreduce(&absent, &anyabsent, 1, MPI_INT, MPI_MAX, world);
-  if (anyabsent)
-    error->all(FLERR,
-               "{}: some bond partners are out of reach of their particles' ranks since the "
-               "last run (atoms were moved); use 'run 0' first",
-               who);
-  if (!links_local) {
-    nrefresh++;
-    for (int i = 0; i < atom->nlocal; i++)
-      for (int k = 0; k < npartner[i]; k++)
-        if (link[i][k] > 0) link[i][k] = domain->closest_image(i, atom->map(link[i][k]));
-    links_local = 1;
-    // (every intact partner is there: rows received since have their lengths)
-    if (lengths_pending) restore_reference_lengths();
-  }
-  nlocal_refreshed = atom->nlocal;
-  nghost_refreshed = atom->nghost;
-  atoms_moved = 0;
-  ghosts_rebuilt = 0;
+  const bool was_local = links.local != 0;
+  links.for_reader(link_rows(), who);
+  // (every intact partner is there: rows received since have their lengths)
+  if (!was_local && links.lengths_pending) restore_reference_lengths();
   return link;
+}
+
+void FixPeriShaleBonds::links_to_tags()
+{
+  links.to_tags(link_rows());
 }
 
 /* ----------------------------------------------------------------------
@@ -542,7 +515,7 @@ void FixPeriShaleBonds::build_families()
   const double *vfrac = atom->vfrac;
   reallocate_partners(MAX(globalmax, 1));
   ensure_rows(nlocal);
-  links_local = 0;
+  links.local = 0;
 
   Builder::Totals totals;
   int nmin_local = INT_MAX;
@@ -578,95 +551,11 @@ void FixPeriShaleBonds::build_families()
   built_flag = 1;
   ref_delta = cfg.horizon;
   ref_thick = cfg.thickness;
-  maxexchange = exchange_fixed() + tag_words(maxpartner);
+  maxexchange = exchange_fixed() + PeriShalePartnerLinks::id_words(maxpartner);
   // the size of the reference body, for the blow-up check
   ref_extent = builder.reference_extent();
   totals.bytes = memory_usage();
   builder.report(totals, maxpartner, sizeof(int) + 2 * sizeof(double));
-}
-
-/* ----------------------------------------------------------------------
-   atom IDs changed since the partner lists were written (delete_atoms
-   with compress yes, reset_atoms id, ...): translate every partner ID, by
-   the old and new IDs of the local and ghost particles. A partner that is
-   gone (deleted) or out of reach becomes a lost, broken entry.
-------------------------------------------------------------------------- */
-
-void FixPeriShaleBonds::follow_renumbering()
-{
-  links_to_tags();
-  const int nlocal = atom->nlocal;
-  const tagint *tag = atom->tag;
-  int changed = 0, any = 0;
-  for (int i = 0; i < nlocal; i++)
-    if (tag0[i] != 0 && tag0[i] != tag[i]) changed = 1;
-  MPI_Allreduce(&changed, &any, 1, MPI_INT, MPI_MAX, world);
-
-  // particles created since the families were built (create_atoms, or
-  // read_data add) have none: say so, naming one (an impactor may be meant
-  // to be free; a filled-in hole is not bonded to the body)
-  bigint nnew = 0, allnew = 0;
-  tagint first_new = MAXTAGINT, first_all = MAXTAGINT;
-  for (int i = 0; i < nlocal; i++)
-    if (tag0[i] == 0) {
-      nnew++;
-      first_new = MIN(first_new, tag[i]);
-    }
-  MPI_Allreduce(&nnew, &allnew, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  MPI_Allreduce(&first_new, &first_all, 1, MPI_LMP_TAGINT, MPI_MIN, world);
-  if (allnew > 0 && comm->me == 0)
-    error->warning(FLERR,
-                   "Pair peri/shale: {} particles (e.g. ID {}) were created after the bond "
-                   "families were built and have no bonds: they move as free particles (with "
-                   "contact, if on). Bonds form only at the first run; to bond new particles "
-                   "to the body, create them before it",
-                   allnew, first_all);
-  if (!any) {
-    for (int i = 0; i < nlocal; i++) tag0[i] = tag[i];
-    return;
-  }
-
-  comm_mode = 1;
-  comm->forward_comm(this);
-  comm_mode = 0;
-  const int nall = nlocal + atom->nghost;
-  std::unordered_map<tagint, tagint> renamed;
-  renamed.reserve(2 * nall);
-  for (int i = 0; i < nall; i++)
-    if (tag0[i] != 0) renamed[tag0[i]] = tag[i];
-
-  bigint nrenamed = 0, nlost_intact = 0, nlost_broken = 0;
-  for (int i = 0; i < nlocal; i++) {
-    if (tag0[i] != 0 && tag0[i] != tag[i]) nrenamed++;
-    for (int k = 0; k < npartner[i]; k++) {
-      const tagint t = link[i][k];
-      if (t == LOST_PARTNER) continue;
-      const auto it = renamed.find(t > 0 ? t : -t);
-      if (it != renamed.end()) {
-        check_id_range(it->second);
-        link[i][k] = static_cast<int>((t > 0) ? it->second : -it->second);
-      } else {
-        link[i][k] = static_cast<int>(LOST_PARTNER);
-        if (t > 0) {
-          nlost_intact++;
-          lost_local++;
-        } else {
-          nlost_broken++;
-        }
-      }
-    }
-  }
-  for (int i = 0; i < nlocal; i++) tag0[i] = tag[i];
-
-  bigint counts[3] = {nrenamed, nlost_intact, nlost_broken}, all[3];
-  MPI_Allreduce(counts, all, 3, MPI_LMP_BIGINT, MPI_SUM, world);
-  if (comm->me == 0)
-    utils::logmesg(lmp,
-                   "PERI_SHALE: atom IDs changed since the bonds were built ({} particles "
-                   "renumbered, e.g. by delete_atoms compress yes or reset_atoms id); the bond "
-                   "families follow the new IDs ({} intact bond ends to particles that no longer "
-                   "exist counted as lost)\n",
-                   all[0], all[1]);
 }
 
 /* ----------------------------------------------------------------------
@@ -692,86 +581,6 @@ void FixPeriShaleBonds::follow_renumbering()
 ------------------------------------------------------------------------- */
 
 /* ---------------------------------------------------------------------- */
-
-void FixPeriShaleBonds::refresh_local_indices()
-{
-  // local index of every intact partner (its closest image), then each
-  // particle's summary; the entries keep their canonical order
-  // An intact partner that is no longer within reach of this rank (not
-  // even as a ghost) makes the bond lost: counted, and broken from now on.
-  links_to_tags();
-  nrefresh++;
-  atoms_moved = 0;
-  ghosts_rebuilt = 0;
-  ensure_rows(atom->nlocal);
-  const int nlocal = atom->nlocal;
-  for (int i = 0; i < nlocal; i++) {
-    const int n = npartner[i];
-    int *l = link[i];
-    for (int k = 0; k < n; k++) {
-      const int t = l[k];
-      if (t < 0) continue;
-      int j = atom->map(t);
-      if (j >= 0) j = domain->closest_image(i, j);
-      if (j < 0) {
-        l[k] = -t;
-        lost_local++;
-      } else {
-        l[k] = j;
-      }
-    }
-  }
-  links_local = 1;
-  nlocal_refreshed = nlocal;
-  nghost_refreshed = atom->nghost;
-  // the ghosts' IDs as the lists know them (here the atom IDs: the families
-  // follow renumbering before this), for links_to_tags()
-  const tagint *tag = atom->tag;
-  for (int g = nlocal; g < nlocal + atom->nghost; g++) tag0[g] = tag[g];
-  for (int i = 0; i < nlocal; i++) recount_row(i);
-  if (lengths_pending) restore_reference_lengths();
-}
-
-/* ----------------------------------------------------------------------
-   links to partner IDs, before local indices or the ghosts' IDs change
-   (every writer of tag0 and every move of local atoms calls it first, so
-   tag0[j] is the ID of a link's partner j whenever the links are local)
-------------------------------------------------------------------------- */
-
-void FixPeriShaleBonds::links_to_tags()
-{
-  if (!links_local) return;
-  links_local = 0;
-  const int n = MIN(nrows, atom->nlocal);
-  for (int i = 0; i < n; i++) {
-    int *l = link[i];
-    for (int k = 0; k < npartner[i]; k++)
-      if (l[k] >= 0) l[k] = static_cast<int>(tag0[l[k]]);
-  }
-}
-
-bool FixPeriShaleBonds::counts_changed() const
-{
-  return atom->nlocal != nlocal_refreshed || atom->nghost != nghost_refreshed;
-}
-
-void FixPeriShaleBonds::links_not_local() const
-{
-  error->one(FLERR,
-             "Pair style peri/shale: particles were moved, deleted or exchanged between ranks "
-             "before a 'run ... pre no' (which skips the set-up that finds the bond partners "
-             "again); use 'pre yes' after such commands");
-}
-
-// partner IDs are kept in an int (with the broken ends' negated)
-void FixPeriShaleBonds::check_id_range(tagint t) const
-{
-  if (t >= static_cast<tagint>(MAXSMALLINT) || t < 0)
-    error->one(FLERR,
-               "Pair style peri/shale: atom ID {} is too large; the bond lists store partner "
-               "IDs up to {} (renumber with reset_atoms id)",
-               t, MAXSMALLINT - 1);
-}
 
 /* ---------------------------------------------------------------------- */
 
@@ -951,7 +760,7 @@ void FixPeriShaleBonds::ensure_rows(int n)
 
 void FixPeriShaleBonds::copy_arrays(int i, int j, int /*delflag*/)
 {
-  mark_atoms_moved();
+  links.atoms_move(link_rows());
   ensure_rows(j + 1);
   store.copy_row(i, j, npartner[i]);
   tag0[j] = tag0[i];
@@ -963,7 +772,7 @@ void FixPeriShaleBonds::copy_arrays(int i, int j, int /*delflag*/)
 void FixPeriShaleBonds::set_arrays(int i)
 {
   // a new local atom: an empty row and no identity in any list yet
-  mark_atoms_moved();
+  links.atoms_move(link_rows());
   ensure_rows(i + 1);
   store.clear_row(i);
   nofail[i] = 0;
@@ -981,7 +790,7 @@ int FixPeriShaleBonds::pack_exchange(int i, double *buf)
   buf[m++] = npartner[i];
   m += store.pack_row_fields(i, PeriShale::BondStore::TRAVELS, buf + m);
   buf[m++] = ubuf(tag0[i]).d;
-  m += pack_tags(i, buf + m);
+  m += links.pack_ids(link_rows(), i, buf + m);
   return m;
 }
 
@@ -989,7 +798,7 @@ int FixPeriShaleBonds::pack_exchange(int i, double *buf)
 
 int FixPeriShaleBonds::unpack_exchange(int nlocal, double *buf)
 {
-  mark_atoms_moved();
+  links.atoms_move(link_rows());
   ensure_rows(nlocal + 1);
   int m = 0;
   store.clear_row(nlocal);
@@ -997,48 +806,7 @@ int FixPeriShaleBonds::unpack_exchange(int nlocal, double *buf)
   m += store.unpack_row_fields(nlocal, PeriShale::BondStore::TRAVELS, buf + m);
   tag0[nlocal] = (tagint) ubuf(buf[m++]).i;
   nofail[nlocal] = 0;    // (set again after re-neighboring)
-  m += unpack_tags(nlocal, npartner[nlocal], buf + m);
-  return m;
-}
-
-/* ----------------------------------------------------------------------
-   the partner IDs of row i into buf (two 32-bit IDs to a double: a broken
-   entry's negative ID makes a NaN pattern, which is only ever copied, never
-   computed with); returns the doubles written. Unpacking marks the row's
-   reference lengths as to be restored (NaN) at the next refresh.
-------------------------------------------------------------------------- */
-
-int FixPeriShaleBonds::pack_tags(int i, double *buf) const
-{
-  const int n = npartner[i];
-  int m = 0;
-  if (TWO_TAGS_PER_DOUBLE) {
-    for (int k = 0; k < n; k += 2) {
-      const uint64_t lo = static_cast<uint32_t>(partner_tag(i, k));
-      const uint64_t hi = (k + 1 < n) ? static_cast<uint32_t>(partner_tag(i, k + 1)) : 0U;
-      buf[m++] = ubuf(static_cast<int64_t>(lo | (hi << 32))).d;
-    }
-  } else {
-    for (int k = 0; k < n; k++) buf[m++] = ubuf(partner_tag(i, k)).d;
-  }
-  return m;
-}
-
-int FixPeriShaleBonds::unpack_tags(int i, int n, const double *buf)
-{
-  int *t = link[i];
-  int m = 0;
-  if (TWO_TAGS_PER_DOUBLE) {
-    for (int k = 0; k < n; k += 2) {
-      const auto bits = static_cast<uint64_t>(ubuf(buf[m++]).i);
-      t[k] = static_cast<int32_t>(bits & 0xffffffffU);
-      if (k + 1 < n) t[k + 1] = static_cast<int32_t>(bits >> 32);
-    }
-  } else {
-    for (int k = 0; k < n; k++) t[k] = static_cast<int>(ubuf(buf[m++]).i);
-  }
-  for (int k = 0; k < n; k++) r0[i][k] = std::numeric_limits<double>::quiet_NaN();
-  if (n > 0) lengths_pending = 1;
+  m += links.unpack_ids(link_rows(), nlocal, npartner[nlocal], buf + m);
   return m;
 }
 
@@ -1137,12 +905,12 @@ void FixPeriShaleBonds::restart(char *buf)
   ref_delta = r.value("horizon", 0.0);
   ref_thick = r.value("thickness", 0.0);
   restart_layout = static_cast<int>(r.value("atom_format", 0.0));
-  lengths_pending = (restart_layout >= 5) ? 1 : 0;
+  links.lengths_pending = (restart_layout >= 5) ? 1 : 0;
   dt_constants.clear();
   dissipated_local = 0.0;
   lost_local = 0;
   reallocate_partners(newmax);
-  maxexchange = exchange_fixed() + tag_words(maxpartner);
+  maxexchange = exchange_fixed() + PeriShalePartnerLinks::id_words(maxpartner);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1155,7 +923,7 @@ int FixPeriShaleBonds::pack_restart(int i, double *buf)
   buf[m++] = n;
   m += store.pack_row_fields(i, PeriShale::BondStore::RESTART, buf + m);
   buf[m++] = ubuf(tag0[i]).d;
-  m += pack_tags(i, buf + m);
+  m += links.pack_ids(link_rows(), i, buf + m);
   return m;
 }
 
@@ -1187,7 +955,7 @@ void FixPeriShaleBonds::unpack_restart(int nlocal, int nth)
     }
   } else {
     // (the lengths: restored from the reference positions at the next set-up)
-    unpack_tags(nlocal, n, &extra[nlocal][m]);
+    links.unpack_ids(link_rows(), nlocal, n, &extra[nlocal][m]);
   }
 }
 
@@ -1195,14 +963,16 @@ void FixPeriShaleBonds::unpack_restart(int nlocal, int nth)
 
 int FixPeriShaleBonds::size_restart(int nlocal)
 {
-  return 3 + store.row_record_size(PeriShale::BondStore::RESTART) + tag_words(npartner[nlocal]);
+  return 3 + store.row_record_size(PeriShale::BondStore::RESTART) +
+      PeriShalePartnerLinks::id_words(npartner[nlocal]);
 }
 
 /* ---------------------------------------------------------------------- */
 
 int FixPeriShaleBonds::maxsize_restart()
 {
-  return 3 + store.row_record_size(PeriShale::BondStore::RESTART) + tag_words(maxpartner);
+  return 3 + store.row_record_size(PeriShale::BondStore::RESTART) +
+      PeriShalePartnerLinks::id_words(maxpartner);
 }
 
 /* ----------------------------------------------------------------------
@@ -1216,7 +986,7 @@ int FixPeriShaleBonds::maxsize_restart()
 
 void FixPeriShaleBonds::restore_reference_lengths()
 {
-  lengths_pending = 0;
+  links.lengths_pending = 0;
   double **x0 = atom->x0;
   for (int i = 0; i < atom->nlocal; i++) {
     // (a row read or received has every length NaN, its first one too)

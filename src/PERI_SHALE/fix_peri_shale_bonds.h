@@ -15,6 +15,7 @@ FixStyle(PERI_SHALE_BONDS,FixPeriShaleBonds);
 #include "lmptype.h"
 #include "peri_shale_bond_model.h"
 #include "peri_shale_bond_store.h"
+#include "peri_shale_partner_links.h"
 #include "peri_shale_positions.h"
 
 #include <string>
@@ -86,17 +87,13 @@ class FixPeriShaleBonds : public Fix {
   const int *npartner_of() const { return npartner; }
   // number of times the lists were refreshed (changes whenever local
   // indices do)
-  bigint refresh_count() const { return nrefresh; }
+  bigint refresh_count() const { return links.nrefresh; }
   // positions put back after LAMMPS rounded them (all ranks, since the
   // start; see xkeep below)
   bigint restored_positions() const { return nrestored; }
   // the partner's atom ID of entry k of local particle i (negative once the
   // bond is broken; LOST_PARTNER when it can no longer be named)
-  tagint partner_tag(int i, int k) const
-  {
-    const int v = link[i][k];
-    return (v < 0 || !links_local) ? v : tag0[v];
-  }
+  tagint partner_tag(int i, int k) const { return links.partner_tag(link_rows(), i, k); }
   // per local and ghost atom, its ID as the partner lists know it (the atom
   // ID during a run)
   const tagint *list_ids() const { return tag0; }
@@ -118,7 +115,7 @@ class FixPeriShaleBonds : public Fix {
   // command that moved atoms before it leaves IDs in the lists)
   void require_local_links() const
   {
-    if (built_flag && (!links_local || counts_changed())) links_not_local();
+    if (built_flag && (!links.local || links.counts_changed())) links.not_local();
   }
   // the same for readers outside the force loop (computes, which LAMMPS may
   // invoke between runs after commands that moved atoms): looked up again
@@ -214,7 +211,6 @@ class FixPeriShaleBonds : public Fix {
   int maxpartner;
   int *npartner;
   int **link;                         // >= 0 intact (local index or ID), < 0 broken (-ID)
-  int links_local = 0;                // intact links are local indices (else IDs)
   double **r0;                        // reference bond length
   double **kbond;                     // c A_j / xi of the entry (see bond_stiffness())
   int bedding_on = 0;                 // some type is an anisotropic ply
@@ -235,33 +231,20 @@ class FixPeriShaleBonds : public Fix {
   int comm_mode = 0;    // forward communication: 0 no-fail flags, 1 tag0, 2 a 3-vector
   std::vector<double> *commvec = nullptr;    // the 3-vector being communicated
   int fresh_setup = 0;                       // families built at this run's setup
-  int restart_layout = 5;     // bond-family format of the restart file read (per-atom layout)
-  int lengths_pending = 0;    // reference lengths to restore (read from a format-5 file)
-  // since the last refresh of the partner indices: local atoms were moved
-  // (copied, exchanged, created), the ghosts were rebuilt
-  int atoms_moved = 0, ghosts_rebuilt = 0;
-  // the local and ghost atom counts at that refresh (LAMMPS clears the
-  // ghosts when it migrates atoms, e.g. in displace_atoms, even if no atom
-  // moves to another rank)
-  int nlocal_refreshed = -1, nghost_refreshed = -1;
-  bool counts_changed() const;
-  void mark_atoms_moved()
-  {
-    links_to_tags();
-    atoms_moved = 1;
-    ghosts_rebuilt = 0;
-  }
+  int restart_layout = 5;    // bond-family format of the restart file read (per-atom layout)
+  // which the links are, local indices or IDs (peri_shale_partner_links.h)
+  PeriShalePartnerLinks links{lmp};
+  PeriShaleLinkRows link_rows() const { return {npartner, link, r0, tag0, nrows}; }
   // positions kept across LAMMPS's rounding of them (peri_shale_positions.h)
   double **xkeep = nullptr;
   PeriShalePositions positions{lmp};
   bigint nrestored = 0;    // positions put back (all ranks), for the tests
   void keep_positions();
   void restore_kept_positions(bool at_setup);
-  int nrows = 0;         // atoms with a row (partner list and numbers; local atoms need one)
-  int nmax_atoms = 0;    // no-fail slots initialised so far
-  bigint nrefresh = 0;
-  bigint nfree_reported = 0;              // particles without bonds, last warned about
-  double ref_dtcrit = 0.0;                // stable time step of the reference families
+  int nrows = 0;                // atoms with a row (partner list and numbers; local atoms need one)
+  int nmax_atoms = 0;           // no-fail slots initialised so far
+  bigint nfree_reported = 0;    // particles without bonds, last warned about
+  double ref_dtcrit = 0.0;      // stable time step of the reference families
   std::vector<double> dt_constants;       // pair constants ref_dtcrit was computed with
   double ref_dtcrit_dir = 0.0;            // the directional bound of the same families
   double ref_dtcrit_net = 0.0;            // their network limit (0: not computed)
@@ -281,10 +264,6 @@ class FixPeriShaleBonds : public Fix {
   struct PeriShaleRowsView rows_view() const;
   void restore_reference_lengths();
   void links_to_tags();
-  int pack_tags(int i, double *buf) const;
-  int unpack_tags(int i, int n, const double *buf);
-  [[noreturn]] void links_not_local() const;
-  void check_id_range(tagint t) const;
   void update_nofail();
   void check_runaway();
   void refresh_local_indices();
