@@ -19,12 +19,12 @@
 #include "peri_shale_bond_checks.h"
 #include "peri_shale_bond_rows.h"
 #include "peri_shale_family_builder.h"
+#include "peri_shale_family_record.h"
 #include "peri_shale_family_shaper.h"
 #include "peri_shale_geometry.h"
 #include "peri_shale_numerics.h"
 #include "peri_shale_partner_links.h"
 #include "peri_shale_physics.h"
-#include "peri_shale_record.h"
 #include "update.h"
 
 #include <algorithm>
@@ -820,96 +820,75 @@ int FixPeriShaleBonds::unpack_exchange(int nlocal, double *buf)
 
 void FixPeriShaleBonds::write_restart(FILE *fp)
 {
-  const double dissipated = dissipated_energy();
-  const bigint lost = lost_bonds();
+  PeriShale::FamilyState st;
+  st.dissipated = dissipated_energy();
+  st.lost = lost_bonds();
   if (comm->me != 0) return;
-  PeriShale::Record r;
-  r.put("built", built_flag);
-  r.put("row_width", maxpartner);
-  r.put("dissipated", dissipated);
-  r.put("lost", static_cast<double>(lost));
-  r.put("reference_box", {ref_prd[0], ref_prd[1], ref_prd[2]});
-  r.put("timestep_silling", ref_dtcrit);
-  r.put("timestep_directional", ref_dtcrit_dir);
-  r.put("timestep_network", ref_dtcrit_net);
-  r.put("body_size", ref_extent);
-  r.put("horizon", ref_delta);
-  r.put("thickness", ref_thick);
-  r.put("atom_format", ATOM_FORMAT);
-  std::string names;
-  for (const auto &n : store.row_record_names(PeriShale::BondStore::RESTART))
-    names += (names.empty() ? "" : " ") + n;
-  r.put_text("atom_fields", names);
-  const std::vector<char> bytes = r.bytes();
+  st.built = built_flag;
+  st.row_width = maxpartner;
+  for (int k = 0; k < 3; k++) st.ref_prd[k] = ref_prd[k];
+  st.dt_silling = ref_dtcrit;
+  st.dt_directional = ref_dtcrit_dir;
+  st.dt_network = ref_dtcrit_net;
+  st.body_size = ref_extent;
+  st.horizon = ref_delta;
+  st.thickness = ref_thick;
+  st.atom_format = ATOM_FORMAT;
+  st.atom_fields = atom_fields();
+  const std::string bytes = PeriShale::family_record(st);
   int size = static_cast<int>(bytes.size());
   fwrite(&size, sizeof(int), 1, fp);
   fwrite(bytes.data(), 1, bytes.size(), fp);
+}
+
+// the names of the row fields in the per-atom restart data, in order
+std::string FixPeriShaleBonds::atom_fields() const
+{
+  std::string names;
+  for (const auto &n : store.row_record_names(PeriShale::BondStore::RESTART))
+    names += (names.empty() ? "" : " ") + n;
+  return names;
 }
 
 /* ---------------------------------------------------------------------- */
 
 void FixPeriShaleBonds::restart(char *buf)
 {
-  PeriShale::Record r;
-  if (PeriShale::Record::starts_record(buf, 8)) {
-    try {
-      r = PeriShale::Record::parse(buf);
-    } catch (std::exception &e) {
-      error->all(FLERR, "Fix {}: corrupt restart data: {}", style, e.what());
-    }
-    std::string names;
-    for (const auto &n : store.row_record_names(PeriShale::BondStore::RESTART))
-      names += (names.empty() ? "" : " ") + n;
-    const int format = static_cast<int>(r.value("atom_format", 0.0));
-    if (format != ATOM_FORMAT || r.text("atom_fields") != names)
-      error->all(FLERR,
-                 "Fix {}: the restart file's per-atom bond data (format {}: {}) is not what this "
-                 "PERI_SHALE reads (format {}: {})",
-                 style, format, r.text("atom_fields"), ATOM_FORMAT, names);
-  } else {
-    // formats 3 to 5: a list of numbers
-    auto *list = (double *) buf;
-    const int version = static_cast<int>(list[0]);
-    if (version != 5 && version != 4 && version != 3)
-      error->all(FLERR,
-                 "Fix {}: the restart file has bond-family format {}, this PERI_SHALE reads "
-                 "formats 3 to 5 and tagged records (restart files of earlier versions cannot be "
-                 "continued; start again from the input deck)",
-                 style, version);
-    r.put("built", list[1]);
-    r.put("row_width", list[2]);
-    r.put("dissipated", list[3]);
-    r.put("lost", static_cast<double>(ubuf(list[4]).i));
-    r.put("reference_box", {list[5], list[6], list[7]});
-    r.put("timestep_silling", list[8]);
-    r.put("body_size", list[9]);
-    r.put("horizon", list[10]);
-    r.put("thickness", list[11]);
-    r.put("timestep_directional", list[12]);
-    r.put("timestep_network", (version >= 4) ? list[13] : 0.0);
-    r.put("atom_format", version);
+  PeriShale::FamilyState st;
+  try {
+    st = PeriShale::family_state(buf);
+  } catch (std::exception &e) {
+    error->all(FLERR,
+               "Fix {}: this PERI_SHALE cannot continue the restart file's bond families ({}; "
+               "it reads formats 3 to 5 and tagged records; start again from the input deck)",
+               style, e.what());
   }
-  built_flag = static_cast<int>(r.value("built", 0.0));
-  const int newmax = static_cast<int>(r.value("row_width", 0.0));
-  if (newmax < 1)
-    error->all(FLERR, "Fix {}: restart file has invalid partner count {}", style, newmax);
+  if (st.atom_format != ATOM_FORMAT && st.atom_format != 4 && st.atom_format != 3)
+    error->all(FLERR, "Fix {}: the restart file's per-atom bond data has format {}", style,
+               st.atom_format);
+  if (st.atom_fields != atom_fields())
+    error->all(FLERR,
+               "Fix {}: the restart file's per-atom bond data holds {}, this PERI_SHALE reads {}",
+               style, st.atom_fields, atom_fields());
+  if (st.row_width < 1)
+    error->all(FLERR, "Fix {}: restart file has invalid partner count {}", style, st.row_width);
+  built_flag = st.built;
   // the energy dissipated before the restart is counted once, on rank 0
-  dissipated_restart = (comm->me == 0) ? r.value("dissipated", 0.0) : 0.0;
-  lost_restart = (comm->me == 0) ? static_cast<bigint>(r.value("lost", 0.0)) : 0;
-  const auto &box = r.values("reference_box");
-  for (int k = 0; k < 3; k++) ref_prd[k] = (box.size() == 3) ? box[k] : 0.0;
-  ref_dtcrit = r.value("timestep_silling", 0.0);
-  ref_dtcrit_dir = r.value("timestep_directional", 0.0);
-  ref_dtcrit_net = r.value("timestep_network", 0.0);
-  ref_extent = r.value("body_size", 0.0);
-  ref_delta = r.value("horizon", 0.0);
-  ref_thick = r.value("thickness", 0.0);
-  restart_layout = static_cast<int>(r.value("atom_format", 0.0));
+  dissipated_restart = (comm->me == 0) ? st.dissipated : 0.0;
+  lost_restart = (comm->me == 0) ? static_cast<bigint>(st.lost) : 0;
+  for (int k = 0; k < 3; k++) ref_prd[k] = st.ref_prd[k];
+  ref_dtcrit = st.dt_silling;
+  ref_dtcrit_dir = st.dt_directional;
+  ref_dtcrit_net = st.dt_network;
+  ref_extent = st.body_size;
+  ref_delta = st.horizon;
+  ref_thick = st.thickness;
+  restart_layout = st.atom_format;
   links.lengths_pending = (restart_layout >= 5) ? 1 : 0;
   dt_constants.clear();
   dissipated_local = 0.0;
   lost_local = 0;
-  reallocate_partners(newmax);
+  reallocate_partners(st.row_width);
   maxexchange = exchange_fixed() + PeriShalePartnerLinks::id_words(maxpartner);
 }
 

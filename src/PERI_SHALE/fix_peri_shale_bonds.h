@@ -279,6 +279,7 @@ class FixPeriShaleBonds : public Fix {
   } field{};
   void sync_views();
   int exchange_fixed() const;
+  std::string atom_fields() const;
 };
 
 }    // namespace LAMMPS_NS
