@@ -25,6 +25,7 @@
 #include "peri_shale_numerics.h"
 #include "peri_shale_partner_links.h"
 #include "peri_shale_physics.h"
+#include "peri_shale_row_constants.h"
 #include "update.h"
 
 #include <algorithm>
@@ -289,23 +290,28 @@ void FixPeriShaleBonds::post_neighbor()
 }
 
 /* ----------------------------------------------------------------------
-   per-entry constants of the kernel from the bond model: the stiffness
-   from the types and volumes of both ends (the breaking length is
-   computed in the kernel: storing it cost 8 bytes per entry for no
-   measurable speed); with anisotropic plies each entry's direction
-   factors from its reference vector, its breaking stretch and each row's
-   smallest one (for the kernel's vectorised rows). With isotropic factors
-   (exactly 1) the stiffness is bitwise the one without plies.
+   per-entry constants of the kernel from the bond model (the breaking
+   length is computed in the kernel: storing it cost 8 bytes per entry for
+   no measurable speed); the plies' per-entry arrays only with plies
 ------------------------------------------------------------------------- */
+
+PeriShale::RowInputs FixPeriShaleBonds::row_inputs() const
+{
+  PeriShale::RowInputs in;
+  in.nrows = atom->nlocal;
+  in.npartner = npartner;
+  in.link = link;
+  in.type = atom->type;
+  in.vfrac = atom->vfrac;
+  in.x0 = atom->x0;
+  in.inv_thickness = 1.0 / cfg.thickness;
+  in.ref_prd = ref_prd;
+  in.periodicity = domain->periodicity;
+  return in;
+}
 
 void FixPeriShaleBonds::update_bond_constants()
 {
-  const int nlocal = atom->nlocal;
-  const int *type = atom->type;
-  const double *vfrac = atom->vfrac;
-  double **x0 = atom->x0;
-  const double inv_h = 1.0 / cfg.thickness;
-  const PeriShale::BondModel &model = cfg.model;
   if (bedding_on && (bed_rows < nrows || bed_width != maxpartner)) {
     memory->destroy(gbond);
     memory->destroy(sbond);
@@ -316,34 +322,8 @@ void FixPeriShaleBonds::update_bond_constants()
     memory->create(sbond, bed_rows, bed_width, "peri/shale:sbond");
     memory->create(smin_row, bed_rows, "peri/shale:smin_row");
   }
-  for (int i = 0; i < nlocal; i++) {
-    const int itype = type[i];
-    double smin = HUGE_VAL;
-    for (int k = 0; k < npartner[i]; k++) {
-      const int j = link[i][k];
-      if (j < 0) {
-        kbond[i][k] = 0.0;
-        if (bedding_on) {
-          gbond[i][k] = 0.0;
-          sbond[i][k] = HUGE_VAL;
-        }
-        continue;
-      }
-      const int jtype = type[j];
-      if (!bedding_on) {
-        kbond[i][k] = model.entry_stiffness(itype, jtype, r0[i][k], vfrac[j] * inv_h);
-        continue;
-      }
-      double d[3] = {x0[j][0] - x0[i][0], x0[j][1] - x0[i][1], x0[j][2] - x0[i][2]};
-      reference_minimum_image(d);
-      const PeriShale::BondFactors fac = model.factors(itype, jtype, d);
-      kbond[i][k] = model.entry_stiffness(itype, jtype, r0[i][k], vfrac[j] * inv_h, fac.g);
-      gbond[i][k] = fac.g;
-      sbond[i][k] = model.entry_breaking_stretch(itype, jtype, fac.q);
-      smin = MIN(smin, sbond[i][k]);
-    }
-    if (bedding_on) smin_row[i] = smin;
-  }
+  PeriShale::row_constants(cfg.model, row_inputs(), r0, kbond, bedding_on ? gbond : nullptr, sbond,
+                           smin_row);
 }
 
 /* ----------------------------------------------------------------------
@@ -957,28 +937,14 @@ int FixPeriShaleBonds::maxsize_restart()
 /* ----------------------------------------------------------------------
    after rows were read from a restart file of format 5 or received from
    another rank (both carry the partner IDs only), at the refresh that
-   follows: their entries' reference lengths from the two reference
-   positions, with the arithmetic the families were built with (the same
-   bits). An intact entry whose partner is out of reach was just counted
-   lost; broken entries need no length (nothing reads it).
+   follows (an intact entry whose partner is out of reach was just counted
+   lost; broken entries need no length: nothing reads it)
 ------------------------------------------------------------------------- */
 
 void FixPeriShaleBonds::restore_reference_lengths()
 {
   links.lengths_pending = 0;
-  double **x0 = atom->x0;
-  for (int i = 0; i < atom->nlocal; i++) {
-    // (a row read or received has every length NaN, its first one too)
-    if (npartner[i] == 0 || !std::isnan(r0[i][0])) continue;
-    for (int k = 0; k < npartner[i]; k++) {
-      if (!std::isnan(r0[i][k])) continue;
-      const int j = link[i][k];
-      if (j < 0) continue;
-      double d[3] = {x0[j][0] - x0[i][0], x0[j][1] - x0[i][1], x0[j][2] - x0[i][2]};
-      reference_minimum_image(d);
-      r0[i][k] = PeriShale::bond_vector_length(d);
-    }
-  }
+  PeriShale::restore_reference_lengths(row_inputs(), r0);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -17,6 +17,7 @@ FixStyle(PERI_SHALE_BONDS,FixPeriShaleBonds);
 #include "peri_shale_bond_store.h"
 #include "peri_shale_partner_links.h"
 #include "peri_shale_positions.h"
+#include "peri_shale_row_constants.h"
 
 #include <string>
 #include <vector>
@@ -268,6 +269,7 @@ class FixPeriShaleBonds : public Fix {
   void check_runaway();
   void refresh_local_indices();
   void update_bond_constants();
+  PeriShale::RowInputs row_inputs() const;
   void reallocate_partners(int newmax);
   void ensure_rows(int n);
   // the rows (per-bond storage): a new per-bond or per-particle array is a

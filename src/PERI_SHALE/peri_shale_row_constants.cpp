@@ -1,0 +1,78 @@
+/* ----------------------------------------------------------------------
+   PERI_SHALE: bond-based peridynamics for layered rock, a LAMMPS package.
+   What the bond rows derive from the model and the reference positions
+   (see peri_shale_row_constants.h).
+------------------------------------------------------------------------- */
+
+#include "peri_shale_row_constants.h"
+
+#include "peri_shale_bond_model.h"
+#include "peri_shale_bond_rows.h"
+#include "peri_shale_geometry.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace PeriShale {
+
+namespace {
+  // the minimum image of a reference-position difference
+  void reference_vector(const RowInputs &in, int i, int j, double *d)
+  {
+    for (int c = 0; c < 3; c++) d[c] = in.x0[j][c] - in.x0[i][c];
+    periodic_minimum_image(d, in.ref_prd, in.periodicity);
+  }
+}    // namespace
+
+void row_constants(const BondModel &model, const RowInputs &in, double *const *r0,
+                   double *const *kbond, double *const *gbond, double *const *sbond,
+                   double *smin_row)
+{
+  const bool plies = gbond != nullptr;
+  for (int i = 0; i < in.nrows; i++) {
+    const int itype = in.type[i];
+    double smin = HUGE_VAL;
+    for (int k = 0; k < in.npartner[i]; k++) {
+      const int j = in.link[i][k];
+      if (j < 0) {
+        kbond[i][k] = 0.0;
+        if (plies) {
+          gbond[i][k] = 0.0;
+          sbond[i][k] = HUGE_VAL;
+        }
+        continue;
+      }
+      const int jtype = in.type[j];
+      const double aj = in.vfrac[j] * in.inv_thickness;
+      if (!plies) {
+        kbond[i][k] = model.entry_stiffness(itype, jtype, r0[i][k], aj);
+        continue;
+      }
+      double d[3];
+      reference_vector(in, i, j, d);
+      const BondFactors fac = model.factors(itype, jtype, d);
+      kbond[i][k] = model.entry_stiffness(itype, jtype, r0[i][k], aj, fac.g);
+      gbond[i][k] = fac.g;
+      sbond[i][k] = model.entry_breaking_stretch(itype, jtype, fac.q);
+      smin = std::min(smin, sbond[i][k]);
+    }
+    if (plies) smin_row[i] = smin;
+  }
+}
+
+void restore_reference_lengths(const RowInputs &in, double *const *r0)
+{
+  for (int i = 0; i < in.nrows; i++) {
+    if (in.npartner[i] == 0 || !std::isnan(r0[i][0])) continue;
+    for (int k = 0; k < in.npartner[i]; k++) {
+      if (!std::isnan(r0[i][k])) continue;
+      const int j = in.link[i][k];
+      if (j < 0) continue;
+      double d[3];
+      reference_vector(in, i, j, d);
+      r0[i][k] = bond_vector_length(d);
+    }
+  }
+}
+
+}    // namespace PeriShale

@@ -1,0 +1,47 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   PERI_SHALE: bond-based peridynamics for layered rock, a LAMMPS package.
+
+   What the bond rows derive from the bond model and the reference
+   positions whenever their partner indices are refreshed: each entry's
+   stiffness for the kernel (and, with anisotropic plies, its direction
+   factor, its breaking stretch and each row's smallest one), and the
+   reference lengths of rows that arrived with their partner IDs only
+   (restart files of format 5, migration), with the arithmetic the
+   families were built with, so the same bits. No LAMMPS header.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_PERI_SHALE_ROW_CONSTANTS_H
+#define LMP_PERI_SHALE_ROW_CONSTANTS_H
+
+namespace PeriShale {
+
+class BondModel;
+
+// the rows and the particles they name (links as local indices)
+struct RowInputs {
+  int nrows = 0;                       // rows to fill (the local particles)
+  const int *npartner = nullptr;       // entries per row
+  int *const *link = nullptr;          // partner index (< 0: broken)
+  const int *type = nullptr;           // per particle (local and ghost)
+  const double *vfrac = nullptr;       // volume (m^3; area times thickness in 2d)
+  double *const *x0 = nullptr;         // reference positions
+  double inv_thickness = 1.0;          // 1 / the 2d thickness (1 in 3d)
+  const double *ref_prd = nullptr;     // the reference box's lengths
+  const int *periodicity = nullptr;    // per axis: periodic
+};
+
+// kbond[i][k] = c(xi) A_j / xi of every entry (0 when broken); with plies
+// (gbond not null) also each entry's factor g (0 when broken), breaking
+// stretch (infinite when broken) and each row's smallest in smin_row
+void row_constants(const BondModel &model, const RowInputs &in, double *const *r0,
+                   double *const *kbond, double *const *gbond, double *const *sbond,
+                   double *smin_row);
+
+// the reference lengths of every row whose lengths are NaN (a row read or
+// received has all of them NaN), from the two reference positions; broken
+// entries keep theirs
+void restore_reference_lengths(const RowInputs &in, double *const *r0);
+
+}    // namespace PeriShale
+
+#endif
