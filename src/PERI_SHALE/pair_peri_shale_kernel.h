@@ -153,7 +153,7 @@ void PairPeriShaleLoops::bond_loop(int ifrom, int ito, double **f, Tally &tally,
       }
       const int jt = type[j];
       const double sck = sb ? sb[k] : bmodel.breaking_stretch(it, jt);
-      if (r > ir0[k] + sck * ir0[k] && !(inofail | nofail[j]) && !freeze) {
+      if (PeriShale::BondModel::breaks(r, xi, sck) && !(inofail | nofail[j]) && !freeze) {
         // both parallel halves of the bond break together; the other end
         // computes the same numbers and breaks its copy in the same step
         const double ai = vfrac[i] * inv_h, aj = vfrac[j] * inv_h;

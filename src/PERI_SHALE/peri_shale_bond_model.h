@@ -112,6 +112,11 @@ class BondModel {
   {
     return micro_modulus(i, j, xi, g) * a_j / xi;
   }
+  // the breaking test: a bond of reference length xi stretched to length
+  // r breaks beyond the stretch s (the vectorised rows and the blocks ask
+  // the same of a row's smallest stretch, to send the row to the exact
+  // loop, which decides with this)
+  static bool breaks(double r, double xi, double s) { return r > xi + s * xi; }
   // the entry's breaking stretch (q: its factor from factors())
   double entry_breaking_stretch(int i, int j, double q) const { return sc[at(i, j)] * q; }
   // the micro-potential w = c s^2 xi / 2 of a bond stretched to length r
