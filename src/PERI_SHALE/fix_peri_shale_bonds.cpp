@@ -947,6 +947,30 @@ void FixPeriShaleBonds::restore_reference_lengths()
   PeriShale::restore_reference_lengths(row_inputs(), r0);
 }
 
+/* ----------------------------------------------------------------------
+   the log of broken bonds: records from the kernel's exact rows (threads
+   of peri/shale/omp too), handed to compute peri/shale/broken/local sorted
+   by their IDs (so their order does not depend on threads or ranks)
+------------------------------------------------------------------------- */
+
+void FixPeriShaleBonds::log_break(const BrokenBond &b)
+{
+#if defined(_OPENMP)
+#pragma omp critical(peri_shale_break_log)
+#endif
+  break_records.push_back(b);
+}
+
+std::vector<FixPeriShaleBonds::BrokenBond> FixPeriShaleBonds::take_break_log()
+{
+  std::vector<BrokenBond> out;
+  out.swap(break_records);
+  std::sort(out.begin(), out.end(), [](const BrokenBond &a, const BrokenBond &b) {
+    return (a.id1 != b.id1) ? a.id1 < b.id1 : a.id2 < b.id2;
+  });
+  return out;
+}
+
 /* ---------------------------------------------------------------------- */
 
 double FixPeriShaleBonds::memory_usage()
@@ -957,5 +981,6 @@ double FixPeriShaleBonds::memory_usage()
   bytes += rows * 3 * sizeof(double);                                 // kept positions
   bytes += rows * maxpartner * (sizeof(int) + 2 * sizeof(double));    // entries
   bytes += static_cast<double>(bed_rows) * (bed_width * 2.0 + 1.0) * sizeof(double);    // plies
+  bytes += break_records.capacity() * sizeof(BrokenBond);
   return bytes;
 }

@@ -179,6 +179,26 @@ class FixPeriShaleBonds : public Fix {
   // 2d thickness (m) when the families were built (0 before)
   double reference_thickness() const { return ref_thick; }
 
+  // ---- the log of broken bonds (compute peri/shale/broken/local) ----
+  // one record per bond, kept by the rank that owns its end of the smaller
+  // ID: the two IDs, the time (s), the midpoint (m), the stretch at which it
+  // broke, whether it was lost (stretched beyond the reach) rather than
+  // broken, and the mask of the first particle
+  struct BrokenBond {
+    tagint id1, id2;
+    double time;
+    double x[3];
+    double stretch;
+    int lost;
+    int mask1;
+  };
+  void set_break_log(bool on) { break_log_on = on ? 1 : 0; }
+  bool break_log() const { return break_log_on != 0; }
+  // (thread-safe: called by the kernel's exact rows)
+  void log_break(const BrokenBond &b);
+  // the records since the last call (this rank), in the order of their IDs
+  std::vector<BrokenBond> take_break_log();
+
   // ---- used by the pair kernel only ----
   void add_dissipated(double e) { dissipated_local += e; }
   void add_lost(bigint n) { lost_local += n; }
@@ -256,6 +276,8 @@ class FixPeriShaleBonds : public Fix {
   double dissipated_local, dissipated_restart;
   bigint lost_local, lost_restart;
   class NeighList *list;
+  int break_log_on = 0;
+  std::vector<BrokenBond> break_records;
   Settings cfg;          // from the pair style (configure())
   int configured = 0;    // configure() was called since the last init()
   bool forms_bonds(int itype) const { return cfg.model.forms_bonds(itype); }

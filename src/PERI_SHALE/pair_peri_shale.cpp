@@ -142,6 +142,9 @@ PairPeriShaleLoops PairPeriShale::loops() const
   l.freeze = (update->whichflag == 2);
   l.eflag = eflag_either != 0;
   l.dimension = domain->dimension;
+  l.log_breaks = bonds->break_log();
+  l.time = update->atime + static_cast<double>(update->ntimestep - update->atimestep) * update->dt;
+  l.mask = atom->mask;
   return l;
 }
 

@@ -81,6 +81,10 @@ struct PairPeriShaleLoops {
   bool freeze = false;    // minimize: bonds do not break
   bool eflag = false;     // energies asked for
   int dimension = 3;
+  // the log of broken bonds is on (the bond fix keeps it); the time now
+  bool log_breaks = false;
+  double time = 0.0;
+  const int *mask = nullptr;
 
   // the bond loop over particles [ifrom, ito) (its 2d or 3d variant),
   // then contact over list entries [cfrom, cto), after a barrier when
@@ -94,6 +98,22 @@ struct PairPeriShaleLoops {
                  bigint &lost) const;
   template <int EVFLAG, class Tally>
   void contact_loop(int iifrom, int iito, double **f, Tally &tally) const;
+  // a bond of particle i to j broke (lost: stretched beyond the reach):
+  // logged by its end of the smaller ID
+  void log_break(int i, int j, double r, double xi, int lost) const
+  {
+    const tagint *ids = bonds->list_ids();
+    if (ids[i] > ids[j]) return;
+    FixPeriShaleBonds::BrokenBond b;
+    b.id1 = ids[i];
+    b.id2 = ids[j];
+    b.time = time;
+    for (int d = 0; d < 3; d++) b.x[d] = 0.5 * (x[3 * i + d] + x[3 * j + d]);
+    b.stretch = (r - xi) / xi;
+    b.lost = lost;
+    b.mask1 = mask[i];
+    bonds->log_break(b);
+  }
 };
 
 template <int EVFLAG, int TWOD, class Tally>
@@ -146,6 +166,7 @@ void PairPeriShaleLoops::bond_loop(int ifrom, int ito, double **f, Tally &tally,
         // stretched beyond the reach that every decomposition guarantees
         // (a bond of a no-fail zone, or of a material that never breaks):
         // lost, so that no run sees a partner that another one cannot
+        if (log_breaks) log_break(i, j, r, xi, 1);
         ij[k] = -static_cast<int>(ids[j]);
         changed = true;
         lost++;
@@ -159,6 +180,7 @@ void PairPeriShaleLoops::bond_loop(int ifrom, int ito, double **f, Tally &tally,
         const double ai = vfrac[i] * inv_h, aj = vfrac[j] * inv_h;
         const double w = bmodel.energy(it, jt, r, xi, gb ? gb[k] : 1.0);
         dissipated += 0.5 * w * ai * aj;
+        if (log_breaks) log_break(i, j, r, xi, 0);
         ij[k] = -static_cast<int>(ids[j]);
         changed = true;
         continue;

@@ -10,6 +10,7 @@
 #include "version.h"
 
 #include "compute_peri_shale_bonds.h"
+#include "compute_peri_shale_broken_local.h"
 #include "compute_peri_shale_crack_tips.h"
 #include "compute_peri_shale_damage_atom.h"
 #include "compute_peri_shale_energy.h"
@@ -71,6 +72,9 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
                nullptr, (lammpsplugin_factory2 *) &make_compute<ComputePeriShaleDamageAtom>);
   register_one(reg, lmp, handle, "compute", "peri/shale/crack/tips", "peri/shale crack tips",
                nullptr, (lammpsplugin_factory2 *) &make_compute<ComputePeriShaleCrackTips>);
+  register_one(reg, lmp, handle, "compute", "peri/shale/broken/local",
+               "peri/shale bonds broken since the last output", nullptr,
+               (lammpsplugin_factory2 *) &make_compute<ComputePeriShaleBrokenLocal>);
   register_one(reg, lmp, handle, "compute", "peri/shale/bonds", "peri/shale bond counts", nullptr,
                (lammpsplugin_factory2 *) &make_compute<ComputePeriShaleBonds>);
   register_one(reg, lmp, handle, "compute", "peri/shale/strain/atom", "peri/shale strain, stress",

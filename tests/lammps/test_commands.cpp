@@ -10,6 +10,7 @@
 #include "atom.h"
 #include "comm.h"
 #include "compute.h"
+#include "domain.h"
 #include "exceptions.h"
 #include "fix_peri_shale_bonds.h"
 #include "fix_peri_shale_load.h"
@@ -836,4 +837,46 @@ TEST(Commands, TypeWithoutMaterialAfterTheBondsIsAnError)
            {"set type 2 density 2550", "run 20", "region half block 15 INF INF INF INF INF",
             "set region half type 2"});
   expect_error(c, "run 10", {"type 2", "no", "material", "before"});
+}
+
+// compute peri/shale/broken/local: every bond that broke is one row, once
+// (the set of ID pairs is that of the broken entries), with the time, the
+// midpoint inside the body and the stretch beyond the breaking one; the
+// rows are taken: the next invocation has none
+TEST(Commands, BrokenLocalLogsEveryBrokenBondOnce)
+{
+  Lammps l;
+  l.cmds(cracking());
+  l.cmds({"compute brk all peri/shale/broken/local", "compute nb all peri/shale/bonds",
+          "thermo_style custom step c_nb[2]", "run 150", "run 150"});
+  auto *brk = l.lmp->modify->get_compute_by_id("brk");
+  ASSERT_NE(brk, nullptr);
+  brk->compute_local();
+  const int n = brk->size_local_rows;
+  const TaggedState st = tagged_snapshot(l);
+  ASSERT_GT(st.broken.size(), 10u);
+  EXPECT_EQ(static_cast<double>(n), l.eval("c_nb[2]"));
+  std::set<std::pair<tagint, tagint>> logged;
+  const double sc = pair_of(l)->critical_stretch(1, 1);
+  const double tend = 300 * l.lmp->update->dt;
+  double **a = brk->array_local;
+  for (int r = 0; r < n; r++) {
+    const auto id1 = static_cast<tagint>(a[r][0]), id2 = static_cast<tagint>(a[r][1]);
+    EXPECT_LT(id1, id2);
+    logged.insert({id1, id2});
+    EXPECT_GT(a[r][2], 0.0);
+    EXPECT_LE(a[r][2], tend * (1 + 1e-12));
+    EXPECT_GT(a[r][3], l.lmp->domain->boxlo[0]);
+    EXPECT_LT(a[r][3], l.lmp->domain->boxhi[0]);
+    EXPECT_GE(a[r][6], sc * (1 - 1e-12)) << id1 << "-" << id2;
+    EXPECT_EQ(a[r][7], 0.0);
+  }
+  EXPECT_EQ(logged.size(), static_cast<std::size_t>(n));    // each once
+  std::set<std::pair<tagint, tagint>> broken;
+  for (const auto &b : st.broken)
+    broken.insert({std::min(b.first, b.second), std::max(b.first, b.second)});
+  EXPECT_EQ(logged, broken);
+  l.cmd("run 0");
+  brk->compute_local();
+  EXPECT_EQ(brk->size_local_rows, 0);
 }
