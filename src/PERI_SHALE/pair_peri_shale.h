@@ -17,6 +17,7 @@ PairStyle(peri/shale,PairPeriShale);
 #include "pair_peri_shale_timestep.h"
 #include "peri_shale_bond_model.h"
 #include "peri_shale_material.h"
+#include "peri_shale_pair_input.h"
 #include "peri_shale_physics.h"
 #include "peri_shale_record.h"
 
@@ -50,8 +51,8 @@ class PairPeriShale : public Pair {
   double memory_usage() override;
 
   // ---- read-only interface for the family fix and the computes ----
-  double horizon() const { return delta; }
-  PeriShale::Model model() const { return dim_model; }
+  double horizon() const { return cfg.horizon; }
+  PeriShale::Model model() const { return cfg.model; }
   // 2D thickness h (1 in 3D): a particle's area (2D) is vfrac / h
   double thickness() const { return thick; }
   double inv_thickness() const { return 1.0 / thick; }
@@ -68,22 +69,22 @@ class PairPeriShale : public Pair {
   double stable_timestep() const { return dtpolicy.stable(bonds); }
   // what the policy and its estimates read
   PairPeriShaleTimestep::Context timestep_context() const;
-  bool contact_enabled() const { return contact_flag != 0; }
+  bool contact_enabled() const { return cfg.contact != 0; }
   // contact: the largest contact distance (m) and the radial stiffness
   // k c0 / delta of a closed contact between types i and j (force density
   // per unit partner area and length; 0 with contact off)
-  double contact_reach() const { return 1.35 * contact_dx; }
+  double contact_reach() const { return 1.35 * cfg.contact_dx; }
   // the neighbor cutoff that finds every partner within the horizon,
   // lattice points exactly on it included (a list keeps r < cutoff)
-  double family_cutoff() const { return delta * (1.0 + 1.0e-6); }
+  double family_cutoff() const { return cfg.horizon * (1.0 + 1.0e-6); }
   double sortbin_set = 0.0;    // the sort bin size this pair style set (0: none)
   double contact_stiffness(int itype, int jtype) const
   {
-    return contact_flag ? contact_scale * bmodel.peak_modulus(itype, jtype) / delta : 0.0;
+    return cfg.contact ? cfg.contact_scale * bmodel.peak_modulus(itype, jtype) / cfg.horizon : 0.0;
   }
   // a particle farther than this many body sizes from its reference
   // position stops the run (0: never)
-  double runaway_factor() const { return runaway; }
+  double runaway_factor() const { return cfg.runaway; }
   // an intact bond longer than this is lost: the horizon plus the neighbor
   // skin, the reach within which every rank is sure to see the partner
   double bond_reach() const;
@@ -109,12 +110,9 @@ class PairPeriShale : public Pair {
   }
 
  protected:
-  double delta;
-  PeriShale::Model dim_model;
-  int model_set;
-  PeriShale::InterlayerRule rule;
-  int thickness_box;    // 1: h = z box length (2D)
-  double thick_user, thick;
+  // pair_style's settings (and the contact spacing fixed at the first run)
+  PeriShale::PairSettings cfg;
+  double thick;    // the 2d thickness in use (1 in 3d)
 
   std::vector<PeriShale::Material> materials;
   std::vector<int> type2mat;    // -1 = NULL (no bonds)
@@ -133,14 +131,8 @@ class PairPeriShale : public Pair {
   PeriShale::Record restart_record() const;
   void apply_settings(const PeriShale::Record &r);
   void apply_materials(const PeriShale::Record &r);
-  PeriShale::Record read_record(FILE *fp, bool settings_only);
   int reported;
   PairPeriShaleTimestep dtpolicy;
-  int contact_flag;
-  double contact_scale;
-  double contact_dx;
-  double runaway;
-  int check_units;
   double dt_crit_cache = 0.0;
 
   class FixPeriShaleBonds *bonds;
@@ -154,14 +146,12 @@ class PairPeriShale : public Pair {
 
   // bond blocks (pair_peri_shale_blocks.h): the rows of particles on a
   // lattice computed eight at a time from a grid copy of the positions;
-  // same bits as the rows. blocks_flag: the pair_style keyword
-  int blocks_flag = 1;
-  bool blocks_active() const { return blocks_flag != 0; }
+  // same bits as the rows (pair_style keyword blocks)
+  bool blocks_active() const { return cfg.blocks != 0; }
   PairPeriShaleBlocks blocks;
   // before a step's loops (serial): whether the blocks compute this step
   // (blocks.on() then says so to the loops)
   bool blocks_step(int evflag_now);
-  void bcast_material(PeriShale::Material &m);
 
   void allocate();
   void read_file(const std::string &file, int narg, char **arg);
@@ -170,12 +160,13 @@ class PairPeriShale : public Pair {
   void setup_tables();
   void push_bond_settings();
   void coeff_bedding(int narg, char **arg);
+  PeriShale::WordReader word_reader();
   bool any_bedding() const;
   void report();
   void check_densities();
   void check_volumes();
   void check_resolution();
-  void check_plausible_materials();
+  void stop_if(const char *file, int line, const std::string &why);
 };
 
 }    // namespace LAMMPS_NS

@@ -40,10 +40,10 @@ void PairPeriShaleOMP::compute(int eflag, int vflag)
   const int nall = atom->nlocal + atom->nghost;
   const int nthreads = comm->nthreads;
   const int nlocal = atom->nlocal;
-  const int inum = contact_flag ? list->inum : 0;
+  const int inum = cfg.contact ? list->inum : 0;
   double dissipated = 0.0;
   bigint lost = 0;
-  if (contact_flag) contact.update(list, bonds, bmodel, contact_dx);
+  if (cfg.contact) contact.update(list, bonds, bmodel, cfg.contact_dx);
   blocks_step(evflag);
   split_bonds(nthreads);
   const PairPeriShaleLoops run = loops();
@@ -65,7 +65,7 @@ void PairPeriShaleOMP::compute(int eflag, int vflag)
     };
     double **f = thr->get_f();
     int cfrom = 0, cto = 0;
-    if (contact_flag) loop_setup_thr(cfrom, cto, tid, inum, nthreads);
+    if (cfg.contact) loop_setup_thr(cfrom, cto, tid, inum, nthreads);
     if (evflag && global_tally_only()) {
       PairPeriShaleGlobalTally sums;
       run.run<1>(ifrom, ito, cfrom, cto, f, sums, dissipated, lost);

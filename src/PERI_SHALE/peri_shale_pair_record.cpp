@@ -1,7 +1,7 @@
 /* ----------------------------------------------------------------------
    PERI_SHALE: bond-based peridynamics for layered rock, a LAMMPS package.
-   The layouts 1 to 3 of pair peri/shale's restart data (see
-   peri_shale_pair_record.h).
+   The layouts 1 to 3 of pair peri/shale's restart data and its type
+   tables (see peri_shale_pair_record.h).
 ------------------------------------------------------------------------- */
 
 #include "peri_shale_pair_record.h"
@@ -85,6 +85,127 @@ Record read_pair_layouts_1_to_3(double horizon, int ntypes, const ReadItems &rea
   r.put("ply_set", set);
   r.put("ply", ply);
   return r;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void put_settings(Record &r, const PairSettings &s)
+{
+  r.put("layout", PAIR_RECORD_LAYOUT);
+  r.put("horizon", s.horizon);
+  r.put("model", static_cast<int>(s.model));
+  r.put("model_set", s.model_set);
+  r.put("interlayer", static_cast<int>(s.rule));
+  r.put("thickness_box", s.thickness_box);
+  r.put("thickness", s.thickness);
+  r.put("contact", s.contact);
+  r.put("contact_scale", s.contact_scale);
+  r.put("runaway", s.runaway);
+  r.put("check_units", s.check_units);
+  r.put("contact_dx", s.contact_dx);
+  r.put("blocks", s.blocks);
+}
+
+void take_settings(const Record &r, PairSettings &s)
+{
+  s.horizon = r.value("horizon", 0.0);
+  const int imodel = static_cast<int>(r.value("model", -1.0));
+  const int irule = static_cast<int>(r.value("interlayer", -1.0));
+  if (imodel < 0 || imodel > 2 || irule < 0 || irule > 2 || !(s.horizon > 0.0))
+    throw std::invalid_argument("corrupt restart settings");
+  s.model = static_cast<Model>(imodel);
+  s.rule = static_cast<InterlayerRule>(irule);
+  s.model_set = static_cast<int>(r.value("model_set", 0.0));
+  s.thickness_box = static_cast<int>(r.value("thickness_box", 1.0));
+  s.thickness = r.value("thickness", 0.0);
+  s.contact = static_cast<int>(r.value("contact", 0.0));
+  s.contact_scale = r.value("contact_scale", 15.0);
+  s.runaway = r.value("runaway", 10.0);
+  s.check_units = static_cast<int>(r.value("check_units", 1.0));
+  s.contact_dx = r.value("contact_dx", 0.0);
+  s.blocks = static_cast<int>(r.value("blocks", 1.0));
+}
+
+/* ---------------------------------------------------------------------- */
+
+void put_type_tables(Record &r, int ntypes, const std::vector<Material> &materials,
+                     const std::vector<int> &type_material, const BondModel &model)
+{
+  r.put("materials", static_cast<double>(materials.size()));
+  for (std::size_t m = 0; m < materials.size(); m++) {
+    std::vector<double> v(MATERIAL_RECORD);
+    material_to_record(materials[m], v.data());
+    r.put("material." + std::to_string(m), v);
+    r.put_text("material." + std::to_string(m) + ".name", materials[m].name);
+  }
+  std::vector<double> tmap, g0, e, set, ply;
+  for (int i = 1; i <= ntypes; i++) {
+    tmap.push_back(type_material[i]);
+    for (int j = 1; j <= ntypes; j++) {
+      g0.push_back(model.interface_fracture_energy(i, j));
+      e.push_back(model.interface_modulus(i, j));
+    }
+    const bool given = model.ply_given(i);
+    const BeddingInput in = given ? model.ply_input(i) : BeddingInput();
+    set.push_back(given ? 1.0 : 0.0);
+    ply.insert(ply.end(),
+               {in.angle_deg, in.e_normal, in.g0_along, in.nu12, in.normal[0], in.normal[1],
+                in.normal[2]});
+  }
+  r.put("type_material", tmap);
+  r.put("interface_g0", g0);
+  r.put("interface_E", e);
+  r.put("ply_set", set);
+  r.put("ply", ply);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void take_type_tables(const Record &r, int ntypes, std::vector<Material> &materials,
+                      std::vector<int> &type_material, BondModel &model)
+{
+  const int n = static_cast<int>(r.value("materials", -1.0));
+  if (n < 0 || n > 100000) throw std::invalid_argument("corrupt restart materials");
+  materials.assign(n, Material());
+  for (int m = 0; m < n; m++) {
+    const auto &v = r.values("material." + std::to_string(m));
+    if (static_cast<int>(v.size()) != MATERIAL_RECORD)
+      throw std::invalid_argument("corrupt restart materials");
+    materials[m].name = r.text("material." + std::to_string(m) + ".name");
+    material_from_record(materials[m], v.data());
+    try {
+      validate_material(materials[m]);
+    } catch (std::exception &e) {
+      throw std::invalid_argument("restart material " + materials[m].name + ": " + e.what());
+    }
+  }
+  const auto &tmap = r.values("type_material");
+  const auto &g0 = r.values("interface_g0");
+  const auto &e = r.values("interface_E");
+  const auto &set = r.values("ply_set");
+  const auto &ply = r.values("ply");
+  const std::size_t nt = ntypes;
+  if (tmap.size() != nt || g0.size() != nt * nt || e.size() != nt * nt || set.size() != nt ||
+      ply.size() != 7 * nt)
+    throw std::invalid_argument(
+        "the restart file's type tables are for another number of types than " +
+        std::to_string(ntypes));
+  for (int i = 1; i <= ntypes; i++) {
+    type_material[i] = static_cast<int>(tmap[i - 1]);
+    if (type_material[i] >= n || type_material[i] < -1)
+      throw std::invalid_argument("corrupt restart type map");
+    for (int j = 1; j <= ntypes; j++)
+      if (j != i) model.set_interface(i, j, g0[(i - 1) * nt + j - 1], e[(i - 1) * nt + j - 1]);
+    if (!(set[i - 1] > 0.0)) continue;
+    const double *v = &ply[7 * (i - 1)];
+    BeddingInput in;
+    in.angle_deg = v[0];
+    in.e_normal = v[1];
+    in.g0_along = v[2];
+    in.nu12 = v[3];
+    for (int d = 0; d < 3; d++) in.normal[d] = v[4 + d];
+    model.set_ply(i, in);
+  }
 }
 
 }    // namespace PeriShale
