@@ -131,14 +131,24 @@ add_test(NAME deck.restart_straight_vs_cut
   COMMAND sh -c "R='${CMAKE_CURRENT_BINARY_DIR}/restart_formats.restart'; a=$('$<TARGET_FILE:lmp>' -in '${DECKS}/in.restart_formats' -log none -var restart \"$R\" -var pot '${PERI_SHALE_POTENTIALS}/shale.peri_shale' | grep ^CHECK); b=$('$<TARGET_FILE:lmp>' -in '${DECKS}/in.restart_formats' -log none -var mode read -var restart \"$R\" -var pot '${PERI_SHALE_POTENTIALS}/shale.peri_shale' | grep ^CHECK); echo \"$a\"; echo \"$b\"; [ -n \"$a\" ] && [ \"$a\" = \"$b\" ] && echo 'CHECK cut run bitwise the straight one'")
 set_tests_properties(deck.restart_straight_vs_cut PROPERTIES
   PASS_REGULAR_EXPRESSION "CHECK cut run bitwise the straight one" FAIL_REGULAR_EXPRESSION "ERROR")
+# (LAMMPS reads the restart files of its own version: the stored files
+# are per LAMMPS version, named by it, e.g. 4Feb2025)
+file(STRINGS ${LAMMPS_SOURCE_DIR}/src/version.h _lammps_version_line REGEX "LAMMPS_VERSION")
+string(REGEX REPLACE ".*\"([0-9]+) ([A-Za-z]+) ([0-9]+)\".*" "\\1\\2\\3" _lammps_version
+  "${_lammps_version_line}")
 foreach(f pair3_bonds5_load2 tagged_pair4)
+  set(_file ${CMAKE_CURRENT_SOURCE_DIR}/data/restart_${f}.${_lammps_version}.restart)
+  if(NOT EXISTS ${_file})
+    message(STATUS "PERI_SHALE: no stored restart file restart_${f} of LAMMPS ${_lammps_version}: "
+                   "test deck.restart_file_${f} skipped")
+    continue()
+  endif()
   add_test(NAME deck.restart_file_${f}
-    COMMAND sh ${DECKS}/restart_file.sh ${CMAKE_CURRENT_SOURCE_DIR}/data/restart_${f}.restart
-      ${PERI_SHALE_POTENTIALS}/shale.peri_shale $<TARGET_FILE:lmp>)
+    COMMAND sh ${DECKS}/restart_file.sh ${_file} ${PERI_SHALE_POTENTIALS}/shale.peri_shale
+      $<TARGET_FILE:lmp>)
   add_test(NAME deck.restart_file_${f}_mpi2
-    COMMAND sh ${DECKS}/restart_file.sh ${CMAKE_CURRENT_SOURCE_DIR}/data/restart_${f}.restart
-      ${PERI_SHALE_POTENTIALS}/shale.peri_shale ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2
-      ${MPI_EXTRA_FLAGS} $<TARGET_FILE:lmp>)
+    COMMAND sh ${DECKS}/restart_file.sh ${_file} ${PERI_SHALE_POTENTIALS}/shale.peri_shale
+      ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${MPI_EXTRA_FLAGS} $<TARGET_FILE:lmp>)
   set_tests_properties(deck.restart_file_${f} deck.restart_file_${f}_mpi2 PROPERTIES
     PASS_REGULAR_EXPRESSION "CHECK restart file continues bitwise" FAIL_REGULAR_EXPRESSION "ERROR")
   set_tests_properties(deck.restart_file_${f}_mpi2 PROPERTIES PROCESSORS 2)
