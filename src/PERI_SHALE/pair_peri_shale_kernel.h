@@ -98,6 +98,12 @@ struct PairPeriShaleLoops {
                  bigint &lost) const;
   template <int EVFLAG, class Tally>
   void contact_loop(int iifrom, int iito, double **f, Tally &tally) const;
+  // one row through the exact loop: bonds break and are lost here, the one
+  // place they do; its force from the row force of the entries left
+  // (scratch: the row force's scratch and the row's lengths)
+  template <int EVFLAG, int TWOD, class Tally>
+  void exact_row(int i, double **f, Tally &tally, double &dissipated, bigint &lost,
+                 double *scratch) const;
   // a bond of particle i to j broke (lost: stretched beyond the reach):
   // logged by its end of the smaller ID
   void log_break(int i, int j, double r, double xi, int lost) const
@@ -117,102 +123,107 @@ struct PairPeriShaleLoops {
 };
 
 template <int EVFLAG, int TWOD, class Tally>
+void PairPeriShaleLoops::exact_row(int i, double **f, Tally &tally, double &dissipated,
+                                   bigint &lost, double *scratch) const
+{
+  const double *const xx = x;
+  const PeriShale::BondModel &bmodel = *model;
+  const tagint *ids = bonds->list_ids();
+  const int *nofail = bonds->nofail_flags();
+  double *const *gfac = bonds->bond_factor();
+  double *const *sbreak = bonds->bond_breaking_stretch();
+  constexpr int DIMS = TWOD ? 2 : 3;
+  constexpr double NEVER = std::numeric_limits<double>::infinity();
+  const int stride = bonds->max_partner();
+  double *const rlen = scratch + PeriShale::bond_rows_scratch(stride);
+  int *ij = bonds->partner_index()[i];
+  const double *ir0 = bonds->reference_length()[i];
+  const double *ik = bonds->bond_stiffness()[i];
+  const int jnum = bonds->npartner_of()[i];
+  const int it = type[i];
+  const double *sb = sbreak ? sbreak[i] : nullptr;
+  const double *gb = gfac ? gfac[i] : nullptr;
+  const int inofail = nofail[i];
+  const double xi0 = xx[3 * i], xi1 = xx[3 * i + 1], xi2 = xx[3 * i + 2];
+  bool changed = false;
+  // every decision from the lengths the row force itself uses
+  PeriShale::BondRow row{jnum, ij, ir0, ik, xx, i, NEVER, NEVER};
+  PeriShale::bond_row_lengths(row, DIMS, rlen);
+
+  for (int k = 0; k < jnum; k++) {
+    const int j = ij[k];
+    if (j < 0) continue;    // broken or lost
+    const double r = rlen[k];
+    const double xi = ir0[k];
+
+    if (r > reach) {
+      // stretched beyond the reach that every decomposition guarantees
+      // (a bond of a no-fail zone, or of a material that never breaks):
+      // lost, so that no run sees a partner that another one cannot
+      if (log_breaks) log_break(i, j, r, xi, 1);
+      ij[k] = -static_cast<int>(ids[j]);
+      changed = true;
+      lost++;
+      continue;
+    }
+    const int jt = type[j];
+    const double sck = sb ? sb[k] : bmodel.breaking_stretch(it, jt);
+    if (PeriShale::BondModel::breaks(r, xi, sck) && !(inofail | nofail[j]) && !freeze) {
+      // both parallel halves of the bond break together; the other end
+      // computes the same numbers and breaks its copy in the same step
+      const double ai = vfrac[i] * inv_h, aj = vfrac[j] * inv_h;
+      const double w = bmodel.energy(it, jt, r, xi, gb ? gb[k] : 1.0);
+      dissipated += 0.5 * w * ai * aj;
+      if (log_breaks) log_break(i, j, r, xi, 0);
+      ij[k] = -static_cast<int>(ids[j]);
+      changed = true;
+      continue;
+    }
+
+    if (EVFLAG) {
+      // energy as density (like the kinetic energy under atom_style peri);
+      // virial from the physical pair force (per unit thickness in 2d);
+      // this end's half of each
+      const double delx = xx[3 * j] - xi0;
+      const double dely = xx[3 * j + 1] - xi1;
+      const double delz = TWOD ? 0.0 : xx[3 * j + 2] - xi2;
+      const double fk = (r > 0.0) ? ik[k] * (r - xi) / r : 0.0;
+      const double ai = vfrac[i] * inv_h, aj = vfrac[j] * inv_h;
+      const double evdwl = eflag ? 0.5 * bmodel.energy(it, jt, r, xi, gb ? gb[k] : 1.0) * (ai + aj)
+                                 : 0.0;
+      tally(i, evdwl, -fk * ai, -delx, -dely, -delz);
+    }
+  }
+  // the force of the entries left intact, by the row force (the same
+  // function, hence the same bits, as on steps where no bond breaks)
+  double out[3];
+  int never = 0;
+  if (TWOD)
+    PeriShale::bond_rows_force_2d(&row, 1, stride, out, scratch, &never);
+  else
+    PeriShale::bond_rows_force_3d(&row, 1, stride, out, scratch, &never);
+  f[i][0] += out[0];
+  f[i][1] += out[1];
+  f[i][2] += out[2];
+  if (changed) bonds->recount_row(i);
+}
+
+template <int EVFLAG, int TWOD, class Tally>
 void PairPeriShaleLoops::bond_loop(int ifrom, int ito, double **f, Tally &tally, double &dissipated,
                                    bigint &lost) const
 {
   const double *const xx = x;
   const PeriShale::BondModel &bmodel = *model;
-
   const int *npartner = bonds->npartner_of();
-  const tagint *ids = bonds->list_ids();
   double *const *r0 = bonds->reference_length();
   double *const *kbond = bonds->bond_stiffness();
-  const int *nofail = bonds->nofail_flags();
   int *const *jlocal = bonds->partner_index();
   // (bonds do not break while minimize searches for an equilibrium: its
   // trial configurations are not a history)
-  // one row through the exact loop: bonds break and are lost here
-  // anisotropic plies: per-entry direction factor and breaking stretch
-  double *const *gfac = bonds->bond_factor();
-  double *const *sbreak = bonds->bond_breaking_stretch();
+  // anisotropic plies: per-row smallest breaking stretch
   const double *srow = bonds->row_min_stretch();
-  constexpr int DIMS = TWOD ? 2 : 3;
-  constexpr double NEVER = std::numeric_limits<double>::infinity();
   const int stride = bonds->max_partner();
   std::vector<double> scratch(PeriShale::bond_rows_scratch(stride) + stride);
-  double *const rlen = scratch.data() + PeriShale::bond_rows_scratch(stride);
-  auto exact_row = [&](const int i) {
-    int *ij = jlocal[i];
-    const double *ir0 = r0[i];
-    const double *ik = kbond[i];
-    const int jnum = npartner[i];
-    const int it = type[i];
-    const double *sb = sbreak ? sbreak[i] : nullptr;
-    const double *gb = gfac ? gfac[i] : nullptr;
-    const int inofail = nofail[i];
-    const double xi0 = xx[3 * i], xi1 = xx[3 * i + 1], xi2 = xx[3 * i + 2];
-    bool changed = false;
-    // every decision from the lengths the row force itself uses
-    PeriShale::BondRow row{jnum, ij, ir0, ik, xx, i, NEVER, NEVER};
-    PeriShale::bond_row_lengths(row, DIMS, rlen);
-
-    for (int k = 0; k < jnum; k++) {
-      const int j = ij[k];
-      if (j < 0) continue;    // broken or lost
-      const double r = rlen[k];
-      const double xi = ir0[k];
-
-      if (r > reach) {
-        // stretched beyond the reach that every decomposition guarantees
-        // (a bond of a no-fail zone, or of a material that never breaks):
-        // lost, so that no run sees a partner that another one cannot
-        if (log_breaks) log_break(i, j, r, xi, 1);
-        ij[k] = -static_cast<int>(ids[j]);
-        changed = true;
-        lost++;
-        continue;
-      }
-      const int jt = type[j];
-      const double sck = sb ? sb[k] : bmodel.breaking_stretch(it, jt);
-      if (PeriShale::BondModel::breaks(r, xi, sck) && !(inofail | nofail[j]) && !freeze) {
-        // both parallel halves of the bond break together; the other end
-        // computes the same numbers and breaks its copy in the same step
-        const double ai = vfrac[i] * inv_h, aj = vfrac[j] * inv_h;
-        const double w = bmodel.energy(it, jt, r, xi, gb ? gb[k] : 1.0);
-        dissipated += 0.5 * w * ai * aj;
-        if (log_breaks) log_break(i, j, r, xi, 0);
-        ij[k] = -static_cast<int>(ids[j]);
-        changed = true;
-        continue;
-      }
-
-      if (EVFLAG) {
-        // energy as density (like the kinetic energy under atom_style peri);
-        // virial from the physical pair force (per unit thickness in 2d);
-        // this end's half of each
-        const double delx = xx[3 * j] - xi0;
-        const double dely = xx[3 * j + 1] - xi1;
-        const double delz = TWOD ? 0.0 : xx[3 * j + 2] - xi2;
-        const double fk = (r > 0.0) ? ik[k] * (r - xi) / r : 0.0;
-        const double ai = vfrac[i] * inv_h, aj = vfrac[j] * inv_h;
-        const double evdwl =
-            eflag ? 0.5 * bmodel.energy(it, jt, r, xi, gb ? gb[k] : 1.0) * (ai + aj) : 0.0;
-        tally(i, evdwl, -fk * ai, -delx, -dely, -delz);
-      }
-    }
-    // the force of the entries left intact, by the row force (the same
-    // function, hence the same bits, as on steps where no bond breaks)
-    double out[3];
-    int never = 0;
-    if (TWOD)
-      PeriShale::bond_rows_force_2d(&row, 1, stride, out, scratch.data(), &never);
-    else
-      PeriShale::bond_rows_force_3d(&row, 1, stride, out, scratch.data(), &never);
-    f[i][0] += out[0];
-    f[i][1] += out[1];
-    f[i][2] += out[2];
-    if (changed) bonds->recount_row(i);
-  };
 
   // rows where no bond can break or be lost go through the vectorised row
   // force, a few rows per call; the others, and energy and virial steps,
@@ -220,7 +231,8 @@ void PairPeriShaleLoops::bond_loop(int ifrom, int ito, double **f, Tally &tally,
   // its force from the same function. A row's exact loop changes only that
   // row, so the order of rows does not matter.
   if (EVFLAG || freeze) {
-    for (int i = ifrom; i < ito; i++) exact_row(i);
+    for (int i = ifrom; i < ito; i++)
+      exact_row<EVFLAG, TWOD>(i, f, tally, dissipated, lost, scratch.data());
     return;
   }
   // particles on a lattice: eight at a time by the bond blocks (when
@@ -260,7 +272,7 @@ void PairPeriShaleLoops::bond_loop(int ifrom, int ito, double **f, Tally &tally,
         if (!flagged[i]) continue;
         if (nb) break;    // the rows before it first
         flagged[i] = 0;
-        exact_row(i);
+        exact_row<EVFLAG, TWOD>(i, f, tally, dissipated, lost, scratch.data());
         continue;
       }
       rows[nb] = i;
@@ -285,7 +297,7 @@ void PairPeriShaleLoops::bond_loop(int ifrom, int ito, double **f, Tally &tally,
       }
     if (nexact)
       for (int b = 0; b < nb; b++)
-        if (exact[b]) exact_row(rows[b]);
+        if (exact[b]) exact_row<EVFLAG, TWOD>(rows[b], f, tally, dissipated, lost, scratch.data());
   }
 }
 
