@@ -142,12 +142,12 @@ void FixPeriShaleBonds::init()
     error->all(FLERR, "Fix {} requires pair style peri/shale", style);
   }
   configured = 0;
-  if (built_flag && cfg.horizon != ref_delta)
+  if (built_flag && cfg.horizon != ref.horizon)
     error->all(FLERR,
                "Pair style peri/shale: the horizon is now {} m, but the bonds were built with "
                "{} m; the horizon cannot change once bonds exist (redefine pair_style with the "
                "same horizon, or 'clear' and start again)",
-               cfg.horizon, ref_delta);
+               cfg.horizon, ref.horizon);
   if (input->command && strcmp(input->command, "rerun") == 0)
     error->all(FLERR,
                "rerun cannot be used with pair style peri/shale: bond states follow the "
@@ -225,7 +225,7 @@ void FixPeriShaleBonds::restore_kept_positions(bool at_setup)
 
 void FixPeriShaleBonds::check_runaway()
 {
-  if (built_flag) positions.check_runaway(cfg.runaway, MAX(ref_extent, cfg.horizon));
+  if (built_flag) positions.check_runaway(cfg.runaway, MAX(ref.body_size, cfg.horizon));
 }
 
 void FixPeriShaleBonds::post_integrate()
@@ -305,7 +305,7 @@ PeriShale::RowInputs FixPeriShaleBonds::row_inputs() const
   in.vfrac = atom->vfrac;
   in.x0 = atom->x0;
   in.inv_thickness = 1.0 / cfg.thickness;
-  in.ref_prd = ref_prd;
+  in.ref_prd = ref.ref_prd;
   in.periodicity = domain->periodicity;
   return in;
 }
@@ -467,7 +467,7 @@ void FixPeriShaleBonds::forward_comm_vector3(std::vector<double> &v)
 
 void FixPeriShaleBonds::reference_minimum_image(double *d) const
 {
-  PeriShale::periodic_minimum_image(d, ref_prd, domain->periodicity);
+  PeriShale::periodic_minimum_image(d, ref.ref_prd, domain->periodicity);
 }
 
 /* ----------------------------------------------------------------------
@@ -480,13 +480,13 @@ void FixPeriShaleBonds::reference_minimum_image(double *d) const
 void FixPeriShaleBonds::build_families()
 {
   using Builder = PeriShaleFamilyBuilder;
-  for (int k = 0; k < 3; k++) ref_prd[k] = domain->prd[k];
+  for (int k = 0; k < 3; k++) ref.ref_prd[k] = domain->prd[k];
   Builder builder(lmp);
   Builder::Inputs in;
   in.model = &cfg.model;
   in.horizon = cfg.horizon;
   in.list_cutoff = cfg.list_cutoff;
-  in.ref_prd = ref_prd;
+  in.ref_prd = ref.ref_prd;
   const int globalmax = builder.collect(list, in);
 
   const int nlocal = atom->nlocal;
@@ -529,11 +529,11 @@ void FixPeriShaleBonds::build_families()
   totals.min_entries = nmin_local;
 
   built_flag = 1;
-  ref_delta = cfg.horizon;
-  ref_thick = cfg.thickness;
+  ref.horizon = cfg.horizon;
+  ref.thickness = cfg.thickness;
   maxexchange = exchange_fixed() + PeriShalePartnerLinks::id_words(maxpartner);
   // the size of the reference body, for the blow-up check
-  ref_extent = builder.reference_extent();
+  ref.body_size = builder.reference_extent();
   totals.bytes = memory_usage();
   builder.report(totals, maxpartner, sizeof(int) + 2 * sizeof(double));
 }
@@ -675,7 +675,7 @@ PeriShaleRowsView FixPeriShaleBonds::rows_view() const
   v.nbroken = nbroken;
   v.tag0 = tag0;
   v.model = &cfg.model;
-  v.ref_prd = ref_prd;
+  v.ref_prd = ref.ref_prd;
   v.lost_partner = LOST_PARTNER;
   return v;
 }
@@ -800,19 +800,12 @@ int FixPeriShaleBonds::unpack_exchange(int nlocal, double *buf)
 
 void FixPeriShaleBonds::write_restart(FILE *fp)
 {
-  PeriShale::FamilyState st;
+  PeriShale::FamilyState st = ref;
   st.dissipated = dissipated_energy();
   st.lost = lost_bonds();
   if (comm->me != 0) return;
   st.built = built_flag;
   st.row_width = maxpartner;
-  for (int k = 0; k < 3; k++) st.ref_prd[k] = ref_prd[k];
-  st.dt_silling = ref_dtcrit;
-  st.dt_directional = ref_dtcrit_dir;
-  st.dt_network = ref_dtcrit_net;
-  st.body_size = ref_extent;
-  st.horizon = ref_delta;
-  st.thickness = ref_thick;
   st.atom_format = ATOM_FORMAT;
   st.atom_fields = atom_fields();
   const std::string bytes = PeriShale::family_record(st);
@@ -856,13 +849,7 @@ void FixPeriShaleBonds::restart(char *buf)
   // the energy dissipated before the restart is counted once, on rank 0
   dissipated_restart = (comm->me == 0) ? st.dissipated : 0.0;
   lost_restart = (comm->me == 0) ? static_cast<bigint>(st.lost) : 0;
-  for (int k = 0; k < 3; k++) ref_prd[k] = st.ref_prd[k];
-  ref_dtcrit = st.dt_silling;
-  ref_dtcrit_dir = st.dt_directional;
-  ref_dtcrit_net = st.dt_network;
-  ref_extent = st.body_size;
-  ref_delta = st.horizon;
-  ref_thick = st.thickness;
+  ref = st;
   restart_layout = st.atom_format;
   links.lengths_pending = (restart_layout >= 5) ? 1 : 0;
   dt_constants.clear();

@@ -15,6 +15,7 @@ FixStyle(PERI_SHALE_BONDS,FixPeriShaleBonds);
 #include "lmptype.h"
 #include "peri_shale_bond_model.h"
 #include "peri_shale_bond_store.h"
+#include "peri_shale_family_record.h"
 #include "peri_shale_partner_links.h"
 #include "peri_shale_positions.h"
 #include "peri_shale_row_constants.h"
@@ -142,7 +143,7 @@ class FixPeriShaleBonds : public Fix {
   // families were built in (x0 lives in that box, not the current one)
   void reference_minimum_image(double *d) const;
   // the box length along axis c when the families were built
-  double reference_box_length(int c) const { return ref_prd[c]; }
+  double reference_box_length(int c) const { return ref.ref_prd[c]; }
   // total energy dissipated by broken bonds (J; J/m in 2D), all ranks
   double dissipated_energy() const;
   // number of bonds lost because a partner was no longer a ghost
@@ -158,26 +159,26 @@ class FixPeriShaleBonds : public Fix {
   };
   ReferenceTimesteps reference_timesteps() const
   {
-    return {ref_dtcrit, ref_dtcrit_dir, ref_dtcrit_net, dt_constants};
+    return {ref.dt_silling, ref.dt_directional, ref.dt_network, dt_constants};
   }
   void set_reference_timesteps(const ReferenceTimesteps &r)
   {
-    ref_dtcrit = r.silling;
-    ref_dtcrit_dir = r.directional;
-    ref_dtcrit_net = r.network;
+    ref.dt_silling = r.silling;
+    ref.dt_directional = r.directional;
+    ref.dt_network = r.network;
     dt_constants = r.constants;
   }
-  double silling_askari_timestep() const { return ref_dtcrit; }
-  double directional_timestep() const { return ref_dtcrit_dir; }
+  double silling_askari_timestep() const { return ref.dt_silling; }
+  double directional_timestep() const { return ref.dt_directional; }
   // the network limit (s) once computed (timestep_estimate network), else 0
-  double network_limit_timestep() const { return ref_dtcrit_net; }
+  double network_limit_timestep() const { return ref.dt_network; }
   // the families were built at the setup of this run
   bool built_at_this_setup() const { return fresh_setup != 0; }
   // forward communication of a 3-vector per atom (v: 3 per local and ghost
   // atom; the ghosts' values are filled in), for the pair's Lanczos iteration
   void forward_comm_vector3(std::vector<double> &v);
   // 2d thickness (m) when the families were built (0 before)
-  double reference_thickness() const { return ref_thick; }
+  double reference_thickness() const { return ref.thickness; }
 
   // ---- the log of broken bonds (compute peri/shale/broken/local) ----
   // one record per bond, kept by the rank that owns its end of the smaller
@@ -265,14 +266,12 @@ class FixPeriShaleBonds : public Fix {
   int nrows = 0;                // atoms with a row (partner list and numbers; local atoms need one)
   int nmax_atoms = 0;           // no-fail slots initialised so far
   bigint nfree_reported = 0;    // particles without bonds, last warned about
-  double ref_dtcrit = 0.0;      // stable time step of the reference families
-  std::vector<double> dt_constants;       // pair constants ref_dtcrit was computed with
-  double ref_dtcrit_dir = 0.0;            // the directional bound of the same families
-  double ref_dtcrit_net = 0.0;            // their network limit (0: not computed)
-  double ref_extent = 0.0;                // size of the reference body (m)
-  double ref_delta = 0.0;                 // horizon the families were built with (m)
-  double ref_thick = 0.0;                 // 2d thickness they were built with (m)
-  double ref_prd[3] = {0.0, 0.0, 0.0};    // periodic lengths of the reference box
+  // what the families were built with and from, and the reference stable
+  // time steps (Silling-Askari, directional, network: 0 = not computed):
+  // the global restart state (peri_shale_family_record.h; its counts and
+  // dissipated energy are filled in when it is written)
+  PeriShale::FamilyState ref;
+  std::vector<double> dt_constants;    // pair constants ref's time steps were computed with
   double dissipated_local, dissipated_restart;
   bigint lost_local, lost_restart;
   class NeighList *list;
