@@ -278,13 +278,13 @@ foreach(d 2d 3d)
     COMMAND sh -c "rm -f minimal_${d}.*.dump && '$<TARGET_FILE:lmp>' -in in.minimal_${d} -log none && head -9 minimal_${d}.0.dump && last=$(ls minimal_${d}.*.dump | sort -t. -k2 -n | tail -1) && awk -v f=$last 'NR > 9 && $6 > m { m = $6 } END { printf \"CHECK last dump %s: largest damage %.3f\\n\", f, m }' $last"
     WORKING_DIRECTORY ${EXAMPLES}/minimal)
 endforeach()
-# (the 2d deck's last dump is the cracked body at the run's end)
+# (each deck's last dump is the cracked body at the run's end)
 set_tests_properties(deck.minimal_2d PROPERTIES
   PASS_REGULAR_EXPRESSION "CHECK minimal 2d: [1-9][0-9]* broken bonds, energy residual 0\\.0[0-4].*ITEM: ATOMS id type x y z damage ux uy uz sxx syy sxy mises.*CHECK last dump minimal_2d\\.[1-9][0-9]*\\.dump: largest damage (0\\.[0-9]*[1-9]|1\\.0)")
 set_tests_properties(deck.minimal_2d PROPERTIES FAIL_REGULAR_EXPRESSION "ERROR")
 set_tests_properties(deck.minimal_3d PROPERTIES RESOURCE_LOCK examples_minimal)
 set_tests_properties(deck.minimal_3d PROPERTIES
-  PASS_REGULAR_EXPRESSION "CHECK minimal 3d: [1-9][0-9]* broken bonds, energy residual 0\\.0[0-4].*ITEM: ATOMS id type x y z damage ux uy uz szz mises"
+  PASS_REGULAR_EXPRESSION "CHECK minimal 3d: [1-9][0-9]* broken bonds, energy residual 0\\.0[0-4].*ITEM: ATOMS id type x y z damage ux uy uz szz mises.*CHECK last dump minimal_3d\\.[1-9][0-9]*\\.dump: largest damage (0\\.[0-9]*[1-9]|1\\.0)"
   FAIL_REGULAR_EXPRESSION "ERROR")
 
 # --- valgrind memcheck on a small 2d run through every command ---
