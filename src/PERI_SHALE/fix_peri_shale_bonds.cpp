@@ -487,6 +487,7 @@ void FixPeriShaleBonds::build_families()
   in.horizon = cfg.horizon;
   in.list_cutoff = cfg.list_cutoff;
   in.ref_prd = ref.ref_prd;
+  in.contact = cfg.contact;
   const int globalmax = builder.collect(list, in);
 
   const int nlocal = atom->nlocal;

@@ -282,6 +282,14 @@ void PeriShaleFamilyBuilder::report(const Totals &local, int maxpartner,
     if (!cracks.empty())
       utils::logmesg(lmp, "PERI_SHALE pre-cracks: {} bonds not created ({} fixes)\n", ncut / 2,
                      cracks.size());
+    // a pre-crack is a cut of zero width: with contact, its faces touch as
+    // soon as the body around them is compressed or expands sideways
+    if (!cracks.empty() && in.contact)
+      utils::logmesg(lmp,
+                     "PERI_SHALE pre-cracks with contact: their faces are in contact from the "
+                     "start (closed, frictionless cracks: particles on the two sides repel "
+                     "once closer than their contact distance); for an open notch delete the "
+                     "particles of a band along it (fix peri/shale/crack doc page)\n");
     for (std::size_t c = 0; c < cracks.size(); c++)
       if (cut_by_all[c] == 0)
         error->warning(FLERR,

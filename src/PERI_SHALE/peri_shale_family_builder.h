@@ -38,6 +38,7 @@ class PeriShaleFamilyBuilder : protected Pointers {
     double horizon = 0.0;                           // m
     double list_cutoff = 0.0;                       // the list's cutoff (m)
     const double *ref_prd = nullptr;                // the reference box's lengths
+    bool contact = false;                           // the pair has contact (for the log)
   };
   // a candidate's verdict
   enum { BOND, CUT_COUNTED, CUT_IGNORED };

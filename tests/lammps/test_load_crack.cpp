@@ -329,6 +329,26 @@ TEST(Crack, PreCutBondsInTheDamage)
   }
 }
 
+// A pre-crack with contact on is a closed crack: the log says so (and how
+// to make an open notch); without contact it says nothing of it
+TEST(Crack, LogSaysPreCracksAreClosedWithContact)
+{
+  auto run = [](const char *contact, const std::string &name) {
+    const std::string log = scratch_dir() + "/" + name;
+    {
+      Lammps l(MPI_COMM_WORLD, log);
+      l.cmds(plate(20, 20, "s s p", contact));
+      l.cmds({"fix notch all peri/shale/crack segment -0.001 0.00525 0.005 0.00525", "run 0"});
+    }
+    return read_file(log);
+  };
+  const std::string with = run("contact yes", "crack_contact.log");
+  const std::string without = run("", "crack_no_contact.log");
+  EXPECT_NE(with.find("pre-cracks with contact: their faces are in contact"), std::string::npos);
+  EXPECT_NE(with.find("for an open notch delete the particles"), std::string::npos);
+  EXPECT_EQ(without.find("pre-cracks with contact"), std::string::npos);
+}
+
 // A crack along a row of particles cuts only the bonds that cross it
 // between the rows beside it: the log warns, naming the fix and how many
 // particles lie on it; a crack between rows draws no warning. (Counted
