@@ -4,6 +4,10 @@
 # for speed. usage: docs/verification/run.sh   (about 3 minutes here)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
+# the figures need numpy and matplotlib: Debian's python3 (the set-up
+# installs python3-numpy and python3-matplotlib), or PYTHON=another one
+PYTHON=${PYTHON:-/usr/bin/python3}
+[ -x "$PYTHON" ] || PYTHON=python3
 LMP=${LMP:-../../build/lmp}
 export OMP_NUM_THREADS=1
 export LAMMPS_POTENTIALS="$(cd ../../potentials && pwd)"
@@ -66,5 +70,5 @@ for v in pstrain slab; do
   cp "$S1/verif_s1_${v}_branch_tips.local" "$OUT/s1_${v}_branch_tips.local"
   cp "$S1/verif_s1_${v}_60us.png" "../verification_s1_${v}_60us.png"
 done
-python3 report.py "$OUT" > ../verification.md
+"$PYTHON" report.py "$OUT" > ../verification.md
 echo "wrote docs/verification.md"

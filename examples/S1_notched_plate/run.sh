@@ -3,6 +3,10 @@
 # the figures into figs/. usage: ./run.sh [MPI ranks, default 1]
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
+# the figures need numpy and matplotlib: Debian's python3 (the set-up
+# installs python3-numpy and python3-matplotlib), or PYTHON=another one
+PYTHON=${PYTHON:-/usr/bin/python3}
+[ -x "$PYTHON" ] || PYTHON=python3
 NP=${1:-1}
 source ../launcher.sh
 run() {    # dx m
@@ -40,7 +44,7 @@ plot for [f in 's1_dx0.5e-3_m4 s1_dx0.4e-3_m4 s1_dx0.33333333333e-3_m4 s1_dx0.8e
 GP
 # crack speed against time (the front's x, smoothed over 4 us)
 for f in s1_dx0.5e-3_m4 s1_dx0.4e-3_m4 s1_dx0.33333333333e-3_m4 s1_dx0.8e-3_m2.5 s1_dx0.4e-3_m5; do
-  python3 ../crack_speed.py ${f}_tips.dat 4 > ${f}_speed.dat
+  "$PYTHON" ../crack_speed.py ${f}_tips.dat 4 > ${f}_speed.dat
 done
 gnuplot <<'GP'
 set terminal pngcairo size 800,500 font 'Sans,11'
@@ -50,5 +54,5 @@ set title 'S1: crack front speed (least-squares slope over 4 us)'
 plot for [f in 's1_dx0.5e-3_m4 s1_dx0.4e-3_m4 s1_dx0.33333333333e-3_m4 s1_dx0.8e-3_m2.5 s1_dx0.4e-3_m5'] \
   f.'_speed.dat' u ($1*1e6):2 w l lw 2 t f noenhanced
 GP
-python3 ../s1_table.py > figs/s1_table.md
+"$PYTHON" ../s1_table.py > figs/s1_table.md
 cat figs/s1_table.md

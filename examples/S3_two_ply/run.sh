@@ -4,6 +4,10 @@
 # usage: ./run.sh [MPI ranks, default 1]
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
+# the figures need numpy and matplotlib: Debian's python3 (the set-up
+# installs python3-numpy and python3-matplotlib), or PYTHON=another one
+PYTHON=${PYTHON:-/usr/bin/python3}
+[ -x "$PYTHON" ] || PYTHON=python3
 NP=${1:-1}
 source ../launcher.sh
 rm -f timings_np$NP.txt
@@ -43,8 +47,8 @@ unset multiplot
 GP
 # tip speeds against time in each ply (smoothed over 4 us)
 for b in 0 15 30 45 60; do
-  python3 ../crack_speed.py s3_beta${b}_tips.dat 4 > s3_beta${b}_speed1.dat
-  python3 ../crack_speed.py s3_beta${b}_tips.dat 7 > s3_beta${b}_speed2.dat
+  "$PYTHON" ../crack_speed.py s3_beta${b}_tips.dat 4 > s3_beta${b}_speed1.dat
+  "$PYTHON" ../crack_speed.py s3_beta${b}_tips.dat 7 > s3_beta${b}_speed2.dat
 done
 gnuplot <<'GP'
 set terminal pngcairo size 1000,450 font 'Sans,11'
@@ -58,5 +62,5 @@ plot for [b in '0 15 30 45 60'] 's3_beta'.b.'_speed2.dat' u ($1*1e6):2 w l lw 2 
 unset multiplot
 GP
 cp s3_beta30_stress30us.png figs/s3_beta30_von_mises_30us.png
-python3 ../s3_table.py > figs/s3_table.md
+"$PYTHON" ../s3_table.py > figs/s3_table.md
 cat figs/s3_table.md
