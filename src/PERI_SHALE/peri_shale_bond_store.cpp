@@ -49,26 +49,26 @@ void BondStore::Table<T>::resize(int rows, int cols, int keep_rows, int keep_col
     rowp[i] = data.get() + static_cast<std::size_t>(i) * cols;
 }
 
-int BondStore::add_entry_int(const std::string &name, int flags)
+template <class T>
+int BondStore::add_entry(std::vector<Table<T>> &tables, const std::string &name, int flags)
 {
-  Table<int> t;
+  Table<T> t;
   t.name = name;
   t.flags = flags;
   t.ncomp = 0;
   t.resize(nrows, nwidth, 0, 0);
-  ints.push_back(std::move(t));
-  return static_cast<int>(ints.size()) - 1;
+  tables.push_back(std::move(t));
+  return static_cast<int>(tables.size()) - 1;
+}
+
+int BondStore::add_entry_int(const std::string &name, int flags)
+{
+  return add_entry(ints, name, flags);
 }
 
 int BondStore::add_entry_double(const std::string &name, int flags)
 {
-  Table<double> t;
-  t.name = name;
-  t.flags = flags;
-  t.ncomp = 0;
-  t.resize(nrows, nwidth, 0, 0);
-  doubles.push_back(std::move(t));
-  return static_cast<int>(doubles.size()) - 1;
+  return add_entry(doubles, name, flags);
 }
 
 int BondStore::add_row_int(const std::string &name, int flags, int clear)

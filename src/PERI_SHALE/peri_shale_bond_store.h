@@ -92,6 +92,8 @@ class BondStore {
   std::vector<Table<double>> doubles;
   int nrows = 0, nwidth = 1;
   template <class T> void resize_table(Table<T> &t, int n, int w, int nkeep, bool widen);
+  template <class T>
+  int add_entry(std::vector<Table<T>> &tables, const std::string &name, int flags);
   struct Field {
     bool is_int;
     int h;
