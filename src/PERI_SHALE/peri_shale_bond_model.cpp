@@ -48,6 +48,55 @@ bool BondModel::any_ply() const
 }
 
 /* ----------------------------------------------------------------------
+   the inputs in a restart record, and back (types 1..ntypes)
+------------------------------------------------------------------------- */
+
+void BondModel::put_inputs(Record &r) const
+{
+  std::vector<double> g0, e, set, ply;
+  for (int i = 1; i < nt; i++) {
+    for (int j = 1; j < nt; j++) {
+      g0.push_back(g0_iface[at(i, j)]);
+      e.push_back(e_iface[at(i, j)]);
+    }
+    const BeddingInput in = ply_set[i] ? ply_in[i] : BeddingInput();
+    set.push_back(ply_set[i] ? 1.0 : 0.0);
+    ply.insert(ply.end(),
+               {in.angle_deg, in.e_normal, in.g0_along, in.nu12, in.normal[0], in.normal[1],
+                in.normal[2]});
+  }
+  r.put("interface_g0", g0);
+  r.put("interface_E", e);
+  r.put("ply_set", set);
+  r.put("ply", ply);
+}
+
+void BondModel::take_inputs(const Record &r)
+{
+  const auto &g0 = r.values("interface_g0");
+  const auto &e = r.values("interface_E");
+  const auto &set = r.values("ply_set");
+  const auto &ply = r.values("ply");
+  const std::size_t n = nt - 1;
+  if (g0.size() != n * n || e.size() != n * n || set.size() != n || ply.size() != 7 * n)
+    throw std::invalid_argument(
+        "the restart file's type tables are for another number of types than " + std::to_string(n));
+  for (int i = 1; i < nt; i++) {
+    for (int j = 1; j < nt; j++)
+      if (j != i) set_interface(i, j, g0[(i - 1) * n + j - 1], e[(i - 1) * n + j - 1]);
+    if (!(set[i - 1] > 0.0)) continue;
+    const double *v = &ply[7 * (i - 1)];
+    BeddingInput in;
+    in.angle_deg = v[0];
+    in.e_normal = v[1];
+    in.g0_along = v[2];
+    in.nu12 = v[3];
+    for (int d = 0; d < 3; d++) in.normal[d] = v[4 + d];
+    set_ply(i, in);
+  }
+}
+
+/* ----------------------------------------------------------------------
    the constants of every type pair: a ply's equivalent isotropic material
    first, then the conical c0 and the breaking stretch of each pair (one
    material, or the two parallel bonds of an inter-layer bond with the

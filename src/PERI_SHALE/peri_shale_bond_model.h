@@ -26,6 +26,7 @@
 
 #include "peri_shale_bedding.h"
 #include "peri_shale_physics.h"
+#include "peri_shale_record.h"
 
 #include <cstddef>
 #include <stdexcept>
@@ -59,6 +60,13 @@ class BondModel {
   // some type was given a ply (then the bond entries carry their own
   // direction factor and breaking stretch)
   bool any_ply() const;
+
+  // its restart record: the inputs (interfaces, plies) as sections of a
+  // record (interface_g0, interface_E: per type pair, row-major; ply_set,
+  // ply: per type, 7 numbers each), and back; take_inputs() throws
+  // std::invalid_argument for tables of another number of types
+  void put_inputs(Record &r) const;
+  void take_inputs(const Record &r);
 
   // ---- calibration ----
   // materials[t]: E (Pa) and G0 (J/m^2, for this model) of type t's

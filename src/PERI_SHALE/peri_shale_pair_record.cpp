@@ -138,25 +138,10 @@ void put_type_tables(Record &r, int ntypes, const std::vector<Material> &materia
     r.put("material." + std::to_string(m), v);
     r.put_text("material." + std::to_string(m) + ".name", materials[m].name);
   }
-  std::vector<double> tmap, g0, e, set, ply;
-  for (int i = 1; i <= ntypes; i++) {
-    tmap.push_back(type_material[i]);
-    for (int j = 1; j <= ntypes; j++) {
-      g0.push_back(model.interface_fracture_energy(i, j));
-      e.push_back(model.interface_modulus(i, j));
-    }
-    const bool given = model.ply_given(i);
-    const BeddingInput in = given ? model.ply_input(i) : BeddingInput();
-    set.push_back(given ? 1.0 : 0.0);
-    ply.insert(ply.end(),
-               {in.angle_deg, in.e_normal, in.g0_along, in.nu12, in.normal[0], in.normal[1],
-                in.normal[2]});
-  }
+  std::vector<double> tmap;
+  for (int i = 1; i <= ntypes; i++) tmap.push_back(type_material[i]);
   r.put("type_material", tmap);
-  r.put("interface_g0", g0);
-  r.put("interface_E", e);
-  r.put("ply_set", set);
-  r.put("ply", ply);
+  model.put_inputs(r);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -180,13 +165,7 @@ void take_type_tables(const Record &r, int ntypes, std::vector<Material> &materi
     }
   }
   const auto &tmap = r.values("type_material");
-  const auto &g0 = r.values("interface_g0");
-  const auto &e = r.values("interface_E");
-  const auto &set = r.values("ply_set");
-  const auto &ply = r.values("ply");
-  const std::size_t nt = ntypes;
-  if (tmap.size() != nt || g0.size() != nt * nt || e.size() != nt * nt || set.size() != nt ||
-      ply.size() != 7 * nt)
+  if (tmap.size() != static_cast<std::size_t>(ntypes))
     throw std::invalid_argument(
         "the restart file's type tables are for another number of types than " +
         std::to_string(ntypes));
@@ -194,18 +173,8 @@ void take_type_tables(const Record &r, int ntypes, std::vector<Material> &materi
     type_material[i] = static_cast<int>(tmap[i - 1]);
     if (type_material[i] >= n || type_material[i] < -1)
       throw std::invalid_argument("corrupt restart type map");
-    for (int j = 1; j <= ntypes; j++)
-      if (j != i) model.set_interface(i, j, g0[(i - 1) * nt + j - 1], e[(i - 1) * nt + j - 1]);
-    if (!(set[i - 1] > 0.0)) continue;
-    const double *v = &ply[7 * (i - 1)];
-    BeddingInput in;
-    in.angle_deg = v[0];
-    in.e_normal = v[1];
-    in.g0_along = v[2];
-    in.nu12 = v[3];
-    for (int d = 0; d < 3; d++) in.normal[d] = v[4 + d];
-    model.set_ply(i, in);
   }
+  model.take_inputs(r);
 }
 
 }    // namespace PeriShale

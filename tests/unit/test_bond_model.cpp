@@ -190,3 +190,36 @@ TEST(BondModel, TimestepConstantsFollowThePlies)
   m.calibrate(Model::PLANE_STRESS, DELTA, InterlayerRule::MIN, {0, 1}, {{0, 0}, ROCK1});
   EXPECT_NE(m.timestep_constants(2.0), before);
 }
+
+TEST(BondModel, InputsRoundTripThroughItsRestartRecord)
+{
+  BondModel m;
+  m.resize(3);
+  m.set_interface(1, 2, 5.0, 4.0e9);
+  m.set_interface(2, 3, 7.5, 0.0);
+  PeriShale::BeddingInput in;
+  in.angle_deg = 37.0;
+  in.e_normal = 9.1e9;
+  in.g0_along = 20.0;
+  in.nu12 = 0.3;
+  m.set_ply(3, in);
+  PeriShale::Record r;
+  m.put_inputs(r);
+  const auto bytes = r.bytes();
+  BondModel q;
+  q.resize(3);
+  q.take_inputs(PeriShale::Record::parse(bytes.data(), bytes.size()));
+  for (int i = 1; i <= 3; i++) {
+    EXPECT_EQ(q.ply_given(i), m.ply_given(i));
+    for (int j = 1; j <= 3; j++) {
+      EXPECT_EQ(q.interface_fracture_energy(i, j), m.interface_fracture_energy(i, j));
+      EXPECT_EQ(q.interface_modulus(i, j), m.interface_modulus(i, j));
+    }
+  }
+  EXPECT_EQ(q.ply_input(3).angle_deg, 37.0);
+  EXPECT_EQ(q.ply_input(3).nu12, 0.3);
+  // a record of another number of types is refused
+  BondModel two;
+  two.resize(2);
+  EXPECT_THROW(two.take_inputs(r), std::invalid_argument);
+}
