@@ -142,6 +142,7 @@ void PairPeriShaleLoops::exact_row(int i, double **f, Tally &tally, double &diss
   const int jnum = bonds->npartner_of()[i];
   const int it = type[i];
   const double *sb = sbreak ? sbreak[i] : nullptr;
+  const double *sc_i = bmodel.breaking_stretches(it);
   const double *gb = gfac ? gfac[i] : nullptr;
   const int inofail = nofail[i];
   const double xi0 = xx[3 * i], xi1 = xx[3 * i + 1], xi2 = xx[3 * i + 2];
@@ -167,7 +168,7 @@ void PairPeriShaleLoops::exact_row(int i, double **f, Tally &tally, double &diss
       continue;
     }
     const int jt = type[j];
-    const double sck = sb ? sb[k] : bmodel.breaking_stretch(it, jt);
+    const double sck = sb ? sb[k] : sc_i[jt];
     if (PeriShale::BondModel::breaks(r, xi, sck) && !(inofail | nofail[j]) && !freeze) {
       // both parallel halves of the bond break together; the other end
       // computes the same numbers and breaks its copy in the same step

@@ -91,6 +91,8 @@ class BondModel {
   double breaking_stretch(int i, int j) const { return sc[at(i, j)]; }
   double half_stretch_i(int i, int j) const { return s0i[at(i, j)]; }
   double half_stretch_j(int i, int j) const { return s0j[at(i, j)]; }
+  // type i's row of breaking stretches (indexed by the partner's type)
+  const double *breaking_stretches(int i) const { return sc.data() + at(i, 0); }
   // per type: the smallest breaking stretch of its bonds (0 for NULL)
   double min_breaking_stretch(int i) const { return sc_min[i]; }
   const double *min_breaking_stretches() const { return sc_min.data(); }
