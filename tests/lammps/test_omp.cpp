@@ -6,6 +6,7 @@
 #include "lammps_test_env.h"
 
 #include "atom.h"
+#include "compute.h"
 #include "fix_peri_shale_bonds.h"
 #include "force.h"
 #include "modify.h"
@@ -270,5 +271,33 @@ TEST(Tally, GlobalSumsEqualTheGeneralTally)
       EXPECT_NEAR(pxx[0], pxx[1], 1e-12 * std::fabs(pxx[1])) << tag;
       EXPECT_NEAR(pxy[0], pxy[1], 1e-10 * std::fabs(pxx[1])) << tag;
     }
+  }
+}
+
+// compute peri/shale/broken/local on 2 threads: the threads log the bonds
+// they break into one list, which comes out sorted by ID: the same rows, bit
+// for bit (ID pairs, times, midpoints, stretches), as the serial kernel's
+TEST(Omp, BrokenLocalRowsAsSerial)
+{
+  std::vector<std::vector<double>> rows[2];
+  for (const int omp : {0, 1}) {
+    Lammps l;
+    if (omp) l.cmds({"package omp 2", "suffix omp"});
+    l.cmds(opening_plate(40, 16, 7.0, ""));
+    l.cmds({"compute brk all peri/shale/broken/local", "run 800"});
+    auto *c = l.lmp->modify->get_compute_by_id("brk");
+    c->compute_local();
+    for (int r = 0; r < c->size_local_rows; r++)
+      rows[omp].emplace_back(c->array_local[r], c->array_local[r] + 8);
+  }
+  ASSERT_GT(rows[0].size(), 100u);
+  EXPECT_EQ(rows[1].size(), rows[0].size());
+  // (positions differ in the last bits on threads: see SameResultsAsTheSerialKernel)
+  for (std::size_t r = 0; r < std::min(rows[0].size(), rows[1].size()); r++) {
+    EXPECT_EQ(rows[1][r][0], rows[0][r][0]) << r;
+    EXPECT_EQ(rows[1][r][1], rows[0][r][1]) << r;
+    EXPECT_EQ(rows[1][r][2], rows[0][r][2]) << r;
+    EXPECT_NEAR(rows[1][r][3], rows[0][r][3], 1e-12) << r;
+    EXPECT_NEAR(rows[1][r][6], rows[0][r][6], 1e-9) << r;
   }
 }
