@@ -767,11 +767,28 @@ int FixPeriShaleBonds::pack_exchange(int i, double *buf)
   // (as in restart files: the partner IDs only; the receiving rank computes
   // the reference lengths again at its next re-neighboring, bit for bit)
   links_to_tags();
+  return pack_row(i, PeriShale::BondStore::TRAVELS, buf);
+}
+
+// a row as exchange and restart records hold it: the entry count, the
+// fields with flag, the ID the lists know, the partner IDs
+int FixPeriShaleBonds::pack_row(int i, int flag, double *buf) const
+{
   int m = 0;
   buf[m++] = npartner[i];
-  m += store.pack_row_fields(i, PeriShale::BondStore::TRAVELS, buf + m);
+  m += store.pack_row_fields(i, flag, buf + m);
   buf[m++] = ubuf(tag0[i]).d;
   m += links.pack_ids(link_rows(), i, buf + m);
+  return m;
+}
+
+// (the other fields cleared; n: the entry count, read before)
+int FixPeriShaleBonds::unpack_row(int i, int flag, int n, const double *buf)
+{
+  store.clear_row(i);
+  npartner[i] = n;
+  int m = store.unpack_row_fields(i, flag, buf);
+  tag0[i] = (tagint) ubuf(buf[m++]).i;
   return m;
 }
 
@@ -781,13 +798,10 @@ int FixPeriShaleBonds::unpack_exchange(int nlocal, double *buf)
 {
   links.atoms_move(link_rows());
   ensure_rows(nlocal + 1);
-  int m = 0;
-  store.clear_row(nlocal);
-  npartner[nlocal] = static_cast<int>(buf[m++]);
-  m += store.unpack_row_fields(nlocal, PeriShale::BondStore::TRAVELS, buf + m);
-  tag0[nlocal] = (tagint) ubuf(buf[m++]).i;
+  const int n = static_cast<int>(buf[0]);
+  int m = 1 + unpack_row(nlocal, PeriShale::BondStore::TRAVELS, n, buf + 1);
   nofail[nlocal] = 0;    // (set again after re-neighboring)
-  m += links.unpack_ids(link_rows(), nlocal, npartner[nlocal], buf + m);
+  m += links.unpack_ids(link_rows(), nlocal, n, buf + m);
   return m;
 }
 
@@ -864,14 +878,8 @@ void FixPeriShaleBonds::restart(char *buf)
 
 int FixPeriShaleBonds::pack_restart(int i, double *buf)
 {
-  const int n = npartner[i];
-  int m = 0;
-  buf[m++] = size_restart(i);
-  buf[m++] = n;
-  m += store.pack_row_fields(i, PeriShale::BondStore::RESTART, buf + m);
-  buf[m++] = ubuf(tag0[i]).d;
-  m += links.pack_ids(link_rows(), i, buf + m);
-  return m;
+  buf[0] = size_restart(i);
+  return 1 + pack_row(i, PeriShale::BondStore::RESTART, buf + 1);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -889,10 +897,7 @@ void FixPeriShaleBonds::unpack_restart(int nlocal, int nth)
                maxpartner);
   // (what the record holds: the entry count, the restart fields of format
   // 5, which formats 3 and 4 had too, the ID, the entries)
-  store.clear_row(nlocal);
-  npartner[nlocal] = n;
-  m += store.unpack_row_fields(nlocal, PeriShale::BondStore::RESTART, &extra[nlocal][m]);
-  tag0[nlocal] = (tagint) ubuf(extra[nlocal][m++]).i;
+  m += unpack_row(nlocal, PeriShale::BondStore::RESTART, n, &extra[nlocal][m]);
   links_to_tags();
   if (restart_layout < 5) {
     int *t = link[nlocal];

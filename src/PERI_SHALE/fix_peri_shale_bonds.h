@@ -303,6 +303,8 @@ class FixPeriShaleBonds : public Fix {
   void sync_views();
   int exchange_fixed() const;
   std::string atom_fields() const;
+  int pack_row(int i, int flag, double *buf) const;
+  int unpack_row(int i, int flag, int n, const double *buf);
 };
 
 }    // namespace LAMMPS_NS
