@@ -266,6 +266,7 @@ TEST(BadInput, Catalogue)
       {2, "fix b all PERI_SHALE_BONDS extra", {"PERI_SHALE_BONDS", "internal"}},
       {2, "compute d all peri/shale/damage/atom 1", {"peri/shale/damage/atom"}},
       {2, "compute b all peri/shale/bonds 2", {"peri/shale/bonds"}},
+      {2, "compute k all peri/shale/broken/local 1", {"peri/shale/broken/local", "no arguments"}},
       {2, "compute e all peri/shale/energy work", {"peri/shale/energy"}},
       {2, "compute t all peri/shale/crack/tips threshold 1.5", {"crack/tips", "threshold", "1.5"}},
       {2, "compute t all peri/shale/crack/tips link 0", {"crack/tips", "link", "0"}},
