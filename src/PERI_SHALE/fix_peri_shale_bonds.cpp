@@ -26,6 +26,7 @@
 #include "peri_shale_partner_links.h"
 #include "peri_shale_physics.h"
 #include "peri_shale_row_constants.h"
+#include "peri_shale_row_records.h"
 #include "update.h"
 
 #include <algorithm>
@@ -33,6 +34,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <exception>
 #include <limits>
 #include <unordered_map>
 #include <vector>
@@ -42,18 +44,10 @@ using namespace FixConst;
 
 /* ---------------------------------------------------------------------- */
 
-// per-atom restart data, format 5: per particle only the partner tags (two
-// to a double when tags are 32-bit), the reference lengths restored from
-// the reference positions at the next set-up; format 4 stored each entry's
-// tag and length (two doubles), format 3 is format 4 without the network
-// limit (formats 3 to 5 had their global state as a list of numbers, now a
-// tagged record)
-static constexpr int ATOM_FORMAT = 5;
-
 FixPeriShaleBonds::FixPeriShaleBonds(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), built_flag(0), maxpartner(1), npartner(nullptr), link(nullptr),
-    r0(nullptr), kbond(nullptr), vfamily(nullptr), vprecut(nullptr), tag0(nullptr), nofail(nullptr),
-    nbroken(nullptr), nintact(nullptr), vintact(nullptr), nofail_active(0), dissipated_local(0.0),
+    r0(nullptr), kbond(nullptr), vfamily(nullptr), vprecut(nullptr), tag0(nullptr),
+    nbroken(nullptr), nintact(nullptr), vintact(nullptr), dissipated_local(0.0),
     dissipated_restart(0.0), lost_local(0), lost_restart(0), list(nullptr)
 {
   if (narg != 3)
@@ -99,10 +93,6 @@ FixPeriShaleBonds::~FixPeriShaleBonds()
   atom->delete_callback(id, Atom::GROW);
   atom->delete_callback(id, Atom::RESTART);
   atom->delete_callback(id, Atom::BORDER);
-  memory->destroy(gbond);
-  memory->destroy(sbond);
-  memory->destroy(smin_row);
-  memory->destroy(nofail);
   memory->destroy(tag0);
 }
 
@@ -160,7 +150,7 @@ void FixPeriShaleBonds::init()
   if (!built_flag)
     neighbor->add_request(this, NeighConst::REQ_FULL | NeighConst::REQ_OCCASIONAL)
         ->set_cutoff(cfg.list_cutoff);
-  maxexchange = exchange_fixed() + PeriShalePartnerLinks::id_words(maxpartner);
+  maxexchange = records.size(PeriShale::BondStore::TRAVELS, maxpartner);
   // positions before anything of this run rounds them (fix balance at the
   // set-up), unless the last run's end kept them
   positions.keep_each_step = modify->get_fix_by_style("^balance$").empty() ? 0 : 1;
@@ -312,18 +302,9 @@ PeriShale::RowInputs FixPeriShaleBonds::row_inputs() const
 
 void FixPeriShaleBonds::update_bond_constants()
 {
-  if (bedding_on && (bed_rows < nrows || bed_width != maxpartner)) {
-    memory->destroy(gbond);
-    memory->destroy(sbond);
-    memory->destroy(smin_row);
-    bed_rows = MAX(nrows, 1);
-    bed_width = maxpartner;
-    memory->create(gbond, bed_rows, bed_width, "peri/shale:gbond");
-    memory->create(sbond, bed_rows, bed_width, "peri/shale:sbond");
-    memory->create(smin_row, bed_rows, "peri/shale:smin_row");
-  }
-  PeriShale::row_constants(cfg.model, row_inputs(), r0, kbond, bedding_on ? gbond : nullptr, sbond,
-                           smin_row);
+  if (bedding_on) plies.ensure(nrows, maxpartner);
+  PeriShale::row_constants(cfg.model, row_inputs(), r0, kbond, bedding_on ? plies.g : nullptr,
+                           plies.s, plies.smin);
 }
 
 /* ----------------------------------------------------------------------
@@ -334,25 +315,11 @@ void FixPeriShaleBonds::update_bond_constants()
 
 void FixPeriShaleBonds::update_nofail()
 {
-  std::vector<const int *> zones;
-  for (auto *f : modify->get_fix_list())
-    if (auto *shaper = dynamic_cast<PeriShaleFamilyShaper *>(f))
-      if (const int *z = shaper->zone_flags()) zones.push_back(z);
-  const int nlocal = atom->nlocal;
-  const int nall = nlocal + atom->nghost;
-  int local = 0;
-  for (int i = 0; i < nlocal; i++) {
-    int flag = 0;
-    for (const int *z : zones) flag |= z[i];
-    nofail[i] = flag;
-    local |= flag;
-  }
-  MPI_Allreduce(&local, &nofail_active, 1, MPI_INT, MPI_MAX, world);
-  if (nofail_active) {
+  if (nofail.collect()) {
     comm_mode = 0;
     comm->forward_comm(this);
   } else {
-    for (int i = nlocal; i < nall; i++) nofail[i] = 0;
+    nofail.clear_ghosts();
   }
 }
 
@@ -368,7 +335,7 @@ int FixPeriShaleBonds::pack_forward_comm(int n, int *list, double *buf, int /*pb
   if (comm_mode == 1) {
     for (int k = 0; k < n; k++) buf[k] = ubuf(tag0[list[k]]).d;
   } else {
-    for (int k = 0; k < n; k++) buf[k] = nofail[list[k]];
+    for (int k = 0; k < n; k++) buf[k] = nofail.flags[list[k]];
   }
   return n;
 }
@@ -385,7 +352,7 @@ void FixPeriShaleBonds::unpack_forward_comm(int n, int first, double *buf)
     links_to_tags();    // (the IDs of local-index links are read from tag0)
     for (int k = 0; k < n; k++) tag0[first + k] = (tagint) ubuf(buf[k]).i;
   } else {
-    for (int k = 0; k < n; k++) nofail[first + k] = static_cast<int>(buf[k]);
+    for (int k = 0; k < n; k++) nofail.flags[first + k] = static_cast<int>(buf[k]);
   }
 }
 
@@ -490,78 +457,21 @@ void FixPeriShaleBonds::build_families()
   in.contact = cfg.contact;
   const int globalmax = builder.collect(list, in);
 
-  const int nlocal = atom->nlocal;
-  const tagint *tag = atom->tag;
-  const int *type = atom->type;
-  const double *vfrac = atom->vfrac;
   reallocate_partners(MAX(globalmax, 1));
-  ensure_rows(nlocal);
+  ensure_rows(atom->nlocal);
   links.local = 0;
-
-  Builder::Totals totals;
-  int nmin_local = INT_MAX;
-  for (int i = 0; i < nlocal; i++) {
-    npartner[i] = 0;
-    vfamily[i] = 0.0;
-    vprecut[i] = 0.0;
-    tag0[i] = tag[i];
-    for (std::size_t m = builder.first(i); m < builder.first(i) + builder.count(i); m++) {
-      const Builder::Kept &cd = builder.kept(m);
-      const double v = vfrac[cd.j];
-      if (cd.state == Builder::BOND) {
-        const int k = npartner[i]++;
-        link[i][k] = static_cast<int>(tag[cd.j]);
-        r0[i][k] = cd.r;
-        vfamily[i] += v;
-      } else {
-        totals.cut++;
-        if (cd.state == Builder::CUT_COUNTED) {
-          vfamily[i] += v;
-          vprecut[i] += v;
-        }
-      }
-    }
-    if (!forms_bonds(type[i])) continue;
-    totals.entries += npartner[i];
-    totals.particles++;
-    nmin_local = MIN(nmin_local, npartner[i]);
-  }
+  Builder::Totals totals = builder.fill({npartner, link, r0, vfamily, vprecut, tag0});
   builder.release();
-  totals.min_entries = nmin_local;
 
   built_flag = 1;
   ref.horizon = cfg.horizon;
   ref.thickness = cfg.thickness;
-  maxexchange = exchange_fixed() + PeriShalePartnerLinks::id_words(maxpartner);
+  maxexchange = records.size(PeriShale::BondStore::TRAVELS, maxpartner);
   // the size of the reference body, for the blow-up check
   ref.body_size = builder.reference_extent();
   totals.bytes = memory_usage();
   builder.report(totals, maxpartner, sizeof(int) + 2 * sizeof(double));
 }
-
-/* ----------------------------------------------------------------------
-   every intact bond's reference length must still be the distance of its
-   two particles' reference positions: anything else means the partner
-   lists and the atoms no longer belong together
-------------------------------------------------------------------------- */
-
-/* ----------------------------------------------------------------------
-   the particle volumes are part of the bonds (family volumes, damage, the
-   stiffness): a particle whose partners are all within reach must find
-   their volumes summing to its family volume of the build (less what
-   pre-cracks removed). `set ... volume` after the first run would
-   otherwise give damage from two different volumes (an intact particle of
-   a body whose volumes were doubled: damage -1, clamped to 0; a damaged
-   one less damaged).
-------------------------------------------------------------------------- */
-
-/* ----------------------------------------------------------------------
-   the sum of a per-rank count of bad cases over all ranks; when it is not
-   zero, the example of the first rank with one is sent to every rank (for
-   an error message that all ranks give)
-------------------------------------------------------------------------- */
-
-/* ---------------------------------------------------------------------- */
 
 /* ---------------------------------------------------------------------- */
 
@@ -601,15 +511,7 @@ void FixPeriShaleBonds::post_run()
 {
   keep_positions();
   if (!built_flag) return;
-  bigint nfree = 0, all = 0;
-  for (int i = 0; i < atom->nlocal; i++)
-    if (npartner[i] > 0 && nbroken[i] == npartner[i]) nfree++;
-  MPI_Allreduce(&nfree, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  if (all > nfree_reported && comm->me == 0)
-    error->warning(FLERR,
-                   "Pair peri/shale: {} of {} particles have lost every bond: the body has "
-                   "fragmented (free particles move on unbonded{})",
-                   all, atom->natoms, cfg.contact ? ", with contact" : "");
+  const bigint all = PeriShaleBondChecks(lmp).fragments(rows_view(), nfree_reported, cfg.contact);
   nfree_reported = MAX(nfree_reported, all);
 }
 
@@ -696,25 +598,15 @@ void FixPeriShaleBonds::sync_views()
   vintact = store.row_double(field.vintact);
 }
 
-// doubles of an exchange record besides the partner tags: the entry count,
-// the fields that travel, the ID the lists know
-int FixPeriShaleBonds::exchange_fixed() const
-{
-  return 2 + store.row_record_size(PeriShale::BondStore::TRAVELS);
-}
-
 /* ---------------------------------------------------------------------- */
 
 void FixPeriShaleBonds::grow_arrays(int nmax)
 {
   // the no-fail flag and the ID the lists know are needed for ghosts too;
   // everything else lives in rows for local atoms, see ensure_rows()
-  memory->grow(nofail, nmax, "peri/shale:nofail");
+  nofail.grow(nmax);
   memory->grow(tag0, nmax, "peri/shale:tag0");
-  for (int i = nmax_atoms; i < nmax; i++) {
-    nofail[i] = 0;
-    tag0[i] = 0;
-  }
+  for (int i = nmax_atoms; i < nmax; i++) { tag0[i] = 0; }
   nmax_atoms = MAX(nmax_atoms, nmax);
 }
 
@@ -745,7 +637,7 @@ void FixPeriShaleBonds::copy_arrays(int i, int j, int /*delflag*/)
   ensure_rows(j + 1);
   store.copy_row(i, j, npartner[i]);
   tag0[j] = tag0[i];
-  nofail[j] = nofail[i];
+  nofail.flags[j] = nofail.flags[i];
 }
 
 /* ---------------------------------------------------------------------- */
@@ -756,61 +648,67 @@ void FixPeriShaleBonds::set_arrays(int i)
   links.atoms_move(link_rows());
   ensure_rows(i + 1);
   store.clear_row(i);
-  nofail[i] = 0;
+  nofail.flags[i] = 0;
   tag0[i] = 0;
 }
 
-/* ---------------------------------------------------------------------- */
+/* ----------------------------------------------------------------------
+   the rows as records (peri_shale_row_records.h): a row that moves to
+   another rank, a row in a restart file
+------------------------------------------------------------------------- */
 
 int FixPeriShaleBonds::pack_exchange(int i, double *buf)
 {
-  // (as in restart files: the partner IDs only; the receiving rank computes
-  // the reference lengths again at its next re-neighboring, bit for bit)
+  // (the receiving rank computes the reference lengths again at its next
+  // re-neighboring, bit for bit)
   links_to_tags();
-  return pack_row(i, PeriShale::BondStore::TRAVELS, buf);
+  return records.pack(link_rows(), i, PeriShale::BondStore::TRAVELS, buf);
 }
-
-// a row as exchange and restart records hold it: the entry count, the
-// fields with flag, the ID the lists know, the partner IDs
-int FixPeriShaleBonds::pack_row(int i, int flag, double *buf) const
-{
-  int m = 0;
-  buf[m++] = npartner[i];
-  m += store.pack_row_fields(i, flag, buf + m);
-  buf[m++] = ubuf(tag0[i]).d;
-  m += links.pack_ids(link_rows(), i, buf + m);
-  return m;
-}
-
-// (the other fields cleared; n: the entry count, read before)
-int FixPeriShaleBonds::unpack_row(int i, int flag, int n, const double *buf)
-{
-  store.clear_row(i);
-  npartner[i] = n;
-  int m = store.unpack_row_fields(i, flag, buf);
-  tag0[i] = (tagint) ubuf(buf[m++]).i;
-  return m;
-}
-
-/* ---------------------------------------------------------------------- */
 
 int FixPeriShaleBonds::unpack_exchange(int nlocal, double *buf)
 {
   links.atoms_move(link_rows());
   ensure_rows(nlocal + 1);
-  const int n = static_cast<int>(buf[0]);
-  int m = 1 + unpack_row(nlocal, PeriShale::BondStore::TRAVELS, n, buf + 1);
-  nofail[nlocal] = 0;    // (set again after re-neighboring)
-  m += links.unpack_ids(link_rows(), nlocal, n, buf + m);
-  return m;
+  nofail.flags[nlocal] = 0;    // (set again after re-neighboring)
+  return records.unpack(link_rows(), nlocal, PeriShale::BondStore::TRAVELS, buf);
+}
+
+int FixPeriShaleBonds::pack_restart(int i, double *buf)
+{
+  buf[0] = size_restart(i);
+  return 1 + records.pack(link_rows(), i, PeriShale::BondStore::RESTART, buf + 1);
+}
+
+void FixPeriShaleBonds::unpack_restart(int nlocal, int nth)
+{
+  ensure_rows(nlocal + 1);
+  const double *buf = atom->extra[nlocal];
+  int m = 0;
+  for (int i = 0; i < nth; i++) m += static_cast<int>(buf[m]);
+  const int n = PeriShaleRowRecords::entries(buf + m + 1);
+  if (n > maxpartner || n < 0)
+    error->one(FLERR, "Fix {}: restart atom has {} partners, more than the {} declared", style, n,
+               maxpartner);
+  links_to_tags();
+  records.unpack(link_rows(), nlocal, PeriShale::BondStore::RESTART, buf + m + 1, restart_layout);
+}
+
+int FixPeriShaleBonds::size_restart(int i)
+{
+  return 1 + records.size(PeriShale::BondStore::RESTART, npartner[i]);
+}
+
+int FixPeriShaleBonds::maxsize_restart()
+{
+  return 1 + records.size(PeriShale::BondStore::RESTART, maxpartner);
 }
 
 /* ----------------------------------------------------------------------
-   global state (one tagged record, peri_shale_record.h): built flag, row
-   width, dissipated energy, lost bonds, reference box, stable time steps,
-   body size, horizon and thickness of the build, and the layout of the
-   per-atom data (format 5: the entry count, the row fields named, the ID,
-   the partner tags). Files of formats 3 to 5 (a list of numbers) read too.
+   global state (one tagged record, peri_shale_family_record.h): built
+   flag, row width, dissipated energy, lost bonds, reference box, stable
+   time steps, body size, horizon and thickness of the build, and the
+   format and fields of the per-atom data. Files of formats 3 to 5 (a list
+   of numbers) read too.
 ------------------------------------------------------------------------- */
 
 void FixPeriShaleBonds::write_restart(FILE *fp)
@@ -821,24 +719,13 @@ void FixPeriShaleBonds::write_restart(FILE *fp)
   if (comm->me != 0) return;
   st.built = built_flag;
   st.row_width = maxpartner;
-  st.atom_format = ATOM_FORMAT;
-  st.atom_fields = atom_fields();
+  st.atom_format = PeriShaleRowRecords::ATOM_FORMAT;
+  st.atom_fields = records.field_names(PeriShale::BondStore::RESTART);
   const std::string bytes = PeriShale::family_record(st);
   int size = static_cast<int>(bytes.size());
   fwrite(&size, sizeof(int), 1, fp);
   fwrite(bytes.data(), 1, bytes.size(), fp);
 }
-
-// the names of the row fields in the per-atom restart data, in order
-std::string FixPeriShaleBonds::atom_fields() const
-{
-  std::string names;
-  for (const auto &n : store.row_record_names(PeriShale::BondStore::RESTART))
-    names += (names.empty() ? "" : " ") + n;
-  return names;
-}
-
-/* ---------------------------------------------------------------------- */
 
 void FixPeriShaleBonds::restart(char *buf)
 {
@@ -851,15 +738,9 @@ void FixPeriShaleBonds::restart(char *buf)
                "it reads formats 3 to 5 and tagged records; start again from the input deck)",
                style, e.what());
   }
-  if (st.atom_format != ATOM_FORMAT && st.atom_format != 4 && st.atom_format != 3)
-    error->all(FLERR, "Fix {}: the restart file's per-atom bond data has format {}", style,
-               st.atom_format);
-  if (st.atom_fields != atom_fields())
-    error->all(FLERR,
-               "Fix {}: the restart file's per-atom bond data holds {}, this PERI_SHALE reads {}",
-               style, st.atom_fields, atom_fields());
-  if (st.row_width < 1)
-    error->all(FLERR, "Fix {}: restart file has invalid partner count {}", style, st.row_width);
+  const std::string problem = PeriShale::family_state_problem(
+      st, PeriShaleRowRecords::ATOM_FORMAT, records.field_names(PeriShale::BondStore::RESTART));
+  if (!problem.empty()) error->all(FLERR, "Fix {}: the restart file's {}", style, problem);
   built_flag = st.built;
   // the energy dissipated before the restart is counted once, on rank 0
   dissipated_restart = (comm->me == 0) ? st.dissipated : 0.0;
@@ -871,60 +752,7 @@ void FixPeriShaleBonds::restart(char *buf)
   dissipated_local = 0.0;
   lost_local = 0;
   reallocate_partners(st.row_width);
-  maxexchange = exchange_fixed() + PeriShalePartnerLinks::id_words(maxpartner);
-}
-
-/* ---------------------------------------------------------------------- */
-
-int FixPeriShaleBonds::pack_restart(int i, double *buf)
-{
-  buf[0] = size_restart(i);
-  return 1 + pack_row(i, PeriShale::BondStore::RESTART, buf + 1);
-}
-
-/* ---------------------------------------------------------------------- */
-
-void FixPeriShaleBonds::unpack_restart(int nlocal, int nth)
-{
-  ensure_rows(nlocal + 1);
-  double **extra = atom->extra;
-  int m = 0;
-  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
-  m++;
-  const int n = static_cast<int>(extra[nlocal][m++]);
-  if (n > maxpartner || n < 0)
-    error->one(FLERR, "Fix {}: restart atom has {} partners, more than the {} declared", style, n,
-               maxpartner);
-  // (what the record holds: the entry count, the restart fields of format
-  // 5, which formats 3 and 4 had too, the ID, the entries)
-  m += unpack_row(nlocal, PeriShale::BondStore::RESTART, n, &extra[nlocal][m]);
-  links_to_tags();
-  if (restart_layout < 5) {
-    int *t = link[nlocal];
-    for (int k = 0; k < n; k++) {
-      t[k] = static_cast<int>(ubuf(extra[nlocal][m++]).i);
-      r0[nlocal][k] = extra[nlocal][m++];
-    }
-  } else {
-    // (the lengths: restored from the reference positions at the next set-up)
-    links.unpack_ids(link_rows(), nlocal, n, &extra[nlocal][m]);
-  }
-}
-
-/* ---------------------------------------------------------------------- */
-
-int FixPeriShaleBonds::size_restart(int nlocal)
-{
-  return 3 + store.row_record_size(PeriShale::BondStore::RESTART) +
-      PeriShalePartnerLinks::id_words(npartner[nlocal]);
-}
-
-/* ---------------------------------------------------------------------- */
-
-int FixPeriShaleBonds::maxsize_restart()
-{
-  return 3 + store.row_record_size(PeriShale::BondStore::RESTART) +
-      PeriShalePartnerLinks::id_words(maxpartner);
+  maxexchange = records.size(PeriShale::BondStore::TRAVELS, maxpartner);
 }
 
 /* ----------------------------------------------------------------------
@@ -940,30 +768,6 @@ void FixPeriShaleBonds::restore_reference_lengths()
   PeriShale::restore_reference_lengths(row_inputs(), r0);
 }
 
-/* ----------------------------------------------------------------------
-   the log of broken bonds: records from the kernel's exact rows (threads
-   of peri/shale/omp too), handed to compute peri/shale/broken/local sorted
-   by their IDs (so their order does not depend on threads or ranks)
-------------------------------------------------------------------------- */
-
-void FixPeriShaleBonds::log_break(const BrokenBond &b)
-{
-#if defined(_OPENMP)
-#pragma omp critical(peri_shale_break_log)
-#endif
-  break_records.push_back(b);
-}
-
-std::vector<FixPeriShaleBonds::BrokenBond> FixPeriShaleBonds::take_break_log()
-{
-  std::vector<BrokenBond> out;
-  out.swap(break_records);
-  std::sort(out.begin(), out.end(), [](const BrokenBond &a, const BrokenBond &b) {
-    return (a.id1 != b.id1) ? a.id1 < b.id1 : a.id2 < b.id2;
-  });
-  return out;
-}
-
 /* ---------------------------------------------------------------------- */
 
 double FixPeriShaleBonds::memory_usage()
@@ -973,7 +777,7 @@ double FixPeriShaleBonds::memory_usage()
   bytes += rows * (3 * sizeof(int) + 3 * sizeof(double));             // per-particle numbers
   bytes += rows * 3 * sizeof(double);                                 // kept positions
   bytes += rows * maxpartner * (sizeof(int) + 2 * sizeof(double));    // entries
-  bytes += static_cast<double>(bed_rows) * (bed_width * 2.0 + 1.0) * sizeof(double);    // plies
-  bytes += break_records.capacity() * sizeof(BrokenBond);
+  bytes += plies.memory_usage();
+  bytes += breaks.memory_usage();
   return bytes;
 }

@@ -15,10 +15,14 @@ FixStyle(PERI_SHALE_BONDS,FixPeriShaleBonds);
 #include "lmptype.h"
 #include "peri_shale_bond_model.h"
 #include "peri_shale_bond_store.h"
+#include "peri_shale_break_log.h"
 #include "peri_shale_family_record.h"
+#include "peri_shale_nofail.h"
 #include "peri_shale_partner_links.h"
+#include "peri_shale_ply_rows.h"
 #include "peri_shale_positions.h"
 #include "peri_shale_row_constants.h"
+#include "peri_shale_row_records.h"
 
 #include <string>
 #include <vector>
@@ -107,9 +111,9 @@ class FixPeriShaleBonds : public Fix {
   // with anisotropic plies (else nullptr): per entry the micro-modulus
   // factor g and the breaking stretch, and per row the smallest breaking
   // stretch of its entries (valid from re-neighboring to re-neighboring)
-  double *const *bond_factor() const { return bedding_on ? gbond : nullptr; }
-  double *const *bond_breaking_stretch() const { return bedding_on ? sbond : nullptr; }
-  const double *row_min_stretch() const { return bedding_on ? smin_row : nullptr; }
+  double *const *bond_factor() const { return bedding_on ? plies.g : nullptr; }
+  double *const *bond_breaking_stretch() const { return bedding_on ? plies.s : nullptr; }
+  const double *row_min_stretch() const { return bedding_on ? plies.smin : nullptr; }
   // (in a run; negative: broken, the partner's negated ID)
   int *const *partner_index() const { return link; }
   // for the force loop: the links must be local indices (they are after
@@ -149,7 +153,7 @@ class FixPeriShaleBonds : public Fix {
   // number of bonds lost because a partner was no longer a ghost
   bigint lost_bonds() const;
   // per-atom no-fail flag (ghosts included while a no-fail zone exists)
-  const int *nofail_flags() const { return nofail; }
+  const int *nofail_flags() const { return nofail.flags; }
   // the reference stable time steps (s), stored here and in restart files;
   // the pair style computes them (its time-step policy: when, which
   // estimate, the check) and the constants they were computed with
@@ -181,24 +185,12 @@ class FixPeriShaleBonds : public Fix {
   double reference_thickness() const { return ref.thickness; }
 
   // ---- the log of broken bonds (compute peri/shale/broken/local) ----
-  // one record per bond, kept by the rank that owns its end of the smaller
-  // ID: the two IDs, the time (s), the midpoint (m), the stretch at which it
-  // broke, whether it was lost (stretched beyond the reach) rather than
-  // broken, and the mask of the first particle
-  struct BrokenBond {
-    tagint id1, id2;
-    double time;
-    double x[3];
-    double stretch;
-    int lost;
-    int mask1;
-  };
-  void set_break_log(bool on) { break_log_on = on ? 1 : 0; }
-  bool break_log() const { return break_log_on != 0; }
-  // (thread-safe: called by the kernel's exact rows)
-  void log_break(const BrokenBond &b);
-  // the records since the last call (this rank), in the order of their IDs
-  std::vector<BrokenBond> take_break_log();
+  // (peri_shale_break_log.h; log_break() is thread-safe)
+  using BrokenBond = PeriShaleBreakLog::Record;
+  void set_break_log(bool on) { breaks.on = on; }
+  bool break_log() const { return breaks.on; }
+  void log_break(const BrokenBond &b) { breaks.add(b); }
+  std::vector<BrokenBond> take_break_log() { return breaks.take(); }
 
   // ---- used by the pair kernel only ----
   void add_dissipated(double e) { dissipated_local += e; }
@@ -232,24 +224,20 @@ class FixPeriShaleBonds : public Fix {
   int built_flag;
   int maxpartner;
   int *npartner;
-  int **link;                         // >= 0 intact (local index or ID), < 0 broken (-ID)
-  double **r0;                        // reference bond length
-  double **kbond;                     // c A_j / xi of the entry (see bond_stiffness())
-  int bedding_on = 0;                 // some type is an anisotropic ply
-  double **gbond = nullptr;           // per entry g (anisotropic plies only)
-  double **sbond = nullptr;           // per entry breaking stretch (idem)
-  double *smin_row = nullptr;         // per row min of sbond (idem)
-  int bed_rows = 0, bed_width = 0;    // their allocated shape
-  double *vfamily;                    // sum of partner volumes of the reference family
-  double *vprecut;                    // part of vfamily removed by pre-cracks
-  tagint *tag0;                       // the particle's own ID as the partner lists know it
-  int *nofail;                        // 1: bonds of this particle never break (local + ghost)
+  int **link;                     // >= 0 intact (local index or ID), < 0 broken (-ID)
+  double **r0;                    // reference bond length
+  double **kbond;                 // c A_j / xi of the entry (see bond_stiffness())
+  int bedding_on = 0;             // some type is an anisotropic ply
+  PeriShalePlyRows plies{lmp};    // its per-entry constants (peri_shale_ply_rows.h)
+  double *vfamily;                // sum of partner volumes of the reference family
+  double *vprecut;                // part of vfamily removed by pre-cracks
+  tagint *tag0;                   // the particle's own ID as the partner lists know it
+  PeriShaleNoFail nofail{lmp};    // 1: its bonds never break (local + ghost)
   // bond-state summary of each local particle, recounted at re-neighboring
   // and whenever one of its bonds breaks
-  int *nbroken;       // entries broken or lost
-  int *nintact;       // entries intact with the partner present
-  double *vintact;    // volume of those partners
-  int nofail_active;
+  int *nbroken;         // entries broken or lost
+  int *nintact;         // entries intact with the partner present
+  double *vintact;      // volume of those partners
   int comm_mode = 0;    // forward communication: 0 no-fail flags, 1 tag0, 2 a 3-vector
   std::vector<double> *commvec = nullptr;    // the 3-vector being communicated
   int fresh_setup = 0;                       // families built at this run's setup
@@ -275,8 +263,7 @@ class FixPeriShaleBonds : public Fix {
   double dissipated_local, dissipated_restart;
   bigint lost_local, lost_restart;
   class NeighList *list;
-  int break_log_on = 0;
-  std::vector<BrokenBond> break_records;
+  PeriShaleBreakLog breaks;
   Settings cfg;          // from the pair style (configure())
   int configured = 0;    // configure() was called since the last init()
   bool forms_bonds(int itype) const { return cfg.model.forms_bonds(itype); }
@@ -301,10 +288,8 @@ class FixPeriShaleBonds : public Fix {
     int link, r0, kbond, npartner, vfamily, vprecut, xkeep, nbroken, nintact, vintact;
   } field{};
   void sync_views();
-  int exchange_fixed() const;
-  std::string atom_fields() const;
-  int pack_row(int i, int flag, double *buf) const;
-  int unpack_row(int i, int flag, int n, const double *buf);
+  // the rows as exchange and restart records (peri_shale_row_records.h)
+  PeriShaleRowRecords records{store, links};
 };
 
 }    // namespace LAMMPS_NS

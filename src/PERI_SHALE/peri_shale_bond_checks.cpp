@@ -140,3 +140,20 @@ void PeriShaleBondChecks::volumes(const PeriShaleRowsView &v) const
              "before the first run",
              allbad, static_cast<bigint>(example[0]), example[1], example[2]);
 }
+
+/* ---------------------------------------------------------------------- */
+
+bigint PeriShaleBondChecks::fragments(const PeriShaleRowsView &v, bigint reported,
+                                      bool contact) const
+{
+  bigint nfree = 0, all = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (v.npartner[i] > 0 && v.nbroken[i] == v.npartner[i]) nfree++;
+  MPI_Allreduce(&nfree, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (all > reported && comm->me == 0)
+    error->warning(FLERR,
+                   "Pair peri/shale: {} of {} particles have lost every bond: the body has "
+                   "fragmented (free particles move on unbonded{})",
+                   all, atom->natoms, contact ? ", with contact" : "");
+  return all;
+}

@@ -39,6 +39,10 @@ class PeriShaleBondChecks : protected Pointers {
   // (collective; an error naming a bond's particles)
   void consistency(const PeriShaleRowsView &v) const;
   void volumes(const PeriShaleRowsView &v) const;
+  // after a run: the particles that have lost every bond (all ranks), and a
+  // warning when there are more than `reported` (contact: the pair has
+  // contact, for the message)
+  bigint fragments(const PeriShaleRowsView &v, bigint reported, bool contact) const;
 
  private:
   bigint count_with_example(bigint bad, double *example, int n) const;

@@ -20,6 +20,7 @@
 #include "peri_shale_geometry.h"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 
 using namespace LAMMPS_NS;
@@ -317,4 +318,46 @@ void PeriShaleFamilyBuilder::release()
   std::vector<Kept>().swap(cands);
   std::vector<std::size_t>().swap(firsts);
   std::vector<std::size_t>().swap(counts);
+}
+
+/* ---------------------------------------------------------------------- */
+
+PeriShaleFamilyBuilder::Totals PeriShaleFamilyBuilder::fill(const Rows &rows) const
+{
+  const int nlocal = atom->nlocal;
+  const tagint *tag = atom->tag;
+  const int *type = atom->type;
+  const double *vfrac = atom->vfrac;
+  Totals totals;
+  int nmin = INT_MAX;
+  for (int i = 0; i < nlocal; i++) {
+    int n = 0;
+    double vf = 0.0, vp = 0.0;
+    rows.tag0[i] = tag[i];
+    for (std::size_t m = firsts[i]; m < firsts[i] + counts[i]; m++) {
+      const Kept &cd = cands[m];
+      const double v = vfrac[cd.j];
+      if (cd.state == BOND) {
+        rows.link[i][n] = static_cast<int>(tag[cd.j]);
+        rows.r0[i][n] = cd.r;
+        n++;
+        vf += v;
+      } else {
+        totals.cut++;
+        if (cd.state == CUT_COUNTED) {
+          vf += v;
+          vp += v;
+        }
+      }
+    }
+    rows.npartner[i] = n;
+    rows.vfamily[i] = vf;
+    rows.vprecut[i] = vp;
+    if (!in.model->forms_bonds(type[i])) continue;
+    totals.entries += n;
+    totals.particles++;
+    nmin = std::min(nmin, n);
+  }
+  totals.min_entries = nmin;
+  return totals;
 }

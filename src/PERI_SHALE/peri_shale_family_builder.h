@@ -70,6 +70,19 @@ class PeriShaleFamilyBuilder : protected Pointers {
     double bytes = 0.0;
   };
   void report(const Totals &local, int maxpartner, std::size_t slot_bytes) const;
+  // the bond fix's rows of the local particles, filled from the kept
+  // candidates: per entry the partner's atom ID and the reference length,
+  // per particle the entry count, the family volume and its part that
+  // pre-cracks removed, and its own ID; returns this rank's totals (bytes
+  // not set)
+  struct Rows {
+    int *npartner;
+    int **link;
+    double **r0;
+    double *vfamily, *vprecut;
+    tagint *tag0;
+  };
+  Totals fill(const Rows &rows) const;
   // the candidates are done with
   void release();
 

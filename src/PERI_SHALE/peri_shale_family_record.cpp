@@ -81,4 +81,18 @@ FamilyState family_state(const char *buf)
   return s;
 }
 
+/* ---------------------------------------------------------------------- */
+
+std::string family_state_problem(const FamilyState &s, int format, const std::string &fields)
+{
+  // (formats 3 and 4 are read as well: they hold what format 5 holds and
+  // each entry's reference length)
+  if (s.atom_format != format && s.atom_format != 4 && s.atom_format != 3)
+    return "the per-atom bond data has format " + std::to_string(s.atom_format);
+  if (s.atom_fields != fields)
+    return "the per-atom bond data holds " + s.atom_fields + ", this PERI_SHALE reads " + fields;
+  if (s.row_width < 1) return "invalid partner count " + std::to_string(s.row_width);
+  return "";
+}
+
 }    // namespace PeriShale

@@ -37,6 +37,9 @@ std::string family_record(const FamilyState &s);
 // of formats 3 to 5 (the format is the per-atom one); throws
 // std::invalid_argument naming what is wrong
 FamilyState family_state(const char *buf);
+// what keeps a reader of per-atom format `format` with the row fields
+// `fields` from continuing a state read from a file (empty: nothing)
+std::string family_state_problem(const FamilyState &s, int format, const std::string &fields);
 
 }    // namespace PeriShale
 

@@ -1,0 +1,46 @@
+/* ----------------------------------------------------------------------
+   PERI_SHALE: bond-based peridynamics for layered rock, a LAMMPS package.
+------------------------------------------------------------------------- */
+
+#include "peri_shale_row_records.h"
+
+using namespace LAMMPS_NS;
+
+int PeriShaleRowRecords::size(int flag, int n) const
+{
+  return 2 + store.row_record_size(flag) + PeriShalePartnerLinks::id_words(n);
+}
+
+int PeriShaleRowRecords::pack(const PeriShaleLinkRows &rows, int i, int flag, double *buf) const
+{
+  int m = 0;
+  buf[m++] = rows.npartner[i];
+  m += store.pack_row_fields(i, flag, buf + m);
+  buf[m++] = ubuf(rows.tag0[i]).d;
+  m += links.pack_ids(rows, i, buf + m);
+  return m;
+}
+
+int PeriShaleRowRecords::unpack(const PeriShaleLinkRows &rows, int i, int flag, const double *buf,
+                                int format)
+{
+  const int n = entries(buf);
+  int m = 1;
+  store.clear_row(i);
+  rows.npartner[i] = n;
+  m += store.unpack_row_fields(i, flag, buf + m);
+  rows.tag0[i] = (tagint) ubuf(buf[m++]).i;
+  if (format >= 5) return m + links.unpack_ids(rows, i, n, buf + m);
+  for (int k = 0; k < n; k++) {
+    rows.link[i][k] = static_cast<int>(ubuf(buf[m++]).i);
+    rows.r0[i][k] = buf[m++];
+  }
+  return m;
+}
+
+std::string PeriShaleRowRecords::field_names(int flag) const
+{
+  std::string names;
+  for (const auto &n : store.row_record_names(flag)) names += (names.empty() ? "" : " ") + n;
+  return names;
+}
