@@ -3,7 +3,7 @@
 
    fix ID group peri/shale/crack segment x1 y1 x2 y2 [segment ...]
    fix ID group peri/shale/crack polygon N x1 y1 z1 ... xN yN zN [polygon ...]
-   optional: damage yes|no
+   optional: damage yes|no, bonds cut|broken
 ------------------------------------------------------------------------- */
 
 #include "fix_peri_shale_crack.h"
@@ -73,11 +73,25 @@ FixPeriShaleCrack::FixPeriShaleCrack(LAMMPS *lmp, int narg, char **arg) :
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix peri/shale/crack damage", error);
       damage_flag = utils::logical(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
+    } else if (strcmp(arg[iarg], "bonds") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix peri/shale/crack bonds", error);
+      if (strcmp(arg[iarg + 1], "cut") == 0)
+        broken_flag = 0;
+      else if (strcmp(arg[iarg + 1], "broken") == 0)
+        broken_flag = 1;
+      else
+        error->all(FLERR, "Fix {} bonds must be cut or broken, got {}", style, arg[iarg + 1]);
+      iarg += 2;
     } else {
-      error->all(FLERR, "Unknown fix {} keyword {} (expected segment, polygon, damage)", style,
-                 arg[iarg]);
+      error->all(FLERR, "Unknown fix {} keyword {} (expected segment, polygon, damage, bonds)",
+                 style, arg[iarg]);
     }
   }
+  if (broken_flag && !damage_flag)
+    error->all(FLERR,
+               "Fix {} bonds broken keeps the cut bonds as broken bonds, which count in the "
+               "damage: damage no needs bonds cut",
+               style);
   if (seg_a.empty() && polygons.empty())
     error->all(FLERR, "Fix {} needs at least one segment (2d) or polygon (3d)", style);
 }

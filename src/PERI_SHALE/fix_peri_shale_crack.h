@@ -34,12 +34,14 @@ class FixPeriShaleCrack : public Fix, public PeriShaleFamilyShaper {
   bool cuts_bonds() const override { return true; }
   bool cuts(const double *p, const double *q) const override;
   bool counts_in_damage() const override { return damage_flag != 0; }
+  bool keeps_cut_bonds() const override { return broken_flag != 0; }
   // within 1e-9 of a segment's length (a polygon's size) of a crack
   bool touches(const double *p) const override;
   const char *shaper_id() const override { return id; }
 
  private:
   int damage_flag;
+  int broken_flag = 0;    // bonds broken (kept as broken entries) rather than cut
   std::vector<Eigen::Vector2d> seg_a, seg_b;
   std::vector<PeriShale::CrackPolygon> polygons;
 };

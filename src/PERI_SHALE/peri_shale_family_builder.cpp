@@ -190,7 +190,7 @@ int PeriShaleFamilyBuilder::collect(NeighList *list, const Inputs &inputs)
       if (k > 0 && row[k].tag == row[k - 1].tag) continue;    // another image of the same partner
       const Candidate &cd = row[k];
       const int state = verdict(x0[i], cd.d);
-      if (state == BOND) nb++;
+      if (state == BOND || state == CUT_BROKEN) nb++;
       cands.push_back({cd.r, cd.j, state});
     }
     counts[i] = cands.size() - firsts[i];
@@ -220,7 +220,9 @@ int PeriShaleFamilyBuilder::verdict(const double *xi, const double *d)
   for (std::size_t c = 0; c < cracks.size(); c++)
     if (cracks[c]->cuts(xi, q)) {
       cut_by[c]++;
-      if (cracks[c]->counts_in_damage())
+      if (cracks[c]->keeps_cut_bonds())
+        state = CUT_BROKEN;
+      else if (cracks[c]->counts_in_damage() && state != CUT_BROKEN)
         state = CUT_COUNTED;
       else if (state == BOND)
         state = CUT_IGNORED;
@@ -269,6 +271,8 @@ void PeriShaleFamilyBuilder::report(const Totals &local, int maxpartner,
   MPI_Allreduce(&local.min_entries, &nmin, 1, MPI_INT, MPI_MIN, world);
   double bytes = 0.0;
   MPI_Allreduce(&local.bytes, &bytes, 1, MPI_DOUBLE, MPI_SUM, world);
+  bigint nkept = 0;
+  MPI_Allreduce(&local.kept, &nkept, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   if (comm->me == 0) {
     const double mean = nmat ? static_cast<double>(nbonds) / nmat : 0.0;
     utils::logmesg(lmp,
@@ -280,9 +284,14 @@ void PeriShaleFamilyBuilder::report(const Totals &local, int maxpartner,
                      "PERI_SHALE bond lists: {:.3g} MB on all ranks, {:.1f} bytes per entry "
                      "({} per slot; each row holds the longest family)\n",
                      bytes / 1048576.0, bytes / static_cast<double>(nbonds), slot_bytes);
-    if (!cracks.empty())
+    if (!cracks.empty() && nkept == 0)
       utils::logmesg(lmp, "PERI_SHALE pre-cracks: {} bonds not created ({} fixes)\n", ncut / 2,
                      cracks.size());
+    else if (!cracks.empty())
+      utils::logmesg(lmp,
+                     "PERI_SHALE pre-cracks: {} bonds not created, {} created broken (bonds "
+                     "broken: a fluid can fill them; {} fixes)\n",
+                     ncut / 2, nkept / 2, cracks.size());
     // a pre-crack is a cut of zero width: with contact, its faces touch as
     // soon as the body around them is compressed or expands sideways
     if (!cracks.empty() && in.contact)
@@ -337,11 +346,13 @@ PeriShaleFamilyBuilder::Totals PeriShaleFamilyBuilder::fill(const Rows &rows) co
     for (std::size_t m = firsts[i]; m < firsts[i] + counts[i]; m++) {
       const Kept &cd = cands[m];
       const double v = vfrac[cd.j];
-      if (cd.state == BOND) {
-        rows.link[i][n] = static_cast<int>(tag[cd.j]);
+      if (cd.state == BOND || cd.state == CUT_BROKEN) {
+        // (a pre-crack that keeps its bonds: an entry broken from the start)
+        rows.link[i][n] = static_cast<int>(cd.state == BOND ? tag[cd.j] : -tag[cd.j]);
         rows.r0[i][n] = cd.r;
         n++;
         vf += v;
+        if (cd.state == CUT_BROKEN) totals.kept++;
       } else {
         totals.cut++;
         if (cd.state == CUT_COUNTED) {

@@ -40,8 +40,10 @@ class PeriShaleFamilyBuilder : protected Pointers {
     const double *ref_prd = nullptr;                // the reference box's lengths
     bool contact = false;                           // the pair has contact (for the log)
   };
-  // a candidate's verdict
-  enum { BOND, CUT_COUNTED, CUT_IGNORED };
+  // a candidate's verdict: a bond, a bond a pre-crack cut (not created;
+  // counted in the damage or not), a bond a pre-crack keeps broken (an
+  // entry broken from the start, which a fluid can fill)
+  enum { BOND, CUT_COUNTED, CUT_IGNORED, CUT_BROKEN };
   // what the families keep of a candidate until the rows are allocated
   // (16 bytes: the build's peak memory is this array, about as large as
   // the bond lists)
@@ -65,7 +67,7 @@ class PeriShaleFamilyBuilder : protected Pointers {
   // per rank: bond entries, their smallest count per particle, the
   // particles with bonds, the candidates cut, the bytes of the rows)
   struct Totals {
-    bigint entries = 0, particles = 0, cut = 0;
+    bigint entries = 0, particles = 0, cut = 0, kept = 0;    // kept: entries broken at the build
     int min_entries = 0;
     double bytes = 0.0;
   };

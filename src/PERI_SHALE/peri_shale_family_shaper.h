@@ -26,6 +26,9 @@ class PeriShaleFamilyShaper {
   virtual bool cuts(const double * /*p*/, const double * /*q*/) const { return false; }
   // do the bonds it cuts count as broken in the damage?
   virtual bool counts_in_damage() const { return false; }
+  // are the bonds it cuts created as broken entries (which a fluid can
+  // fill: fix peri/shale/fluid), rather than not created?
+  virtual bool keeps_cut_bonds() const { return false; }
   // does the point p (a reference position) lie on one of its cracks? Its
   // bonds then cross no crack and stay (the bond fix warns)
   virtual bool touches(const double * /*p*/) const { return false; }
