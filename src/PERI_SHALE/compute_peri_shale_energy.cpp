@@ -59,8 +59,12 @@ void ComputePeriShaleEnergy::init()
   for (const auto &id : work_fix_ids) {
     Fix *f = modify->get_fix_by_id(id);
     if (!f) error->all(FLERR, "Compute {}: work fix {} does not exist", style, id);
-    if (!f->vector_flag || f->size_vector < 4 || !utils::strmatch(f->style, "^peri/shale/load"))
-      error->all(FLERR, "Compute {}: fix {} does not report work (needs a peri/shale load fix)",
+    if (!f->vector_flag || f->size_vector < 4 ||
+        !(utils::strmatch(f->style, "^peri/shale/load") ||
+          utils::strmatch(f->style, "^peri/shale/fluid")))
+      error->all(FLERR,
+                 "Compute {}: fix {} does not report work (needs a peri/shale/load or "
+                 "peri/shale/fluid fix)",
                  style, id);
   }
 }
@@ -116,7 +120,8 @@ void ComputePeriShaleEnergy::compute_vector()
   double work = 0.0;
   for (const auto &id : work_fix_ids) {
     Fix *f = modify->get_fix_by_id(id);
-    if (f) work += f->compute_vector(3);
+    // (the work: element 4 of a load fix's vector, 5 of a fluid fix's)
+    if (f) work += f->compute_vector(utils::strmatch(f->style, "^peri/shale/fluid") ? 4 : 3);
   }
 
   vector[0] = all[0];

@@ -688,3 +688,91 @@ TEST(Reproducible, BondBlocksStandAsideWhenReneighboringIsFrequent)
   EXPECT_EQ(ref.broken, often.broken);
   EXPECT_EQ(ref.dissipated, often.dissipated);
 }
+
+// Fluid pressure under rate control (fix peri/shale/fluid) in a growing
+// crack: the wet region follows the broken bonds across rank boundaries and
+// the pressure comes from fixed-point sums, so the run is bitwise the same on
+// 1 to 4 ranks, and continued from a restart file on 3 ranks.
+namespace {
+State fluid_variant(int n, bool restart, double *pressure)
+{
+  MPI_Comm comm;
+  MPI_Comm_split(MPI_COMM_WORLD, me < n ? 0 : MPI_UNDEFINED, me, &comm);
+  State s;
+  if (me >= n) return s;
+  const std::string file = scratch_dir() + "/reproducible_fluid_" + std::to_string(n) + ".restart";
+  constexpr int na = 8, nx = 4 * na, ny = 8 * na;
+  const double a = na * DX, b = 2 * a, yc = 0.5 * ny * DX;
+  char buf[256];
+  const std::vector<std::string> again = {"fix 1 all nve", "fix dt all peri/shale/timestep 0.4"};
+  snprintf(buf, sizeof(buf), "fix fl all peri/shale/fluid %.17g %.17g 0 rate 4.0e-4", b, yc);
+  const std::string fluid = buf;
+  {
+    Lammps l(comm);
+    std::vector<std::string> c = {"units si", "dimension 2", "boundary p s p", "atom_style peri",
+                                  "atom_modify map array"};
+    snprintf(buf, sizeof(buf), "lattice sq %.17g origin 0.5 0.5 0.0", DX);
+    c.emplace_back(buf);
+    snprintf(buf, sizeof(buf), "region box block 0 %d 0 %d -0.5 0.5", nx, ny);
+    c.emplace_back(buf);
+    c.insert(c.end(), {"create_box 1 box", "create_atoms 1 box", "set group all density 2550"});
+    snprintf(buf, sizeof(buf), "set group all volume %.17g", DX * DX * DX);
+    c.emplace_back(buf);
+    c.emplace_back("pair_style peri/shale 2.0e-3");
+    c.emplace_back("pair_coeff * * " + potential_file() + " longmaxi");
+    snprintf(buf, sizeof(buf),
+             "fix notch all peri/shale/crack segment %.17g %.17g %.17g %.17g bonds broken", b - a,
+             yc, b + a, yc);
+    c.emplace_back(buf);
+    l.cmds(c);
+    l.cmds(again);
+    l.cmd(fluid);
+    if (restart) {
+      l.cmds({"run 1700", "write_restart " + file});
+    } else {
+      l.cmd("run 3400");
+      s = gather(l, comm);
+      *pressure = l.eval("f_fl[1]");
+    }
+  }
+  if (restart) {
+    Lammps l(comm);
+    l.cmd("read_restart " + file);
+    l.cmds(again);
+    l.cmd(fluid);
+    l.cmd("run 1700");
+    s = gather(l, comm);
+    *pressure = l.eval("f_fl[1]");
+  }
+  MPI_Comm_free(&comm);
+  return s;
+}
+}    // namespace
+
+TEST(Reproducible, FluidOnAnyRankCount)
+{
+  ASSERT_EQ(nprocs, 4) << "run this test under mpirun -np 4";
+  double pref = 0.0;
+  const State ref = fluid_variant(1, false, &pref);
+  if (me == 0) {
+    ASSERT_TRUE(ref.valid);
+    EXPECT_GT(ref.broken.size(), 700u);    // (the notch: 325 bonds, 650 ends; it grew)
+  }
+  for (int n : {2, 3, 4}) {
+    double p = 0.0;
+    const State s = fluid_variant(n, false, &p);
+    if (me != 0) continue;
+    const Diff d = compare(ref, s);
+    EXPECT_EQ(d.atoms, 0) << n << " ranks: largest position difference " << d.dx;
+    EXPECT_EQ(s.broken, ref.broken) << n << " ranks";
+    EXPECT_EQ(p, pref) << n << " ranks";
+  }
+  double p = 0.0;
+  const State r = fluid_variant(3, true, &p);
+  if (me == 0) {
+    const Diff d = compare(ref, r);
+    EXPECT_EQ(d.atoms, 0) << "restart on 3 ranks: largest position difference " << d.dx;
+    EXPECT_EQ(r.broken, ref.broken) << "restart on 3 ranks";
+    EXPECT_EQ(p, pref) << "restart on 3 ranks";
+  }
+}
