@@ -216,3 +216,44 @@ TEST(Fluid, BadInput)
                "fix notch all peri/shale/crack segment 0 0.004 0.004 0.004 bonds broken damage no",
                {"peri/shale/crack", "damage no needs bonds cut"});
 }
+
+// A notch made of broken bonds (bonds broken) moves as the same notch with
+// its bonds not created (bonds cut), to round-off (broken entries add
+// nothing to a force, but they shift the intact ones between the lanes of
+// the vectorised rows, which sum in another order): the same bonds break,
+// and the broken-bond count differs by the notch's bonds.
+TEST(Fluid, BrokenNotchMovesAsACutOne)
+{
+  auto run = [](const std::string &bonds, double *nbroken) {
+    Lammps l;
+    auto c = plate_2d(24, 16, DX, 4 * DX, "s s p");
+    c.emplace_back("pair_coeff * * " + potential_file() + " longmaxi");
+    c.insert(c.end(),
+             {"fix notch all peri/shale/crack segment -1e-3 3.75e-3 5e-3 3.75e-3 " + bonds,
+              "region top block INF INF 7.25e-3 INF INF INF units box",
+              "region bot block INF INF INF 0.25e-3 INF INF units box", "group top region top",
+              "group bot region bot", "fix ptop top peri/shale/load traction 0 6e6 0 nofail yes",
+              "fix pbot bot peri/shale/load traction 0 -6e6 0 nofail yes",
+              "fix dt all peri/shale/timestep 0.8", "fix 1 all nve",
+              "compute nb all peri/shale/bonds", "thermo_style custom step c_nb[2]", "run 0"});
+    l.cmds(c);
+    const double n0 = l.eval("c_nb[2]");
+    l.cmd("run 300");
+    nbroken[0] = n0;
+    nbroken[1] = l.eval("c_nb[2]");
+    return tagged_snapshot(l);
+  };
+  double ncut[2], nkept[2];
+  const TaggedState cut = run("bonds cut", ncut);
+  const TaggedState kept = run("bonds broken", nkept);
+  EXPECT_EQ(ncut[0], 0.0);
+  EXPECT_GT(nkept[0], 100.0);                           // the notch's bonds
+  EXPECT_GT(ncut[1], 20.0);                             // (the notch grew)
+  EXPECT_EQ(nkept[1] - nkept[0], ncut[1] - ncut[0]);    // by the same bonds
+  for (const auto &b : cut.broken) EXPECT_EQ(kept.broken.count(b), 1u);
+  double worst = 0.0;
+  for (const auto &kv : cut.atoms)
+    for (int d = 0; d < 2; d++)
+      worst = worst_of(worst, std::fabs(kv.second[d] - kept.atoms.at(kv.first)[d]));
+  EXPECT_LT(worst, 1.0e-12) << "positions differ by " << worst << " m";
+}
