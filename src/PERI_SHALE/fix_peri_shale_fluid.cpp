@@ -397,9 +397,15 @@ void FixPeriShaleFluid::apply(bool dynamics, bool at_setup)
     pressure = current_value();
   } else if (!continues) {
     const double q = current_value();
+    // the fluid first fills the crack as it is (its volume then, negative
+    // where the in-situ stress closes a notch); the injected volume adds to it
+    if (!started) {
+      started = 1;
+      volume0 = volume;
+    }
     if (!at_setup) injected = target;
     target = injected + q * dt;
-    pressure = PeriShale::fluid_volume_pressure(target, volume, all[3], all[4]);
+    pressure = PeriShale::fluid_volume_pressure(volume0 + target, volume, all[3], all[4]);
     if (target > vbody)
       error->all(FLERR,
                  "Fix {}: the injected volume {} m^{} is more than the body's volume {} m^{}; "
@@ -429,7 +435,9 @@ double FixPeriShaleFluid::compute_scalar()
 }
 
 // 1 pressure (Pa), 2 crack volume (m^3; m^2 in 2d), 3 wetted crack area
-// (m^2; a length in 2d), 4 injected volume, 5 work done (J; J/m in 2d),
+// (m^2; a length in 2d), 4 injected volume (with rate: since the start of
+// the injection, which added it to the crack's volume then), 5 work done
+// (J; J/m in 2d),
 // 6 wet particles
 double FixPeriShaleFluid::compute_vector(int n)
 {
@@ -457,6 +465,7 @@ void FixPeriShaleFluid::write_restart(FILE *fp)
   PeriShale::Record r;
   r.put("pressure", pressure);
   r.put("injected", {injected, target});
+  r.put("initial_volume", {static_cast<double>(started), volume0});
   r.put("previous", {pressure_prev, volume_prev, static_cast<double>(have_prev)});
   r.put("work", work);
   r.put("step", static_cast<double>(state_step));
@@ -479,6 +488,11 @@ void FixPeriShaleFluid::restart(char *buf)
   if (inj.size() == 2) {
     injected = inj[0];
     target = inj[1];
+  }
+  const auto &v0 = r.values("initial_volume");
+  if (v0.size() == 2) {
+    started = static_cast<int>(v0[0]);
+    volume0 = v0[1];
   }
   const auto &prev = r.values("previous");
   if (prev.size() == 3) {

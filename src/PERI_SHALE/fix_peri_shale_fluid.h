@@ -74,6 +74,8 @@ class FixPeriShaleFluid : public Fix {
   // after the next step, the crack volume and pressure of the last step (for
   // the work), the work, the step they belong to
   double pressure = 0.0, injected = 0.0, target = 0.0;
+  int started = 0;         // the injection has started: the crack's volume then
+  double volume0 = 0.0;    // (the fluid filled the crack as it was)
   double volume_prev = 0.0, pressure_prev = 0.0, work = 0.0;
   int have_prev = 0;
   bigint state_step = -1;

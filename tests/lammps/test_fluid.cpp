@@ -121,6 +121,7 @@ TEST(Fluid, RateControlHoldsTheInjectedVolumeAsTheCrackGrows)
   l.cmds({"fix dt all peri/shale/timestep 0.4", "compute nb all peri/shale/bonds",
           "thermo_style custom step f_fl[1] f_fl[2] c_nb[2]", "run 100"});
   const double nwet0 = l.eval("f_fl[6]"), broken0 = l.eval("c_nb[2]");
+  // (the notch's volume was 0 when the injection started)
   EXPECT_NEAR(l.eval("f_fl[2]") / l.eval("f_fl[4]"), 1.0, 1.0e-6);
   double pmax = 0.0;
   for (int k = 0; k < 45; k++) {
