@@ -301,3 +301,46 @@ TEST(Omp, BrokenLocalRowsAsSerial)
     EXPECT_NEAR(rows[1][r][6], rows[0][r][6], 1e-9) << r;
   }
 }
+
+// Fluid pressure in a growing crack (fix peri/shale/fluid, rate control)
+// with peri/shale/omp on 2 threads: the fix is serial and each particle's
+// bond force is the same on any thread, so the run is the serial run bit
+// for bit, pressure included.
+TEST(Omp, FluidAsSerial)
+{
+  auto run = [](bool omp, double *p) {
+    Lammps l;
+    if (omp) l.cmds({"package omp 2", "suffix omp"});
+    constexpr int na = 8, nx = 4 * na, ny = 8 * na;
+    const double a = na * DX, b = 2 * a, yc = 0.5 * ny * DX;
+    char buf[256];
+    auto c = plate_2d(nx, ny, DX, 4 * DX, "p s p");
+    c.emplace_back("pair_coeff * * " + potential_file() + " longmaxi");
+    // (rows at k dx: the crack half a spacing off one)
+    snprintf(buf, sizeof(buf),
+             "fix notch all peri/shale/crack segment %.17g %.17g %.17g %.17g bonds broken",
+             b - a - 0.5 * DX, yc - 0.5 * DX, b + a - 0.5 * DX, yc - 0.5 * DX);
+    c.emplace_back(buf);
+    c.insert(c.end(), {"fix 1 all nve", "fix dt all peri/shale/timestep 0.4"});
+    snprintf(buf, sizeof(buf), "fix fl all peri/shale/fluid %.17g %.17g 0 rate 8.0e-4", b,
+             yc - 0.5 * DX);
+    c.emplace_back(buf);
+    c.emplace_back("run 0");
+    l.cmds(c);
+    const double nwet0 = l.eval("f_fl[6]");
+    l.cmd("run 2400");
+    *p = l.eval("f_fl[1]");
+    State s;
+    s.style = l.lmp->force->pair_style;
+    s.pe = l.eval("f_fl[6]") - nwet0;    // (the particles the fluid reached in the run)
+    for (int i = 0; i < l.lmp->atom->nlocal; i++)
+      s.x[l.lmp->atom->tag[i]] = {l.lmp->atom->x[i][0], l.lmp->atom->x[i][1], l.lmp->atom->x[i][2]};
+    return s;
+  };
+  double pser = 0.0, pthr = 0.0;
+  const State ser = run(false, &pser), thr = run(true, &pthr);
+  ASSERT_EQ(thr.style, "peri/shale/omp");
+  EXPECT_GT(ser.pe, 10.0);    // (the crack grew, the fluid followed)
+  EXPECT_TRUE(ser.x == thr.x);
+  EXPECT_EQ(pser, pthr);
+}
