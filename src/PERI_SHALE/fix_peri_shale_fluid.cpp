@@ -422,6 +422,12 @@ void FixPeriShaleFluid::apply(bool dynamics, bool at_setup)
   volume_prev = volume;
   state_step = update->ntimestep;
   energy = -pressure * all[2];
+  if (at_setup && comm->me == 0)
+    utils::logmesg(lmp,
+                   "PERI_SHALE fluid {}: {} wet particles, crack volume {:.6g} m^{}, wetted {} "
+                   "{:.6g} m{}, pressure {:.6g} Pa ({})\n",
+                   id, nwet, volume, dim, dim == 2 ? "length" : "area", area, dim == 2 ? "" : "^2",
+                   pressure, mode == PRESSURE ? "pressure control" : "rate control");
 
   for (int i = 0; i < nlocal; i++)
     for (int c = 0; c < dim; c++) f[i][c] += pressure * g[3 * i + c];

@@ -30,7 +30,8 @@ constexpr double E_LONGMAXI = 8.58e9;
 // the crack's bonds created broken, then `before` (fixes whose forces the
 // fluid fix must see come before it), then the fluid fix with `fluid`
 std::vector<std::string> cracked_strip(int na, const std::string &fluid,
-                                       const std::vector<std::string> &before = {})
+                                       const std::vector<std::string> &before = {},
+                                       const std::string &model = "")
 {
   const int nx = 4 * na, ny = 8 * na;
   const double a = na * DX, b = 2 * a, yc = 0.5 * ny * DX;
@@ -44,7 +45,7 @@ std::vector<std::string> cracked_strip(int na, const std::string &fluid,
   c.insert(c.end(), {"create_box 1 box", "create_atoms 1 box", "set group all density 2550"});
   snprintf(buf, sizeof(buf), "set group all volume %.17g", DX * DX * DX);
   c.emplace_back(buf);
-  snprintf(buf, sizeof(buf), "pair_style peri/shale %.17g", 4 * DX);
+  snprintf(buf, sizeof(buf), "pair_style peri/shale %.17g %s", 4 * DX, model.c_str());
   c.emplace_back(buf);
   c.emplace_back("pair_coeff * * " + potential_file() + " longmaxi");
   snprintf(buf, sizeof(buf),
@@ -73,21 +74,25 @@ TEST(Fluid, SneddonVolumeAndClapeyronEnergy)
 {
   const int na = 12;
   const double p = 1.0e6, a = na * DX, b = 2 * a;
-  Lammps l;
-  l.cmds(cracked_strip(na, "pressure 1.0e6"));
-  l.cmds({"fix_modify fl energy yes", "min_style cg", "min_modify dmax 1.0e-7 line quadratic",
-          "minimize 1e-13 0 5000 10000"});
-  const double v = l.eval("f_fl[2]");
-  const double vexact = PeriShale::periodic_crack_volume(p, a, b, E_LONGMAXI);
-  EXPECT_GT(v / vexact, 1.0);
-  EXPECT_LT(v / vexact, 1.045) << "V " << v << " closed form " << vexact;
-  // pe (energy-density convention: per particle area a_p) = elastic - p V
-  const double ap = DX * DX;
-  const double elastic = l.eval("pe") * ap + p * v;
-  EXPECT_NEAR(elastic / (0.5 * p * v), 1.0, 3.0e-3);
-  // the wetted length: 2a to the continuum factor's error on the lattice
-  EXPECT_NEAR(l.eval("f_fl[3]") / (2 * a), 1.0, 0.04);
-  EXPECT_EQ(l.eval("f_fl[1]"), p);
+  // plane stress (E' = E) and plane strain (E' = E / (1 - nu^2), nu = 1/4)
+  for (const std::string model : {"", "model plane_strain"}) {
+    const double eprime = model.empty() ? E_LONGMAXI : E_LONGMAXI / (1.0 - 1.0 / 16.0);
+    Lammps l;
+    l.cmds(cracked_strip(na, "pressure 1.0e6", {}, model));
+    l.cmds({"fix_modify fl energy yes", "min_style cg", "min_modify dmax 1.0e-7 line quadratic",
+            "minimize 1e-13 0 5000 10000"});
+    const double v = l.eval("f_fl[2]");
+    const double vexact = PeriShale::periodic_crack_volume(p, a, b, eprime);
+    EXPECT_GT(v / vexact, 1.0) << model;
+    EXPECT_LT(v / vexact, 1.045) << model << ": V " << v << " closed form " << vexact;
+    // pe (energy-density convention: per particle area a_p) = elastic - p V
+    const double ap = DX * DX;
+    const double elastic = l.eval("pe") * ap + p * v;
+    EXPECT_NEAR(elastic / (0.5 * p * v), 1.0, 3.0e-3) << model;
+    // the wetted length: 2a to the continuum factor's error on the lattice
+    EXPECT_NEAR(l.eval("f_fl[3]") / (2 * a), 1.0, 0.04) << model;
+    EXPECT_EQ(l.eval("f_fl[1]"), p);
+  }
 }
 
 // A step pressure on an intact notch (no damping, no bond breaks): the
