@@ -24,6 +24,10 @@ using namespace PeriShaleTest;
 namespace {
 constexpr double DX = 5.0e-4;
 constexpr double E_LONGMAXI = 8.58e9;
+// the notch ends 1e-4 dx beyond -+a: off the points where bonds cross the
+// crack line, whose verdict would otherwise be round-off's (the bonds
+// through the ends are broken: each tip a quarter spacing longer)
+constexpr double TIE = 1.0e-4 * DX;
 
 // a row of collinear cracks of half-length a = na dx and period 2b = 4a
 // (periodic in x), centred in a plate of height 4b with free edges, m = 4;
@@ -49,8 +53,8 @@ std::vector<std::string> cracked_strip(int na, const std::string &fluid,
   c.emplace_back(buf);
   c.emplace_back("pair_coeff * * " + potential_file() + " longmaxi");
   snprintf(buf, sizeof(buf),
-           "fix notch all peri/shale/crack segment %.17g %.17g %.17g %.17g bonds broken", b - a, yc,
-           b + a, yc);
+           "fix notch all peri/shale/crack segment %.17g %.17g %.17g %.17g bonds broken",
+           b - a - TIE, yc, b + a + TIE, yc);
   c.emplace_back(buf);
   c.insert(c.end(), before.begin(), before.end());
   if (!fluid.empty()) {

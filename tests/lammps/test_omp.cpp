@@ -319,7 +319,8 @@ TEST(Omp, FluidAsSerial)
     // (rows at k dx: the crack half a spacing off one)
     snprintf(buf, sizeof(buf),
              "fix notch all peri/shale/crack segment %.17g %.17g %.17g %.17g bonds broken",
-             b - a - 0.5 * DX, yc - 0.5 * DX, b + a - 0.5 * DX, yc - 0.5 * DX);
+             b - a - 0.5 * DX - 1e-4 * DX, yc - 0.5 * DX, b + a - 0.5 * DX + 1e-4 * DX,
+             yc - 0.5 * DX);
     c.emplace_back(buf);
     c.insert(c.end(), {"fix 1 all nve", "fix dt all peri/shale/timestep 0.4"});
     snprintf(buf, sizeof(buf), "fix fl all peri/shale/fluid %.17g %.17g 0 rate 8.0e-4", b,

@@ -721,8 +721,8 @@ State fluid_variant(int n, bool restart, double *pressure)
     c.emplace_back("pair_style peri/shale 2.0e-3");
     c.emplace_back("pair_coeff * * " + potential_file() + " longmaxi");
     snprintf(buf, sizeof(buf),
-             "fix notch all peri/shale/crack segment %.17g %.17g %.17g %.17g bonds broken", b - a,
-             yc, b + a, yc);
+             "fix notch all peri/shale/crack segment %.17g %.17g %.17g %.17g bonds broken",
+             b - a - 1e-4 * DX, yc, b + a + 1e-4 * DX, yc);
     c.emplace_back(buf);
     l.cmds(c);
     l.cmds(again);
