@@ -179,6 +179,11 @@ void FixPeriShaleFluid::setup(int)
 
 void FixPeriShaleFluid::min_setup(int)
 {
+  if (!thermo_energy)
+    error->all(FLERR,
+               "Fix {} {} under minimize needs 'fix_modify {} energy yes': the minimizer must "
+               "see the pressure's potential energy -p V",
+               style, id, id);
   apply(false, true);
 }
 

@@ -232,6 +232,13 @@ void FixPeriShaleLoad::post_force_respa(int vflag, int ilevel, int /*iloop*/)
 
 void FixPeriShaleLoad::min_setup(int vflag)
 {
+  // a minimizer moves the particles downhill in the potential energy: the
+  // load's force without its energy (-sum b.x) pushes them on for ever
+  if (!thermo_energy)
+    error->all(FLERR,
+               "Fix {} {} under minimize needs 'fix_modify {} energy yes': the minimizer must "
+               "see the load's potential energy, or the loaded layer is pushed on without end",
+               style, id, id);
   apply(vflag, false);
 }
 

@@ -267,3 +267,41 @@ TEST(Fluid, BrokenNotchMovesAsACutOne)
       worst = worst_of(worst, std::fabs(kv.second[d] - kept.atoms.at(kv.first)[d]));
   EXPECT_LT(worst, 1.0e-12) << "positions differ by " << worst << " m";
 }
+
+// A load under minimize: without its energy in the minimizer's (fix_modify
+// energy) the loaded layer would be pushed on without end; that is an
+// error naming the fix, for the traction load and the fluid pressure alike.
+// With it, a plate periodic across the load under uniaxial traction T
+// settles at the uniaxial strain T (1 - nu^2) / E of the bond-based plane
+// stress material (nu = 1/3), to the lattice's stiffness error (1.5 % at
+// m = 4, docs/verification.md section 1).
+TEST(Fluid, LoadsUnderMinimize)
+{
+  auto plate = plate_2d(20, 40, DX, 4 * DX, "p s p");
+  plate.emplace_back("pair_coeff * * " + potential_file() + " longmaxi");
+  plate.insert(plate.end(),
+               {"region top block INF INF 39.5 INF INF INF",
+                "region bot block INF INF INF 0.5 INF INF", "group top region top",
+                "group bot region bot", "fix ptop top peri/shale/load traction 0 1e6 0 nofail yes",
+                "fix pbot bot peri/shale/load traction 0 -1e6 0 nofail yes",
+                "min_modify dmax 1.0e-7 line quadratic"});
+  expect_error(plate, "minimize 1e-14 0 3000 6000",
+               {"peri/shale/load ptop under minimize", "fix_modify ptop energy yes"});
+  Lammps l;
+  l.cmds(plate);
+  l.cmds({"fix_modify ptop energy yes", "fix_modify pbot energy yes", "compute u all displace/atom",
+          "variable in30 atom (y>(29.5*5e-4))*(y<(30.5*5e-4))",
+          "variable in10 atom (y>(9.5*5e-4))*(y<(10.5*5e-4))", "variable up atom c_u[2]*v_in30",
+          "variable lo atom c_u[2]*v_in10", "compute su all reduce sum v_up v_lo v_in30 v_in10",
+          "thermo_style custom step pe c_su[1] c_su[2]", "minimize 1e-14 0 3000 6000"});
+  // mean strain between rows 10 and 30
+  const double strain =
+      (l.eval("c_su[1]") / l.eval("c_su[3]") - l.eval("c_su[2]") / l.eval("c_su[4]")) / (20 * DX);
+  const double expected = 1e6 * (1.0 - 1.0 / 9.0) / E_LONGMAXI;
+  EXPECT_NEAR(strain / expected, 1.0, 0.03) << "strain " << strain;
+
+  auto fluid = cracked_strip(4, "pressure 1e6");
+  fluid.emplace_back("min_modify dmax 1.0e-7 line quadratic");
+  expect_error(fluid, "minimize 1e-13 0 100 200",
+               {"peri/shale/fluid fl under minimize", "fix_modify fl energy yes"});
+}
