@@ -123,6 +123,21 @@ bool FixPeriShaleCrack::cuts(const double *p, const double *q) const
 
 /* ---------------------------------------------------------------------- */
 
+bool FixPeriShaleCrack::end_on_bond(const double *p, const double *q) const
+{
+  // (2d segments; a polygon's vertices on a bond in 3d are not looked for)
+  constexpr double REL = 1.0e-9;
+  const Eigen::Vector2d p2(p[0], p[1]), q2(q[0], q[1]);
+  const double tol = REL * (q2 - p2).norm();
+  for (std::size_t k = 0; k < seg_a.size(); k++)
+    if (PeriShale::segment_touches_point(p2, q2, seg_a[k], tol) ||
+        PeriShale::segment_touches_point(p2, q2, seg_b[k], tol))
+      return true;
+  return false;
+}
+
+/* ---------------------------------------------------------------------- */
+
 bool FixPeriShaleCrack::touches(const double *p) const
 {
   constexpr double REL = 1.0e-9;

@@ -35,6 +35,7 @@ class FixPeriShaleCrack : public Fix, public PeriShaleFamilyShaper {
   bool cuts(const double *p, const double *q) const override;
   bool counts_in_damage() const override { return damage_flag != 0; }
   bool keeps_cut_bonds() const override { return broken_flag != 0; }
+  bool end_on_bond(const double *p, const double *q) const override;
   // within 1e-9 of a segment's length (a polygon's size) of a crack
   bool touches(const double *p) const override;
   const char *shaper_id() const override { return id; }

@@ -144,7 +144,7 @@ int PeriShaleFamilyBuilder::collect(NeighList *list, const Inputs &inputs)
     if (auto *shaper = dynamic_cast<const PeriShaleFamilyShaper *>(f))
       if (shaper->cuts_bonds()) cracks.push_back(shaper);
   const std::size_t ncr = cracks.size();
-  cut_by.assign(3 * ncr, 0);
+  cut_by.assign(4 * ncr, 0);
   for (std::size_t c = 0; c < ncr; c++) cut_by[2 * ncr + c] = MAXTAGINT;
 
   // candidates of each particle, sorted; duplicates (periodic images of one
@@ -217,7 +217,8 @@ int PeriShaleFamilyBuilder::verdict(const double *xi, const double *d)
   if (cracks.empty()) return BOND;
   const double q[3] = {xi[0] + d[0], xi[1] + d[1], xi[2] + d[2]};
   int state = BOND;
-  for (std::size_t c = 0; c < cracks.size(); c++)
+  for (std::size_t c = 0; c < cracks.size(); c++) {
+    if (cracks[c]->end_on_bond(xi, q)) cut_by[3 * cracks.size() + c]++;
     if (cracks[c]->cuts(xi, q)) {
       cut_by[c]++;
       if (cracks[c]->keeps_cut_bonds())
@@ -227,6 +228,7 @@ int PeriShaleFamilyBuilder::verdict(const double *xi, const double *d)
       else if (state == BOND)
         state = CUT_IGNORED;
     }
+  }
   return state;
 }
 
@@ -258,11 +260,13 @@ void PeriShaleFamilyBuilder::report(const Totals &local, int maxpartner,
   bigint nbonds = 0, nmat = 0, ncut = 0;
   MPI_Allreduce(&local.cut, &ncut, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   const std::size_t ncr = cracks.size();
-  std::vector<bigint> cut_by_all(3 * ncr, 0);
+  std::vector<bigint> cut_by_all(4 * ncr, 0);
   if (!cracks.empty()) {
     const int nc = static_cast<int>(ncr);
     MPI_Allreduce(cut_by.data(), cut_by_all.data(), 2 * nc, MPI_LMP_BIGINT, MPI_SUM, world);
     MPI_Allreduce(cut_by.data() + 2 * nc, cut_by_all.data() + 2 * nc, nc, MPI_LMP_BIGINT, MPI_MIN,
+                  world);
+    MPI_Allreduce(cut_by.data() + 3 * nc, cut_by_all.data() + 3 * nc, nc, MPI_LMP_BIGINT, MPI_SUM,
                   world);
   }
   int nmin = 0;
@@ -314,6 +318,15 @@ void PeriShaleFamilyBuilder::report(const Totals &local, int maxpartner,
                        "particles cuts about half the bonds of one between rows: shift it by half "
                        "a spacing",
                        cracks[c]->shaper_id(), cut_by_all[ncr + c], cut_by_all[2 * ncr + c]);
+    // (each bond was looked at from both of its ends)
+    for (std::size_t c = 0; c < cracks.size(); c++)
+      if (cut_by_all[3 * ncr + c] > 0)
+        error->warning(FLERR,
+                       "Fix peri/shale/crack {}: {} bonds pass through an end of its cracks; "
+                       "whether such a bond is cut is round-off's choice (a quarter spacing "
+                       "of crack length per end): move the ends off them by a small fraction "
+                       "of the spacing (e.g. 1e-4 dx)",
+                       cracks[c]->shaper_id(), cut_by_all[3 * ncr + c] / 2);
   }
   if (nbonds == 0 && nmat > 0)
     error->all(FLERR,

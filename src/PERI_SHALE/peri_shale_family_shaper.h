@@ -32,6 +32,10 @@ class PeriShaleFamilyShaper {
   // does the point p (a reference position) lie on one of its cracks? Its
   // bonds then cross no crack and stay (the bond fix warns)
   virtual bool touches(const double * /*p*/) const { return false; }
+  // does an end of one of its cracks lie on the bond from p to q (within
+  // round-off)? Whether such a bond is cut is then round-off's choice (the
+  // bond fix counts them and warns)
+  virtual bool end_on_bond(const double * /*p*/, const double * /*q*/) const { return false; }
   // the fix's ID, for the log
   virtual const char *shaper_id() const = 0;
 

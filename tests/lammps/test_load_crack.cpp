@@ -349,6 +349,30 @@ TEST(Crack, LogSaysPreCracksAreClosedWithContact)
   EXPECT_EQ(without.find("pre-cracks with contact"), std::string::npos);
 }
 
+// A crack that ends exactly where bonds cross its line (half way between
+// two particles, by the lattice's symmetry) leaves the verdict on those
+// bonds to round-off: the log warns, naming the fix and the bonds; the
+// same crack ending 1e-4 spacing further on draws no warning.
+TEST(Crack, WarnsWhenAnEndLiesOnABond)
+{
+  auto run = [](const char *end, const std::string &name) {
+    const std::string log = scratch_dir() + "/" + name;
+    {
+      Lammps l(MPI_COMM_WORLD, log);
+      l.cmds(plate(20, 20, "s s p", ""));
+      l.cmds(
+          {std::string("fix notch all peri/shale/crack segment -0.001 0.00525 ") + end + " 0.00525",
+           "run 0"});
+    }
+    return read_file(log);
+  };
+  const std::string tie = run("0.005", "crack_end_tie.log");
+  const std::string off = run("0.00500005", "crack_end_off.log");
+  EXPECT_NE(tie.find("Fix peri/shale/crack notch:"), std::string::npos);
+  EXPECT_NE(tie.find("bonds pass through an end of its cracks"), std::string::npos);
+  EXPECT_EQ(off.find("bonds pass through an end"), std::string::npos);
+}
+
 // A crack along a row of particles cuts only the bonds that cross it
 // between the rows beside it: the log warns, naming the fix and how many
 // particles lie on it; a crack between rows draws no warning. (Counted
