@@ -82,6 +82,38 @@ std::vector<std::string> plate_2d(int nx, int ny, double dx, double delta,
   return c;
 }
 
+std::vector<std::string> fluid_strip(int na, const std::string &pair_extra)
+{
+  const double dx = 0.5e-3, a = na * dx, b = 2 * a, yc = 4 * na * dx, tie = 1.0e-4 * dx;
+  char buf[512];
+  std::vector<std::string> c = {"units si", "dimension 2", "boundary p s p", "atom_style peri",
+                                "atom_modify map array"};
+  snprintf(buf, sizeof(buf), "lattice sq %.17g origin 0.5 0.5 0.0", dx);
+  c.emplace_back(buf);
+  snprintf(buf, sizeof(buf), "region box block 0 %d 0 %d -0.5 0.5", 4 * na, 8 * na);
+  c.emplace_back(buf);
+  c.insert(c.end(), {"create_box 1 box", "create_atoms 1 box", "set group all density 2550"});
+  snprintf(buf, sizeof(buf), "set group all volume %.17g", dx * dx * dx);
+  c.emplace_back(buf);
+  snprintf(buf, sizeof(buf), "pair_style peri/shale %.17g %s", 4 * dx, pair_extra.c_str());
+  c.emplace_back(buf);
+  c.emplace_back("pair_coeff * * " + potential_file() + " longmaxi");
+  snprintf(buf, sizeof(buf),
+           "fix notch all peri/shale/crack segment %.17g %.17g %.17g %.17g bonds broken",
+           b - a - tie, yc, b + a + tie, yc);
+  c.emplace_back(buf);
+  return c;
+}
+
+std::string fluid_fix(int na, const std::string &control, const std::string &id)
+{
+  const double dx = 0.5e-3;
+  char buf[256];
+  snprintf(buf, sizeof(buf), "fix %s all peri/shale/fluid %.17g %.17g 0 %s", id.c_str(),
+           2 * na * dx, 4 * na * dx, control.c_str());
+  return buf;
+}
+
 std::vector<std::string> opening_plate(int nx, int ny, double v, const std::string &pair_extra)
 {
   const double dx = 0.5e-3;

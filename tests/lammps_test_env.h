@@ -66,6 +66,16 @@ std::vector<std::string> plate_2d(int nx, int ny, double dx, double delta,
 std::vector<std::string> opening_plate(int nx, int ny, double v,
                                        const std::string &pair_extra = "");
 
+// A row of collinear cracks for the fluid tests: half-length a = na dx,
+// period 2b = 4a (periodic in x), centred in a plate of height 4b with free
+// edges, dx = 0.5 mm, m = 4, Longmaxi shale, the crack's bonds created
+// broken (its ends 1e-4 dx beyond -+a, off the points where bonds cross its
+// line); pair_extra is appended to the pair_style line. The commands up to
+// (not including) the fluid fix, and that fix's line for `control`
+// ("pressure 1e6", "rate 4e-4") with the injection point at the centre.
+std::vector<std::string> fluid_strip(int na, const std::string &pair_extra = "");
+std::string fluid_fix(int na, const std::string &control, const std::string &id = "fl");
+
 // The per-particle bond summary that the kernel keeps up to date (broken
 // entries, intact entries with a present partner, their volume) against a
 // recount of this rank's bond lists: the particles where a count differs or

@@ -24,44 +24,17 @@ using namespace PeriShaleTest;
 namespace {
 constexpr double DX = 5.0e-4;
 constexpr double E_LONGMAXI = 8.58e9;
-// the notch ends 1e-4 dx beyond -+a: off the points where bonds cross the
-// crack line, whose verdict would otherwise be round-off's (the bonds
-// through the ends are broken: each tip a quarter spacing longer)
-constexpr double TIE = 1.0e-4 * DX;
 
-// a row of collinear cracks of half-length a = na dx and period 2b = 4a
-// (periodic in x), centred in a plate of height 4b with free edges, m = 4;
-// the crack's bonds created broken, then `before` (fixes whose forces the
+// the fluid strip of the test environment (a row of collinear cracks of
+// half-length a = na dx, period 4a), then `before` (fixes whose forces the
 // fluid fix must see come before it), then the fluid fix with `fluid`
 std::vector<std::string> cracked_strip(int na, const std::string &fluid,
                                        const std::vector<std::string> &before = {},
                                        const std::string &model = "")
 {
-  const int nx = 4 * na, ny = 8 * na;
-  const double a = na * DX, b = 2 * a, yc = 0.5 * ny * DX;
-  char buf[512];
-  std::vector<std::string> c = {"units si", "dimension 2", "boundary p s p", "atom_style peri",
-                                "atom_modify map array"};
-  snprintf(buf, sizeof(buf), "lattice sq %.17g origin 0.5 0.5 0.0", DX);
-  c.emplace_back(buf);
-  snprintf(buf, sizeof(buf), "region box block 0 %d 0 %d -0.5 0.5", nx, ny);
-  c.emplace_back(buf);
-  c.insert(c.end(), {"create_box 1 box", "create_atoms 1 box", "set group all density 2550"});
-  snprintf(buf, sizeof(buf), "set group all volume %.17g", DX * DX * DX);
-  c.emplace_back(buf);
-  snprintf(buf, sizeof(buf), "pair_style peri/shale %.17g %s", 4 * DX, model.c_str());
-  c.emplace_back(buf);
-  c.emplace_back("pair_coeff * * " + potential_file() + " longmaxi");
-  snprintf(buf, sizeof(buf),
-           "fix notch all peri/shale/crack segment %.17g %.17g %.17g %.17g bonds broken",
-           b - a - TIE, yc, b + a + TIE, yc);
-  c.emplace_back(buf);
+  auto c = fluid_strip(na, model);
   c.insert(c.end(), before.begin(), before.end());
-  if (!fluid.empty()) {
-    snprintf(buf, sizeof(buf), "fix fl all peri/shale/fluid %.17g %.17g 0 %s", b, yc,
-             fluid.c_str());
-    c.emplace_back(buf);
-  }
+  if (!fluid.empty()) c.emplace_back(fluid_fix(na, fluid));
   return c;
 }
 }    // namespace

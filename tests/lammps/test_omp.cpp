@@ -311,21 +311,9 @@ TEST(Omp, FluidAsSerial)
   auto run = [](bool omp, double *p) {
     Lammps l;
     if (omp) l.cmds({"package omp 2", "suffix omp"});
-    constexpr int na = 8, nx = 4 * na, ny = 8 * na;
-    const double a = na * DX, b = 2 * a, yc = 0.5 * ny * DX;
-    char buf[256];
-    auto c = plate_2d(nx, ny, DX, 4 * DX, "p s p");
-    c.emplace_back("pair_coeff * * " + potential_file() + " longmaxi");
-    // (rows at k dx: the crack half a spacing off one)
-    snprintf(buf, sizeof(buf),
-             "fix notch all peri/shale/crack segment %.17g %.17g %.17g %.17g bonds broken",
-             b - a - 0.5 * DX - 1e-4 * DX, yc - 0.5 * DX, b + a - 0.5 * DX + 1e-4 * DX,
-             yc - 0.5 * DX);
-    c.emplace_back(buf);
+    auto c = fluid_strip(8);
     c.insert(c.end(), {"fix 1 all nve", "fix dt all peri/shale/timestep 0.4"});
-    snprintf(buf, sizeof(buf), "fix fl all peri/shale/fluid %.17g %.17g 0 rate 8.0e-4", b,
-             yc - 0.5 * DX);
-    c.emplace_back(buf);
+    c.emplace_back(fluid_fix(8, "rate 8.0e-4"));
     c.emplace_back("run 0");
     l.cmds(c);
     const double nwet0 = l.eval("f_fl[6]");

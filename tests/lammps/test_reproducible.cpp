@@ -701,30 +701,12 @@ State fluid_variant(int n, bool restart, double *pressure)
   State s;
   if (me >= n) return s;
   const std::string file = scratch_dir() + "/reproducible_fluid_" + std::to_string(n) + ".restart";
-  constexpr int na = 8, nx = 4 * na, ny = 8 * na;
-  const double a = na * DX, b = 2 * a, yc = 0.5 * ny * DX;
-  char buf[256];
+  constexpr int na = 8;
   const std::vector<std::string> again = {"fix 1 all nve", "fix dt all peri/shale/timestep 0.4"};
-  snprintf(buf, sizeof(buf), "fix fl all peri/shale/fluid %.17g %.17g 0 rate 4.0e-4", b, yc);
-  const std::string fluid = buf;
+  const std::string fluid = fluid_fix(na, "rate 4.0e-4");
   {
     Lammps l(comm);
-    std::vector<std::string> c = {"units si", "dimension 2", "boundary p s p", "atom_style peri",
-                                  "atom_modify map array"};
-    snprintf(buf, sizeof(buf), "lattice sq %.17g origin 0.5 0.5 0.0", DX);
-    c.emplace_back(buf);
-    snprintf(buf, sizeof(buf), "region box block 0 %d 0 %d -0.5 0.5", nx, ny);
-    c.emplace_back(buf);
-    c.insert(c.end(), {"create_box 1 box", "create_atoms 1 box", "set group all density 2550"});
-    snprintf(buf, sizeof(buf), "set group all volume %.17g", DX * DX * DX);
-    c.emplace_back(buf);
-    c.emplace_back("pair_style peri/shale 2.0e-3");
-    c.emplace_back("pair_coeff * * " + potential_file() + " longmaxi");
-    snprintf(buf, sizeof(buf),
-             "fix notch all peri/shale/crack segment %.17g %.17g %.17g %.17g bonds broken",
-             b - a - 1e-4 * DX, yc, b + a + 1e-4 * DX, yc);
-    c.emplace_back(buf);
-    l.cmds(c);
+    l.cmds(fluid_strip(na));
     l.cmds(again);
     l.cmd(fluid);
     if (restart) {
