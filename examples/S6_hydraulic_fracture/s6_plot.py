@@ -108,9 +108,9 @@ def main(grid):
     cells = [(axes[i][k], p) for i, row in enumerate(grid) for k, p in enumerate(row)]
     for ax, prefix in cells:
         d, time = read_dump(last_dump(prefix))
-        grid = damage_grid(d)
-        extent = (0, grid.shape[1] * DX * 1e3, 0, grid.shape[0] * DX * 1e3)
-        im = ax.imshow(grid, origin="lower", extent=extent, cmap="viridis", vmin=0, vmax=1,
+        img = damage_grid(d)
+        extent = (0, img.shape[1] * DX * 1e3, 0, img.shape[0] * DX * 1e3)
+        im = ax.imshow(img, origin="lower", extent=extent, cmap="viridis", vmin=0, vmax=1,
                        interpolation="nearest")
         for yp in PLANES:
             ax.axhline(yp * 1e3, color="w", lw=0.8, ls="--")
@@ -138,6 +138,10 @@ def main(grid):
     for prefix in grid[len(grid) // 2]:
         t, p, v = read_log(prefix)
         ax.plot(v * 1e6, p / 1e6, label=f"G$_{{plane}}$/G$_{{rock}}$ = {ratio_of(prefix)}")
+    mid = grid[len(grid) // 2][0]
+    sv = sv_of(mid)
+    ax.set_title(("" if sv is None else f"$\\sigma_v$ = {sv / 1e6:g} MPa, ") +
+                 "$\\sigma_h$ = 2 MPa (thermo samples every 1000 steps)", fontsize=9)
     ax.set_xlabel("crack volume (mm$^2$ per unit thickness)")
     ax.set_ylabel("well pressure (MPa)")
     ax.legend(fontsize=8)
