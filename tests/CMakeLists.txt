@@ -231,6 +231,15 @@ add_test(NAME deck.s4_short
 set_tests_properties(deck.s4_short PROPERTIES
   PASS_REGULAR_EXPRESSION "CHECK S4 passed"
   FAIL_REGULAR_EXPRESSION "FAIL;ERROR;Traceback")
+# scene S6 at the He-Hutchinson check (s_v = s_h): a fracture driven by
+# injection turns into a bedding plane of a tenth of the rock's fracture
+# energy and crosses one as tough as the rock (about 2 x 60 s)
+add_test(NAME deck.s6_turns_and_crosses
+  COMMAND sh -c "'$<TARGET_FILE:lmp>' -in in.s6 -log none -var ratio 0.1 -var sv 2.0e6 -var out ctest_s6_r0.1 | grep 'ratio 0.1 .*: turned' && '$<TARGET_FILE:lmp>' -in in.s6 -log none -var ratio 1.0 -var sv 2.0e6 -var out ctest_s6_r1.0 | grep 'ratio 1.0 .*: crossed' && echo 'CHECK S6 passed'"
+  WORKING_DIRECTORY ${EXAMPLES}/S6_hydraulic_fracture)
+set_tests_properties(deck.s6_turns_and_crosses PROPERTIES
+  PASS_REGULAR_EXPRESSION "CHECK S6 passed"
+  FAIL_REGULAR_EXPRESSION "ERROR;Traceback")
 # scene S5 on a coarse grid (dx = 1.5 mm, 40 us): a crack grows from the
 # embedded flaw, and the energy balance holds (residual below 5 %, as in the
 # scenes' self-checks)
