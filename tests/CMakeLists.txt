@@ -231,6 +231,14 @@ add_test(NAME deck.s4_short
 set_tests_properties(deck.s4_short PROPERTIES
   PASS_REGULAR_EXPRESSION "CHECK S4 passed"
   FAIL_REGULAR_EXPRESSION "FAIL;ERROR;Traceback")
+# the dump-to-VTK converter for ParaView (tools/peri_shale_vtk.py): positions,
+# columns and time round trip, a malformed dump is an error naming the step
+if(PERI_SHALE_PY3)
+  add_test(NAME python.dump_to_vtk
+    COMMAND ${PERI_SHALE_PY3} ${CMAKE_CURRENT_SOURCE_DIR}/python/check_vtk.py
+      ${CMAKE_CURRENT_SOURCE_DIR}/../tools/peri_shale_vtk.py)
+  set_tests_properties(python.dump_to_vtk PROPERTIES PASS_REGULAR_EXPRESSION "CHECK vtk passed")
+endif()
 # scene S6 at the He-Hutchinson check (s_v = s_h): a fracture driven by
 # injection turns into a bedding plane of a tenth of the rock's fracture
 # energy and crosses one as tough as the rock (about 2 x 60 s)
@@ -284,7 +292,7 @@ set_tests_properties(deck.minimal_3d_bedding PROPERTIES
 # the columns OVITO and ParaView read by name ---
 foreach(d 2d 3d)
   add_test(NAME deck.minimal_${d}
-    COMMAND sh -c "rm -f minimal_${d}.*.dump && '$<TARGET_FILE:lmp>' -in in.minimal_${d} -log none && head -9 minimal_${d}.0.dump && last=$(ls minimal_${d}.*.dump | sort -t. -k2 -n | tail -1) && awk -v f=$last 'NR > 9 && $6 > m { m = $6 } END { printf \"CHECK last dump %s: largest damage %.3f\\n\", f, m }' $last"
+    COMMAND sh -c "rm -f minimal_${d}.*.dump && '$<TARGET_FILE:lmp>' -in in.minimal_${d} -log none && sed -n '1,/ITEM: ATOMS/p' minimal_${d}.0.dump && last=$(ls minimal_${d}.*.dump | sort -t. -k2 -n | tail -1) && awk -v f=$last 'on && $6 > m { m = $6 } /ITEM: ATOMS/ { on = 1 } END { printf \"CHECK last dump %s: largest damage %.3f\\n\", f, m }' $last"
     WORKING_DIRECTORY ${EXAMPLES}/minimal)
 endforeach()
 # (each deck's last dump is the cracked body at the run's end)
