@@ -259,7 +259,8 @@ void FixPeriShaleFluid::update_sums()
     for (int k = 0; k < npartner[i]; k++) {
       const int j = (link[i][k] >= 0) ? link[i][k] : broken_partner(i, k);
       if (j < 0) continue;    // (out of reach: a fragment far away)
-      const double xi = (link[i][k] >= 0) ? r0[i][k] : reference_distance(i, j);
+      const double xi = (link[i][k] >= 0 || !std::isnan(r0[i][k])) ? r0[i][k]
+                                                                   : reference_distance(i, j);
       s += vfrac[j] * inv_h * xi;
     }
     ssum[i] = s;
@@ -348,7 +349,10 @@ void FixPeriShaleFluid::apply(bool dynamics, bool at_setup)
   const double cf = (at_setup ? 0.5 : 1.0) * dt * dt * force->ftm2v;
   const double area_factor = PeriShale::fluid_area_factor(dim, horizon);
 
-  std::vector<double> g(3 * static_cast<std::size_t>(nlocal), 0.0);
+  // (per wet particle: its index and the force density per unit pressure)
+  double *const *r0 = bonds->reference_length();
+  std::vector<int> rows;
+  std::vector<double> g;
   std::vector<Terms> terms;
   bigint nw = 0;
   for (int i = 0; i < nlocal; i++) {
@@ -363,7 +367,9 @@ void FixPeriShaleFluid::apply(bool dynamics, bool at_setup)
       const double d[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
       const double r = PeriShale::bond_vector_length(d);
       if (!(r > 0.0)) continue;
-      const double xi = reference_distance(i, j);
+      // (a broken entry keeps its reference length unless its row was
+      // received or read since: then NaN, and the same bits from x0)
+      const double xi = std::isnan(r0[i][k]) ? reference_distance(i, j) : r0[i][k];
       const double aj = vfrac[j] * inv_h;
       const double beta = PeriShale::fluid_bond_weight(dim, ssum[i], ssum[j]);
       // (each bond from both of its ends: half from each)
@@ -372,8 +378,9 @@ void FixPeriShaleFluid::apply(bool dynamics, bool at_setup)
       t[2] += 0.25 * beta * (ai + aj) * (r - xi);
       for (int c = 0; c < dim; c++) gi[c] += beta * aj * d[c] / r;
     }
+    rows.push_back(i);
+    g.insert(g.end(), gi, gi + 3);
     for (int c = 0; c < dim; c++) {
-      g[3 * i + c] = gi[c];
       if (dynamics) {
         const double step = dt * v[i][c] + cf * f[i][c] / rho[i];
         t[3] += ai * gi[c] * step;
@@ -434,8 +441,8 @@ void FixPeriShaleFluid::apply(bool dynamics, bool at_setup)
                    id, nwet, volume, dim, dim == 2 ? "length" : "area", area, dim == 2 ? "" : "^2",
                    pressure, mode == PRESSURE ? "pressure control" : "rate control");
 
-  for (int i = 0; i < nlocal; i++)
-    for (int c = 0; c < dim; c++) f[i][c] += pressure * g[3 * i + c];
+  for (std::size_t w = 0; w < rows.size(); w++)
+    for (int c = 0; c < dim; c++) f[rows[w]][c] += pressure * g[3 * w + c];
 }
 
 /* ---------------------------------------------------------------------- */
