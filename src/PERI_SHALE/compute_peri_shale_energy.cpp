@@ -96,6 +96,8 @@ void ComputePeriShaleEnergy::compute_vector()
   double *const *r0 = bonds->reference_length();
   int *const *jlocal = bonds->current_partner_index("Compute peri/shale/energy");
   double *const *gfac = bonds->bond_factor();    // anisotropic plies (else nullptr)
+  double *const *kap = bonds->peak_stretch();    // softening damage (else nullptr)
+  const PeriShale::BondModel &model = pair->bond_model();
   const double inv_h = pair->inv_thickness();
 
   double local[2] = {0.0, 0.0}, all[2] = {0.0, 0.0};
@@ -111,7 +113,13 @@ void ComputePeriShaleEnergy::compute_vector()
       const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
       const double r = sqrt(dx * dx + dy * dy + dz * dz);
       const double g = gfac ? gfac[i][k] : 1.0;
-      local[1] += 0.5 * pair->bond_energy(type[i], type[j], r, r0[i][k], g) * ai * vfrac[j] * inv_h;
+      // (a softened bond stores its secant's energy)
+      const double soft = (kap && kap[i][k] > 0.0)
+          ? PeriShale::softening_factor(model.softening_onset(type[i], type[j]),
+                                        model.softening_end(type[i], type[j]), kap[i][k])
+          : 1.0;
+      local[1] +=
+          0.5 * pair->bond_energy(type[i], type[j], r, r0[i][k], g) * soft * ai * vfrac[j] * inv_h;
     }
   }
   (void) tag;

@@ -76,6 +76,10 @@ FixPeriShaleBonds::FixPeriShaleBonds(LAMMPS *lmp, int narg, char **arg) :
   field.vprecut = store.add_row_double("precut_volume", Store::TRAVELS | Store::RESTART, 0.0);
   field.xkeep = store.add_row_double("kept_position", Store::TRAVELS, nan, 3);
   field.nbroken = store.add_row_int("broken", 0, 0);
+  // the softening law's damage of each entry, the largest stretch it
+  // reached beyond its onset (0: undamaged); storage only with the law
+  field.kappa = store.add_entry_double(
+      "peak_stretch", Store::TRAVELS | Store::RESTART | Store::WIDENS | Store::OPTIONAL);
   field.nintact = store.add_row_int("intact", 0, 0);
   field.vintact = store.add_row_double("intact_volume", 0, 0.0);
   sync_views();
@@ -138,6 +142,7 @@ void FixPeriShaleBonds::init()
                "{} m; the horizon cannot change once bonds exist (redefine pair_style with the "
                "same horizon, or 'clear' and start again)",
                cfg.horizon, ref.horizon);
+  check_softening_kept();
   if (input->command && strcmp(input->command, "rerun") == 0)
     error->all(FLERR,
                "rerun cannot be used with pair style peri/shale: bond states follow the "
@@ -169,7 +174,33 @@ void FixPeriShaleBonds::configure(const Settings &s)
                style, s.horizon, s.thickness, s.model.ntypes(), atom->ntypes);
   cfg = s;
   bedding_on = s.model.any_ply() ? 1 : 0;
+  if (s.model.any_softening() && !store.enabled(field.kappa)) {
+    store.enable_entry(field.kappa);
+    sync_views();
+  }
   configured = 1;
+}
+
+/* ----------------------------------------------------------------------
+   bonds softened by an earlier run (or a restart file's) keep their damage:
+   a model without softening now would drop it silently
+------------------------------------------------------------------------- */
+
+void FixPeriShaleBonds::check_softening_kept()
+{
+  if (!kappa || cfg.model.any_softening() || !built_flag) return;
+  bigint mine = 0, all = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int k = 0; k < npartner[i]; k++)
+      if (link[i][k] >= 0 && kappa[i][k] > 0.0) mine++;
+  MPI_Allreduce(&mine, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (all > 0)
+    error->all(FLERR,
+               "Pair style peri/shale: {} bond ends carry softening damage from an earlier run "
+               "or the restart file, but no material or interface has a strength now; the "
+               "damage cannot be dropped (give the strengths again, or 'clear' and start "
+               "again)",
+               all);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -304,7 +335,7 @@ void FixPeriShaleBonds::update_bond_constants()
 {
   if (bedding_on) plies.ensure(nrows, maxpartner);
   PeriShale::row_constants(cfg.model, row_inputs(), r0, kbond, bedding_on ? plies.g : nullptr,
-                           plies.s, plies.smin);
+                           plies.s, plies.smin, kappa);
 }
 
 /* ----------------------------------------------------------------------
@@ -461,6 +492,10 @@ void FixPeriShaleBonds::build_families()
   ensure_rows(atom->nlocal);
   links.local = 0;
   Builder::Totals totals = builder.fill({npartner, link, r0, vfamily, vprecut, tag0});
+  // (no bond has softened yet)
+  if (kappa)
+    for (int i = 0; i < atom->nlocal; i++)
+      for (int k = 0; k < npartner[i]; k++) kappa[i][k] = 0.0;
   builder.release();
 
   built_flag = 1;
@@ -594,6 +629,7 @@ void FixPeriShaleBonds::sync_views()
   vprecut = store.row_double(field.vprecut);
   xkeep = store.row_double_rows(field.xkeep);
   nbroken = store.row_int(field.nbroken);
+  kappa = store.entry_double(field.kappa);
   nintact = store.row_int(field.nintact);
   vintact = store.row_double(field.vintact);
 }
@@ -737,6 +773,12 @@ void FixPeriShaleBonds::restart(char *buf)
                "Fix {}: this PERI_SHALE cannot continue the restart file's bond families ({}; "
                "it reads formats 3 to 5 and tagged records; start again from the input deck)",
                style, e.what());
+  }
+  // (a file of a softening run: its damage comes with it)
+  if (st.atom_fields.find("peak_stretch[entry]") != std::string::npos &&
+      !store.enabled(field.kappa)) {
+    store.enable_entry(field.kappa);
+    sync_views();
   }
   const std::string problem = PeriShale::family_state_problem(
       st, PeriShaleRowRecords::ATOM_FORMAT, records.field_names(PeriShale::BondStore::RESTART));

@@ -114,6 +114,10 @@ class FixPeriShaleBonds : public Fix {
   double *const *bond_factor() const { return bedding_on ? plies.g : nullptr; }
   double *const *bond_breaking_stretch() const { return bedding_on ? plies.s : nullptr; }
   const double *row_min_stretch() const { return bedding_on ? plies.smin : nullptr; }
+  // with a softening law (else nullptr): per entry its damage, the largest
+  // stretch it reached beyond the onset (0: undamaged); the kernel's exact
+  // row updates it, the entry's stiffness follows it (bond_stiffness())
+  double *const *peak_stretch() const { return kappa; }
   // (in a run; negative: broken, the partner's negated ID)
   int *const *partner_index() const { return link; }
   // for the force loop: the links must be local indices (they are after
@@ -235,10 +239,11 @@ class FixPeriShaleBonds : public Fix {
   PeriShaleNoFail nofail{lmp};    // 1: its bonds never break (local + ghost)
   // bond-state summary of each local particle, recounted at re-neighboring
   // and whenever one of its bonds breaks
-  int *nbroken;         // entries broken or lost
-  int *nintact;         // entries intact with the partner present
-  double *vintact;      // volume of those partners
-  int comm_mode = 0;    // forward communication: 0 no-fail flags, 1 tag0, 2 a 3-vector
+  int *nbroken;                // entries broken or lost
+  double **kappa = nullptr;    // softening damage per entry (nullptr: no softening)
+  int *nintact;                // entries intact with the partner present
+  double *vintact;             // volume of those partners
+  int comm_mode = 0;           // forward communication: 0 no-fail flags, 1 tag0, 2 a 3-vector
   std::vector<double> *commvec = nullptr;    // the 3-vector being communicated
   int fresh_setup = 0;                       // families built at this run's setup
   int restart_layout = 5;    // bond-family format of the restart file read (per-atom layout)
@@ -275,6 +280,7 @@ class FixPeriShaleBonds : public Fix {
   void links_to_tags();
   void update_nofail();
   void check_runaway();
+  void check_softening_kept();
   void refresh_local_indices();
   void update_bond_constants();
   PeriShale::RowInputs row_inputs() const;
@@ -285,7 +291,7 @@ class FixPeriShaleBonds : public Fix {
   // them, set again whenever the rows change shape (sync_views)
   PeriShale::BondStore store;
   struct {
-    int link, r0, kbond, npartner, vfamily, vprecut, xkeep, nbroken, nintact, vintact;
+    int link, r0, kbond, npartner, vfamily, vprecut, xkeep, nbroken, kappa, nintact, vintact;
   } field{};
   void sync_views();
   // the rows as exchange and restart records (peri_shale_row_records.h)

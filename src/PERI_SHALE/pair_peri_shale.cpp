@@ -277,7 +277,7 @@ void PairPeriShale::coeff_interface(int narg, char **arg)
   for (int i = ilo; i <= ihi; i++)
     for (int j = jlo; j <= jhi; j++) {
       if (i == j) continue;
-      bmodel.set_interface(i, j, in.g0, in.e);
+      bmodel.set_interface(i, j, in.g0, in.e, in.strength);
       count++;
     }
   if (!count)
@@ -494,13 +494,19 @@ void PairPeriShale::setup_tables()
     if (!has_material(i)) continue;
     const Material &m = materials[type2mat[i]];
     forms[i] = 1;
-    bm[i] = PeriShale::BondMaterial{m.youngs_modulus, m.g0(cfg.model)};
+    bm[i] = PeriShale::BondMaterial{m.youngs_modulus, m.g0(cfg.model), m.strength};
   }
   try {
     bmodel.calibrate(cfg.model, cfg.horizon, cfg.rule, forms, bm);
   } catch (PeriShale::PlyError &e) {
     error->all(FLERR, "pair_coeff peri/shale bedding for type {} (material {}): {}", e.itype,
                materials[type2mat[e.itype]].name, e.what());
+  } catch (PeriShale::StrengthError &e) {
+    if (e.itype == e.jtype)
+      error->all(FLERR, "pair_coeff peri/shale strength of type {} (material {}): {}", e.itype,
+                 materials[type2mat[e.itype]].name, e.what());
+    error->all(FLERR, "pair_coeff peri/shale interface {} {} strength: {}", e.itype, e.jtype,
+               e.what());
   }
   extract_views();
 }

@@ -147,7 +147,9 @@ class PairPeriShale : public Pair {
   // bond blocks (pair_peri_shale_blocks.h): the rows of particles on a
   // lattice computed eight at a time from a grid copy of the positions;
   // same bits as the rows (pair_style keyword blocks)
-  bool blocks_active() const { return cfg.blocks != 0; }
+  // (the blocks copy each entry's stiffness when they are built; a
+  // softening bond's changes as it softens: the rows compute such bodies)
+  bool blocks_active() const { return cfg.blocks != 0 && !bmodel.any_softening(); }
   PairPeriShaleBlocks blocks;
   // before a step's loops (serial): whether the blocks compute this step
   // (blocks.on() then says so to the loops)

@@ -79,6 +79,7 @@ void PairPeriShaleFiles::bcast_material(PeriShale::Material &m)
   PeriShale::material_to_record(m, v);
   MPI_Bcast(v, PeriShale::MATERIAL_RECORD, MPI_DOUBLE, 0, world);
   PeriShale::material_from_record(m, v);
+  MPI_Bcast(&m.strength, 1, MPI_DOUBLE, 0, world);
 }
 
 /* ----------------------------------------------------------------------

@@ -28,6 +28,8 @@
 #include "pair_peri_shale_contact.h"
 #include "peri_shale_bond_model.h"
 #include "peri_shale_bond_rows.h"
+#include "peri_shale_row_constants.h"
+#include "peri_shale_softening.h"
 
 #include <cmath>
 #include <limits>
@@ -138,7 +140,8 @@ void PairPeriShaleLoops::exact_row(int i, double **f, Tally &tally, double &diss
   double *const rlen = scratch + PeriShale::bond_rows_scratch(stride);
   int *ij = bonds->partner_index()[i];
   const double *ir0 = bonds->reference_length()[i];
-  const double *ik = bonds->bond_stiffness()[i];
+  double *ik = bonds->bond_stiffness()[i];
+  double *const *kap = bonds->peak_stretch();
   const int jnum = bonds->npartner_of()[i];
   const int it = type[i];
   const double *sb = sbreak ? sbreak[i] : nullptr;
@@ -168,17 +171,44 @@ void PairPeriShaleLoops::exact_row(int i, double **f, Tally &tally, double &diss
       continue;
     }
     const int jt = type[j];
-    const double sck = sb ? sb[k] : sc_i[jt];
-    if (PeriShale::BondModel::breaks(r, xi, sck) && !(inofail | nofail[j]) && !freeze) {
-      // both parallel halves of the bond break together; the other end
-      // computes the same numbers and breaks its copy in the same step
-      const double ai = vfrac[i] * inv_h, aj = vfrac[j] * inv_h;
-      const double w = bmodel.energy(it, jt, r, xi, gb ? gb[k] : 1.0);
-      dissipated += 0.5 * w * ai * aj;
-      if (log_breaks) log_break(i, j, r, xi, 0);
-      ij[k] = -static_cast<int>(ids[j]);
-      changed = true;
-      continue;
+    if (kap && bmodel.softens(it, jt)) {
+      // the softening law: damage grows where the stretch passes the
+      // largest one so far (beyond the onset); the entry's stiffness
+      // follows, the energy the growth dissipates is counted, and at s1
+      // the bond breaks (both ends compute the same stretch and damage)
+      const double s = (r - xi) / xi;
+      const double s0 = bmodel.softening_onset(it, jt);
+      const double s1 = bmodel.softening_end(it, jt);
+      double &kk = kap[i][k];
+      if (s > s0 && s > kk && !(inofail | nofail[j]) && !freeze) {
+        const double ai = vfrac[i] * inv_h, aj = vfrac[j] * inv_h;
+        const double c = bmodel.micro_modulus(it, jt, xi);
+        const double before = PeriShale::softening_dissipation(c, xi, s0, s1, kk);
+        if (s >= s1) {
+          dissipated +=
+              0.5 * (PeriShale::softening_dissipation(c, xi, s0, s1, s1) - before) * ai * aj;
+          if (log_breaks) log_break(i, j, r, xi, 0);
+          ij[k] = -static_cast<int>(ids[j]);
+          changed = true;
+          continue;
+        }
+        kk = s;
+        dissipated += 0.5 * (PeriShale::softening_dissipation(c, xi, s0, s1, s) - before) * ai * aj;
+        ik[k] = PeriShale::softened_stiffness(bmodel, it, jt, xi, aj, s);
+      }
+    } else {
+      const double sck = sb ? sb[k] : sc_i[jt];
+      if (PeriShale::BondModel::breaks(r, xi, sck) && !(inofail | nofail[j]) && !freeze) {
+        // both parallel halves of the bond break together; the other end
+        // computes the same numbers and breaks its copy in the same step
+        const double ai = vfrac[i] * inv_h, aj = vfrac[j] * inv_h;
+        const double w = bmodel.energy(it, jt, r, xi, gb ? gb[k] : 1.0);
+        dissipated += 0.5 * w * ai * aj;
+        if (log_breaks) log_break(i, j, r, xi, 0);
+        ij[k] = -static_cast<int>(ids[j]);
+        changed = true;
+        continue;
+      }
     }
 
     if (EVFLAG) {
@@ -190,8 +220,13 @@ void PairPeriShaleLoops::exact_row(int i, double **f, Tally &tally, double &diss
       const double delz = TWOD ? 0.0 : xx[3 * j + 2] - xi2;
       const double fk = (r > 0.0) ? ik[k] * (r - xi) / r : 0.0;
       const double ai = vfrac[i] * inv_h, aj = vfrac[j] * inv_h;
-      const double evdwl = eflag ? 0.5 * bmodel.energy(it, jt, r, xi, gb ? gb[k] : 1.0) * (ai + aj)
-                                 : 0.0;
+      // (a softened bond's energy is its secant's)
+      const double soft = (kap && kap[i][k] > 0.0)
+          ? PeriShale::softening_factor(bmodel.softening_onset(it, jt),
+                                        bmodel.softening_end(it, jt), kap[i][k])
+          : 1.0;
+      const double evdwl =
+          eflag ? 0.5 * bmodel.energy(it, jt, r, xi, gb ? gb[k] : 1.0) * soft * (ai + aj) : 0.0;
       tally(i, evdwl, -fk * ai, -delx, -dely, -delz);
     }
   }

@@ -17,6 +17,10 @@ void BondModel::resize(int ntypes)
   const std::size_t n = static_cast<std::size_t>(nt);
   g0_iface.assign(n * n, 0.0);
   e_iface.assign(n * n, 0.0);
+  st_iface.assign(n * n, 0.0);
+  soft_s0.assign(n * n, 0.0);
+  soft_s1.assign(n * n, 0.0);
+  nsoft = 0;
   ply_set.assign(n, 0);
   ply_in.assign(n, BeddingInput());
   forms.assign(n, 0);
@@ -28,10 +32,11 @@ void BondModel::resize(int ntypes)
   sc_min.assign(n, 0.0);
 }
 
-void BondModel::set_interface(int i, int j, double g0, double e)
+void BondModel::set_interface(int i, int j, double g0, double e, double strength)
 {
   g0_iface[at(i, j)] = g0_iface[at(j, i)] = g0;
   e_iface[at(i, j)] = e_iface[at(j, i)] = e;
+  st_iface[at(i, j)] = st_iface[at(j, i)] = strength;
 }
 
 void BondModel::set_ply(int i, const BeddingInput &in)
@@ -53,11 +58,12 @@ bool BondModel::any_ply() const
 
 void BondModel::put_inputs(Record &r) const
 {
-  std::vector<double> g0, e, set, ply;
+  std::vector<double> g0, e, st, set, ply;
   for (int i = 1; i < nt; i++) {
     for (int j = 1; j < nt; j++) {
       g0.push_back(g0_iface[at(i, j)]);
       e.push_back(e_iface[at(i, j)]);
+      st.push_back(st_iface[at(i, j)]);
     }
     const BeddingInput in = ply_set[i] ? ply_in[i] : BeddingInput();
     set.push_back(ply_set[i] ? 1.0 : 0.0);
@@ -67,6 +73,12 @@ void BondModel::put_inputs(Record &r) const
   }
   r.put("interface_g0", g0);
   r.put("interface_E", e);
+  // (only when some interface has a strength: the record of a brittle
+  // model is the one it always was)
+  if (std::any_of(st.begin(), st.end(), [](double v) {
+        return v > 0.0;
+      }))
+    r.put("interface_strength", st);
   r.put("ply_set", set);
   r.put("ply", ply);
 }
@@ -77,13 +89,18 @@ void BondModel::take_inputs(const Record &r)
   const auto &e = r.values("interface_E");
   const auto &set = r.values("ply_set");
   const auto &ply = r.values("ply");
+  const std::vector<double> st = r.has("interface_strength") ? r.values("interface_strength")
+                                                             : std::vector<double>();
   const std::size_t n = nt - 1;
-  if (g0.size() != n * n || e.size() != n * n || set.size() != n || ply.size() != 7 * n)
+  if (g0.size() != n * n || e.size() != n * n || set.size() != n || ply.size() != 7 * n ||
+      (!st.empty() && st.size() != n * n))
     throw std::invalid_argument(
         "the restart file's type tables are for another number of types than " + std::to_string(n));
   for (int i = 1; i < nt; i++) {
     for (int j = 1; j < nt; j++)
-      if (j != i) set_interface(i, j, g0[(i - 1) * n + j - 1], e[(i - 1) * n + j - 1]);
+      if (j != i)
+        set_interface(i, j, g0[(i - 1) * n + j - 1], e[(i - 1) * n + j - 1],
+                      st.empty() ? 0.0 : st[(i - 1) * n + j - 1]);
     if (!(set[i - 1] > 0.0)) continue;
     const double *v = &ply[7 * (i - 1)];
     BeddingInput in;
@@ -127,7 +144,7 @@ void BondModel::calibrate(Model model, double horizon, InterlayerRule rule,
     } catch (std::exception &e) {
       throw PlyError(i, e.what());
     }
-    bm[i] = BondMaterial{plies[i].e_equiv, plies[i].g0_equiv};
+    bm[i] = BondMaterial{plies[i].e_equiv, plies[i].g0_equiv, materials[i].strength};
   }
   for (int i = 1; i < nt; i++)
     for (int j = 1; j < nt; j++) {
@@ -148,14 +165,72 @@ void BondModel::calibrate(Model model, double horizon, InterlayerRule rule,
         sc[ij] = plane_critical_stretch(model, c0[ij], g0_iface[ij], delta);
       }
     }
-  // per type, the smallest breaking stretch of its bonds: a row stretched
-  // less than that everywhere breaks nothing (the vectorised rows)
+  calibrate_softening(bm);
+  // per type, the smallest stretch at which one of its bonds breaks or
+  // starts to soften: a row stretched less than that everywhere is linear
+  // and breaks nothing (the vectorised rows)
   for (int i = 1; i < nt; i++) {
     double smin = HUGE_VAL;
     for (int j = 1; j < nt; j++)
-      if (forms[i] && forms[j]) smin = std::min(smin, sc[at(i, j)]);
+      if (forms[i] && forms[j]) smin = std::min(smin, soft_s0[at(i, j)]);
     sc_min[i] = forms[i] ? smin : 0.0;
   }
+}
+
+/* ----------------------------------------------------------------------
+   the softening laws: a material's from its strength (its own c0 and
+   brittle stretch); an interface's from its own strength; an inter-layer
+   bond between two materials softens from the smaller of its two
+   materials' onsets (a brittle material's onset: its critical stretch) to
+   the stretch that keeps the rule's fracture energy, s1 = sc^2 / s0; a
+   bond whose onset is not below its breaking stretch is brittle. Every
+   other bond: s0 = s1 = sc, the paper's law.
+------------------------------------------------------------------------- */
+
+void BondModel::calibrate_softening(const std::vector<BondMaterial> &bm)
+{
+  nsoft = 0;
+  std::vector<double> onset(nt, 0.0);
+  for (int i = 1; i < nt; i++) {
+    if (!forms[i]) continue;
+    const std::size_t ii = at(i, i);
+    onset[i] = sc[ii];
+    if (!(bm[i].strength > 0.0)) continue;
+    if (ply_set[i])
+      throw StrengthError(i, i,
+                          "a ply (pair_coeff bedding) cannot take a strength: the softening "
+                          "law is isotropic; give this type's material no strength");
+    try {
+      const double c0m = conical_c0(dim_model, bm[i].youngs_modulus, delta);
+      const double scm = critical_stretch(dim_model, bm[i].youngs_modulus, bm[i].g0, delta);
+      onset[i] = softening_law(dim_model, c0m, delta, scm, bm[i].strength).s0;
+    } catch (std::invalid_argument &e) {
+      throw StrengthError(i, i, e.what());
+    }
+  }
+  for (int i = 1; i < nt; i++)
+    for (int j = 1; j < nt; j++) {
+      const std::size_t ij = at(i, j);
+      soft_s0[ij] = soft_s1[ij] = sc[ij];
+      if (!forms[i] || !forms[j]) continue;
+      if (g0_iface[ij] > 0.0) {
+        if (!(st_iface[ij] > 0.0)) continue;
+        try {
+          const SofteningLaw law = softening_law(dim_model, c0[ij], delta, sc[ij], st_iface[ij]);
+          soft_s0[ij] = law.s0;
+          soft_s1[ij] = law.s1;
+        } catch (std::invalid_argument &e) {
+          throw StrengthError(std::min(i, j), std::max(i, j), e.what());
+        }
+      } else {
+        const double s0 = std::min(onset[i], onset[j]);
+        if (s0 < sc[ij]) {
+          soft_s0[ij] = s0;
+          soft_s1[ij] = sc[ij] * sc[ij] / s0;
+        }
+      }
+      if (soft_s1[ij] > soft_s0[ij]) nsoft++;
+    }
 }
 
 /* ----------------------------------------------------------------------

@@ -27,6 +27,7 @@
 #include "peri_shale_bedding.h"
 #include "peri_shale_physics.h"
 #include "peri_shale_record.h"
+#include "peri_shale_softening.h"
 
 #include <cstddef>
 #include <stdexcept>
@@ -41,6 +42,17 @@ class PlyError : public std::invalid_argument {
   int itype;
 };
 
+// A strength the model cannot give a bond between types i and j (j == i:
+// a material's; j != i: an interface's), and why.
+class StrengthError : public std::invalid_argument {
+ public:
+  StrengthError(int i, int j, const std::string &why) :
+      std::invalid_argument(why), itype(i), jtype(j)
+  {
+  }
+  int itype, jtype;
+};
+
 class BondModel {
  public:
   // ---- inputs (types 1..ntypes; resize() clears them all) ----
@@ -49,9 +61,11 @@ class BondModel {
   // a bedding plane between two different types: its fracture energy g0
   // (J/m^2) and optionally its Young's modulus e (Pa; 0: the two plies'
   // mean stiffness, as an inter-layer bond); symmetric
-  void set_interface(int i, int j, double g0, double e);
+  // (and optionally its tensile strength, Pa: 0 for the brittle law)
+  void set_interface(int i, int j, double g0, double e, double strength = 0.0);
   double interface_fracture_energy(int i, int j) const { return g0_iface[at(i, j)]; }
   double interface_modulus(int i, int j) const { return e_iface[at(i, j)]; }
+  double interface_strength(int i, int j) const { return st_iface[at(i, j)]; }
   bool is_interface(int i, int j) const { return g0_iface[at(i, j)] > 0.0; }
   // an anisotropic ply for type i (its material gives E and G0 along)
   void set_ply(int i, const BeddingInput &in);
@@ -62,16 +76,19 @@ class BondModel {
   bool any_ply() const;
 
   // its restart record: the inputs (interfaces, plies) as sections of a
-  // record (interface_g0, interface_E: per type pair, row-major; ply_set,
-  // ply: per type, 7 numbers each), and back; take_inputs() throws
+  // record (interface_g0, interface_E, interface_strength: per type pair,
+  // row-major; ply_set, ply: per type, 7 numbers each), and back (a record
+  // without interface_strength: brittle interfaces); take_inputs() throws
   // std::invalid_argument for tables of another number of types
   void put_inputs(Record &r) const;
   void take_inputs(const Record &r);
 
   // ---- calibration ----
-  // materials[t]: E (Pa) and G0 (J/m^2, for this model) of type t's
-  // material; forms[t] 0 for a type without bonds (NULL). Throws PlyError
-  // for a ply the model cannot reach.
+  // materials[t]: E (Pa), G0 (J/m^2, for this model) and the tensile
+  // strength (Pa; 0: the paper's brittle law) of type t's material;
+  // forms[t] 0 for a type without bonds (NULL). Throws PlyError for a ply
+  // the model cannot reach, for a ply with a strength (the softening law
+  // is isotropic) and for a strength above what the bond can carry.
   void calibrate(Model model, double delta, InterlayerRule rule, const std::vector<char> &forms,
                  const std::vector<BondMaterial> &materials);
 
@@ -93,7 +110,17 @@ class BondModel {
   double half_stretch_j(int i, int j) const { return s0j[at(i, j)]; }
   // type i's row of breaking stretches (indexed by the partner's type)
   const double *breaking_stretches(int i) const { return sc.data() + at(i, 0); }
-  // per type: the smallest breaking stretch of its bonds (0 for NULL)
+  // the softening law of a bond between types i and j (the bilinear law of
+  // peri_shale_softening.h): elastic to s0, broken at s1 (s1 > s0); a
+  // brittle bond has s0 = s1 = its breaking stretch and softens() false
+  bool softens(int i, int j) const { return soft_s1[at(i, j)] > soft_s0[at(i, j)]; }
+  double softening_onset(int i, int j) const { return soft_s0[at(i, j)]; }
+  double softening_end(int i, int j) const { return soft_s1[at(i, j)]; }
+  // some type pair softens (the bond rows then carry each entry's damage)
+  bool any_softening() const { return nsoft > 0; }
+  // per type: the smallest stretch at which one of its bonds breaks or
+  // starts to soften (0 for NULL): a row stretched less everywhere is
+  // linear (the vectorised rows)
   double min_breaking_stretch(int i) const { return sc_min[i]; }
   const double *min_breaking_stretches() const { return sc_min.data(); }
 
@@ -130,7 +157,8 @@ class BondModel {
   // the entry's breaking stretch (q: its factor from factors())
   double entry_breaking_stretch(int i, int j, double q) const { return sc[at(i, j)] * q; }
   // the micro-potential w = c s^2 xi / 2 of a bond stretched to length r
-  // (J/m^6, J/m^4 in 2d)
+  // (J/m^6, J/m^4 in 2d); a softened bond's is its secant's, times its
+  // factor softening_factor(s0, s1, kappa)
   double energy(int i, int j, double r, double xi, double g = 1.0) const
   {
     return bond_energy(micro_modulus(i, j, xi, g), bond_stretch(r, xi), xi);
@@ -145,15 +173,18 @@ class BondModel {
   {
     return static_cast<std::size_t>(i) * static_cast<std::size_t>(nt) + static_cast<std::size_t>(j);
   }
+  void calibrate_softening(const std::vector<BondMaterial> &bm);
   int nt = 1;    // ntypes + 1
   Model dim_model = Model::PLANE_STRESS;
   double delta = 0.0;
-  std::vector<double> g0_iface, e_iface;    // per pair
-  std::vector<char> ply_set;                // per type
+  std::vector<double> g0_iface, e_iface, st_iface;    // per pair
+  std::vector<char> ply_set;                          // per type
   std::vector<BeddingInput> ply_in;
   std::vector<char> forms;
   std::vector<Bedding> plies;
   std::vector<double> c0, sc, s0i, s0j;    // per pair
+  std::vector<double> soft_s0, soft_s1;    // per pair
+  int nsoft = 0;                           // pairs that soften
   std::vector<double> sc_min;              // per type
 };
 

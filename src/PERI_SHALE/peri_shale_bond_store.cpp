@@ -28,6 +28,9 @@ void BondStore::Table<T>::resize(int rows, int cols, int keep_rows, int keep_col
   const std::size_t bytes = (n * sizeof(T) + ALIGN - 1) / ALIGN * ALIGN;
   void *p = std::aligned_alloc(ALIGN, bytes);
   if (!p) throw std::bad_alloc();
+  // (entries not kept are 0: a new entry of the softening damage is an
+  // undamaged bond)
+  std::memset(p, 0, bytes);
   std::unique_ptr<T, Free> fresh(static_cast<T *>(p));
   keep_rows = std::min(keep_rows, rows);
   const int oldcols = ncomp;    // (the columns the table had)
@@ -56,9 +59,20 @@ int BondStore::add_entry(std::vector<Table<T>> &tables, const std::string &name,
   t.name = name;
   t.flags = flags;
   t.ncomp = 0;
-  t.resize(nrows, nwidth, 0, 0);
+  t.on = !(flags & OPTIONAL);
+  if (t.on) t.resize(nrows, nwidth, 0, 0);
   tables.push_back(std::move(t));
   return static_cast<int>(tables.size()) - 1;
+}
+
+void BondStore::enable_entry(int h)
+{
+  Table<double> &t = doubles[h];
+  if (t.on) return;
+  t.on = true;
+  t.ncomp = 0;
+  t.resize(nrows, nwidth, 0, 0);
+  std::memset(t.data.get(), 0, t.capacity);
 }
 
 int BondStore::add_entry_int(const std::string &name, int flags)
@@ -106,6 +120,7 @@ int BondStore::add_row_double(const std::string &name, int flags, double clear, 
 
 template <class T> void BondStore::resize_table(Table<T> &t, int n, int w, int nkeep, bool widen)
 {
+  if (!t.on) return;
   if (t.entry) {
     const bool kept = !widen || (t.flags & WIDENS);
     t.resize(n, w, kept ? nkeep : 0, kept ? w : 0);
@@ -143,6 +158,7 @@ void BondStore::copy_row(int from, int to, int nentries)
     for (int c = 0; c < nc; c++) t.rowp[to][c] = t.rowp[from][c];
   }
   for (auto &t : doubles) {
+    if (!t.on) continue;
     const int nc = t.entry ? nentries : t.ncomp;
     for (int c = 0; c < nc; c++) t.rowp[to][c] = t.rowp[from][c];
   }
@@ -199,6 +215,40 @@ std::vector<std::string> BondStore::row_record_names(int flag) const
     const int fl = f.is_int ? ints[f.h].flags : doubles[f.h].flags;
     if (fl & flag) names.push_back(f.is_int ? ints[f.h].name : doubles[f.h].name);
   }
+  return names;
+}
+
+int BondStore::entry_record_size(int flag) const
+{
+  int n = 0;
+  for (const auto &t : doubles)
+    if (t.entry && t.on && (t.flags & flag)) n++;
+  return n;
+}
+
+int BondStore::pack_entry_fields(int i, int flag, int n, double *buf) const
+{
+  int m = 0;
+  for (const auto &t : doubles)
+    if (t.entry && t.on && (t.flags & flag))
+      for (int k = 0; k < n; k++) buf[m++] = t.rowp[i][k];
+  return m;
+}
+
+int BondStore::unpack_entry_fields(int i, int flag, int n, const double *buf)
+{
+  int m = 0;
+  for (auto &t : doubles)
+    if (t.entry && t.on && (t.flags & flag))
+      for (int k = 0; k < n; k++) t.rowp[i][k] = buf[m++];
+  return m;
+}
+
+std::vector<std::string> BondStore::entry_record_names(int flag) const
+{
+  std::vector<std::string> names;
+  for (const auto &t : doubles)
+    if (t.entry && t.on && (t.flags & flag)) names.push_back(t.name + "[entry]");
   return names;
 }
 

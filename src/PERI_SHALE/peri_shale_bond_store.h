@@ -29,7 +29,9 @@ class BondStore {
   enum {
     TRAVELS = 1,    // packed with its particle when it moves to another rank
     RESTART = 2,    // written to restart files with its particle
-    WIDENS = 4      // (entry fields) kept when the rows grow wider (else undefined)
+    WIDENS = 4,     // (entry fields) kept when the rows grow wider (else undefined)
+    OPTIONAL = 8    // (entry fields) no storage until enable_entry(): a body without
+                    // the physics that needs it pays nothing
   };
   // declarations (before the first rows): each returns the field's handle.
   // Entry fields have one value per entry of a row; row fields ncomp values
@@ -38,6 +40,11 @@ class BondStore {
   int add_entry_double(const std::string &name, int flags);
   int add_row_int(const std::string &name, int flags, int clear);
   int add_row_double(const std::string &name, int flags, double clear, int ncomp = 1);
+
+  // an OPTIONAL entry field gets its storage (every entry 0), and from then
+  // on is in the records of its flags; enabled() says whether it has it
+  void enable_entry(int h);
+  bool enabled(int h) const { return doubles[h].on; }
 
   int rows() const { return nrows; }
   int width() const { return nwidth; }
@@ -54,9 +61,10 @@ class BondStore {
   // they are: the row's entry count, a row field, says none is valid)
   void clear_row(int i);
 
-  // (valid until the rows change shape)
+  // (valid until the rows change shape; nullptr for an OPTIONAL field not
+  // enabled)
   int **entry_int(int h) { return ints[h].rowp.data(); }
-  double **entry_double(int h) { return doubles[h].rowp.data(); }
+  double **entry_double(int h) { return doubles[h].on ? doubles[h].rowp.data() : nullptr; }
   int *row_int(int h) { return ints[h].data.get(); }
   // (ncomp > 1: the row pointers, as entry_double)
   double *row_double(int h) { return doubles[h].data.get(); }
@@ -69,6 +77,13 @@ class BondStore {
   int unpack_row_fields(int i, int flag, const double *buf);
   // the names of the row fields with flag, in order (for a restart record)
   std::vector<std::string> row_record_names(int flag) const;
+  // the entry fields (double) with flag: doubles per entry, packing the
+  // first n entries of row i (entry by entry, fields in declaration
+  // order), and their names (each with "[entry]")
+  int entry_record_size(int flag) const;
+  int pack_entry_fields(int i, int flag, int n, double *buf) const;
+  int unpack_entry_fields(int i, int flag, int n, const double *buf);
+  std::vector<std::string> entry_record_names(int flag) const;
 
   // bytes held
   double memory_usage() const;
@@ -82,6 +97,7 @@ class BondStore {
     int flags = 0;
     bool entry = true;    // entry field (width columns) or row field
     int ncomp = 1;
+    bool on = true;    // has storage (false: an OPTIONAL field not enabled)
     T clear{};
     std::unique_ptr<T, Free> data;
     std::vector<T *> rowp;

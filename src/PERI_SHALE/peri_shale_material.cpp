@@ -63,6 +63,16 @@ void validate_material(const Material &m)
     throw std::invalid_argument(std::string(key) + ", got " + num(m.fracture_value));
   if (m.density < 0.0)
     throw std::invalid_argument("density must be > 0 (kg/m^3), got " + num(m.density));
+  if (m.strength < 0.0)
+    throw std::invalid_argument("strength must be > 0 (Pa), got " + num(m.strength));
+}
+
+static double parse_strength(const std::string &word, const std::string &who)
+{
+  const double v = parse_number(word, "strength" + who);
+  if (!(v > 0.0))
+    throw std::invalid_argument("strength" + who + " must be > 0 (Pa), got '" + word + "'");
+  return v;
 }
 
 std::string implausible_in_si(const Material &m)
@@ -96,10 +106,17 @@ std::string implausible_in_si(const Material &m)
 
 Material parse_material_line(const std::string &line)
 {
-  const auto words = split_words(line);
+  auto words = split_words(line);
+  // (a trailing 'strength value': the softening law)
+  std::string strength;
+  if (words.size() >= 6 && words[words.size() - 2] == "strength") {
+    strength = words.back();
+    words.resize(words.size() - 2);
+  }
   if (words.size() != 4 && words.size() != 5)
-    throw std::invalid_argument("expected 'name E G0|KIC value [density]', got " +
-                                std::to_string(words.size()) + " words");
+    throw std::invalid_argument("expected 'name E G0|KIC value [density] [strength value]', got " +
+                                std::to_string(words.size() + (strength.empty() ? 0 : 2)) +
+                                " words");
   Material m;
   m.name = words[0];
   m.youngs_modulus = parse_number(words[1], "E of " + m.name);
@@ -111,6 +128,7 @@ Material parse_material_line(const std::string &line)
       throw std::invalid_argument("density of " + m.name + " must be > 0 (kg/m^3), got '" +
                                   words[4] + "'");
   }
+  if (!strength.empty()) m.strength = parse_strength(strength, " of " + m.name);
   validate_material(m);
   return m;
 }
@@ -135,8 +153,11 @@ Material parse_material_keywords(const std::vector<std::string> &words)
       m.density = parse_number(val, "density");
       if (!(m.density > 0.0))
         throw std::invalid_argument("density must be > 0 (kg/m^3), got '" + val + "'");
+    } else if (key == "strength") {
+      m.strength = parse_strength(val, "");
     } else {
-      throw std::invalid_argument("unknown keyword '" + key + "' (expected E, G0, KIC, density)");
+      throw std::invalid_argument("unknown keyword '" + key +
+                                  "' (expected E, G0, KIC, density, strength)");
     }
   }
   if (!have_e) throw std::invalid_argument("missing Young's modulus: 'E value'");

@@ -26,6 +26,7 @@ struct Material {
   FractureInput fracture = FractureInput::G0;
   double fracture_value = 0.0;    // G0 (J/m^2) or K_IC (Pa m^0.5)
   double density = 0.0;           // kg/m^3; 0 = not given
+  double strength = 0.0;          // tensile strength (Pa) of the softening law; 0 = brittle
 
   // G0 (J/m^2) for a dimension model (K_IC is converted, G0 used as given)
   double g0(Model model) const;
@@ -38,12 +39,12 @@ double parse_number(const std::string &word, const std::string &what);
 // Split on whitespace.
 std::vector<std::string> split_words(const std::string &line);
 
-// One material line: "name E G0|KIC value [density]".
-// E, the fracture value and the density must be > 0.
+// One material line: "name E G0|KIC value [density] [strength value]".
+// E, the fracture value, the density and the strength must be > 0.
 Material parse_material_line(const std::string &line);
 
 // Explicit per-type form of pair_coeff after the two type arguments:
-// "E value G0|KIC value [density value]".
+// "E value G0|KIC value [density value] [strength value]".
 Material parse_material_keywords(const std::vector<std::string> &words);
 
 // Check a material's numbers (positive, finite); throws with a message.
@@ -51,7 +52,7 @@ void validate_material(const Material &m);
 
 // A material's numbers as a fixed record (E, fracture value, density, 1 for
 // K_IC / 0 for G0) and back: the one layout for broadcasting and for
-// restart files (the name travels separately).
+// restart files (the name and the strength travel separately).
 constexpr int MATERIAL_RECORD = 4;
 void material_to_record(const Material &m, double *v);
 void material_from_record(Material &m, const double *v);

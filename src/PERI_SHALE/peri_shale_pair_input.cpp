@@ -101,9 +101,11 @@ InterfaceInput parse_interface_words(const std::vector<std::string> &words,
       target = &in.g0;
     else if (key == "E")
       target = &in.e;
+    else if (key == "strength")
+      target = &in.strength;
     else
       throw std::invalid_argument("pair_coeff peri/shale interface: unknown keyword " + key +
-                                  " (expected G0, E)");
+                                  " (expected G0, E, strength)");
     *target = read.value(words[k + 1]);
     if (!(*target > 0.0))
       throw std::invalid_argument("pair_coeff peri/shale interface " + key + " must be > 0, got " +

@@ -74,6 +74,7 @@ void parse_pair_style_words(const std::vector<std::string> &words, int dimension
 struct InterfaceInput {
   double g0 = 0.0;
   double e = 0.0;
+  double strength = 0.0;    // tensile strength (Pa) of the softening law; 0: brittle
 };
 InterfaceInput parse_interface_words(const std::vector<std::string> &words,
                                      const std::string &itypes, const std::string &jtypes,

@@ -137,6 +137,10 @@ void put_type_tables(Record &r, int ntypes, const std::vector<Material> &materia
     material_to_record(materials[m], v.data());
     r.put("material." + std::to_string(m), v);
     r.put_text("material." + std::to_string(m) + ".name", materials[m].name);
+    // (the softening law's strength only where one was given: a brittle
+    // material's record is the one it always was)
+    if (materials[m].strength > 0.0)
+      r.put("material." + std::to_string(m) + ".strength", materials[m].strength);
   }
   std::vector<double> tmap;
   for (int i = 1; i <= ntypes; i++) tmap.push_back(type_material[i]);
@@ -158,6 +162,7 @@ void take_type_tables(const Record &r, int ntypes, std::vector<Material> &materi
       throw std::invalid_argument("corrupt restart materials");
     materials[m].name = r.text("material." + std::to_string(m) + ".name");
     material_from_record(materials[m], v.data());
+    materials[m].strength = r.value("material." + std::to_string(m) + ".strength", 0.0);
     try {
       validate_material(materials[m]);
     } catch (std::exception &e) {

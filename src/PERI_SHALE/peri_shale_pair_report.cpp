@@ -68,18 +68,33 @@ static std::string ply_report(const BondModel &model, int i)
    bond, or nothing (one material)
 ------------------------------------------------------------------------- */
 
+// the softening law of a pair, when it softens (else nothing)
+static std::string softening_report(const BondModel &model, int i, int j)
+{
+  if (!model.softens(i, j)) return "";
+  return fmt::format(
+      "    softening (bilinear) instead: elastic to s = {:.6g}, broken at s = {:.6g} "
+      "(s0 s1 = sc^2 = {:.6g}: the same G0)\n",
+      model.softening_onset(i, j), model.softening_end(i, j),
+      model.breaking_stretch(i, j) * model.breaking_stretch(i, j));
+}
+
 static std::string pair_report(const BondModel &model, InterlayerRule rule,
                                const std::vector<Material> &materials,
                                const std::vector<int> &type_material, int i, int j)
 {
   if (model.is_interface(i, j)) {
     const double e = model.interface_modulus(i, j);
-    return fmt::format("  types {}-{} interface: G0 = {:.6g} J/m^2, c0 = {:.6g} ({}), breaks "
+    const double st = model.interface_strength(i, j);
+    return fmt::format("  types {}-{} interface: G0 = {:.6g} J/m^2{}, c0 = {:.6g} ({}), breaks "
                        "at s = {:.6g}\n",
-                       i, j, model.interface_fracture_energy(i, j), model.peak_modulus(i, j),
+                       i, j, model.interface_fracture_energy(i, j),
+                       st > 0.0 ? fmt::format(", strength {:.6g} Pa", st) : std::string(),
+                       model.peak_modulus(i, j),
                        e > 0.0 ? fmt::format("E = {:.6g} Pa", e)
                                : std::string("mean of the two types"),
-                       model.breaking_stretch(i, j));
+                       model.breaking_stretch(i, j)) +
+        softening_report(model, i, j);
   }
   if (type_material[i] == type_material[j]) return "";
   const Model dim_model = model.model();
@@ -90,7 +105,8 @@ static std::string pair_report(const BondModel &model, InterlayerRule rule,
                      0.5 * conical_c0(dim_model, materials[type_material[i]].youngs_modulus, delta),
                      0.5 * conical_c0(dim_model, materials[type_material[j]].youngs_modulus, delta),
                      model.half_stretch_i(i, j), model.half_stretch_j(i, j),
-                     model.breaking_stretch(i, j), interlayer_rule_name(rule));
+                     model.breaking_stretch(i, j), interlayer_rule_name(rule)) +
+      softening_report(model, i, j);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -110,13 +126,16 @@ std::string pair_type_report(const BondModel &model, InterlayerRule rule,
       continue;
     }
     const Material &m = materials[type_material[i]];
-    mesg += fmt::format("  type {} material {}: E = {:.6g} Pa, G0 = {:.6g} J/m^2{}, c0 = {:.6g}, "
+    mesg += fmt::format("  type {} material {}: E = {:.6g} Pa, G0 = {:.6g} J/m^2{}{}, c0 = {:.6g}, "
                         "s0 = {:.6g}\n",
                         i, m.name, m.youngs_modulus, m.g0(model.model()),
                         m.fracture == FractureInput::KIC
                             ? fmt::format(" (from KIC = {:.6g} Pa m^0.5)", m.fracture_value)
                             : "",
+                        m.strength > 0.0 ? fmt::format(", strength {:.6g} Pa", m.strength)
+                                         : std::string(),
                         model.peak_modulus(i, i), model.breaking_stretch(i, i));
+    mesg += softening_report(model, i, i);
     if (model.ply_given(i)) mesg += ply_report(model, i);
   }
   for (int i = 1; i <= ntypes; i++)

@@ -89,10 +89,12 @@ inline double bond_energy(double c, double s, double xi)
   return 0.5 * c * s * s * xi;
 }
 
-// A material as the pair style uses it: E (Pa), G0 (J/m^2).
+// A material as the pair style uses it: E (Pa), G0 (J/m^2), and the
+// tensile strength (Pa) of the softening law (0: the paper's brittle law).
 struct BondMaterial {
   double youngs_modulus;
   double g0;
+  double strength = 0.0;
 };
 
 // Constants of one bond between two materials (possibly the same).

@@ -24,9 +24,16 @@ namespace {
   }
 }    // namespace
 
+double softened_stiffness(const BondModel &model, int it, int jt, double xi, double aj,
+                          double kappa)
+{
+  return model.entry_stiffness(it, jt, xi, aj) *
+      softening_factor(model.softening_onset(it, jt), model.softening_end(it, jt), kappa);
+}
+
 void row_constants(const BondModel &model, const RowInputs &in, double *const *r0,
                    double *const *kbond, double *const *gbond, double *const *sbond,
-                   double *smin_row)
+                   double *smin_row, const double *const *kappa)
 {
   const bool plies = gbond != nullptr;
   for (int i = 0; i < in.nrows; i++) {
@@ -45,7 +52,10 @@ void row_constants(const BondModel &model, const RowInputs &in, double *const *r
       const int jtype = in.type[j];
       const double aj = in.vfrac[j] * in.inv_thickness;
       if (!plies) {
-        kbond[i][k] = model.entry_stiffness(itype, jtype, r0[i][k], aj);
+        if (kappa && kappa[i][k] > 0.0)
+          kbond[i][k] = softened_stiffness(model, itype, jtype, r0[i][k], aj, kappa[i][k]);
+        else
+          kbond[i][k] = model.entry_stiffness(itype, jtype, r0[i][k], aj);
         continue;
       }
       double d[3];

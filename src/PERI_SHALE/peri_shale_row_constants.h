@@ -30,12 +30,20 @@ struct RowInputs {
   const int *periodicity = nullptr;    // per axis: periodic
 };
 
-// kbond[i][k] = c(xi) A_j / xi of every entry (0 when broken); with plies
-// (gbond not null) also each entry's factor g (0 when broken), breaking
-// stretch (infinite when broken) and each row's smallest in smin_row
+// kbond[i][k] = c(xi) A_j / xi of every entry (0 when broken), times its
+// softening factor where the entry's damage kappa (not null: the softening
+// law) is above 0; with plies (gbond not null) also each entry's factor g
+// (0 when broken), breaking stretch (infinite when broken) and each row's
+// smallest in smin_row
 void row_constants(const BondModel &model, const RowInputs &in, double *const *r0,
                    double *const *kbond, double *const *gbond, double *const *sbond,
-                   double *smin_row);
+                   double *smin_row, const double *const *kappa = nullptr);
+
+// the stiffness of an entry between types it and jt of reference length xi
+// to a partner of area (volume) aj with damage kappa: the one expression the
+// kernel's exact row and row_constants() both use (the same bits)
+double softened_stiffness(const BondModel &model, int it, int jt, double xi, double aj,
+                          double kappa);
 
 // the reference lengths of every row whose lengths are NaN (a row read or
 // received has all of them NaN), from the two reference positions; broken

@@ -8,7 +8,8 @@ using namespace LAMMPS_NS;
 
 int PeriShaleRowRecords::size(int flag, int n) const
 {
-  return 2 + store.row_record_size(flag) + PeriShalePartnerLinks::id_words(n);
+  return 2 + store.row_record_size(flag) + PeriShalePartnerLinks::id_words(n) +
+      n * store.entry_record_size(flag);
 }
 
 int PeriShaleRowRecords::pack(const PeriShaleLinkRows &rows, int i, int flag, double *buf) const
@@ -18,6 +19,7 @@ int PeriShaleRowRecords::pack(const PeriShaleLinkRows &rows, int i, int flag, do
   m += store.pack_row_fields(i, flag, buf + m);
   buf[m++] = ubuf(rows.tag0[i]).d;
   m += links.pack_ids(rows, i, buf + m);
+  m += store.pack_entry_fields(i, flag, rows.npartner[i], buf + m);
   return m;
 }
 
@@ -30,7 +32,10 @@ int PeriShaleRowRecords::unpack(const PeriShaleLinkRows &rows, int i, int flag, 
   rows.npartner[i] = n;
   m += store.unpack_row_fields(i, flag, buf + m);
   rows.tag0[i] = (tagint) ubuf(buf[m++]).i;
-  if (format >= 5) return m + links.unpack_ids(rows, i, n, buf + m);
+  if (format >= 5) {
+    m += links.unpack_ids(rows, i, n, buf + m);
+    return m + store.unpack_entry_fields(i, flag, n, buf + m);
+  }
   for (int k = 0; k < n; k++) {
     rows.link[i][k] = static_cast<int>(ubuf(buf[m++]).i);
     rows.r0[i][k] = buf[m++];
@@ -42,5 +47,6 @@ std::string PeriShaleRowRecords::field_names(int flag) const
 {
   std::string names;
   for (const auto &n : store.row_record_names(flag)) names += (names.empty() ? "" : " ") + n;
+  for (const auto &n : store.entry_record_names(flag)) names += (names.empty() ? "" : " ") + n;
   return names;
 }

@@ -5,8 +5,10 @@
    another rank (exchange) and of a row in a restart file are one layout:
    the entry count, the row fields with the record's flag
    (peri_shale_bond_store.h: TRAVELS or RESTART), the ID the lists know,
-   the partner IDs (two to a double when tags are 32-bit); the reference
-   lengths are computed again where the row arrives. Per-atom restart
+   the partner IDs (two to a double when tags are 32-bit), then the entry
+   fields with the flag (an enabled OPTIONAL field such as the softening
+   damage: one double per entry each); the reference lengths are computed
+   again where the row arrives. Per-atom restart
    format 5 is that layout; formats 3 and 4 held each entry's ID and
    reference length (two doubles) in place of the partner IDs. The global
    restart state is peri_shale_family_record.h.
