@@ -180,8 +180,9 @@ void BondModel::calibrate(Model model, double horizon, InterlayerRule rule,
 /* ----------------------------------------------------------------------
    the softening laws: a material's from its strength (its own c0 and
    brittle stretch); an interface's from its own strength; an inter-layer
-   bond between two materials softens from the smaller of its two
-   materials' onsets (a brittle material's onset: its critical stretch) to
+   bond between two materials of which one or both have a strength softens
+   from the smaller of its two materials' onsets (a brittle material's
+   onset: its critical stretch) to
    the stretch that keeps the rule's fracture energy, s1 = sc^2 / s0; a
    bond whose onset is not below its breaking stretch is brittle. Every
    other bond: s0 = s1 = sc, the paper's law.
@@ -223,8 +224,10 @@ void BondModel::calibrate_softening(const std::vector<BondMaterial> &bm)
           throw StrengthError(std::min(i, j), std::max(i, j), e.what());
         }
       } else {
+        // (between two brittle materials: the paper's inter-layer bond)
+        const bool either = bm[i].strength > 0.0 || bm[j].strength > 0.0;
         const double s0 = std::min(onset[i], onset[j]);
-        if (s0 < sc[ij]) {
+        if (either && s0 < sc[ij]) {
           soft_s0[ij] = s0;
           soft_s1[ij] = sc[ij] * sc[ij] / s0;
         }

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -15,6 +16,13 @@
 namespace PeriShale {
 
 namespace {
+  std::string num(double v)
+  {
+    char buf[64];
+    snprintf(buf, sizeof(buf), "%.6g", v);
+    return buf;
+  }
+
   constexpr double PI = 3.14159265358979323846;
   // quadrature points over a quarter of the directions (2d: the angle from
   // x; 3d: mu = cos of the polar angle from x); the kinks of the force
@@ -180,12 +188,11 @@ SofteningLaw find_softening_law(Model model, double c0, double delta, double sc,
 {
   const double smax = max_softening_strength(model, c0, delta, sc);
   if (!(strength > 0.0) || !std::isfinite(strength))
-    throw std::invalid_argument("the strength must be > 0 (Pa), got " + std::to_string(strength));
+    throw std::invalid_argument("the strength must be > 0 (Pa), got " + num(strength));
   if (strength > smax * (1.0 + 1.0e-12))
     throw std::invalid_argument(
-        "the strength " + std::to_string(strength) +
-        " Pa is above what a bond of this fracture energy can carry at this horizon (" +
-        std::to_string(smax) +
+        "the strength " + num(strength) +
+        " Pa is above what a bond of this fracture energy can carry at this horizon (" + num(smax) +
         " Pa, the brittle law's strength E sc): raise G0, lower the strength or the horizon");
   SofteningLaw law;
   if (strength >= smax) {
@@ -204,7 +211,7 @@ SofteningLaw find_softening_law(Model model, double c0, double delta, double sc,
     lo = hi;
     hi *= 2.0;
     if (hi > 1.0e8)
-      throw std::invalid_argument("the strength " + std::to_string(strength) +
+      throw std::invalid_argument("the strength " + num(strength) +
                                   " Pa is too small for a softening bond of this fracture energy");
   }
   for (int it = 0; it < 60 && hi / lo > 1.0 + 1.0e-11; it++) {

@@ -198,7 +198,7 @@ TEST(PairInput, Interface)
   EXPECT_EQ(error({"E", "1e9"}),
             "pair_coeff peri/shale interface between types * and * needs G0 value");
   EXPECT_EQ(error({"KIC", "1e6"}),
-            "pair_coeff peri/shale interface: unknown keyword KIC (expected G0, E)");
+            "pair_coeff peri/shale interface: unknown keyword KIC (expected G0, E, strength)");
   EXPECT_EQ(error({"G0"}), "pair_coeff peri/shale interface G0");
 }
 

@@ -148,8 +148,11 @@ TEST(Softening, BondModelTables)
   const std::vector<char> forms = {0, 1, 1, 1};
   // brittle everywhere: no softening, the tables are the paper's
   std::vector<BondMaterial> mats = {{0, 0}, {10e9, 50.0}, {20e9, 30.0}, {10e9, 50.0}};
+  for (InterlayerRule rule : {InterlayerRule::MIN, InterlayerRule::ENERGY, InterlayerRule::MAX}) {
+    model.calibrate(m, delta, rule, forms, mats);
+    EXPECT_FALSE(model.any_softening());
+  }
   model.calibrate(m, delta, InterlayerRule::MIN, forms, mats);
-  EXPECT_FALSE(model.any_softening());
   for (int i = 1; i <= 3; i++) {
     EXPECT_EQ(model.min_breaking_stretch(i),
               std::min({model.breaking_stretch(i, 1), model.breaking_stretch(i, 2),
