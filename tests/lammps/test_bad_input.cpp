@@ -122,7 +122,7 @@ TEST(BadInput, MaterialFile)
     const char *line;
     const char *needle;
   } cases[] = {
-      {"rock 1e9 G0", "expected 'name E G0|KIC value [density]'"},
+      {"rock 1e9 G0", "expected 'name E G0|KIC value [density] [strength value]'"},
       {"rock 1e9x G0 1", "1e9x"},
       {"rock -1e9 G0 1", "E must be > 0"},
       {"rock 1e9 G1 1", "G1"},
@@ -130,6 +130,9 @@ TEST(BadInput, MaterialFile)
       {"rock 1e9 KIC -1e6", "KIC must be > 0"},
       {"rock 1e9 G0 1 -2500", "density"},
       {"rock 1e9 G0 1 2500 extra", "6 words"},
+      {"rock 1e9 G0 1 2500 strength -3e6", "strength of rock must be > 0 (Pa), got '-3e6'"},
+      {"rock 1e9 G0 1 strength 3e6x", "3e6x"},
+      {"rock 1e9 G0 1 2500 strength", "strength"},
   };
   int n = 0;
   for (const auto &k : cases) {
