@@ -333,3 +333,29 @@ TEST(Omp, FluidAsSerial)
   EXPECT_TRUE(ser.x == thr.x);
   EXPECT_EQ(pser, pthr);
 }
+
+// The softening law on 2 threads: each thread's rows update their own
+// entries' damage and stiffness only, so the run is the serial run bit
+// for bit (the dissipated energy is summed per thread: to round-off).
+TEST(Omp, SofteningAsSerial)
+{
+  auto run = [](bool omp, double *dissipated) {
+    Lammps l;
+    if (omp) l.cmds({"package omp 2", "suffix omp"});
+    l.cmds(opening_plate(30, 16, 6.0));
+    l.cmds({"pair_coeff 1 1 E 8.58e9 KIC 0.99e6 density 2550 strength 4e6",
+            "compute en all peri/shale/energy", "thermo 0", "run 400"});
+    *dissipated = l.eval("c_en[3]");
+    State s;
+    s.style = l.lmp->force->pair_style;
+    for (int i = 0; i < l.lmp->atom->nlocal; i++)
+      s.x[l.lmp->atom->tag[i]] = {l.lmp->atom->x[i][0], l.lmp->atom->x[i][1], l.lmp->atom->x[i][2]};
+    return s;
+  };
+  double dser = 0.0, dthr = 0.0;
+  const State ser = run(false, &dser), thr = run(true, &dthr);
+  ASSERT_EQ(thr.style, "peri/shale/omp");
+  EXPECT_GT(dser, 0.0);
+  EXPECT_TRUE(ser.x == thr.x);
+  EXPECT_NEAR(dthr / dser, 1.0, 1e-12);
+}

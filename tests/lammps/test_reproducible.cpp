@@ -141,6 +141,9 @@ State gather(Lammps &l, MPI_Comm comm)
 }
 
 // run a variant on the first n ranks of the world; its state on world rank 0
+// the plate's rock with a tensile strength (the softening law)
+const char *SOFT_ROCK = "pair_coeff 1 1 E 8.58e9 KIC 0.99e6 density 2550 strength 12e6";
+
 State variant(int n, const std::string &name)
 {
   MPI_Comm comm;
@@ -160,6 +163,8 @@ State variant(int n, const std::string &name)
     const bool bedding =
         (name == "bedding" || name == "bedding_restart" || name == "bedding_no_blocks");
     if (bedding) l.cmd("pair_coeff 1 1 bedding 30 E_normal 5.148e9 G0_along 62.8 nu12 0.3");
+    const bool softening = (name == "softening" || name == "softening_restart");
+    if (softening) l.cmd(SOFT_ROCK);
     l.cmds(run_fixes(name == "skin" ? "1.0e-3" : "2.5e-4"));
     if (name == "thermo") {
       // energy and virial (global and per atom) tallied every 7 steps
@@ -169,7 +174,8 @@ State variant(int n, const std::string &name)
     }
     if (name == "frequent_reneighbor") l.cmd("neigh_modify every 10 delay 0 check no");
     if (name == "straight" || name == "sort" || name == "newton_off" || name == "skin" ||
-        name == "frequent_reneighbor" || name == "thermo" || name == "bedding" || no_blocks) {
+        name == "frequent_reneighbor" || name == "thermo" || name == "bedding" || no_blocks ||
+        name == "softening") {
       l.cmd("run " + std::to_string(NSTEPS));
     } else if (name == "two_runs") {
       l.cmds({"run " + half, "run " + half});
@@ -196,16 +202,18 @@ State variant(int n, const std::string &name)
       l.cmds({"fix bal all balance 50 1.0 shift x 10 1.0", "run " + std::to_string(NSTEPS)});
     } else if (name == "reset_ids") {
       l.cmds({"run " + half, "reset_atoms id sort yes", "run " + half});
-    } else if (name == "restart" || name == "bedding_restart") {
+    } else if (name == "restart" || name == "bedding_restart" || name == "softening_restart") {
       l.cmds({"run " + half, "write_restart " + restart});
     } else if (name == "fix_balance_shift_restart") {
       l.cmds(
           {"fix bal all balance 50 1.0 shift x 10 1.0", "run " + half, "write_restart " + restart});
     }
-    if (name != "restart" && name != "bedding_restart" && name != "fix_balance_shift_restart")
+    if (name != "restart" && name != "bedding_restart" && name != "fix_balance_shift_restart" &&
+        name != "softening_restart")
       s = gather(l, comm);
   }
-  if (name == "restart" || name == "bedding_restart" || name == "fix_balance_shift_restart") {
+  if (name == "restart" || name == "bedding_restart" || name == "fix_balance_shift_restart" ||
+      name == "softening_restart") {
     Lammps l(comm);
     l.cmd("read_restart " + restart);
     l.cmds(run_fixes());
@@ -286,6 +294,37 @@ TEST(Reproducible, AnisotropicPlyOnAnyRankCount)
     EXPECT_EQ(s.broken, ref.broken) << n << " ranks";
   }
   const State r = variant(2, "bedding_restart");
+  if (me == 0) {
+    const Diff d = compare(ref, r);
+    EXPECT_EQ(d.atoms, 0) << "restart: largest position difference " << d.dx;
+    EXPECT_EQ(r.broken, ref.broken) << "restart";
+  }
+}
+
+// The softening law: each end of a bond computes its damage from the same
+// stretch, its stiffness from the same expression at re-neighboring and in
+// the exact row, so the cracking run is bitwise the same on 1 to 4 ranks,
+// and continued from a restart file (which holds the damage) on 3 ranks
+TEST(Reproducible, SofteningOnAnyRankCount)
+{
+  ASSERT_EQ(nprocs, 4) << "run this test under mpirun -np 4";
+  const State ref = variant(1, "softening");
+  const State brittle = variant(1, "straight");
+  if (me == 0) {
+    expect_cracked(ref);
+    EXPECT_NE(brittle.broken, ref.broken);
+    EXPECT_NE(brittle.dissipated, ref.dissipated);
+  }
+  for (int n : {2, 4}) {
+    const State s = variant(n, "softening");
+    if (me != 0) continue;
+    const Diff d = compare(ref, s);
+    EXPECT_EQ(d.atoms, 0) << n << " ranks: largest position difference " << d.dx;
+    EXPECT_EQ(s.broken, ref.broken) << n << " ranks";
+    // (summed over ranks: to round-off)
+    EXPECT_NEAR(s.dissipated / ref.dissipated, 1.0, 1e-12) << n << " ranks";
+  }
+  const State r = variant(3, "softening_restart");
   if (me == 0) {
     const Diff d = compare(ref, r);
     EXPECT_EQ(d.atoms, 0) << "restart: largest position difference " << d.dx;
