@@ -95,8 +95,9 @@ void ComputePeriShaleEnergy::compute_vector()
   const int *npartner = bonds->npartner_of();
   double *const *r0 = bonds->reference_length();
   int *const *jlocal = bonds->current_partner_index("Compute peri/shale/energy");
-  double *const *gfac = bonds->bond_factor();    // anisotropic plies (else nullptr)
-  double *const *kap = bonds->peak_stretch();    // softening damage (else nullptr)
+  double *const *gfac = bonds->bond_factor();             // anisotropic plies (else nullptr)
+  double *const *kap = bonds->peak_stretch();             // softening damage (else nullptr)
+  double *const *sbk = bonds->bond_breaking_stretch();    // per-entry stretches (else nullptr)
   const PeriShale::BondModel &model = pair->bond_model();
   const double inv_h = pair->inv_thickness();
 
@@ -114,10 +115,13 @@ void ComputePeriShaleEnergy::compute_vector()
       const double r = sqrt(dx * dx + dy * dy + dz * dz);
       const double g = gfac ? gfac[i][k] : 1.0;
       // (a softened bond stores its secant's energy)
-      const double soft = (kap && kap[i][k] > 0.0)
-          ? PeriShale::softening_factor(model.softening_onset(type[i], type[j]),
-                                        model.softening_end(type[i], type[j]), kap[i][k])
-          : 1.0;
+      double soft = 1.0;
+      if (kap && kap[i][k] > 0.0) {
+        const double s0 = sbk ? sbk[i][k] : model.softening_onset(type[i], type[j]);
+        const double s1 = sbk ? model.entry_softening_end(type[i], type[j], s0)
+                              : model.softening_end(type[i], type[j]);
+        soft = PeriShale::softening_factor(s0, s1, kap[i][k]);
+      }
       local[1] +=
           0.5 * pair->bond_energy(type[i], type[j], r, r0[i][k], g) * soft * ai * vfrac[j] * inv_h;
     }

@@ -80,6 +80,10 @@ FixPeriShaleBonds::FixPeriShaleBonds(LAMMPS *lmp, int narg, char **arg) :
   // reached beyond its onset (0: undamaged); storage only with the law
   field.kappa = store.add_entry_double(
       "peak_stretch", Store::TRAVELS | Store::RESTART | Store::WIDENS | Store::OPTIONAL);
+  // Weibull heterogeneity: the particle's modulus and strength factors,
+  // drawn when the bonds are built; storage only with heterogeneity
+  field.wfac = store.add_row_double("weibull_factors",
+                                    Store::TRAVELS | Store::RESTART | Store::OPTIONAL, 1.0, 2);
   field.nintact = store.add_row_int("intact", 0, 0);
   field.vintact = store.add_row_double("intact_volume", 0, 0.0);
   sync_views();
@@ -175,7 +179,19 @@ void FixPeriShaleBonds::configure(const Settings &s)
   cfg = s;
   bedding_on = s.model.any_ply() ? 1 : 0;
   if (s.model.any_softening() && !store.enabled(field.kappa)) {
-    store.enable_entry(field.kappa);
+    store.enable(field.kappa);
+    sync_views();
+  }
+  hetero_on = s.model.heterogeneous() ? 1 : 0;
+  if (hetero_on && !store.enabled(field.wfac)) {
+    // (drawn when the bonds are built: bonds built without them are
+    // homogeneous for good)
+    if (built_flag)
+      error->all(FLERR,
+                 "Pair style peri/shale: a material has a Weibull shape now, but the bonds were "
+                 "built without heterogeneity; give the shapes and the seed before the first run "
+                 "(or 'clear' and start again)");
+    store.enable(field.wfac);
     sync_views();
   }
   configured = 1;
@@ -188,6 +204,11 @@ void FixPeriShaleBonds::configure(const Settings &s)
 
 void FixPeriShaleBonds::check_softening_kept()
 {
+  if (wrow && !cfg.model.heterogeneous() && built_flag)
+    error->all(FLERR,
+               "Pair style peri/shale: the bonds were built with Weibull heterogeneity, but no "
+               "material has a Weibull shape now; the particles' factors cannot be dropped (give "
+               "the shapes and the seed again, or 'clear' and start again)");
   if (!kappa || cfg.model.any_softening() || !built_flag) return;
   bigint mine = 0, all = 0;
   for (int i = 0; i < atom->nlocal; i++)
@@ -333,9 +354,22 @@ PeriShale::RowInputs FixPeriShaleBonds::row_inputs() const
 
 void FixPeriShaleBonds::update_bond_constants()
 {
-  if (bedding_on) plies.ensure(nrows, maxpartner);
-  PeriShale::row_constants(cfg.model, row_inputs(), r0, kbond, bedding_on ? plies.g : nullptr,
-                           plies.s, plies.smin, kappa);
+  const bool entries = bedding_on || hetero_on;
+  if (entries) plies.ensure(nrows, maxpartner);
+  // the Weibull factors of local particles and, by communication, of ghosts
+  const double *w = nullptr;
+  if (hetero_on && wrow) {
+    const int nall = atom->nlocal + atom->nghost;
+    wall.assign(3 * static_cast<std::size_t>(nall), 1.0);
+    for (int i = 0; i < atom->nlocal; i++) {
+      wall[3 * i] = wrow[i][0];
+      wall[3 * i + 1] = wrow[i][1];
+    }
+    forward_comm_vector3(wall);
+    w = wall.data();
+  }
+  PeriShale::row_constants(cfg.model, row_inputs(), r0, kbond, entries ? plies.g : nullptr, plies.s,
+                           plies.smin, kappa, w);
 }
 
 /* ----------------------------------------------------------------------
@@ -496,6 +530,11 @@ void FixPeriShaleBonds::build_families()
   if (kappa)
     for (int i = 0; i < atom->nlocal; i++)
       for (int k = 0; k < npartner[i]; k++) kappa[i][k] = 0.0;
+  // each particle's Weibull factors, from the seed and its reference
+  // position (kept from now on: the same after restarts and renumbering)
+  if (wrow)
+    for (int i = 0; i < atom->nlocal; i++)
+      cfg.model.particle_factors(atom->type[i], atom->x0[i], wrow[i]);
   builder.release();
 
   built_flag = 1;
@@ -630,6 +669,7 @@ void FixPeriShaleBonds::sync_views()
   xkeep = store.row_double_rows(field.xkeep);
   nbroken = store.row_int(field.nbroken);
   kappa = store.entry_double(field.kappa);
+  wrow = store.row_double_rows(field.wfac);
   nintact = store.row_int(field.nintact);
   vintact = store.row_double(field.vintact);
 }
@@ -774,10 +814,15 @@ void FixPeriShaleBonds::restart(char *buf)
                "it reads formats 3 to 5 and tagged records; start again from the input deck)",
                style, e.what());
   }
+  // (a file of a heterogeneous body: its particles' factors come with it)
+  if (st.atom_fields.find("weibull_factors") != std::string::npos && !store.enabled(field.wfac)) {
+    store.enable(field.wfac);
+    sync_views();
+  }
   // (a file of a softening run: its damage comes with it)
   if (st.atom_fields.find("peak_stretch[entry]") != std::string::npos &&
       !store.enabled(field.kappa)) {
-    store.enable_entry(field.kappa);
+    store.enable(field.kappa);
     sync_views();
   }
   const std::string problem = PeriShale::family_state_problem(

@@ -111,9 +111,18 @@ class FixPeriShaleBonds : public Fix {
   // with anisotropic plies (else nullptr): per entry the micro-modulus
   // factor g and the breaking stretch, and per row the smallest breaking
   // stretch of its entries (valid from re-neighboring to re-neighboring)
-  double *const *bond_factor() const { return bedding_on ? plies.g : nullptr; }
-  double *const *bond_breaking_stretch() const { return bedding_on ? plies.s : nullptr; }
-  const double *row_min_stretch() const { return bedding_on ? plies.smin : nullptr; }
+  // (also with Weibull heterogeneity: the factors include the bond's modulus
+  // factor, the stretches its strength factor; a softening pair's entry
+  // holds the stretch where it starts to soften)
+  double *const *bond_factor() const { return (bedding_on || hetero_on) ? plies.g : nullptr; }
+  double *const *bond_breaking_stretch() const
+  {
+    return (bedding_on || hetero_on) ? plies.s : nullptr;
+  }
+  const double *row_min_stretch() const { return (bedding_on || hetero_on) ? plies.smin : nullptr; }
+  // with Weibull heterogeneity (else nullptr): per local particle its
+  // modulus and strength factors
+  double *const *weibull_factors() const { return wrow; }
   // with a softening law (else nullptr): per entry its damage, the largest
   // stretch it reached beyond the onset (0: undamaged); the kernel's exact
   // row updates it, the entry's stiffness follows it (bond_stiffness())
@@ -241,6 +250,9 @@ class FixPeriShaleBonds : public Fix {
   // and whenever one of its bonds breaks
   int *nbroken;                // entries broken or lost
   double **kappa = nullptr;    // softening damage per entry (nullptr: no softening)
+  double **wrow = nullptr;     // Weibull factors per local particle (nullptr: homogeneous)
+  int hetero_on = 0;           // the model is heterogeneous
+  std::vector<double> wall;    // the factors of local and ghost particles, 3 each
   int *nintact;                // entries intact with the partner present
   double *vintact;             // volume of those partners
   int comm_mode = 0;           // forward communication: 0 no-fail flags, 1 tag0, 2 a 3-vector
@@ -291,7 +303,7 @@ class FixPeriShaleBonds : public Fix {
   // them, set again whenever the rows change shape (sync_views)
   PeriShale::BondStore store;
   struct {
-    int link, r0, kbond, npartner, vfamily, vprecut, xkeep, nbroken, kappa, nintact, vintact;
+    int link, r0, kbond, npartner, vfamily, vprecut, xkeep, nbroken, kappa, wfac, nintact, vintact;
   } field{};
   void sync_views();
   // the rows as exchange and restart records (peri_shale_row_records.h)

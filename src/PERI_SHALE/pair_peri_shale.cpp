@@ -494,8 +494,25 @@ void PairPeriShale::setup_tables()
     if (!has_material(i)) continue;
     const Material &m = materials[type2mat[i]];
     forms[i] = 1;
-    bm[i] = PeriShale::BondMaterial{m.youngs_modulus, m.g0(cfg.model), m.strength};
+    bm[i] = PeriShale::BondMaterial{m.youngs_modulus, m.g0(cfg.model), m.strength,
+                                    m.weibull_modulus, m.weibull_strength};
   }
+  // the heterogeneity needs its seed, and a seed needs a heterogeneous material
+  int hetero_type = 0;
+  for (int i = 1; i <= ntypes && !hetero_type; i++)
+    if (bm[i].weibull_modulus > 0.0 || bm[i].weibull_strength > 0.0) hetero_type = i;
+  if (hetero_type && cfg.seed <= 0)
+    error->all(FLERR,
+               "Pair style peri/shale: material {} of type {} has a Weibull shape (weibull_E "
+               "{:g}, weibull_strength {:g}) but pair_style has no seed: add 'seed N' (N > 0)",
+               materials[type2mat[hetero_type]].name, hetero_type, bm[hetero_type].weibull_modulus,
+               bm[hetero_type].weibull_strength);
+  if (!hetero_type && cfg.seed > 0)
+    error->all(FLERR,
+               "Pair style peri/shale seed {}: no material has a Weibull shape (weibull_E k or "
+               "weibull_strength k on its line of the material file or in pair_coeff)",
+               cfg.seed);
+  bmodel.set_seed(cfg.seed);
   try {
     bmodel.calibrate(cfg.model, cfg.horizon, cfg.rule, forms, bm);
   } catch (PeriShale::PlyError &e) {

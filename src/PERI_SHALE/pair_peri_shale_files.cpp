@@ -79,7 +79,11 @@ void PairPeriShaleFiles::bcast_material(PeriShale::Material &m)
   PeriShale::material_to_record(m, v);
   MPI_Bcast(v, PeriShale::MATERIAL_RECORD, MPI_DOUBLE, 0, world);
   PeriShale::material_from_record(m, v);
-  MPI_Bcast(&m.strength, 1, MPI_DOUBLE, 0, world);
+  double extra[3] = {m.strength, m.weibull_modulus, m.weibull_strength};
+  MPI_Bcast(extra, 3, MPI_DOUBLE, 0, world);
+  m.strength = extra[0];
+  m.weibull_modulus = extra[1];
+  m.weibull_strength = extra[2];
 }
 
 /* ----------------------------------------------------------------------

@@ -176,13 +176,16 @@ void PairPeriShaleLoops::exact_row(int i, double **f, Tally &tally, double &diss
       // largest one so far (beyond the onset); the entry's stiffness
       // follows, the energy the growth dissipates is counted, and at s1
       // the bond breaks (both ends compute the same stretch and damage)
+      // (with per-entry factors, Weibull heterogeneity: the entry's own
+      // onset, and its end that keeps s0 s1 = sc^2)
       const double s = (r - xi) / xi;
-      const double s0 = bmodel.softening_onset(it, jt);
-      const double s1 = bmodel.softening_end(it, jt);
+      const double s0 = sb ? sb[k] : bmodel.softening_onset(it, jt);
+      const double s1 = sb ? bmodel.entry_softening_end(it, jt, s0) : bmodel.softening_end(it, jt);
+      const double g = gb ? gb[k] : 1.0;
       double &kk = kap[i][k];
       if (s > s0 && s > kk && !(inofail | nofail[j]) && !freeze) {
         const double ai = vfrac[i] * inv_h, aj = vfrac[j] * inv_h;
-        const double c = bmodel.micro_modulus(it, jt, xi);
+        const double c = bmodel.micro_modulus(it, jt, xi, g);
         const double before = PeriShale::softening_dissipation(c, xi, s0, s1, kk);
         if (s >= s1) {
           dissipated +=
@@ -194,7 +197,7 @@ void PairPeriShaleLoops::exact_row(int i, double **f, Tally &tally, double &diss
         }
         kk = s;
         dissipated += 0.5 * (PeriShale::softening_dissipation(c, xi, s0, s1, s) - before) * ai * aj;
-        ik[k] = PeriShale::softened_stiffness(bmodel, it, jt, xi, aj, s);
+        ik[k] = PeriShale::softened_stiffness(bmodel, it, jt, xi, aj, g, s0, s1, s);
       }
     } else {
       const double sck = sb ? sb[k] : sc_i[jt];
@@ -221,10 +224,13 @@ void PairPeriShaleLoops::exact_row(int i, double **f, Tally &tally, double &diss
       const double fk = (r > 0.0) ? ik[k] * (r - xi) / r : 0.0;
       const double ai = vfrac[i] * inv_h, aj = vfrac[j] * inv_h;
       // (a softened bond's energy is its secant's)
-      const double soft = (kap && kap[i][k] > 0.0)
-          ? PeriShale::softening_factor(bmodel.softening_onset(it, jt),
-                                        bmodel.softening_end(it, jt), kap[i][k])
-          : 1.0;
+      double soft = 1.0;
+      if (kap && kap[i][k] > 0.0) {
+        const double s0 = sb ? sb[k] : bmodel.softening_onset(it, jt);
+        const double s1 = sb ? bmodel.entry_softening_end(it, jt, s0)
+                             : bmodel.softening_end(it, jt);
+        soft = PeriShale::softening_factor(s0, s1, kap[i][k]);
+      }
       const double evdwl =
           eflag ? 0.5 * bmodel.energy(it, jt, r, xi, gb ? gb[k] : 1.0) * soft * (ai + aj) : 0.0;
       tally(i, evdwl, -fk * ai, -delx, -dely, -delz);

@@ -5,6 +5,8 @@
 
 #include "peri_shale_bond_model.h"
 
+#include "peri_shale_weibull.h"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -21,6 +23,9 @@ void BondModel::resize(int ntypes)
   soft_s0.assign(n * n, 0.0);
   soft_s1.assign(n * n, 0.0);
   nsoft = 0;
+  wk_e.assign(n, 0.0);
+  wk_s.assign(n, 0.0);
+  nhetero = 0;
   ply_set.assign(n, 0);
   ply_in.assign(n, BeddingInput());
   forms.assign(n, 0);
@@ -166,6 +171,12 @@ void BondModel::calibrate(Model model, double horizon, InterlayerRule rule,
       }
     }
   calibrate_softening(bm);
+  nhetero = 0;
+  for (int i = 1; i < nt; i++) {
+    wk_e[i] = forms[i] ? materials[i].weibull_modulus : 0.0;
+    wk_s[i] = forms[i] ? materials[i].weibull_strength : 0.0;
+    if (wk_e[i] > 0.0 || wk_s[i] > 0.0) nhetero++;
+  }
   // per type, the smallest stretch at which one of its bonds breaks or
   // starts to soften: a row stretched less than that everywhere is linear
   // and breaks nothing (the vectorised rows)
@@ -254,6 +265,14 @@ BondFactors BondModel::factors(int i, int j, const double *d) const
   return fac;
 }
 
+void BondModel::particle_factors(int i, const double *x0, double *w) const
+{
+  const std::int64_t id = position_key(x0);
+  w[0] = (wk_e[i] > 0.0) ? weibull_factor(wk_e[i], hashed_uniform(seed, id, WEIBULL_MODULUS)) : 1.0;
+  w[1] = (wk_s[i] > 0.0) ? weibull_factor(wk_s[i], hashed_uniform(seed, id, WEIBULL_STRENGTH))
+                         : 1.0;
+}
+
 std::vector<double> BondModel::timestep_constants(double inv_thickness) const
 {
   std::vector<double> v;
@@ -261,6 +280,11 @@ std::vector<double> BondModel::timestep_constants(double inv_thickness) const
     for (int j = 1; j < nt; j++) v.push_back(c0[at(i, j)]);
   v.push_back(delta);
   v.push_back(inv_thickness);
+  // the heterogeneity's seed and shapes (none without)
+  if (heterogeneous()) {
+    v.push_back(static_cast<double>(seed));
+    for (int i = 1; i < nt; i++) v.insert(v.end(), {wk_e[i], wk_s[i]});
+  }
   // anisotropic plies: their stiffness factors too (none without plies)
   if (any_ply())
     for (int i = 1; i < nt; i++)

@@ -83,6 +83,11 @@ class BondModel {
   void put_inputs(Record &r) const;
   void take_inputs(const Record &r);
 
+  // the seed of the Weibull heterogeneity (0: none given); the shapes are
+  // the materials' (calibrate())
+  void set_seed(long s) { seed = s; }
+  long weibull_seed() const { return seed; }
+
   // ---- calibration ----
   // materials[t]: E (Pa), G0 (J/m^2, for this model) and the tensile
   // strength (Pa; 0: the paper's brittle law) of type t's material;
@@ -123,6 +128,22 @@ class BondModel {
   // linear (the vectorised rows)
   double min_breaking_stretch(int i) const { return sc_min[i]; }
   const double *min_breaking_stretches() const { return sc_min.data(); }
+
+  // Weibull heterogeneity (peri_shale_weibull.h): some type has a shape;
+  // type i's shapes (0: that property homogeneous); a particle's factors
+  // (modulus, strength) from its type and reference position x0, 1 where
+  // homogeneous
+  bool heterogeneous() const { return nhetero > 0; }
+  double weibull_modulus_shape(int i) const { return wk_e[i]; }
+  double weibull_strength_shape(int i) const { return wk_s[i]; }
+  void particle_factors(int i, const double *x0, double *w) const;
+  // a softening entry's end s1 for its onset s0 (a strength factor moved
+  // the pair's onset): the pair's end times its onset over s0, so
+  // s0 s1 = sc^2 still (the pair's end, bit for bit, at the pair's onset)
+  double entry_softening_end(int i, int j, double s0) const
+  {
+    return soft_s1[at(i, j)] * (soft_s0[at(i, j)] / s0);
+  }
 
   // the per-pair tables, row-major (ntypes + 1)^2 (for the pair style's
   // extract())
@@ -185,7 +206,10 @@ class BondModel {
   std::vector<double> c0, sc, s0i, s0j;    // per pair
   std::vector<double> soft_s0, soft_s1;    // per pair
   int nsoft = 0;                           // pairs that soften
-  std::vector<double> sc_min;              // per type
+  std::vector<double> wk_e, wk_s;          // per type: Weibull shapes
+  int nhetero = 0;                         // types with a shape
+  long seed = 0;
+  std::vector<double> sc_min;    // per type
 };
 
 }    // namespace PeriShale

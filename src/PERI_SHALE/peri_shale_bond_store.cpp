@@ -65,14 +65,21 @@ int BondStore::add_entry(std::vector<Table<T>> &tables, const std::string &name,
   return static_cast<int>(tables.size()) - 1;
 }
 
-void BondStore::enable_entry(int h)
+void BondStore::enable(int h)
 {
   Table<double> &t = doubles[h];
   if (t.on) return;
   t.on = true;
+  if (t.entry) {
+    t.ncomp = 0;
+    t.resize(nrows, nwidth, 0, 0);
+    return;
+  }
+  const int nc = t.ncomp;
   t.ncomp = 0;
-  t.resize(nrows, nwidth, 0, 0);
-  std::memset(t.data.get(), 0, t.capacity);
+  t.resize(nrows, nc, 0, 0);
+  for (int i = 0; i < nrows; i++)
+    for (int c = 0; c < nc; c++) t.rowp[i][c] = t.clear;
 }
 
 int BondStore::add_entry_int(const std::string &name, int flags)
@@ -108,13 +115,17 @@ int BondStore::add_row_double(const std::string &name, int flags, double clear, 
   t.flags = flags;
   t.entry = false;
   t.clear = clear;
-  t.ncomp = 0;
-  t.resize(nrows, ncomp, 0, 0);
+  t.ncomp = ncomp;
+  t.on = !(flags & OPTIONAL);
   doubles.push_back(std::move(t));
   const int h = static_cast<int>(doubles.size()) - 1;
   order.push_back({false, h});
-  for (int i = 0; i < nrows; i++)
-    for (int c = 0; c < ncomp; c++) doubles[h].rowp[i][c] = clear;
+  if (doubles[h].on) {
+    doubles[h].ncomp = 0;
+    doubles[h].resize(nrows, ncomp, 0, 0);
+    for (int i = 0; i < nrows; i++)
+      for (int c = 0; c < ncomp; c++) doubles[h].rowp[i][c] = clear;
+  }
   return h;
 }
 
@@ -169,7 +180,7 @@ void BondStore::clear_row(int i)
   for (auto &t : ints)
     if (!t.entry) t.rowp[i][0] = t.clear;
   for (auto &t : doubles)
-    if (!t.entry)
+    if (!t.entry && t.on)
       for (int c = 0; c < t.ncomp; c++) t.rowp[i][c] = t.clear;
 }
 
@@ -177,7 +188,7 @@ int BondStore::row_record_size(int flag) const
 {
   int n = 0;
   for (const Field &f : order)
-    if (f.is_int ? (ints[f.h].flags & flag) : (doubles[f.h].flags & flag))
+    if (f.is_int ? (ints[f.h].flags & flag) : (doubles[f.h].on && (doubles[f.h].flags & flag)))
       n += f.is_int ? 1 : doubles[f.h].ncomp;
   return n;
 }
@@ -188,7 +199,7 @@ int BondStore::pack_row_fields(int i, int flag, double *buf) const
   for (const Field &f : order) {
     if (f.is_int) {
       if (ints[f.h].flags & flag) buf[m++] = static_cast<double>(ints[f.h].rowp[i][0]);
-    } else if (doubles[f.h].flags & flag) {
+    } else if (doubles[f.h].on && (doubles[f.h].flags & flag)) {
       for (int c = 0; c < doubles[f.h].ncomp; c++) buf[m++] = doubles[f.h].rowp[i][c];
     }
   }
@@ -201,7 +212,7 @@ int BondStore::unpack_row_fields(int i, int flag, const double *buf)
   for (const Field &f : order) {
     if (f.is_int) {
       if (ints[f.h].flags & flag) ints[f.h].rowp[i][0] = static_cast<int>(buf[m++]);
-    } else if (doubles[f.h].flags & flag) {
+    } else if (doubles[f.h].on && (doubles[f.h].flags & flag)) {
       for (int c = 0; c < doubles[f.h].ncomp; c++) doubles[f.h].rowp[i][c] = buf[m++];
     }
   }
@@ -212,7 +223,7 @@ std::vector<std::string> BondStore::row_record_names(int flag) const
 {
   std::vector<std::string> names;
   for (const Field &f : order) {
-    const int fl = f.is_int ? ints[f.h].flags : doubles[f.h].flags;
+    const int fl = f.is_int ? ints[f.h].flags : (doubles[f.h].on ? doubles[f.h].flags : 0);
     if (fl & flag) names.push_back(f.is_int ? ints[f.h].name : doubles[f.h].name);
   }
   return names;

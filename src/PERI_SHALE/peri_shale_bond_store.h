@@ -30,7 +30,7 @@ class BondStore {
     TRAVELS = 1,    // packed with its particle when it moves to another rank
     RESTART = 2,    // written to restart files with its particle
     WIDENS = 4,     // (entry fields) kept when the rows grow wider (else undefined)
-    OPTIONAL = 8    // (entry fields) no storage until enable_entry(): a body without
+    OPTIONAL = 8    // (double fields) no storage until enable(): a body without
                     // the physics that needs it pays nothing
   };
   // declarations (before the first rows): each returns the field's handle.
@@ -41,9 +41,10 @@ class BondStore {
   int add_row_int(const std::string &name, int flags, int clear);
   int add_row_double(const std::string &name, int flags, double clear, int ncomp = 1);
 
-  // an OPTIONAL entry field gets its storage (every entry 0), and from then
-  // on is in the records of its flags; enabled() says whether it has it
-  void enable_entry(int h);
+  // an OPTIONAL double field gets its storage (every entry 0, every row
+  // its clear value), and from then on is in the records of its flags;
+  // enabled() says whether it has it
+  void enable(int h);
   bool enabled(int h) const { return doubles[h].on; }
 
   int rows() const { return nrows; }
@@ -66,9 +67,10 @@ class BondStore {
   int **entry_int(int h) { return ints[h].rowp.data(); }
   double **entry_double(int h) { return doubles[h].on ? doubles[h].rowp.data() : nullptr; }
   int *row_int(int h) { return ints[h].data.get(); }
-  // (ncomp > 1: the row pointers, as entry_double)
-  double *row_double(int h) { return doubles[h].data.get(); }
-  double **row_double_rows(int h) { return doubles[h].rowp.data(); }
+  // (ncomp > 1: the row pointers, as entry_double; nullptr for an OPTIONAL
+  // field not enabled)
+  double *row_double(int h) { return doubles[h].on ? doubles[h].data.get() : nullptr; }
+  double **row_double_rows(int h) { return doubles[h].on ? doubles[h].rowp.data() : nullptr; }
 
   // the row fields with flag (TRAVELS or RESTART), in declaration order:
   // doubles per row, and packing them (returns the doubles written/read)

@@ -65,14 +65,29 @@ void validate_material(const Material &m)
     throw std::invalid_argument("density must be > 0 (kg/m^3), got " + num(m.density));
   if (m.strength < 0.0)
     throw std::invalid_argument("strength must be > 0 (Pa), got " + num(m.strength));
+  if (m.weibull_modulus < 0.0 || m.weibull_strength < 0.0)
+    throw std::invalid_argument("a Weibull shape must be > 0");
 }
 
-static double parse_strength(const std::string &word, const std::string &who)
+// the optional keywords of a material: strength, weibull_E, weibull_strength
+static bool material_keyword(Material &m, const std::string &key, const std::string &val,
+                             const std::string &who)
 {
-  const double v = parse_number(word, "strength" + who);
-  if (!(v > 0.0))
-    throw std::invalid_argument("strength" + who + " must be > 0 (Pa), got '" + word + "'");
-  return v;
+  if (key == "strength") {
+    const double v = parse_number(val, "strength" + who);
+    if (!(v > 0.0))
+      throw std::invalid_argument("strength" + who + " must be > 0 (Pa), got '" + val + "'");
+    m.strength = v;
+    return true;
+  }
+  if (key == "weibull_E" || key == "weibull_strength") {
+    const double v = parse_number(val, key + who);
+    if (!(v > 0.0))
+      throw std::invalid_argument(key + who + " (a Weibull shape) must be > 0, got '" + val + "'");
+    (key == "weibull_E" ? m.weibull_modulus : m.weibull_strength) = v;
+    return true;
+  }
+  return false;
 }
 
 std::string implausible_in_si(const Material &m)
@@ -106,29 +121,33 @@ std::string implausible_in_si(const Material &m)
 
 Material parse_material_line(const std::string &line)
 {
-  auto words = split_words(line);
-  // (a trailing 'strength value': the softening law)
-  std::string strength;
-  if (words.size() >= 6 && words[words.size() - 2] == "strength") {
-    strength = words.back();
-    words.resize(words.size() - 2);
-  }
-  if (words.size() != 4 && words.size() != 5)
-    throw std::invalid_argument("expected 'name E G0|KIC value [density] [strength value]', got " +
-                                std::to_string(words.size() + (strength.empty() ? 0 : 2)) +
-                                " words");
+  const auto words = split_words(line);
+  // name E G0|KIC value [density], then keyword value pairs
+  std::size_t npos = words.size();
+  for (std::size_t k = 4; k < words.size(); k++)
+    if (words[k] == "strength" || words[k] == "weibull_E" || words[k] == "weibull_strength") {
+      npos = k;
+      break;
+    }
+  if ((npos != 4 && npos != 5) || (words.size() - npos) % 2 != 0)
+    throw std::invalid_argument(
+        "expected 'name E G0|KIC value [density] [strength value] [weibull_E k] "
+        "[weibull_strength k]', got " +
+        std::to_string(words.size()) + " words");
   Material m;
   m.name = words[0];
   m.youngs_modulus = parse_number(words[1], "E of " + m.name);
   m.fracture = parse_fracture_key(words[2]);
   m.fracture_value = parse_number(words[3], words[2] + " of " + m.name);
-  if (words.size() == 5) {
+  if (npos == 5) {
     m.density = parse_number(words[4], "density of " + m.name);
     if (!(m.density > 0.0))
       throw std::invalid_argument("density of " + m.name + " must be > 0 (kg/m^3), got '" +
                                   words[4] + "'");
   }
-  if (!strength.empty()) m.strength = parse_strength(strength, " of " + m.name);
+  for (std::size_t k = npos; k + 1 < words.size(); k += 2)
+    if (!material_keyword(m, words[k], words[k + 1], " of " + m.name))
+      throw std::invalid_argument("unknown keyword '" + words[k] + "' of " + m.name);
   validate_material(m);
   return m;
 }
@@ -153,11 +172,10 @@ Material parse_material_keywords(const std::vector<std::string> &words)
       m.density = parse_number(val, "density");
       if (!(m.density > 0.0))
         throw std::invalid_argument("density must be > 0 (kg/m^3), got '" + val + "'");
-    } else if (key == "strength") {
-      m.strength = parse_strength(val, "");
-    } else {
-      throw std::invalid_argument("unknown keyword '" + key +
-                                  "' (expected E, G0, KIC, density, strength)");
+    } else if (!material_keyword(m, key, val, "")) {
+      throw std::invalid_argument(
+          "unknown keyword '" + key +
+          "' (expected E, G0, KIC, density, strength, weibull_E, weibull_strength)");
     }
   }
   if (!have_e) throw std::invalid_argument("missing Young's modulus: 'E value'");

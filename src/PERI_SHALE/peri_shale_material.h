@@ -27,6 +27,9 @@ struct Material {
   double fracture_value = 0.0;    // G0 (J/m^2) or K_IC (Pa m^0.5)
   double density = 0.0;           // kg/m^3; 0 = not given
   double strength = 0.0;          // tensile strength (Pa) of the softening law; 0 = brittle
+  // Weibull shapes of the per-particle modulus and strength factors (0:
+  // homogeneous; peri_shale_weibull.h)
+  double weibull_modulus = 0.0, weibull_strength = 0.0;
 
   // G0 (J/m^2) for a dimension model (K_IC is converted, G0 used as given)
   double g0(Model model) const;
@@ -39,12 +42,14 @@ double parse_number(const std::string &word, const std::string &what);
 // Split on whitespace.
 std::vector<std::string> split_words(const std::string &line);
 
-// One material line: "name E G0|KIC value [density] [strength value]".
-// E, the fracture value, the density and the strength must be > 0.
+// One material line: "name E G0|KIC value [density] [keyword value ...]",
+// keywords strength, weibull_E, weibull_strength. E, the fracture value,
+// the density, the strength and the Weibull shapes must be > 0.
 Material parse_material_line(const std::string &line);
 
 // Explicit per-type form of pair_coeff after the two type arguments:
-// "E value G0|KIC value [density value] [strength value]".
+// "E value G0|KIC value [density value] [strength value] [weibull_E k]
+// [weibull_strength k]".
 Material parse_material_keywords(const std::vector<std::string> &words);
 
 // Check a material's numbers (positive, finite); throws with a message.
@@ -52,7 +57,8 @@ void validate_material(const Material &m);
 
 // A material's numbers as a fixed record (E, fracture value, density, 1 for
 // K_IC / 0 for G0) and back: the one layout for broadcasting and for
-// restart files (the name and the strength travel separately).
+// restart files (the name, the strength and the Weibull shapes travel
+// separately).
 constexpr int MATERIAL_RECORD = 4;
 void material_to_record(const Material &m, double *v);
 void material_from_record(Material &m, const double *v);

@@ -52,11 +52,17 @@ static void parse_pair_style_keyword(const std::string &key, const std::string &
     s.check_units = read.logical(val);
   } else if (key == "blocks") {
     s.blocks = read.logical(val);
+  } else if (key == "seed") {
+    const double v = read.value(val);
+    if (!(v >= 1.0) || v != std::floor(v) || v > 2147483647.0)
+      throw std::invalid_argument(
+          "Pair style peri/shale seed must be an integer from 1 to 2147483647, got " + val);
+    s.seed = static_cast<long>(v);
   } else {
     throw std::invalid_argument(
         "Unknown pair style peri/shale keyword " + key +
         " (expected model, interlayer, thickness, timestep_check, timestep_safety, "
-        "timestep_estimate, contact, contact_scale, runaway, check_units, blocks)");
+        "timestep_estimate, contact, contact_scale, runaway, check_units, blocks, seed)");
   }
 }
 

@@ -53,6 +53,7 @@ struct PairSettings {
   double runaway = 10.0;    // in body sizes (0: no check)
   int check_units = 1;      // plausibility of the materials in si
   int blocks = 1;           // bond blocks
+  long seed = 0;            // of the Weibull heterogeneity (0: none given)
   // the particle spacing of the contact distances: fixed at the first
   // run with contact (0 until then), kept by later pair_style commands
   double contact_dx = 0.0;

@@ -104,6 +104,7 @@ void put_settings(Record &r, const PairSettings &s)
   r.put("check_units", s.check_units);
   r.put("contact_dx", s.contact_dx);
   r.put("blocks", s.blocks);
+  if (s.seed > 0) r.put("seed", static_cast<double>(s.seed));
 }
 
 void take_settings(const Record &r, PairSettings &s)
@@ -124,6 +125,7 @@ void take_settings(const Record &r, PairSettings &s)
   s.check_units = static_cast<int>(r.value("check_units", 1.0));
   s.contact_dx = r.value("contact_dx", 0.0);
   s.blocks = static_cast<int>(r.value("blocks", 1.0));
+  s.seed = static_cast<long>(r.value("seed", 0.0));
 }
 
 /* ---------------------------------------------------------------------- */
@@ -141,6 +143,9 @@ void put_type_tables(Record &r, int ntypes, const std::vector<Material> &materia
     // material's record is the one it always was)
     if (materials[m].strength > 0.0)
       r.put("material." + std::to_string(m) + ".strength", materials[m].strength);
+    if (materials[m].weibull_modulus > 0.0 || materials[m].weibull_strength > 0.0)
+      r.put("material." + std::to_string(m) + ".weibull",
+            std::vector<double>{materials[m].weibull_modulus, materials[m].weibull_strength});
   }
   std::vector<double> tmap;
   for (int i = 1; i <= ntypes; i++) tmap.push_back(type_material[i]);
@@ -163,6 +168,13 @@ void take_type_tables(const Record &r, int ntypes, std::vector<Material> &materi
     materials[m].name = r.text("material." + std::to_string(m) + ".name");
     material_from_record(materials[m], v.data());
     materials[m].strength = r.value("material." + std::to_string(m) + ".strength", 0.0);
+    const std::string wtag = "material." + std::to_string(m) + ".weibull";
+    if (r.has(wtag)) {
+      const auto &w = r.values(wtag);
+      if (w.size() != 2) throw std::invalid_argument("corrupt restart materials");
+      materials[m].weibull_modulus = w[0];
+      materials[m].weibull_strength = w[1];
+    }
     try {
       validate_material(materials[m]);
     } catch (std::exception &e) {

@@ -136,6 +136,17 @@ std::string pair_type_report(const BondModel &model, InterlayerRule rule,
                                          : std::string(),
                         model.peak_modulus(i, i), model.breaking_stretch(i, i));
     mesg += softening_report(model, i, i);
+    if (model.weibull_modulus_shape(i) > 0.0 || model.weibull_strength_shape(i) > 0.0)
+      mesg += fmt::format("    Weibull heterogeneity (seed {}): per-particle factors of mean 1, "
+                          "modulus shape {}, strength shape {} (a bond: the mean of its ends' "
+                          "modulus factors, the smaller strength factor)\n",
+                          model.weibull_seed(),
+                          model.weibull_modulus_shape(i) > 0.0
+                              ? fmt::format("{:g}", model.weibull_modulus_shape(i))
+                              : std::string("none"),
+                          model.weibull_strength_shape(i) > 0.0
+                              ? fmt::format("{:g}", model.weibull_strength_shape(i))
+                              : std::string("none"));
     if (model.ply_given(i)) mesg += ply_report(model, i);
   }
   for (int i = 1; i <= ntypes; i++)

@@ -89,12 +89,16 @@ inline double bond_energy(double c, double s, double xi)
   return 0.5 * c * s * s * xi;
 }
 
-// A material as the pair style uses it: E (Pa), G0 (J/m^2), and the
-// tensile strength (Pa) of the softening law (0: the paper's brittle law).
+// A material as the pair style uses it: E (Pa), G0 (J/m^2), the tensile
+// strength (Pa) of the softening law (0: the paper's brittle law) and its
+// heterogeneity.
 struct BondMaterial {
   double youngs_modulus;
   double g0;
   double strength = 0.0;
+  // Weibull shapes of the per-particle modulus and strength factors (0:
+  // homogeneous)
+  double weibull_modulus = 0.0, weibull_strength = 0.0;
 };
 
 // Constants of one bond between two materials (possibly the same).

@@ -9,6 +9,7 @@
 #include "peri_shale_bond_model.h"
 #include "peri_shale_bond_rows.h"
 #include "peri_shale_geometry.h"
+#include "peri_shale_weibull.h"
 
 #include <algorithm>
 #include <cmath>
@@ -24,18 +25,17 @@ namespace {
   }
 }    // namespace
 
-double softened_stiffness(const BondModel &model, int it, int jt, double xi, double aj,
-                          double kappa)
+double softened_stiffness(const BondModel &model, int it, int jt, double xi, double aj, double g,
+                          double s0, double s1, double kappa)
 {
-  return model.entry_stiffness(it, jt, xi, aj) *
-      softening_factor(model.softening_onset(it, jt), model.softening_end(it, jt), kappa);
+  return model.entry_stiffness(it, jt, xi, aj, g) * softening_factor(s0, s1, kappa);
 }
 
 void row_constants(const BondModel &model, const RowInputs &in, double *const *r0,
                    double *const *kbond, double *const *gbond, double *const *sbond,
-                   double *smin_row, const double *const *kappa)
+                   double *smin_row, const double *const *kappa, const double *wfac)
 {
-  const bool plies = gbond != nullptr;
+  const bool entries = gbond != nullptr;
   for (int i = 0; i < in.nrows; i++) {
     const int itype = in.type[i];
     double smin = HUGE_VAL;
@@ -43,7 +43,7 @@ void row_constants(const BondModel &model, const RowInputs &in, double *const *r
       const int j = in.link[i][k];
       if (j < 0) {
         kbond[i][k] = 0.0;
-        if (plies) {
+        if (entries) {
           gbond[i][k] = 0.0;
           sbond[i][k] = HUGE_VAL;
         }
@@ -51,9 +51,12 @@ void row_constants(const BondModel &model, const RowInputs &in, double *const *r
       }
       const int jtype = in.type[j];
       const double aj = in.vfrac[j] * in.inv_thickness;
-      if (!plies) {
-        if (kappa && kappa[i][k] > 0.0)
-          kbond[i][k] = softened_stiffness(model, itype, jtype, r0[i][k], aj, kappa[i][k]);
+      const bool damaged = kappa && kappa[i][k] > 0.0;
+      if (!entries) {
+        if (damaged)
+          kbond[i][k] = softened_stiffness(model, itype, jtype, r0[i][k], aj, 1.0,
+                                           model.softening_onset(itype, jtype),
+                                           model.softening_end(itype, jtype), kappa[i][k]);
         else
           kbond[i][k] = model.entry_stiffness(itype, jtype, r0[i][k], aj);
         continue;
@@ -61,12 +64,27 @@ void row_constants(const BondModel &model, const RowInputs &in, double *const *r
       double d[3];
       reference_vector(in, i, j, d);
       const BondFactors fac = model.factors(itype, jtype, d);
-      kbond[i][k] = model.entry_stiffness(itype, jtype, r0[i][k], aj, fac.g);
-      gbond[i][k] = fac.g;
-      sbond[i][k] = model.entry_breaking_stretch(itype, jtype, fac.q);
+      double g = fac.g, ws = 1.0;
+      if (wfac) {
+        g *= bond_modulus_factor(wfac[3 * i], wfac[3 * j]);
+        ws = bond_strength_factor(wfac[3 * i + 1], wfac[3 * j + 1]);
+      }
+      gbond[i][k] = g;
+      if (model.softens(itype, jtype)) {
+        // (softening pairs are isotropic: fac.q is 1)
+        const double s0 = model.softening_onset(itype, jtype) * ws;
+        sbond[i][k] = s0;
+        kbond[i][k] = damaged
+            ? softened_stiffness(model, itype, jtype, r0[i][k], aj, g, s0,
+                                 model.entry_softening_end(itype, jtype, s0), kappa[i][k])
+            : model.entry_stiffness(itype, jtype, r0[i][k], aj, g);
+      } else {
+        sbond[i][k] = model.entry_breaking_stretch(itype, jtype, fac.q) * ws;
+        kbond[i][k] = model.entry_stiffness(itype, jtype, r0[i][k], aj, g);
+      }
       smin = std::min(smin, sbond[i][k]);
     }
-    if (plies) smin_row[i] = smin;
+    if (entries) smin_row[i] = smin;
   }
 }
 

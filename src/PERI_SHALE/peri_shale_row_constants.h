@@ -32,18 +32,25 @@ struct RowInputs {
 
 // kbond[i][k] = c(xi) A_j / xi of every entry (0 when broken), times its
 // softening factor where the entry's damage kappa (not null: the softening
-// law) is above 0; with plies (gbond not null) also each entry's factor g
-// (0 when broken), breaking stretch (infinite when broken) and each row's
+// law) is above 0. With per-entry factors (gbond not null: anisotropic
+// plies, or Weibull heterogeneity with wfac, 3 per local and ghost atom:
+// modulus and strength factors, one unused) also each entry's micro-modulus factor g
+// (0 when broken; the plies' times the bond's mean modulus factor), its
+// stretch sbond (infinite when broken): where it breaks (the plies' times
+// the bond's smaller strength factor) or, for a softening pair, where it
+// starts to soften (the pair's onset times that factor), and each row's
 // smallest in smin_row
 void row_constants(const BondModel &model, const RowInputs &in, double *const *r0,
                    double *const *kbond, double *const *gbond, double *const *sbond,
-                   double *smin_row, const double *const *kappa = nullptr);
+                   double *smin_row, const double *const *kappa = nullptr,
+                   const double *wfac = nullptr);
 
 // the stiffness of an entry between types it and jt of reference length xi
-// to a partner of area (volume) aj with damage kappa: the one expression the
-// kernel's exact row and row_constants() both use (the same bits)
-double softened_stiffness(const BondModel &model, int it, int jt, double xi, double aj,
-                          double kappa);
+// to a partner of area (volume) aj, with factor g, softening from s0 to s1
+// and damage kappa: the one expression the kernel's exact row and
+// row_constants() both use (the same bits)
+double softened_stiffness(const BondModel &model, int it, int jt, double xi, double aj, double g,
+                          double s0, double s1, double kappa);
 
 // the reference lengths of every row whose lengths are NaN (a row read or
 // received has all of them NaN), from the two reference positions; broken

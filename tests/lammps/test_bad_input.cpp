@@ -122,7 +122,7 @@ TEST(BadInput, MaterialFile)
     const char *line;
     const char *needle;
   } cases[] = {
-      {"rock 1e9 G0", "expected 'name E G0|KIC value [density] [strength value]'"},
+      {"rock 1e9 G0", "expected 'name E G0|KIC value [density] [strength value]"},
       {"rock 1e9x G0 1", "1e9x"},
       {"rock -1e9 G0 1", "E must be > 0"},
       {"rock 1e9 G1 1", "G1"},

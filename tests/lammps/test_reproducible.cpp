@@ -143,6 +143,9 @@ State gather(Lammps &l, MPI_Comm comm)
 // run a variant on the first n ranks of the world; its state on world rank 0
 // the plate's rock with a tensile strength (the softening law)
 const char *SOFT_ROCK = "pair_coeff 1 1 E 8.58e9 KIC 0.99e6 density 2550 strength 12e6";
+// and heterogeneous (Weibull modulus and strength factors)
+const char *WEIBULL_ROCK =
+    "pair_coeff 1 1 E 8.58e9 KIC 0.99e6 density 2550 weibull_E 6 weibull_strength 4";
 
 State variant(int n, const std::string &name)
 {
@@ -159,7 +162,9 @@ State variant(int n, const std::string &name)
     if (name == "newton_off") setup = "newton off";
     Lammps l(comm);
     const bool no_blocks = (name == "no_blocks" || name == "bedding_no_blocks");
-    l.cmds(plate(setup, no_blocks ? " blocks no" : ""));
+    const bool weibull = (name == "weibull" || name == "weibull_restart");
+    l.cmds(plate(setup, no_blocks ? " blocks no" : (weibull ? " seed 7" : "")));
+    if (weibull) l.cmd(WEIBULL_ROCK);
     const bool bedding =
         (name == "bedding" || name == "bedding_restart" || name == "bedding_no_blocks");
     if (bedding) l.cmd("pair_coeff 1 1 bedding 30 E_normal 5.148e9 G0_along 62.8 nu12 0.3");
@@ -175,7 +180,7 @@ State variant(int n, const std::string &name)
     if (name == "frequent_reneighbor") l.cmd("neigh_modify every 10 delay 0 check no");
     if (name == "straight" || name == "sort" || name == "newton_off" || name == "skin" ||
         name == "frequent_reneighbor" || name == "thermo" || name == "bedding" || no_blocks ||
-        name == "softening") {
+        name == "softening" || name == "weibull") {
       l.cmd("run " + std::to_string(NSTEPS));
     } else if (name == "two_runs") {
       l.cmds({"run " + half, "run " + half});
@@ -202,18 +207,19 @@ State variant(int n, const std::string &name)
       l.cmds({"fix bal all balance 50 1.0 shift x 10 1.0", "run " + std::to_string(NSTEPS)});
     } else if (name == "reset_ids") {
       l.cmds({"run " + half, "reset_atoms id sort yes", "run " + half});
-    } else if (name == "restart" || name == "bedding_restart" || name == "softening_restart") {
+    } else if (name == "restart" || name == "bedding_restart" || name == "softening_restart" ||
+               name == "weibull_restart") {
       l.cmds({"run " + half, "write_restart " + restart});
     } else if (name == "fix_balance_shift_restart") {
       l.cmds(
           {"fix bal all balance 50 1.0 shift x 10 1.0", "run " + half, "write_restart " + restart});
     }
     if (name != "restart" && name != "bedding_restart" && name != "fix_balance_shift_restart" &&
-        name != "softening_restart")
+        name != "softening_restart" && name != "weibull_restart")
       s = gather(l, comm);
   }
   if (name == "restart" || name == "bedding_restart" || name == "fix_balance_shift_restart" ||
-      name == "softening_restart") {
+      name == "softening_restart" || name == "weibull_restart") {
     Lammps l(comm);
     l.cmd("read_restart " + restart);
     l.cmds(run_fixes());
@@ -325,6 +331,37 @@ TEST(Reproducible, SofteningOnAnyRankCount)
     EXPECT_NEAR(s.dissipated / ref.dissipated, 1.0, 1e-12) << n << " ranks";
   }
   const State r = variant(3, "softening_restart");
+  if (me == 0) {
+    const Diff d = compare(ref, r);
+    EXPECT_EQ(d.atoms, 0) << "restart: largest position difference " << d.dx;
+    EXPECT_EQ(r.broken, ref.broken) << "restart";
+  }
+}
+
+// Weibull heterogeneity: the factors are drawn from the seed and the
+// reference positions when the bonds are built (the same on any
+// decomposition; create_atoms's IDs are not, they were drawn from the IDs
+// at first and differed on 2 ranks) and travel
+// with the particles, the ghosts' by communication at re-neighboring: the
+// cracking run is bitwise the same on 1, 2 and 4 ranks and from a restart
+// on 3
+TEST(Reproducible, WeibullOnAnyRankCount)
+{
+  ASSERT_EQ(nprocs, 4) << "run this test under mpirun -np 4";
+  const State ref = variant(1, "weibull");
+  const State homogeneous = variant(1, "straight");
+  if (me == 0) {
+    expect_cracked(ref);
+    EXPECT_NE(homogeneous.broken, ref.broken);
+  }
+  for (int n : {2, 4}) {
+    const State s = variant(n, "weibull");
+    if (me != 0) continue;
+    const Diff d = compare(ref, s);
+    EXPECT_EQ(d.atoms, 0) << n << " ranks: largest position difference " << d.dx;
+    EXPECT_EQ(s.broken, ref.broken) << n << " ranks";
+  }
+  const State r = variant(3, "weibull_restart");
   if (me == 0) {
     const Diff d = compare(ref, r);
     EXPECT_EQ(d.atoms, 0) << "restart: largest position difference " << d.dx;

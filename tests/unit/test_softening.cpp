@@ -269,7 +269,7 @@ TEST(Softening, OptionalStoreFieldCostsNothingUntilEnabled)
   EXPECT_FALSE(store.enabled(h));
   EXPECT_EQ(store.entry_record_size(BondStore::TRAVELS), 0);
   const double before = store.memory_usage();
-  store.enable_entry(h);
+  store.enable(h);
   EXPECT_GT(store.memory_usage(), before);
   ASSERT_NE(store.entry_double(h), nullptr);
   for (int i = 0; i < 3; i++)
@@ -285,4 +285,78 @@ TEST(Softening, OptionalStoreFieldCostsNothingUntilEnabled)
   EXPECT_EQ(store.entry_double(h)[2][1], 0.2);
   ASSERT_EQ(store.entry_record_names(BondStore::RESTART).size(), 1u);
   EXPECT_EQ(store.entry_record_names(BondStore::RESTART)[0], "peak_stretch[entry]");
+}
+
+// ---- Weibull heterogeneity ----
+
+#include "peri_shale_weibull.h"
+
+// the drawn factors follow the Weibull distribution of mean 1: the
+// Kolmogorov-Smirnov statistic of 20000 draws below its 1 % critical value
+// 1.63 / sqrt(n), and the sample mean 1 within 4 standard errors
+TEST(Weibull, DrawsFollowTheDistribution)
+{
+  const int n = 20000;
+  for (double k : {3.0, 6.0, 12.0}) {
+    std::vector<double> x(n);
+    double sum = 0.0, sum2 = 0.0;
+    for (int i = 0; i < n; i++) {
+      x[i] = weibull_factor(k, hashed_uniform(4711, i + 1, WEIBULL_STRENGTH));
+      sum += x[i];
+      sum2 += x[i] * x[i];
+    }
+    const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
+    EXPECT_NEAR(mean, 1.0, 4.0 * sd / std::sqrt(n)) << k;
+    // the coefficient of variation of a Weibull variate: sqrt(G(1+2/k)/G(1+1/k)^2 - 1)
+    const double cv = std::sqrt(std::tgamma(1 + 2 / k) / std::pow(std::tgamma(1 + 1 / k), 2) - 1.0);
+    EXPECT_NEAR(sd / cv, 1.0, 0.05) << k;
+    EXPECT_LT(weibull_ks_statistic(k, x.data(), n), 1.63 / std::sqrt(n)) << k;
+  }
+  // a wrong shape is rejected by the same statistic
+  std::vector<double> x(n);
+  for (int i = 0; i < n; i++) x[i] = weibull_factor(6.0, hashed_uniform(4711, i + 1, 1));
+  EXPECT_GT(weibull_ks_statistic(4.0, x.data(), n), 1.63 / std::sqrt(n));
+}
+
+TEST(Weibull, HashIsDeterministicAndStreamsDiffer)
+{
+  EXPECT_EQ(hashed_uniform(1, 77, 1), hashed_uniform(1, 77, 1));
+  EXPECT_NE(hashed_uniform(1, 77, 1), hashed_uniform(1, 77, 2));
+  EXPECT_NE(hashed_uniform(1, 77, 1), hashed_uniform(2, 77, 1));
+  EXPECT_NE(hashed_uniform(1, 77, 1), hashed_uniform(1, 78, 1));
+  for (long id = 1; id < 1000; id++) {
+    const double u = hashed_uniform(123, id, 1);
+    EXPECT_GT(u, 0.0);
+    EXPECT_LT(u, 1.0);
+  }
+  // the bond's factors are symmetric in its two ends
+  EXPECT_EQ(bond_modulus_factor(0.7, 1.3), bond_modulus_factor(1.3, 0.7));
+  EXPECT_EQ(bond_strength_factor(0.7, 1.3), 0.7);
+}
+
+TEST(Weibull, MaterialWordsAndModel)
+{
+  Material m = parse_material_line("rock 10e9 G0 50 2500 weibull_E 6 weibull_strength 3");
+  EXPECT_EQ(m.weibull_modulus, 6.0);
+  EXPECT_EQ(m.weibull_strength, 3.0);
+  EXPECT_THROW(parse_material_line("rock 10e9 G0 50 weibull_E 0"), std::invalid_argument);
+  EXPECT_THROW(parse_material_line("rock 10e9 G0 50 weibull_E -2"), std::invalid_argument);
+  m = parse_material_keywords({"E", "1e9", "G0", "5", "weibull_strength", "12"});
+  EXPECT_EQ(m.weibull_strength, 12.0);
+  BondModel model;
+  model.resize(2);
+  model.set_seed(99);
+  std::vector<BondMaterial> mats = {{0, 0}, {10e9, 50.0, 0.0, 6.0, 0.0}, {10e9, 50.0}};
+  model.calibrate(Model::PLANE_STRESS, 2e-3, InterlayerRule::MIN, {0, 1, 1}, mats);
+  EXPECT_TRUE(model.heterogeneous());
+  double w[2];
+  const double x0[3] = {1.5e-3, -0.0, 0.0}, same[3] = {1.5e-3, 0.0, 0.0};
+  model.particle_factors(1, x0, w);
+  EXPECT_EQ(w[0], weibull_factor(6.0, hashed_uniform(99, position_key(same), WEIBULL_MODULUS)));
+  EXPECT_EQ(w[1], 1.0);
+  const double moved[3] = {1.5e-3 + 1e-18, 0.0, 0.0};
+  EXPECT_NE(position_key(moved), position_key(same));
+  model.particle_factors(2, x0, w);
+  EXPECT_EQ(w[0], 1.0);
+  EXPECT_EQ(w[1], 1.0);
 }
