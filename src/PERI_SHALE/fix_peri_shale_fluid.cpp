@@ -19,6 +19,7 @@
 #include "pair_peri_shale.h"
 #include "peri_shale_bond_rows.h"
 #include "peri_shale_fluid.h"
+#include "peri_shale_mpi_sums.h"
 #include "peri_shale_numerics.h"
 #include "peri_shale_record.h"
 #include "update.h"
@@ -34,27 +35,12 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 namespace {
-// sums over all ranks of per-particle terms, each rounded once to a fixed
-// point (the same bits on any number of ranks and in any order)
 constexpr int NSUM = 5;
 using Terms = std::array<double, NSUM>;
+// (the same bits on any number of ranks: peri_shale_mpi_sums.h)
 Terms reproducible_sums(const std::vector<Terms> &terms, MPI_Comm world)
 {
-  double tmax[NSUM] = {0.0}, allmax[NSUM];
-  for (const Terms &t : terms)
-    for (int q = 0; q < NSUM; q++) tmax[q] = std::max(tmax[q], std::fabs(t[q]));
-  double n = static_cast<double>(terms.size()), nall = 0.0;
-  MPI_Allreduce(tmax, allmax, NSUM, MPI_DOUBLE, MPI_MAX, world);
-  MPI_Allreduce(&n, &nall, 1, MPI_DOUBLE, MPI_SUM, world);
-  long long sum[NSUM] = {0}, total[NSUM];
-  int shift[NSUM];
-  for (int q = 0; q < NSUM; q++) shift[q] = PeriShale::fixed_point_shift(allmax[q], nall + 1.0);
-  for (const Terms &t : terms)
-    for (int q = 0; q < NSUM; q++) sum[q] += PeriShale::to_fixed_point(t[q], shift[q]);
-  MPI_Allreduce(sum, total, NSUM, MPI_LONG_LONG, MPI_SUM, world);
-  Terms out;
-  for (int q = 0; q < NSUM; q++) out[q] = PeriShale::from_fixed_point(total[q], shift[q]);
-  return out;
+  return PeriShale::reproducible_sums<NSUM>(terms, world);
 }
 }    // namespace
 

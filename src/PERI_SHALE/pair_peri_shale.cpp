@@ -112,6 +112,29 @@ void PairPeriShale::compute(int eflag, int vflag)
   }
   bonds->add_dissipated(dissipated);
   if (lost) bonds->add_lost(lost);
+  if (update->whichflag == 2) check_minimize_losses(lost);
+}
+
+/* ----------------------------------------------------------------------
+   a line search of minimize moved particles so far that intact bonds were
+   stretched beyond the reach every decomposition sees (they are lost, as
+   in a run): the minimizer's step is too long for the bonds; stop
+   (collective: every rank evaluates the same trial)
+------------------------------------------------------------------------- */
+
+void PairPeriShale::check_minimize_losses(bigint lost)
+{
+  bigint all = 0;
+  MPI_Allreduce(&lost, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (all == 0) return;
+  const double dx = grid_spacing();
+  error->all(FLERR,
+             "Pair style peri/shale: a line search of minimize stretched {} intact bond ends "
+             "beyond the horizon plus the neighbor skin ({:.4g} m), where they are lost; its "
+             "step is too long for the bonds: limit it with min_modify dmax (e.g. {:.3g} m, a "
+             "tenth of the particle spacing; LAMMPS's default is 0.1 distance units, 0.1 m in "
+             "si)",
+             all, bond_reach(), 0.1 * dx);
 }
 
 /* ----------------------------------------------------------------------

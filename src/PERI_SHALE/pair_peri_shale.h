@@ -88,6 +88,8 @@ class PairPeriShale : public Pair {
   // an intact bond longer than this is lost: the horizon plus the neighbor
   // skin, the reach within which every rank is sure to see the partner
   double bond_reach() const;
+  // minimize lost bonds in this force call (lost: this rank's): an error
+  void check_minimize_losses(bigint lost);
   // bond energy density w (J/m^6, J/m^4 in 2D) of a bond of types it-jt;
   // g: the bond's direction factor of an anisotropic ply (exactly 1 otherwise)
   double bond_energy(int itype, int jtype, double r, double r0, double g = 1.0) const;

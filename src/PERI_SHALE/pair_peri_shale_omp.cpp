@@ -18,6 +18,7 @@
 #include "pair_peri_shale_kernel.h"
 #include "peri_shale_numerics.h"
 #include "suffix.h"
+#include "update.h"
 
 #include "omp_compat.h"
 
@@ -81,6 +82,7 @@ void PairPeriShaleOMP::compute(int eflag, int vflag)
   }
   bonds->add_dissipated(dissipated);
   if (lost) bonds->add_lost(lost);
+  if (update->whichflag == 2) check_minimize_losses(lost);
 }
 
 /* ----------------------------------------------------------------------

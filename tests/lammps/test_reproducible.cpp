@@ -171,6 +171,7 @@ State variant(int n, const std::string &name)
     const bool softening = (name == "softening" || name == "softening_restart");
     if (softening) l.cmd(SOFT_ROCK);
     l.cmds(run_fixes(name == "skin" ? "1.0e-3" : "2.5e-4"));
+    if (name == "adr") l.cmds({"unfix 1", "fix 1 all peri/shale/adr"});
     if (name == "thermo") {
       // energy and virial (global and per atom) tallied every 7 steps
       l.cmds({"compute pea all pe/atom", "compute spa all stress/atom NULL",
@@ -180,7 +181,7 @@ State variant(int n, const std::string &name)
     if (name == "frequent_reneighbor") l.cmd("neigh_modify every 10 delay 0 check no");
     if (name == "straight" || name == "sort" || name == "newton_off" || name == "skin" ||
         name == "frequent_reneighbor" || name == "thermo" || name == "bedding" || no_blocks ||
-        name == "softening" || name == "weibull") {
+        name == "softening" || name == "weibull" || name == "adr") {
       l.cmd("run " + std::to_string(NSTEPS));
     } else if (name == "two_runs") {
       l.cmds({"run " + half, "run " + half});
@@ -366,6 +367,23 @@ TEST(Reproducible, WeibullOnAnyRankCount)
     const Diff d = compare(ref, r);
     EXPECT_EQ(d.atoms, 0) << "restart: largest position difference " << d.dx;
     EXPECT_EQ(r.broken, ref.broken) << "restart";
+  }
+}
+
+// Adaptive dynamic relaxation (fix peri/shale/adr): its damping is a
+// fixed-point sum over all particles, so the quasi-static cracking run is
+// bitwise the same on 1, 2 and 4 ranks
+TEST(Reproducible, AdrOnAnyRankCount)
+{
+  ASSERT_EQ(nprocs, 4) << "run this test under mpirun -np 4";
+  const State ref = variant(1, "adr");
+  if (me == 0) expect_cracked(ref);
+  for (int n : {2, 4}) {
+    const State s = variant(n, "adr");
+    if (me != 0) continue;
+    const Diff d = compare(ref, s);
+    EXPECT_EQ(d.atoms, 0) << n << " ranks: largest position difference " << d.dx;
+    EXPECT_EQ(s.broken, ref.broken) << n << " ranks";
   }
 }
 
