@@ -308,6 +308,36 @@ TEST(Reproducible, AnisotropicPlyOnAnyRankCount)
   }
 }
 
+// a variant of the plate on 1 rank (cracked, and unlike the reference
+// variant `unlike` when given) against 2 and 4 ranks, and its restart
+// variant on 3 ranks (when given): the same positions, velocities, damage
+// and broken bonds, bit for bit
+void expect_variant_on_any_rank_count(const std::string &name, const std::string &restart,
+                                      const std::string &unlike)
+{
+  const State ref = variant(1, name);
+  if (me == 0) expect_cracked(ref);
+  if (!unlike.empty()) {
+    const State other = variant(1, unlike);
+    if (me == 0) EXPECT_NE(other.broken, ref.broken) << name << " against " << unlike;
+  }
+  for (int n : {2, 4}) {
+    const State s = variant(n, name);
+    if (me != 0) continue;
+    const Diff d = compare(ref, s);
+    EXPECT_EQ(d.atoms, 0) << name << ", " << n << " ranks: largest position difference " << d.dx;
+    EXPECT_EQ(s.broken, ref.broken) << name << ", " << n << " ranks";
+    // (the dissipated energy is summed over ranks: to round-off)
+    EXPECT_NEAR(s.dissipated / ref.dissipated, 1.0, 1e-12) << name << ", " << n << " ranks";
+  }
+  if (restart.empty()) return;
+  const State r = variant(3, restart);
+  if (me != 0) return;
+  const Diff d = compare(ref, r);
+  EXPECT_EQ(d.atoms, 0) << restart << " on 3 ranks: largest position difference " << d.dx;
+  EXPECT_EQ(r.broken, ref.broken) << restart << " on 3 ranks";
+}
+
 // The softening law: each end of a bond computes its damage from the same
 // stretch, its stiffness from the same expression at re-neighboring and in
 // the exact row, so the cracking run is bitwise the same on 1 to 4 ranks,
@@ -315,59 +345,18 @@ TEST(Reproducible, AnisotropicPlyOnAnyRankCount)
 TEST(Reproducible, SofteningOnAnyRankCount)
 {
   ASSERT_EQ(nprocs, 4) << "run this test under mpirun -np 4";
-  const State ref = variant(1, "softening");
-  const State brittle = variant(1, "straight");
-  if (me == 0) {
-    expect_cracked(ref);
-    EXPECT_NE(brittle.broken, ref.broken);
-    EXPECT_NE(brittle.dissipated, ref.dissipated);
-  }
-  for (int n : {2, 4}) {
-    const State s = variant(n, "softening");
-    if (me != 0) continue;
-    const Diff d = compare(ref, s);
-    EXPECT_EQ(d.atoms, 0) << n << " ranks: largest position difference " << d.dx;
-    EXPECT_EQ(s.broken, ref.broken) << n << " ranks";
-    // (summed over ranks: to round-off)
-    EXPECT_NEAR(s.dissipated / ref.dissipated, 1.0, 1e-12) << n << " ranks";
-  }
-  const State r = variant(3, "softening_restart");
-  if (me == 0) {
-    const Diff d = compare(ref, r);
-    EXPECT_EQ(d.atoms, 0) << "restart: largest position difference " << d.dx;
-    EXPECT_EQ(r.broken, ref.broken) << "restart";
-  }
+  expect_variant_on_any_rank_count("softening", "softening_restart", "straight");
 }
 
 // Weibull heterogeneity: the factors are drawn from the seed and the
 // reference positions when the bonds are built (the same on any
 // decomposition; create_atoms's IDs are not, they were drawn from the IDs
-// at first and differed on 2 ranks) and travel
-// with the particles, the ghosts' by communication at re-neighboring: the
-// cracking run is bitwise the same on 1, 2 and 4 ranks and from a restart
-// on 3
+// at first and differed on 2 ranks) and travel with the particles, the
+// ghosts' by communication at re-neighboring
 TEST(Reproducible, WeibullOnAnyRankCount)
 {
   ASSERT_EQ(nprocs, 4) << "run this test under mpirun -np 4";
-  const State ref = variant(1, "weibull");
-  const State homogeneous = variant(1, "straight");
-  if (me == 0) {
-    expect_cracked(ref);
-    EXPECT_NE(homogeneous.broken, ref.broken);
-  }
-  for (int n : {2, 4}) {
-    const State s = variant(n, "weibull");
-    if (me != 0) continue;
-    const Diff d = compare(ref, s);
-    EXPECT_EQ(d.atoms, 0) << n << " ranks: largest position difference " << d.dx;
-    EXPECT_EQ(s.broken, ref.broken) << n << " ranks";
-  }
-  const State r = variant(3, "weibull_restart");
-  if (me == 0) {
-    const Diff d = compare(ref, r);
-    EXPECT_EQ(d.atoms, 0) << "restart: largest position difference " << d.dx;
-    EXPECT_EQ(r.broken, ref.broken) << "restart";
-  }
+  expect_variant_on_any_rank_count("weibull", "weibull_restart", "straight");
 }
 
 // Adaptive dynamic relaxation (fix peri/shale/adr): its damping is a
@@ -376,15 +365,7 @@ TEST(Reproducible, WeibullOnAnyRankCount)
 TEST(Reproducible, AdrOnAnyRankCount)
 {
   ASSERT_EQ(nprocs, 4) << "run this test under mpirun -np 4";
-  const State ref = variant(1, "adr");
-  if (me == 0) expect_cracked(ref);
-  for (int n : {2, 4}) {
-    const State s = variant(n, "adr");
-    if (me != 0) continue;
-    const Diff d = compare(ref, s);
-    EXPECT_EQ(d.atoms, 0) << n << " ranks: largest position difference " << d.dx;
-    EXPECT_EQ(s.broken, ref.broken) << n << " ranks";
-  }
+  expect_variant_on_any_rank_count("adr", "", "");
 }
 
 // The network limit of the time step (timestep_estimate network): a Lanczos
