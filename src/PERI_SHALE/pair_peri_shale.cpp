@@ -160,6 +160,7 @@ PairPeriShaleLoops PairPeriShale::loops() const
   l.inv_h = inv_thickness();
   l.reach = bond_reach();
   l.freeze = (update->whichflag == 2);
+  l.tally_rows = cfg.tally_rows != 0;
   l.eflag = eflag_either != 0;
   l.dimension = domain->dimension;
   l.log_breaks = bonds->break_log();

@@ -229,8 +229,9 @@ void PairPeriShaleBlocks::note_tally_step(int evflag_now)
                    "PERI_SHALE: bond blocks stand aside on steps that tally energy or virial: "
                    "{} of the first {} steps of this run did (thermo output, computes of pe or "
                    "pressure, and with LAMMPS 4 Jul 2026 or newer every step of a fix print or "
-                   "fix ave/time); those steps take the exact bond rows (the same results, "
-                   "slower): print less often to run faster\n",
+                   "fix ave/time); those steps take the vectorised bond rows (tally rows, "
+                   "the default) or the exact loop (tally exact): the same results, slower; "
+                   "print less often to run faster\n",
                    tally_steps, n);
 }
 

@@ -33,6 +33,7 @@
 
 #include <cmath>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 #if defined(_OPENMP)
@@ -59,6 +60,12 @@ struct PairPeriShaleGlobalTally {
     v[4] += delx * delz * wf;
     v[5] += dely * delz * wf;
   }
+  // a row's tally from the vectorised rows (PeriShale::TALLY_TERMS numbers)
+  void add_row(const double *t)
+  {
+    e += t[0];
+    for (int k = 0; k < 6; k++) v[k] += t[1 + k];
+  }
 };
 
 // What the loops read, set up by the pair style for each force call; the
@@ -81,7 +88,10 @@ struct PairPeriShaleLoops {
   double inv_h = 1.0;     // 1 / 2d thickness
   double reach = 0.0;     // an intact bond longer than this is lost
   bool freeze = false;    // minimize: bonds do not break
-  bool eflag = false;     // energies asked for
+  // steps that tally only the global energy and virial: the vectorised
+  // rows tally them (false: every row through the exact loop)
+  bool tally_rows = true;
+  bool eflag = false;    // energies asked for
   int dimension = 3;
   // the log of broken bonds is on (the bond fix keeps it); the time now
   bool log_breaks = false;
@@ -272,7 +282,12 @@ void PairPeriShaleLoops::bond_loop(int ifrom, int ito, double **f, Tally &tally,
   // through the exact loop, which decides from the same lengths and takes
   // its force from the same function. A row's exact loop changes only that
   // row, so the order of rows does not matter.
-  if (EVFLAG || freeze) {
+  // (a step that tallies only the global energy and virial: the vectorised
+  // rows tally it too, the same forces; per-atom tallies take the exact
+  // loop)
+  constexpr bool GLOBAL = std::is_same<Tally, PairPeriShaleGlobalTally>::value;
+  const bool row_tally = EVFLAG && GLOBAL && tally_rows;
+  if ((EVFLAG && !row_tally) || freeze) {
     for (int i = ifrom; i < ito; i++)
       exact_row<EVFLAG, TWOD>(i, f, tally, dissipated, lost, scratch.data());
     return;
@@ -299,6 +314,10 @@ void PairPeriShaleLoops::bond_loop(int ifrom, int ito, double **f, Tally &tally,
   const int *in_block = blocks->on() ? blocks->nbroken_at_build() : nullptr;
   const int *nbroken = bonds->nbroken_of();
   constexpr int W = PeriShale::BOND_ROWS_PER_CALL;
+  PeriShale::RowTallyInputs tin;
+  tin.vfrac = vfrac;
+  tin.inv_h = inv_h;
+  double tl[PeriShale::TALLY_TERMS * W];
   PeriShale::BondRow batch[W];
   int rows[W];
   double out[3 * W];
@@ -328,9 +347,18 @@ void PairPeriShaleLoops::bond_loop(int ifrom, int ito, double **f, Tally &tally,
                      reach};
     }
     if (!nb) continue;
-    const int nexact = TWOD
-        ? PeriShale::bond_rows_force_2d(batch, nb, stride, out, scratch.data(), exact)
-        : PeriShale::bond_rows_force_3d(batch, nb, stride, out, scratch.data(), exact);
+    int nexact;
+    if (row_tally) {
+      nexact = TWOD
+          ? PeriShale::bond_rows_tally_2d(batch, nb, stride, out, scratch.data(), exact, tin, tl)
+          : PeriShale::bond_rows_tally_3d(batch, nb, stride, out, scratch.data(), exact, tin, tl);
+      if constexpr (GLOBAL)
+        for (int b = 0; b < nb; b++)
+          if (!exact[b]) tally.add_row(tl + PeriShale::TALLY_TERMS * b);
+    } else {
+      nexact = TWOD ? PeriShale::bond_rows_force_2d(batch, nb, stride, out, scratch.data(), exact)
+                    : PeriShale::bond_rows_force_3d(batch, nb, stride, out, scratch.data(), exact);
+    }
     for (int b = 0; b < nb; b++)
       if (!exact[b]) {
         f[rows[b]][0] += out[3 * b];

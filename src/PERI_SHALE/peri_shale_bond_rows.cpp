@@ -12,6 +12,15 @@
 
 #include <cmath>
 
+// (the loops are inlined into each clone below, which compiles them for its
+// own instruction set; an out-of-line copy would be the baseline's only,
+// as the tally variant was at first: scalar code at 3.5 x a plain step)
+#if defined(__GNUC__)
+#define PERI_SHALE_INLINE inline __attribute__((always_inline))
+#else
+#define PERI_SHALE_INLINE inline
+#endif
+
 namespace PeriShale {
 
 namespace {
@@ -32,12 +41,20 @@ namespace {
   // First pass, vectorisable: each entry's force terms (zero for a broken
   // entry and for the padding up to a multiple of the lanes), and whether
   // any intact entry may break or be lost. (restrict on parameters: GCC
-  // needs it there to gather.)
-  template <int DIM>
-  inline int row_terms(int n, int self, const int *__restrict jl, const double *__restrict xi,
-                       const double *__restrict kb, const double *__restrict x, double smin,
-                       double reach, double *__restrict t0, double *__restrict t1,
-                       double *__restrict t2)
+  // needs it there to gather.) With TALLY also each entry's share of the
+  // global energy and virial, as the exact loop tallies them for this end
+  // of the bond: e = K (r - xi)^2 (1 + a_i / a_j) / 8 (a quarter of the
+  // micro-potential c s^2 xi / 2 times a_i + a_j, with c = K xi / a_j) and
+  // v_ab = -a_i q d_a d_b / 2, into t[3 .. 9] (energy, xx, yy, zz, xy, xz,
+  // yz; the z ones 0 in 2d).
+  template <int DIM, int TALLY>
+  PERI_SHALE_INLINE int
+  row_terms(int n, int self, const int *__restrict jl, const double *__restrict xi,
+            const double *__restrict kb, const double *__restrict x, double smin, double reach,
+            double *__restrict t0, double *__restrict t1, double *__restrict t2,
+            const double *__restrict vfrac, double inv_h, double ai, double *__restrict te,
+            double *__restrict txx, double *__restrict tyy, double *__restrict tzz,
+            double *__restrict txy, double *__restrict txz, double *__restrict tyz)
   {
     const double x0 = x[3 * self], x1 = x[3 * self + 1], x2 = x[3 * self + 2];
     int suspect = 0;
@@ -66,45 +83,73 @@ namespace {
       t0[k] = fk * dx;
       t1[k] = fk * dy;
       if (DIM == 3) t2[k] = fk * dz;
+      if (TALLY) {
+        // (read for every entry, as the positions: no branch in the loop)
+        const double aj = vfrac[js] * inv_h;
+        const double ext = r - len;
+        // (a factor 0 or 1, not a select: GCC if-converts no select with a
+        // division in it, and the loop then stays scalar; every term is
+        // finite, a broken entry's stiffness 0)
+        te[k] = 0.125 * kb[k] * ext * ext * (1.0 + ai / aj) * (use ? 1.0 : 0.0);
+        const double vq = -0.5 * ai * fk;
+        txx[k] = vq * dx * dx;
+        tyy[k] = vq * dy * dy;
+        tzz[k] = vq * dz * dz;
+        txy[k] = vq * dx * dy;
+        txz[k] = vq * dx * dz;
+        tyz[k] = vq * dy * dz;
+      }
     }
     for (int k = n; k < padded(n); k++) {
       t0[k] = 0.0;
       t1[k] = 0.0;
       if (DIM == 3) t2[k] = 0.0;
+      if (TALLY) te[k] = txx[k] = tyy[k] = tzz[k] = txy[k] = txz[k] = tyz[k] = 0.0;
     }
     return suspect;
   }
 
   // Second pass: the lanes' sums, a vector add per block of entries.
-  template <int DIM> inline void row_sum(int n, const double *t, double *f)
+  template <int NC> PERI_SHALE_INLINE void lane_sums(int n, const double *t, double *f)
   {
     const int np = padded(n);
-    for (int c = 0; c < DIM; c++) {
+    for (int c = 0; c < NC; c++) {
       double a[L] = {};
       const double *tc = t + static_cast<long>(c) * np;
       for (int k0 = 0; k0 < np; k0 += L)
         for (int l = 0; l < L; l++) a[l] += tc[k0 + l];
       f[c] = lane_sum(a);
     }
+  }
+
+  template <int DIM> PERI_SHALE_INLINE void row_sum(int n, const double *t, double *f)
+  {
+    lane_sums<DIM>(n, t, f);
     if (DIM == 2) f[2] = 0.0;
   }
 
-  template <int DIM>
-  inline int rows_force(const BondRow *rows, int nrows, int stride, double *f, double *scratch,
-                        int *exact)
+  template <int DIM, int TALLY>
+  PERI_SHALE_INLINE int rows_force(const BondRow *rows, int nrows, int stride, double *f,
+                                   double *scratch, int *exact, const RowTallyInputs *tin,
+                                   double *tally)
   {
-    const long block = 3L * padded(stride);
+    const long block = (TALLY ? 3L + TALLY_TERMS : 3L) * padded(stride);
     int nexact = 0;
     for (int r = 0; r < nrows; r++) {
       const BondRow &row = rows[r];
       double *s = scratch + r * block;
       const int np = padded(row.n);
-      exact[r] = row_terms<DIM>(row.n, row.i, row.j, row.xi, row.k, row.x, row.stretch_min,
-                                row.reach, s, s + np, s + 2 * np);
-      if (exact[r])
+      exact[r] = row_terms<DIM, TALLY>(
+          row.n, row.i, row.j, row.xi, row.k, row.x, row.stretch_min, row.reach, s, s + np,
+          s + 2 * np, TALLY ? tin->vfrac : nullptr, TALLY ? tin->inv_h : 0.0,
+          TALLY ? tin->vfrac[row.i] * tin->inv_h : 0.0, s + 3 * np, s + 4 * np, s + 5 * np,
+          s + 6 * np, s + 7 * np, s + 8 * np, s + 9 * np);
+      if (exact[r]) {
         nexact++;
-      else
-        row_sum<DIM>(row.n, s, f + 3 * r);
+        continue;
+      }
+      row_sum<DIM>(row.n, s, f + 3 * r);
+      if (TALLY) lane_sums<TALLY_TERMS>(row.n, s + 3 * np, tally + TALLY_TERMS * r);
     }
     return nexact;
   }
@@ -113,7 +158,7 @@ namespace {
 
 std::size_t bond_rows_scratch(int stride)
 {
-  return 3 * static_cast<std::size_t>(padded(stride)) * BOND_ROWS_PER_CALL;
+  return (3 + TALLY_TERMS) * static_cast<std::size_t>(padded(stride)) * BOND_ROWS_PER_CALL;
 }
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__ELF__)
@@ -125,13 +170,27 @@ std::size_t bond_rows_scratch(int stride)
 PERI_SHALE_CLONES int bond_rows_force_2d(const BondRow *rows, int nrows, int stride, double *f,
                                          double *scratch, int *exact)
 {
-  return rows_force<2>(rows, nrows, stride, f, scratch, exact);
+  return rows_force<2, 0>(rows, nrows, stride, f, scratch, exact, nullptr, nullptr);
 }
 
 PERI_SHALE_CLONES int bond_rows_force_3d(const BondRow *rows, int nrows, int stride, double *f,
                                          double *scratch, int *exact)
 {
-  return rows_force<3>(rows, nrows, stride, f, scratch, exact);
+  return rows_force<3, 0>(rows, nrows, stride, f, scratch, exact, nullptr, nullptr);
+}
+
+PERI_SHALE_CLONES int bond_rows_tally_2d(const BondRow *rows, int nrows, int stride, double *f,
+                                         double *scratch, int *exact, const RowTallyInputs &in,
+                                         double *tally)
+{
+  return rows_force<2, TALLY_TERMS>(rows, nrows, stride, f, scratch, exact, &in, tally);
+}
+
+PERI_SHALE_CLONES int bond_rows_tally_3d(const BondRow *rows, int nrows, int stride, double *f,
+                                         double *scratch, int *exact, const RowTallyInputs &in,
+                                         double *tally)
+{
+  return rows_force<3, TALLY_TERMS>(rows, nrows, stride, f, scratch, exact, &in, tally);
 }
 
 namespace {

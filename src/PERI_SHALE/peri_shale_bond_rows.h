@@ -43,9 +43,21 @@ constexpr int BOND_LANES = 8;
 // rows per call of bond_rows_force_*
 constexpr int BOND_ROWS_PER_CALL = 4;
 
-// Doubles of scratch that bond_rows_force_* needs for rows of up to
-// `stride` entries.
+// Doubles of scratch that bond_rows_force_* and bond_rows_tally_* need for
+// rows of up to `stride` entries.
 std::size_t bond_rows_scratch(int stride);
+
+// The global energy and virial of the rows (the steps that tally them):
+// per row TALLY_TERMS numbers, its end's share of the energy and of the
+// virial xx, yy, zz, xy, xz, yz, as the exact loop tallies them (the
+// energy from the entries' stiffnesses: K (r - xi)^2 (1 + a_i / a_j) / 8,
+// the same number as c s^2 xi (a_i + a_j) / 8 to round-off), summed in
+// the lanes. A particle's area is its volume times inv_h (2d; 1 in 3d).
+constexpr int TALLY_TERMS = 7;
+struct RowTallyInputs {
+  const double *vfrac = nullptr;    // per local and ghost particle
+  double inv_h = 1.0;
+};
 
 // Up to BOND_ROWS_PER_CALL rows at once: per row r, exact[r] = 1 when some
 // intact entry has a length r > xi + stretch_min xi or r > reach (it may
@@ -57,6 +69,12 @@ int bond_rows_force_2d(const BondRow *rows, int nrows, int stride, double *f, do
                        int *exact);
 int bond_rows_force_3d(const BondRow *rows, int nrows, int stride, double *f, double *scratch,
                        int *exact);
+// the same, and for each row not left to the exact loop its tally in
+// tally[TALLY_TERMS r ..] (the forces bit for bit those of bond_rows_force_*)
+int bond_rows_tally_2d(const BondRow *rows, int nrows, int stride, double *f, double *scratch,
+                       int *exact, const RowTallyInputs &in, double *tally);
+int bond_rows_tally_3d(const BondRow *rows, int nrows, int stride, double *f, double *scratch,
+                       int *exact, const RowTallyInputs &in, double *tally);
 
 // One row: adds its force to f (2 or 3 components) and returns 0, or
 // returns 1 and leaves f alone (the contract above). scratch holds

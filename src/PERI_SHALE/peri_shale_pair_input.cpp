@@ -52,6 +52,10 @@ static void parse_pair_style_keyword(const std::string &key, const std::string &
     s.check_units = read.logical(val);
   } else if (key == "blocks") {
     s.blocks = read.logical(val);
+  } else if (key == "tally") {
+    if (val != "rows" && val != "exact")
+      throw std::invalid_argument("Pair style peri/shale tally must be rows or exact, got " + val);
+    s.tally_rows = (val == "rows") ? 1 : 0;
   } else if (key == "seed") {
     const double v = read.value(val);
     if (!(v >= 1.0) || v != std::floor(v) || v > 2147483647.0)
@@ -62,7 +66,7 @@ static void parse_pair_style_keyword(const std::string &key, const std::string &
     throw std::invalid_argument(
         "Unknown pair style peri/shale keyword " + key +
         " (expected model, interlayer, thickness, timestep_check, timestep_safety, "
-        "timestep_estimate, contact, contact_scale, runaway, check_units, blocks, seed)");
+        "timestep_estimate, contact, contact_scale, runaway, check_units, blocks, seed, tally)");
   }
 }
 

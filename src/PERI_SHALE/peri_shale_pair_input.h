@@ -54,6 +54,7 @@ struct PairSettings {
   int check_units = 1;      // plausibility of the materials in si
   int blocks = 1;           // bond blocks
   long seed = 0;            // of the Weibull heterogeneity (0: none given)
+  int tally_rows = 1;       // global energy/virial steps on the vectorised rows (0: exact loop)
   // the particle spacing of the contact distances: fixed at the first
   // run with contact (0 until then), kept by later pair_style commands
   double contact_dx = 0.0;

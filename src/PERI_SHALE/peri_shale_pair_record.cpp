@@ -105,6 +105,7 @@ void put_settings(Record &r, const PairSettings &s)
   r.put("contact_dx", s.contact_dx);
   r.put("blocks", s.blocks);
   if (s.seed > 0) r.put("seed", static_cast<double>(s.seed));
+  if (!s.tally_rows) r.put("tally_rows", 0.0);
 }
 
 void take_settings(const Record &r, PairSettings &s)
@@ -126,6 +127,7 @@ void take_settings(const Record &r, PairSettings &s)
   s.contact_dx = r.value("contact_dx", 0.0);
   s.blocks = static_cast<int>(r.value("blocks", 1.0));
   s.seed = static_cast<long>(r.value("seed", 0.0));
+  s.tally_rows = static_cast<int>(r.value("tally_rows", 1.0));
 }
 
 /* ---------------------------------------------------------------------- */

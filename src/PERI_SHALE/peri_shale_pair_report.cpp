@@ -24,6 +24,7 @@ std::string pair_settings_report(const PairSettings &s, int dimension, double th
   mesg += fmt::format(", contact {}", s.contact ? "on" : "off");
   mesg += fmt::format(", bond rows {}", rows_isa);
   if (s.blocks) mesg += fmt::format(", bond blocks {}", blocks_isa);
+  if (!s.tally_rows) mesg += ", tally exact";
   mesg += "\n";
   if (dx > 0.0)
     mesg += fmt::format("  m = delta/dx = {:.4g} (dx = {:.6g} m from {})\n", s.horizon / dx, dx,

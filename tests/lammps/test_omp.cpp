@@ -274,6 +274,30 @@ TEST(Tally, GlobalSumsEqualTheGeneralTally)
   }
 }
 
+// Steps that tally the global energy and virial go through the vectorised
+// rows (pair_style ... tally rows, the default) or every row through the
+// exact loop (tally exact): the same forces, so the same trajectory bit for
+// bit while bonds break, and pe and pressure to round-off (measured: 2e-14
+// of pe, 1e-18 of the pressure's scale)
+TEST(Tally, RowsTallyLeavesTheTrajectoryBitwise)
+{
+  double pe[2], pxx[2];
+  State st[2];
+  for (int exact : {0, 1}) {
+    Lammps l;
+    l.cmds(opening_plate(40, 16, 7.0, exact ? "tally exact" : ""));
+    l.cmds({"thermo_style custom step pe pxx pxy", "thermo 7", "run 600"});
+    pe[exact] = l.eval("pe");
+    pxx[exact] = l.eval("pxx");
+    for (int i = 0; i < l.lmp->atom->nlocal; i++)
+      st[exact].x[l.lmp->atom->tag[i]] = {l.lmp->atom->x[i][0], l.lmp->atom->x[i][1],
+                                          l.lmp->atom->x[i][2]};
+  }
+  EXPECT_TRUE(st[0].x == st[1].x);
+  EXPECT_NEAR(pe[0], pe[1], 1e-12 * std::fabs(pe[1]));
+  EXPECT_NEAR(pxx[0], pxx[1], 1e-12 * std::fabs(pxx[1]));
+}
+
 // compute peri/shale/broken/local on 2 threads: the threads log the bonds
 // they break into one list, which comes out sorted by ID: the same rows, bit
 // for bit (ID pairs, times, midpoints, stretches), as the serial kernel's

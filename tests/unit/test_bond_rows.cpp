@@ -147,3 +147,59 @@ TEST(BondRows, StretchedRowsGoToTheExactLoop)
               1);
   }
 }
+
+// The rows' tally of the global energy and virial (steps that print them):
+// the forces are the bits of the plain rows', the tally the exact loop's
+// sums to round-off: energy K (r - xi)^2 (1 + a_i/a_j) / 8 (= c s^2 xi
+// (a_i + a_j) / 8 with c = K xi / a_j), virial -a_i q d_a d_b / 2
+TEST(BondRows, TallyIsTheExactLoopsSumsAndTheSameForces)
+{
+  for (int dim : {2, 3})
+    for (int n : {0, 1, 7, 8, 9, 33, 70}) {
+      const Body b = make_row(n, dim, 1.0e-3, 7u * n + dim);
+      const BondRow row = row_of(b, 5.0e-3);
+      std::vector<double> vfrac(n + 1);
+      for (int a = 0; a <= n; a++) vfrac[a] = 1.0e-10 * (1.0 + 0.1 * (a % 7));
+      PeriShale::RowTallyInputs in;
+      in.vfrac = vfrac.data();
+      in.inv_h = 2.0e3;
+      std::vector<double> scratch(PeriShale::bond_rows_scratch(n));
+      double f[3], ft[3], t[PeriShale::TALLY_TERMS];
+      int ex = 0, ext = 0;
+      if (dim == 2) {
+        PeriShale::bond_rows_force_2d(&row, 1, n, f, scratch.data(), &ex);
+        PeriShale::bond_rows_tally_2d(&row, 1, n, ft, scratch.data(), &ext, in, t);
+      } else {
+        PeriShale::bond_rows_force_3d(&row, 1, n, f, scratch.data(), &ex);
+        PeriShale::bond_rows_tally_3d(&row, 1, n, ft, scratch.data(), &ext, in, t);
+      }
+      ASSERT_EQ(ex, 0);
+      ASSERT_EQ(ext, 0);
+      for (int c = 0; c < 3; c++) EXPECT_EQ(ft[c], f[c]) << "dim " << dim << " n " << n;
+      double ref[PeriShale::TALLY_TERMS] = {0, 0, 0, 0, 0, 0, 0}, mag[2] = {0, 0};
+      const double ai = vfrac[0] * in.inv_h;
+      for (int k = 0; k < n; k++) {
+        const int j = b.j[k];
+        if (j < 0) continue;
+        double d[3];
+        for (int c = 0; c < 3; c++) d[c] = b.x[3 * j + c] - b.x[c];
+        if (dim == 2) d[2] = 0.0;
+        const double r = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+        const double aj = vfrac[j] * in.inv_h;
+        const double c = b.k[k] * b.xi[k] / aj, s = (r - b.xi[k]) / b.xi[k];
+        ref[0] += 0.125 * c * s * s * b.xi[k] * (ai + aj);
+        const double q = b.k[k] * (r - b.xi[k]) / r;
+        const int ab[6][2] = {{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}};
+        for (int m = 0; m < 6; m++) {
+          const double v = -0.5 * ai * q * d[ab[m][0]] * d[ab[m][1]];
+          ref[1 + m] += v;
+          mag[1] += std::fabs(v);
+        }
+        mag[0] += std::fabs(0.125 * c * s * s * b.xi[k] * (ai + aj));
+      }
+      EXPECT_NEAR(t[0], ref[0], 1e-13 * mag[0] + 1e-300) << "dim " << dim << " n " << n;
+      for (int m = 1; m < PeriShale::TALLY_TERMS; m++)
+        EXPECT_NEAR(t[m], ref[m], 1e-13 * mag[1] + 1e-300)
+            << "dim " << dim << " n " << n << " " << m;
+    }
+}
