@@ -239,6 +239,17 @@ if(PERI_SHALE_PY3)
       ${CMAKE_CURRENT_SOURCE_DIR}/../tools/peri_shale_vtk.py)
   set_tests_properties(python.dump_to_vtk PROPERTIES PASS_REGULAR_EXPRESSION "CHECK vtk passed")
 endif()
+# the plotting tool (tools/peri_shale_plot.py, Debian's python3 with numpy and
+# matplotlib) on small 2d and 3d dumps the test writes: figures, sheet, movie,
+# slices; colour-bar range and axes against the data; bad input exits 2
+find_program(PERI_SHALE_PY3_DEBIAN python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(PERI_SHALE_PY3_DEBIAN)
+  add_test(NAME python.plot_tool
+    COMMAND ${PERI_SHALE_PY3_DEBIAN} ${CMAKE_CURRENT_SOURCE_DIR}/python/check_plot.py
+      ${CMAKE_CURRENT_SOURCE_DIR}/../tools/peri_shale_plot.py)
+  set_tests_properties(python.plot_tool PROPERTIES PASS_REGULAR_EXPRESSION "CHECK plot passed"
+    FAIL_REGULAR_EXPRESSION "Traceback" TIMEOUT 120)
+endif()
 # scene S6 at the He-Hutchinson check (s_v = s_h): a fracture driven by
 # injection turns into a bedding plane of a tenth of the rock's fracture
 # energy and crosses one as tough as the rock (about 2 x 60 s)

@@ -22,15 +22,25 @@ for b in 0 15 30 45 60; do run "s3_beta$b" -var beta $b; done
 for r in energy max; do run "s3_beta30_$r" -var beta 30 -var rule $r; done
 
 mkdir -p figs
-args=()
+# the paper's Figs. 13 to 17 as one sheet (tools/peri_shale_plot.py, from the
+# deck's dumps): damage at 40, 54, 60 and 120 us (columns) for beta = 0 to 60
+# deg (rows), one colour bar, axes in mm, the flaws of each row (the deck's
+# geometry at alpha = 90 deg: inner tips at x = 37.5 mm, y = 82.5 and 67.5
+# mm, 15 mm long) and the ply interface (y = 75 mm)
+sheet=()
+row=0
 for b in 0 15 30 45 60; do
-  for t in 40us 54us 60us end; do
-    args+=("s3_beta${b}_$t.png" "beta = $b deg, ${t/end/120us}")
-  done
+  p="$((4 * row + 1))-$((4 * row + 4))"
+  sheet+=(--row-label "β = $b°" $(awk -v b="$b" -v p="$p" 'BEGIN {
+    r = atan2(0, -1) / 180; c = 15e-3 * cos(b * r); s = 15e-3 * sin(b * r)
+    printf "--crack 0.0375,0.0825,%.9g,%.9g@%s --crack 0.0375,0.0675,%.9g,%.9g@%s",
+      0.0375 + c, 0.0825 + s, p, 0.0375 - c, 0.0675 - s, p }'))
+  sheet+=("s3_beta${b}_40us.dump" "s3_beta${b}_54us.dump" "s3_beta${b}_60us.dump" "s3_beta${b}_end.dump")
+  row=$((row + 1))
 done
-../sheet.sh figs/figs13-17_s3_sheet.png 5 4 200 400 \
-  "S3 two-ply shale, sigma0 = 11 MPa compression: damage (rows beta = 0..60 deg; columns 40, 54, 60, 120 us)" \
-  "${args[@]}"
+"$PYTHON" ../../tools/peri_shale_plot.py "${sheet[@]}" -o figs/figs13-17_s3_sheet.png \
+  --grid 5x4 --vmin 0 --vmax 1 --line y=0.075 --line-label "ply interface" --crack-label flaw \
+  --dpi 110 --title "S3 two-ply shale, step compression σ0 = 11 MPa: damage (rows: flaw angle β; columns: time)"
 ../sheet.sh figs/s3_rules_beta30.png 1 3 250 500 \
   "S3 beta = 30 deg at 120 us: inter-layer break rule" \
   s3_beta30_end.png "min (default)" s3_beta30_energy_end.png "energy" s3_beta30_max_end.png "max"

@@ -10,6 +10,7 @@ message naming the file and the problem. Prints CHECK plot passed.
 
 usage: check_plot.py path/to/peri_shale_plot.py"""
 
+import importlib.util
 import json
 import os
 import shutil
@@ -134,11 +135,7 @@ assert close(s["vmin"], -5.0) and close(s["vmax"], max(syy)), s
 
 # a movie of the two snapshots: a GIF through Pillow (or ffmpeg)
 gif = os.path.join(d, "plate.gif")
-try:
-    import PIL  # noqa: F401
-    have_pil = True
-except ImportError:
-    have_pil = False
+have_pil = importlib.util.find_spec("PIL") is not None
 if have_pil or shutil.which("ffmpeg"):
     s = plot_line(run(dump2, "-o", gif, "--fps", "2", "--crack", "-1e-3,2.5e-3,3e-3,2.5e-3@2"))
     assert s["frames"] == "2", s
@@ -146,6 +143,14 @@ if have_pil or shutil.which("ffmpeg"):
 else:
     r = run(dump2, "-o", gif, code=2)
     assert "cannot write a movie" in r.stderr, r.stderr
+# an MP4 through ffmpeg where it is installed (else a GIF beside it, or a message)
+mp4 = os.path.join(d, "plate.mp4")
+r = run(dump2, "-o", mp4, code=0 if have_pil or shutil.which("ffmpeg") else 2)
+if shutil.which("ffmpeg"):
+    magic(mp4, b"ftyp")
+elif have_pil:
+    assert "ffmpeg is not on PATH" in r.stderr and plot_line(r)["out"].endswith(".gif"), r.stderr
+    magic(os.path.join(d, "plate.gif"), b"GIF8")
 
 # --- a 3d block, 6 x 6 x 6 particles: the slice through the third layer
 cols3 = ["id", "type", "x", "y", "z", "damage"]
