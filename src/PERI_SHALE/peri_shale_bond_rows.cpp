@@ -87,10 +87,12 @@ namespace {
         // (read for every entry, as the positions: no branch in the loop)
         const double aj = vfrac[js] * inv_h;
         const double ext = r - len;
-        // (a factor 0 or 1, not a select: GCC if-converts no select with a
-        // division in it, and the loop then stays scalar; every term is
-        // finite, a broken entry's stiffness 0)
-        te[k] = 0.125 * kb[k] * ext * ext * (1.0 + ai / aj) * (use ? 1.0 : 0.0);
+        // (computed for every entry, then selected: a select around the
+        // division kept the loop scalar; a broken entry's reference length
+        // may be NaN, after a restart or a migration, so it must be a
+        // select, not a factor 0)
+        const double eterm = 0.125 * kb[k] * ext * ext * (1.0 + ai / aj);
+        te[k] = use ? eterm : 0.0;
         const double vq = -0.5 * ai * fk;
         txx[k] = vq * dx * dx;
         tyy[k] = vq * dy * dy;

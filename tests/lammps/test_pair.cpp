@@ -426,8 +426,8 @@ TEST(PairPeriShale, EnergiesUseTheForcesMicroModulusBitForBit)
       snprintf(buf, sizeof(buf), "create_atoms 1 single %.17g 0.005 0", 0.004 + k * 0.00005);
       l.cmd(buf);
       l.cmds({"set group all density 2486", "set group all volume 1.25e-10",
-              "pair_style peri/shale 0.002", "pair_coeff * * " + potential_file() + " shale_ply1",
-              "run 0"});
+              "pair_style peri/shale 0.002 tally exact",
+              "pair_coeff * * " + potential_file() + " shale_ply1", "run 0"});
       auto *fix = bonds_of(l);
       auto *pair = pair_of(l);
       if (fix->npartner_of()[0] != 1) continue;    // beyond the horizon
@@ -441,8 +441,13 @@ TEST(PairPeriShale, EnergiesUseTheForcesMicroModulusBitForBit)
       const double a = l.lmp->atom->vfrac[0] * pair->inv_thickness();
       const double w = pair->bond_energy(1, 1, r, xi);
       if (factor < 1.0) {
-        // pe: each end tallies half of 0.5 w (a_i + a_j)
+        // pe: each end tallies half of 0.5 w (a_i + a_j) (the exact loop's
+        // bits; the vectorised rows' tally, from the entry's stiffness, to
+        // a few ulp)
         EXPECT_EQ(l.eval("pe"), 0.5 * w * (a + a)) << "xi " << xi;
+        l.cmds({"pair_style peri/shale 0.002 tally rows",
+                "pair_coeff * * " + potential_file() + " shale_ply1", "run 0"});
+        EXPECT_NEAR(l.eval("pe"), 0.5 * w * (a + a), 1e-15 * w * a) << "xi " << xi;
       } else {
         EXPECT_EQ(fix->npartner_of()[0], 1);
         EXPECT_LT(fix->partner_tag(0, 0), 0) << "xi " << xi;

@@ -156,7 +156,11 @@ TEST(BondRows, TallyIsTheExactLoopsSumsAndTheSameForces)
 {
   for (int dim : {2, 3})
     for (int n : {0, 1, 7, 8, 9, 33, 70}) {
-      const Body b = make_row(n, dim, 1.0e-3, 7u * n + dim);
+      Body b = make_row(n, dim, 1.0e-3, 7u * n + dim);
+      // (a broken entry's reference length is NaN after a restart or a
+      // migration: it must not reach the tally)
+      for (int k = 0; k < n; k++)
+        if (b.j[k] < 0) b.xi[k] = std::nan("");
       const BondRow row = row_of(b, 5.0e-3);
       std::vector<double> vfrac(n + 1);
       for (int a = 0; a <= n; a++) vfrac[a] = 1.0e-10 * (1.0 + 0.1 * (a % 7));
