@@ -23,16 +23,21 @@ run 0.33333333333e-3 4
 run 0.8e-3 2.5
 run 0.4e-3 5
 mkdir -p figs
-../sheet.sh figs/fig8_delta_convergence.png 3 1 750 320 \
-  "S1 damage at 60 us, m = 4: delta-convergence" \
-  s1_dx0.5e-3_m4_60us.png "delta = 2 mm, dx = 0.5 mm" \
-  s1_dx0.4e-3_m4_60us.png "delta = 1.6 mm, dx = 0.4 mm" \
-  s1_dx0.33333333333e-3_m4_60us.png "delta = 1.333 mm, dx = 0.333 mm"
-../sheet.sh figs/fig9_m_convergence.png 3 1 750 320 \
-  "S1 damage at 60 us, delta = 2 mm: m-convergence" \
-  s1_dx0.8e-3_m2.5_60us.png "m = 2.5, dx = 0.8 mm" \
-  s1_dx0.5e-3_m4_60us.png "m = 4, dx = 0.5 mm" \
-  s1_dx0.4e-3_m5_60us.png "m = 5, dx = 0.4 mm"
+# the paper's Figs. 8 and 9 (tools/peri_shale_plot.py, from the deck's dumps
+# at 60 us): damage, three runs stacked with one colour bar, axes in mm, the
+# notch (y = 20 mm, from the left edge to x = 50 mm)
+plot=("$PYTHON" ../../tools/peri_shale_plot.py --grid 3x1 --vmin 0 --vmax 1 --size 7.5,8.2
+  --crack 0,0.02,0.05,0.02 --crack-label notch --legend "lower left")
+"${plot[@]}" -o figs/fig8_delta_convergence.png \
+  s1_dx0.5e-3_m4_60us.dump s1_dx0.4e-3_m4_60us.dump s1_dx0.33333333333e-3_m4_60us.dump \
+  --panel-title "δ = 2 mm, dx = 0.5 mm, t = {t}" --panel-title "δ = 1.6 mm, dx = 0.4 mm, t = {t}" \
+  --panel-title "δ = 1.333 mm, dx = 0.333 mm, t = {t}" \
+  --title "S1 Longmaxi shale, step tension 8.5 MPa: damage at 60 µs, m = 4 (δ-convergence)"
+"${plot[@]}" -o figs/fig9_m_convergence.png \
+  s1_dx0.8e-3_m2.5_60us.dump s1_dx0.5e-3_m4_60us.dump s1_dx0.4e-3_m5_60us.dump \
+  --panel-title "m = 2.5, dx = 0.8 mm, t = {t}" --panel-title "m = 4, dx = 0.5 mm, t = {t}" \
+  --panel-title "m = 5, dx = 0.4 mm, t = {t}" \
+  --title "S1 Longmaxi shale, step tension 8.5 MPa: damage at 60 µs, δ = 2 mm (m-convergence)"
 # crack front position against time for every run
 gnuplot <<'GP'
 set terminal pngcairo size 800,500 font 'Sans,11'

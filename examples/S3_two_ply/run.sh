@@ -71,6 +71,12 @@ set title 'ply 2 (lower): lowest tip'
 plot for [b in '0 15 30 45 60'] 's3_beta'.b.'_speed2.dat' u ($1*1e6):2 w l lw 2 t 'beta '.b
 unset multiplot
 GP
-cp s3_beta30_stress30us.png figs/s3_beta30_von_mises_30us.png
+# the von Mises stress at 30 us, before any crack (beta = 30 deg), from the
+# deck's dump: magma, 0 to 40 MPa (brighter at the flaw tips, up to 62 MPa),
+# the two flaws and the ply interface (y = 75 mm)
+"$PYTHON" ../../tools/peri_shale_plot.py s3_beta30_30us.dump -f mises -o figs/s3_beta30_von_mises_30us.png \
+  --cmap magma --vmin 0 --vmax 40 --label "von Mises stress (MPa)" \
+  --crack 0.0375,0.0825,0.0504903811,0.09 --crack 0.0375,0.0675,0.0245096189,0.06 --crack-label flaw \
+  --line y=0.075 --line-label "ply interface" --title "S3 β = 30°, σ0 = 11 MPa: von Mises stress before cracking"
 "$PYTHON" ../s3_table.py > figs/s3_table.md
 cat figs/s3_table.md
