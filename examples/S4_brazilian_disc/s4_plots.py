@@ -17,6 +17,9 @@ usage: s4_plots.py FIGS                 (figures and tables)
 """
 import glob, math, os, re, sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..'))
+import disc_maps  # noqa: E402
+
 ANGLES = (0, 15, 30, 45, 60, 75, 90)
 SETS = (('s4', 'brittle'), ('s4soft', 'softening'))
 # the horizon study: (m, dx in mm); m = 4 at dx = 0.5 mm are the sweep's runs;
@@ -192,59 +195,13 @@ def horizon_table(h):
 
 # --------------------------------------------------------------- figures
 
-def damage_cmap():
-    from matplotlib.colors import LinearSegmentedColormap
-    # the colours of the LAMMPS pictures (in.s4's write_dump image): cracks
-    # (damage > 0.35) orange to red
-    return LinearSegmentedColormap.from_list(
-        's4damage', [(0.0, 'darkblue'), (0.3, 'lightgrey'), (0.35, 'orange'), (1.0, 'red')])
-
-
-def read_dump(path):
-    with open(path) as f:
-        lines = f.read().splitlines()
-    i = next(k for k, l in enumerate(lines) if l.startswith('ITEM: ATOMS'))
-    cols = lines[i].split()[2:]
-    import numpy as np
-    a = np.array([list(map(float, l.split())) for l in lines[i + 1:] if l.strip()])
-    return {c: a[:, k] for k, c in enumerate(cols)}
-
-
 def damage_maps(plt, prefix, label, out):
     panels = [(prefix + '_theta%d_damage.dump' % t, 'theta = %d deg' % t) for t in ANGLES]
     panels.append((prefix + '_noplanes_damage.dump', 'no bedding planes'))
-    if not any(os.path.exists(p) for p, _ in panels):
-        return
-    cmap = damage_cmap()
-    fig, axs = plt.subplots(2, 4, figsize=(13, 7.2), sharex=True, sharey=True)
-    for ax, (path, title) in zip(axs.flat, panels):
-        ax.set_title(title, fontsize=10)
-        ax.set_aspect('equal')
-        ax.set_xlim(-26, 26)
-        ax.set_ylim(-26, 26)
-    for ax in axs[-1]:
-        ax.set_xlabel('x (mm)')
-    for ax in axs[:, 0]:
-        ax.set_ylabel('y (mm), load along y')
-    fig.suptitle('S4 Brazilian disc, laminated Longmaxi shale, %s bond law, platens at 1 m/s: '
-                 'damage when the disc is split (theta: bedding to load)' % label, fontsize=11)
-    fig.tight_layout(rect=(0, 0, 0.92, 0.96))
-    sc = None
-    for ax, (path, title) in zip(axs.flat, panels):
-        if not os.path.exists(path):
-            ax.text(0, 0, 'missing', ha='center')
-            continue
-        d = read_dump(path)
-        # squares a little wider than the particle spacing, 0.5 mm (in points)
-        w = ax.get_window_extent().width / fig.dpi * 72.0 / 52.0
-        sc = ax.scatter(d['x'] * 1e3, d['y'] * 1e3, c=d['c_dmg[1]'], cmap=cmap, vmin=0, vmax=1,
-                        s=(1.25 * w * DX_MAPS) ** 2, marker='s', linewidths=0, rasterized=True)
-    if sc is not None:
-        cax = fig.add_axes((0.93, 0.12, 0.015, 0.75))
-        cb = fig.colorbar(sc, cax=cax)
-        cb.set_label('damage (fraction of broken bonds; > 0.35: crack)')
-    fig.savefig(out, dpi=100)
-    plt.close(fig)
+    disc_maps.draw_maps(plt, panels, 2, 4, (13, 7.2),
+                        'S4 Brazilian disc, laminated Longmaxi shale, %s bond law, platens at '
+                        '1 m/s: damage when the disc is split (theta: bedding to load)' % label,
+                        out, dx_mm=DX_MAPS, cbar_width=0.015)
 
 
 def load_time(plt, prefix, label, out):

@@ -18,6 +18,10 @@ usage: s7_plots.py FIGS
 """
 import math, os, statistics, sys
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..'))
+import disc_maps  # noqa: E402
+from disc_maps import read_dump  # noqa: E402
+
 SHAPES = (3, 6, 12)
 SEEDS = tuple(range(1, 11))
 MAP_SEED = 1            # the seed of the damage-map figure (each shape)
@@ -40,16 +44,6 @@ def summary(rows):
     return dict(P=peak[1], sig=peak[2], t=peak[0], sig_init=init[2], t_init=init[0],
                 broken=rows[-1][3], t_stop=rows[-1][0], stop=rows[-1][1] / peak[1],
                 bal=abs(peak[4] - peak[5]) / peak[1])
-
-
-def read_dump(path):
-    import numpy as np
-    with open(path) as f:
-        lines = f.read().splitlines()
-    i = next(k for k, l in enumerate(lines) if l.startswith('ITEM: ATOMS'))
-    cols = lines[i].split()[2:]
-    a = np.array([list(map(float, l.split())) for l in lines[i + 1:] if l.strip()])
-    return {c: a[:, k] for k, c in enumerate(cols)}
 
 
 def pattern(path):
@@ -212,46 +206,8 @@ def factors_table(data):
 
 # --------------------------------------------------------------- figures
 
-def damage_cmap():
-    from matplotlib.colors import LinearSegmentedColormap
-    # S4's colours: cracks (damage > 0.35) orange to red
-    return LinearSegmentedColormap.from_list(
-        's4damage', [(0.0, 'darkblue'), (0.3, 'lightgrey'), (0.35, 'orange'), (1.0, 'red')])
-
-
 def draw_maps(plt, panels, nrow, ncol, size, title, out):
-    present = [p for p in panels if os.path.exists(p[0])]
-    if not present:
-        return
-    cmap = damage_cmap()
-    fig, axs = plt.subplots(nrow, ncol, figsize=size, sharex=True, sharey=True, squeeze=False)
-    for ax in axs.flat:
-        ax.set_aspect('equal')
-        ax.set_xlim(-26, 26)
-        ax.set_ylim(-26, 26)
-    for ax in axs[-1]:
-        ax.set_xlabel('x (mm)')
-    for ax in axs[:, 0]:
-        ax.set_ylabel('y (mm), load along y')
-    fig.suptitle(title, fontsize=11)
-    fig.tight_layout(rect=(0, 0, 0.92, 0.95))
-    sc = None
-    for ax, (path, lab) in zip(axs.flat, panels):
-        ax.set_title(lab, fontsize=9)
-        if not os.path.exists(path):
-            ax.text(0, 0, 'missing', ha='center')
-            continue
-        d = read_dump(path)
-        # squares a little wider than the particle spacing (in points)
-        w = ax.get_window_extent().width / fig.dpi * 72.0 / 52.0
-        sc = ax.scatter(d['x'] * 1e3, d['y'] * 1e3, c=d['c_dmg[1]'], cmap=cmap, vmin=0, vmax=1,
-                        s=(1.25 * w * DX) ** 2, marker='s', linewidths=0, rasterized=True)
-    if sc is not None:
-        cax = fig.add_axes((0.93, 0.12, 0.012, 0.75))
-        cb = fig.colorbar(sc, cax=cax)
-        cb.set_label('damage (fraction of broken bonds; > 0.35: crack)')
-    fig.savefig(out, dpi=100)
-    plt.close(fig)
+    disc_maps.draw_maps(plt, panels, nrow, ncol, size, title, out, dx_mm=DX)
 
 
 def damage_maps(plt, data, out):
