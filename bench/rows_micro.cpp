@@ -159,7 +159,7 @@ int main(int argc, char **argv)
       const double *grid[3] = {g.grid[0].data(), g.grid[1].data(), g.grid[2].data()};
       double out[3 * BLOCK_CELLS];
       for (std::size_t b = 0; b < g.blocks.size(); b++) {
-        nexact += kernel(g.blocks[b], grid, 1.0e9, out) != 0;
+        nexact += kernel(g.blocks[b], grid, 1.0e9, out, nullptr) != 0;
         for (int l = 0; l < BLOCK_CELLS; l++) {
           const int i = g.cell_atom[b * BLOCK_CELLS + l];
           if (i < 0) continue;

@@ -94,13 +94,14 @@ set_tests_properties(deck.bond_count_serial deck.bond_count_mpi2 PROPERTIES
   PASS_REGULAR_EXPRESSION "CHECK bonds 4800 ok" FAIL_REGULAR_EXPRESSION "CHECK.*FAIL;ERROR")
 set_tests_properties(deck.bond_count_mpi2 PROPERTIES PROCESSORS 2)
 
-# the blocks stand aside on steps that tally energy or virial: the log says
-# so when most steps do (thermo 1), not otherwise (thermo 1000, the blocks
-# compute); the trajectory is the same bits either way
+# steps that tally only the global energy and virial: the bond blocks tally
+# them (no note, the blocks compute at thermo 1); with tally exact they take
+# the exact loop and the log says so when most steps do (thermo 1), not
+# otherwise (thermo 1000); the trajectory is the same bits in all three
 add_test(NAME deck.blocks_tally_note
-  COMMAND sh -c "B='${CMAKE_CURRENT_BINARY_DIR}/blocks_tally'; for th in 1 1000; do '$<TARGET_FILE:lmp>' -in '${DECKS}/in.blocks_tally' -log none -var thermo $th -var pot '${PERI_SHALE_POTENTIALS}/shale.peri_shale' > \"$B\"_$th.screen || exit 1; done; grep -h 'stand aside on steps\\|bond blocks (' \"$B\"_1.screen \"$B\"_1000.screen; echo CHECK notes at thermo 1000: $(grep -c 'stand aside on steps' \"$B\"_1000.screen); a=$(grep 'CHECK blocks' \"$B\"_1.screen); b=$(grep 'CHECK blocks' \"$B\"_1000.screen); [ -n \"$a\" ] && [ \"$a\" = \"$b\" ] && echo \"CHECK same trajectory: $a\"")
+  COMMAND sh -c "B='${CMAKE_CURRENT_BINARY_DIR}/blocks_tally'; for c in 'exact 1' 'exact 1000' 'rows 1'; do set -- $c; '$<TARGET_FILE:lmp>' -in '${DECKS}/in.blocks_tally' -log none -var tally $1 -var thermo $2 -var pot '${PERI_SHALE_POTENTIALS}/shale.peri_shale' > \"$B\"_$1_$2.screen || exit 1; done; grep -h 'stand aside on steps\\|bond blocks (' \"$B\"_exact_1.screen \"$B\"_exact_1000.screen; echo CHECK notes at thermo 1000: $(grep -c 'stand aside on steps' \"$B\"_exact_1000.screen), tally rows: $(grep -c 'stand aside on steps' \"$B\"_rows_1.screen); a=$(grep 'CHECK blocks' \"$B\"_exact_1.screen); b=$(grep 'CHECK blocks' \"$B\"_exact_1000.screen); c=$(grep 'CHECK blocks' \"$B\"_rows_1.screen); [ -n \"$a\" ] && [ \"$a\" = \"$b\" ] && [ \"$a\" = \"$c\" ] && echo \"CHECK same trajectory: $a\"")
 set_tests_properties(deck.blocks_tally_note PROPERTIES
-  PASS_REGULAR_EXPRESSION "tally energy or virial: [0-9]+ of the first 100 steps.*bond blocks \\([a-z0-9]+\\) compute [1-9][0-9]* of 800 particles.*CHECK notes at thermo 1000: 0.*CHECK same trajectory: CHECK blocks tally: 19200 bonds"
+  PASS_REGULAR_EXPRESSION "tally energy or virial: [0-9]+ of the first 100 steps.*bond blocks \\([a-z0-9]+\\) compute [1-9][0-9]* of 800 particles.*CHECK notes at thermo 1000: 0, tally rows: 0.*CHECK same trajectory: CHECK blocks tally: 19200 bonds"
   FAIL_REGULAR_EXPRESSION "ERROR")
 
 # the blocks stand aside when a build would not fit in the memory a rank

@@ -832,7 +832,11 @@ PairPeriShaleTimestep::Context PairPeriShale::timestep_context() const
 
 bool PairPeriShale::blocks_step(int evflag_now)
 {
-  return blocks.step(blocks_active(), bonds, bmodel.min_breaking_stretches(), evflag_now);
+  // (a step that tallies only the global energy and virial: the blocks
+  // tally it with the rows, unless tally exact)
+  const bool tally_ok = evflag_now && global_tally_only() && cfg.tally_rows;
+  return blocks.step(blocks_active(), bonds, bmodel.min_breaking_stretches(), evflag_now, tally_ok,
+                     inv_thickness());
 }
 
 /* ---------------------------------------------------------------------- */

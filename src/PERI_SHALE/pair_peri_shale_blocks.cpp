@@ -11,6 +11,7 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_peri_shale_bonds.h"
+#include "peri_shale_bond_rows.h"
 #include "update.h"
 
 #include <cstdio>
@@ -87,7 +88,10 @@ void PairPeriShaleBlocks::rebuild_if_needed(FixPeriShaleBonds *bonds, const doub
   // the same bits either way)
   const bigint now = update->ntimestep;
   const bigint often = domain->dimension == 2 ? MIN_INTERVAL_2D : MIN_INTERVAL_3D;
-  const bool frequent = seen_step >= 0 && now - seen_step < often;
+  // (two set-ups at one step, run 0 then a run, are no frequent
+  // re-neighboring: the blocks, which now compute the set-up's tally step,
+  // would otherwise stand aside until the next one)
+  const bool frequent = seen_step >= 0 && now - seen_step < often && now != seen_step;
   seen_step = now;
   if (frequent) {
     memory_refused = 0;
@@ -179,13 +183,16 @@ void PairPeriShaleBlocks::report(FixPeriShaleBonds *bonds, const double *smin)
 }
 
 bool PairPeriShaleBlocks::step(bool enabled, FixPeriShaleBonds *bonds, const double *smin,
-                               int evflag_now)
+                               int evflag_now, bool tally_ok, double inv_h)
 {
   // (energy and virial steps and minimization take the exact loop)
   computing = false;
   if (!enabled) return false;
-  if (update->whichflag == 1) note_tally_step(evflag_now);
-  if (evflag_now || update->whichflag == 2) return false;
+  // (a step that tallies only the global energy and virial: the blocks
+  // tally it, with the rows, when tally_ok)
+  tallying = evflag_now && tally_ok;
+  if (update->whichflag == 1 && !tally_ok) note_tally_step(evflag_now);
+  if ((evflag_now && !tally_ok) || update->whichflag == 2) return false;
   rebuild_if_needed(bonds, smin);
   if (report_pending) {
     report_pending = 0;
@@ -201,6 +208,12 @@ bool PairPeriShaleBlocks::step(bool enabled, FixPeriShaleBonds *bonds, const dou
       lb.grid[0][c.second] = x[c.first][0];
       lb.grid[1][c.second] = x[c.first][1];
       lb.grid[2][c.second] = x[c.first][2];
+    }
+  // the particles' areas (volumes in 3d) for the tally (1 where no particle)
+  if (tallying)
+    for (int p = 0; p < 2; p++) {
+      area[p].assign(lattice[p].grid[0].size(), 1.0);
+      for (const auto &c : lattice[p].copy) area[p][c.second] = atom->vfrac[c.first] * inv_h;
     }
   computing = true;
   return true;
@@ -236,17 +249,21 @@ void PairPeriShaleBlocks::note_tally_step(int evflag_now)
 }
 
 void PairPeriShaleBlocks::force(const FixPeriShaleBonds *bonds, double reach, double **f, int part,
-                                int nparts)
+                                int nparts, double *tsum)
 {
   const PeriShale::BondBlockKernel kern = kernel;
   const int *nbroken_now = bonds->nbroken_of();
   constexpr int W = PeriShale::BLOCK_CELLS;
-  double out[3 * W];
-  for (auto &lb : lattice) {
+  constexpr int NT = PeriShale::TALLY_TERMS;
+  double out[3 * W], tl[NT * W];
+  double *const tally = (tallying && tsum) ? tl : nullptr;
+  for (int q = 0; q < 2; q++) {
+    auto &lb = lattice[q];
     const std::size_t nb = lb.blocks.size();
-    const double *g[3] = {lb.grid[0].data(), lb.grid[1].data(), lb.grid[2].data()};
+    const double *g[4] = {lb.grid[0].data(), lb.grid[1].data(), lb.grid[2].data(),
+                          tally ? area[q].data() : nullptr};
     for (std::size_t b = nb * part / nparts; b < nb * (part + 1) / nparts; b++) {
-      const unsigned suspect = kern(lb.blocks[b], g, reach, out);
+      const unsigned suspect = kern(lb.blocks[b], g, reach, out, tally);
       const int *atoms = lb.cell_atom.data() + b * W;
       const int *nb0 = lb.cell_nbroken.data() + b * W;
       for (int l = 0; l < W; l++) {
@@ -260,6 +277,8 @@ void PairPeriShaleBlocks::force(const FixPeriShaleBonds *bonds, double reach, do
         f[i][0] += out[l];
         f[i][1] += out[W + l];
         f[i][2] += out[2 * W + l];
+        if (tally)
+          for (int c = 0; c < NT; c++) tsum[c] += tl[c * W + l];
       }
     }
   }

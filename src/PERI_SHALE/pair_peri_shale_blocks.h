@@ -36,13 +36,19 @@ class PairPeriShaleBlocks : protected Pointers {
   // keyword); if so rebuilt when needed and their grids filled with the
   // positions. smin: per type the smallest breaking stretch of its bonds
   // (isotropic types; the plies' rows have their own)
-  bool step(bool enabled, FixPeriShaleBonds *bonds, const double *smin, int evflag);
+  // tally_ok: a step that tallies only the global energy and virial, which
+  // the blocks tally too (inv_h: 1 / the 2d thickness, for the areas)
+  bool step(bool enabled, FixPeriShaleBonds *bonds, const double *smin, int evflag,
+            bool tally_ok = false, double inv_h = 1.0);
   // whether the blocks compute this step (the last step() said so)
   bool on() const { return computing; }
   // the blocks' forces of this step, part `part` of `nparts` of the blocks
   // (f of block particles; the others and those that may break are left
   // to the rows: exact_flags())
-  void force(const FixPeriShaleBonds *bonds, double reach, double **f, int part, int nparts);
+  // (tsum, on a step that tallies: the accepted cells' energy and virial
+  // are added to its PeriShale::TALLY_TERMS numbers)
+  void force(const FixPeriShaleBonds *bonds, double reach, double **f, int part, int nparts,
+             double *tsum = nullptr);
   // per owned particle: its broken entries when its block was built (-1:
   // in no block); while they are the same, the blocks compute it
   const int *nbroken_at_build() const { return nbroken.data(); }
@@ -74,6 +80,8 @@ class PairPeriShaleBlocks : protected Pointers {
   PeriShale::LatticeBlocks lattice[2];
   std::vector<int> nbroken;
   bool computing = false;
+  bool tallying = false;          // this step's blocks tally
+  std::vector<double> area[2];    // per lattice: the particles' areas by grid index
   bool any = false;
   PeriShale::BondBlockKernel kernel = nullptr;    // (chosen at each build)
   bigint refresh = -1;

@@ -303,8 +303,11 @@ void PairPeriShaleLoops::bond_loop(int ifrom, int ito, double **f, Tally &tally,
     part = omp_get_thread_num();
     nparts = omp_get_num_threads();
 #endif
-    blocks->force(bonds, reach, f, part, nparts);
-    // (outside a parallel region this barrier binds to a team of one)
+    double tsum[PeriShale::TALLY_TERMS] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    blocks->force(bonds, reach, f, part, nparts, row_tally ? tsum : nullptr);
+    if constexpr (GLOBAL)
+      if (row_tally) tally.add_row(tsum);
+        // (outside a parallel region this barrier binds to a team of one)
 #if defined(_OPENMP)
 #pragma omp barrier
 #endif

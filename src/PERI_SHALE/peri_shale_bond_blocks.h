@@ -49,9 +49,13 @@ struct BondBlock {
 // or r > reach, as bond_rows_force_* flags a row for the exact loop; cells
 // the caller does not use are computed too and must be ignored. g holds
 // the grid's x, y and z arrays; every grid index a block reads (c0 + l +
-// off[k] for l < 8) must lie in them.
+// off[k] for l < 8) must lie in them. With tally (else nullptr; 7 x 8
+// doubles): each cell's share of the global energy and virial, as the
+// bond rows' tally computes them (bond_rows_tally_*), from g[3], the grid
+// of the particles' areas (volumes in 3d); tally[c * 8 + l] = component c
+// (energy, xx, yy, zz, xy, xz, yz) of cell l.
 using BondBlockKernel = unsigned (*)(const BondBlock &block, const double *const *g, double reach,
-                                     double *f);
+                                     double *f, double *tally);
 
 // The kernel for a dimension (2 or 3) with the widest vector instructions
 // this CPU and this build have.
@@ -64,12 +68,18 @@ const char *bond_block_isa();
 
 // ---- the variants, one per translation unit (each compiled with its own
 // instruction-set flags; see CMakeLists.txt) ----
-unsigned bond_block_force_2d_default(const BondBlock &, const double *const *, double, double *);
-unsigned bond_block_force_3d_default(const BondBlock &, const double *const *, double, double *);
-unsigned bond_block_force_2d_avx2(const BondBlock &, const double *const *, double, double *);
-unsigned bond_block_force_3d_avx2(const BondBlock &, const double *const *, double, double *);
-unsigned bond_block_force_2d_avx512(const BondBlock &, const double *const *, double, double *);
-unsigned bond_block_force_3d_avx512(const BondBlock &, const double *const *, double, double *);
+unsigned bond_block_force_2d_default(const BondBlock &, const double *const *, double, double *,
+                                     double *);
+unsigned bond_block_force_3d_default(const BondBlock &, const double *const *, double, double *,
+                                     double *);
+unsigned bond_block_force_2d_avx2(const BondBlock &, const double *const *, double, double *,
+                                  double *);
+unsigned bond_block_force_3d_avx2(const BondBlock &, const double *const *, double, double *,
+                                  double *);
+unsigned bond_block_force_2d_avx512(const BondBlock &, const double *const *, double, double *,
+                                    double *);
+unsigned bond_block_force_3d_avx512(const BondBlock &, const double *const *, double, double *,
+                                    double *);
 // whether the unit was compiled with its instruction set (a build without
 // the flags compiles the generic code there: correct, not faster)
 bool bond_block_avx2_compiled();

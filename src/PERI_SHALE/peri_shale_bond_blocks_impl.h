@@ -49,9 +49,14 @@ namespace {
   }
 
   // MASK: the block has broken entries (b.live): the rows' `live` flag,
-  // lane by lane
-  template <int DIM, int VW, bool MASK>
-  unsigned block_force(const BondBlock &b, const double *const *g, double reach, double *f)
+  // lane by lane. TALLY: also each cell's share of the global energy and
+  // virial, as the rows' tally computes them (peri_shale_bond_rows.h), from
+  // the grid of areas g[3], into tally[c * 8 + cell] (c: energy, xx, yy,
+  // zz, xy, xz, yz), summed in one accumulator per component (to round-off
+  // the rows' sums; the forces are untouched)
+  template <int DIM, int VW, bool MASK, bool TALLY>
+  unsigned block_force(const BondBlock &b, const double *const *g, double reach, double *f,
+                       double *tally)
   {
     typedef typename Vec<VW>::d vd;
     typedef typename Vec<VW>::m vm;
@@ -71,6 +76,8 @@ namespace {
         a1[l] = zero;
         a2[l] = zero;
       }
+      vd te = zero, txx = zero, tyy = zero, tzz = zero, txy = zero, txz = zero, tyz = zero;
+      const vd ai = TALLY ? load<VW>(g[3] + ci) : zero;
       vm sus = {};
       vm lane = {};
       for (int l = 0; l < VW; l++) lane[l] = h + l;
@@ -104,7 +111,32 @@ namespace {
           a0[l] += fk * dx;
           a1[l] += fk * dy;
           if (DIM == 3) a2[l] += fk * dz;
+          if (TALLY) {
+            // (computed for every entry, then selected: a padding or broken
+            // entry's length may be anything, NaN after a restart)
+            const vd ext = r - len;
+            const vd eterm = (zero + 0.125) * kb * ext * ext * (one + ai / load<VW>(g[3] + cj));
+            te += use ? eterm : zero;
+            const vd vq = (zero - 0.5) * ai * fk;
+            txx += vq * dx * dx;
+            tyy += vq * dy * dy;
+            txy += vq * dx * dy;
+            if (DIM == 3) {
+              tzz += vq * dz * dz;
+              txz += vq * dx * dz;
+              tyz += vq * dy * dz;
+            }
+          }
         }
+      }
+      if (TALLY) {
+        store<VW>(tally + h, te);
+        store<VW>(tally + L + h, txx);
+        store<VW>(tally + 2 * L + h, tyy);
+        store<VW>(tally + 3 * L + h, tzz);
+        store<VW>(tally + 4 * L + h, txy);
+        store<VW>(tally + 5 * L + h, txz);
+        store<VW>(tally + 6 * L + h, tyz);
       }
       store<VW>(f + h, ((a0[0] + a0[1]) + (a0[2] + a0[3])) + ((a0[4] + a0[5]) + (a0[6] + a0[7])));
       store<VW>(f + L + h,
@@ -121,10 +153,14 @@ namespace {
   }
 
   template <int DIM, int VW>
-  unsigned block_force_any(const BondBlock &b, const double *const *g, double reach, double *f)
+  unsigned block_force_any(const BondBlock &b, const double *const *g, double reach, double *f,
+                           double *tally)
   {
-    return b.live ? block_force<DIM, VW, true>(b, g, reach, f)
-                  : block_force<DIM, VW, false>(b, g, reach, f);
+    if (tally)
+      return b.live ? block_force<DIM, VW, true, true>(b, g, reach, f, tally)
+                    : block_force<DIM, VW, false, true>(b, g, reach, f, tally);
+    return b.live ? block_force<DIM, VW, true, false>(b, g, reach, f, nullptr)
+                  : block_force<DIM, VW, false, false>(b, g, reach, f, nullptr);
   }
 
 }    // namespace
@@ -134,14 +170,14 @@ namespace {
 #define PERI_SHALE_BLOCK_VARIANTS(SUFFIX, VW)                                         \
   namespace PeriShale {                                                               \
     unsigned bond_block_force_2d_##SUFFIX(const BondBlock &b, const double *const *g, \
-                                          double reach, double *f)                    \
+                                          double reach, double *f, double *tally)     \
     {                                                                                 \
-      return block_force_any<2, VW>(b, g, reach, f);                                  \
+      return block_force_any<2, VW>(b, g, reach, f, tally);                           \
     }                                                                                 \
     unsigned bond_block_force_3d_##SUFFIX(const BondBlock &b, const double *const *g, \
-                                          double reach, double *f)                    \
+                                          double reach, double *f, double *tally)     \
     {                                                                                 \
-      return block_force_any<3, VW>(b, g, reach, f);                                  \
+      return block_force_any<3, VW>(b, g, reach, f, tally);                           \
     }                                                                                 \
   }
 

@@ -581,5 +581,8 @@ TEST(PairPeriShale, BondBlocksKeepParticlesWrappedThroughAPeriodicBoundary)
     if (l.lmp->atom->x[i][0] < l.lmp->atom->x0[i][0]) wrapped++;
   EXPECT_GT(wrapped, 150);
   EXPECT_EQ(pair->particles_in_blocks(), 800);
-  EXPECT_EQ(pair->particle_steps_in_blocks(), 800L * 199);
+  // (every force call: the 200 steps and the set-ups of run 0 and run 200,
+  // which tally the global energy and virial, as the last step does: the
+  // blocks tally them)
+  EXPECT_EQ(pair->particle_steps_in_blocks(), 800L * 202);
 }

@@ -169,7 +169,7 @@ void expect_blocks_equal_rows(const Lattice &lat, const LatticeBlocks &lb, BondB
   std::vector<double> scratch(bond_rows_scratch(stride));
   for (std::size_t b = 0; b < g.blocks.size(); b++) {
     double f[3 * BLOCK_CELLS];
-    const unsigned sus = kernel(g.blocks[b], grid, reach, f);
+    const unsigned sus = kernel(g.blocks[b], grid, reach, f, nullptr);
     for (int l = 0; l < BLOCK_CELLS; l++) {
       const int i = g.cell_atom[b * BLOCK_CELLS + l];
       if (i < 0) continue;
