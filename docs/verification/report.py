@@ -255,6 +255,7 @@ if os.path.exists(os.path.join(runs, 'log.s1_slab')) and os.path.exists(os.path.
     w('')
     w('![2d plane strain at 60 us](verification_s1_pstrain_60us.png)')
     w('![3d slab at 60 us](verification_s1_slab_60us.png)\n')
+    w("Damage (the fraction of broken bonds of each particle, viridis from 0 to 1; grey where the\nmaterial has opened) at 60 us after the step tension of 8.5 MPa, over the whole 100 x 40 mm\nplate, axes in mm; the notch (white) along y = 20 mm from the left edge to x = 50 mm. First: 2d\nplane strain; second: the 3d slab through its middle layer (z = 2.25 mm of 4.5 mm), with the\nedge crack at x = 100 mm. Drawn by tools/peri_shale_plot.py from the decks' dumps\n(`verif_s1_pstrain_60us.dump`, `verif_s1_slab_60us.dump`).\n")
     dxt = abs(got['s1_slab'][0] - got['s1_pstrain'][0]) * 1e3
     dtb = (got['s1_slab'][1] - got['s1_pstrain'][1]) * 1e6
     w('The crack from the notch runs and branches alike in both: the branch tips at 60 us are')

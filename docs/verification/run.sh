@@ -68,7 +68,20 @@ for v in pstrain slab; do
   cp "$S1/log.verif_s1_$v" "$OUT/log.s1_$v"
   cp "$S1/verif_s1_${v}_tips.dat" "$OUT/s1_${v}_tips.dat"
   cp "$S1/verif_s1_${v}_branch_tips.local" "$OUT/s1_${v}_branch_tips.local"
-  cp "$S1/verif_s1_${v}_60us.png" "../verification_s1_${v}_60us.png"
+done
+# the damage at 60 us of both (tools/peri_shale_plot.py, from the decks'
+# dumps): viridis 0 to 1, axes in mm, the notch (y = 20 mm, from the left
+# edge to x = 50 mm); the slab through its middle layer (z = 2.25 mm)
+for v in pstrain slab; do
+  case $v in
+    pstrain) what="2d plane strain" ;;
+    slab) what="3d slab, 9 layers periodic in z, the middle layer" ;;
+  esac
+  "$PYTHON" ../../tools/peri_shale_plot.py "$S1/verif_s1_${v}_60us.dump" \
+    -o "../verification_s1_${v}_60us.png" --vmin 0 --vmax 1 --size 7.5,3.4 \
+    --crack 0,0.02,0.05,0.02 --crack-label notch --legend "lower left" \
+    --title "S1, step tension 8.5 MPa, dx = 0.5 mm, m = 4: $what" \
+    --panel-title "damage at t = {t}" > /dev/null
 done
 "$PYTHON" report.py "$OUT" > ../verification.md
 echo "wrote docs/verification.md"

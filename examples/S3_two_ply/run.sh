@@ -55,20 +55,35 @@ set title 'ply 2 (lower): lowest crack tip'
 plot for [b in '0 15 30 45 60'] 's3_beta'.b.'_tips.dat' u ($1*1e6):($6>0?$7*1e3:NaN) w l lw 2 t 'beta '.b
 unset multiplot
 GP
-# tip speeds against time in each ply (smoothed over 4 us)
+# tip speeds against time in each ply: the least-squares slope over 7
+# consecutive tip samples (6 us), never across a step faster than the ply's
+# Rayleigh wave speed (the record passing to another crack, or the damage
+# front jumping ahead within a horizon, not a tip moving; crack_speed.py
+# lists them in each file's header), with the plies' Rayleigh and bar wave
+# speeds (plane stress, nu = 1/3) as lines
+read -r cbar1 _ _ cr1 < <("$PYTHON" ../crack_speed.py --waves 40.84e9,2486 | tail -1)
+read -r cbar2 _ _ cr2 < <("$PYTHON" ../crack_speed.py --waves 17.12e9,2507 | tail -1)
 for b in 0 15 30 45 60; do
-  "$PYTHON" ../crack_speed.py s3_beta${b}_tips.dat 4 > s3_beta${b}_speed1.dat
-  "$PYTHON" ../crack_speed.py s3_beta${b}_tips.dat 7 > s3_beta${b}_speed2.dat
+  "$PYTHON" ../crack_speed.py s3_beta${b}_tips.dat 4 --points 7 --cmax "$cr1" > s3_beta${b}_speed1.dat
+  "$PYTHON" ../crack_speed.py s3_beta${b}_tips.dat 7 --points 7 --cmax "$cr2" > s3_beta${b}_speed2.dat
 done
-gnuplot <<'GP'
-set terminal pngcairo size 1000,450 font 'Sans,11'
+gnuplot -e "cbar1=$cbar1; cr1=$cr1; cbar2=$cbar2; cr2=$cr2" - <<'GP'
+set terminal pngcairo size 1100,500 font 'Sans,11'
 set output 'figs/s3_crack_speed.png'
-set multiplot layout 1,2
-set xlabel 'time (us)'; set ylabel 'tip speed (m/s)'; set key left top; set yrange [0:*]
-set title 'ply 1 (upper): highest tip'
-plot for [b in '0 15 30 45 60'] 's3_beta'.b.'_speed1.dat' u ($1*1e6):2 w l lw 2 t 'beta '.b
-set title 'ply 2 (lower): lowest tip'
-plot for [b in '0 15 30 45 60'] 's3_beta'.b.'_speed2.dat' u ($1*1e6):2 w l lw 2 t 'beta '.b
+set multiplot layout 1,2 title 'S3, σ0 = 11 MPa: crack tip speed (least-squares slope over 7 tip samples, 6 us)'
+set xlabel 'time (us)'; set ylabel 'tip speed (m/s)'; set key left top font ',10'
+set xrange [25:120]; set yrange [0:4500]
+set style line 9 lc rgb 'gray40' dt 2 lw 1.5
+set title 'ply 1 (upper, E = 40.84 GPa): highest tip'
+set label 1 sprintf('bar wave speed %.0f m/s', cbar1) at graph 0.98, first cbar1 + 120 right tc rgb 'gray30'
+set label 2 sprintf('Rayleigh wave speed %.0f m/s', cr1) at graph 0.98, first cr1 + 120 right tc rgb 'gray30'
+plot for [b in '0 15 30 45 60'] 's3_beta'.b.'_speed1.dat' u ($1*1e6):2 w l lw 2 t 'β = '.b.'°', \
+  cbar1 w l ls 9 notitle, cr1 w l ls 9 notitle
+set title 'ply 2 (lower, E = 17.12 GPa): lowest tip'
+set label 1 sprintf('bar wave speed %.0f m/s', cbar2) at graph 0.98, first cbar2 + 120 right tc rgb 'gray30'
+set label 2 sprintf('Rayleigh wave speed %.0f m/s', cr2) at graph 0.98, first cr2 + 120 right tc rgb 'gray30'
+plot for [b in '0 15 30 45 60'] 's3_beta'.b.'_speed2.dat' u ($1*1e6):2 w l lw 2 t 'β = '.b.'°', \
+  cbar2 w l ls 9 notitle, cr2 w l ls 9 notitle
 unset multiplot
 GP
 # the von Mises stress at 30 us, before any crack (beta = 30 deg), from the
