@@ -208,16 +208,19 @@ def load_time(plt, prefix, label, out):
     r = runs(prefix)
     if not r:
         return
+    # the load per unit thickness of the disc (the 2d body is one dx = 0.5 mm
+    # thick): P / h in kN/m
+    per_m = 1e-3 / (DX_MAPS * 1e-3)
     fig, ax = plt.subplots(figsize=(7, 4.5))
     for th, rows in r.items():
-        ax.plot([x[0] * 1e6 for x in rows], [x[1] for x in rows], label='theta %d deg' % th)
+        ax.plot([x[0] * 1e6 for x in rows], [x[1] * per_m for x in rows], label='theta %d deg' % th)
     try:
         rows = load(prefix + '_noplanes_load.dat')
-        ax.plot([x[0] * 1e6 for x in rows], [x[1] for x in rows], 'k--', label='no planes')
+        ax.plot([x[0] * 1e6 for x in rows], [x[1] * per_m for x in rows], 'k--', label='no planes')
     except OSError:
         pass
     ax.set_xlabel('time (us)')
-    ax.set_ylabel('load P per platen (N, disc 1 dx thick)')
+    ax.set_ylabel('load per platen and unit thickness P / h (kN/m)')
     ax.set_title('S4, %s law: load at the platens (mean of the two)' % label)
     ax.legend(fontsize=8)
     fig.tight_layout()
