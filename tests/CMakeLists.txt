@@ -29,7 +29,7 @@ set(TEST_ENV "LAMMPS_POTENTIALS=${PERI_SHALE_POTENTIALS};OMP_NUM_THREADS=1;OMPI_
 if(PERI_SHALE_GTEST)
 # --- pure physics, no LAMMPS ---
 peri_shale_kernel_flags()
-add_executable(test_physics unit/test_physics.cpp unit/test_bond_model.cpp unit/test_bond_store.cpp unit/test_record.cpp unit/test_bond_rows.cpp unit/test_bond_blocks.cpp unit/test_bedding.cpp unit/test_geometry.cpp unit/test_cracks.cpp unit/test_strain.cpp unit/test_pair_input.cpp unit/test_pair_checks.cpp unit/test_pair_report.cpp unit/test_pair_record.cpp unit/test_family_record.cpp unit/test_fluid.cpp unit/test_softening.cpp ${PERI_SHALE_PURE_SOURCES})
+add_executable(test_physics unit/test_physics.cpp unit/test_bond_model.cpp unit/test_bond_store.cpp unit/test_record.cpp unit/test_bond_rows.cpp unit/test_bond_blocks.cpp unit/test_bedding.cpp unit/test_geometry.cpp unit/test_cracks.cpp unit/test_strain.cpp unit/test_pair_input.cpp unit/test_pair_checks.cpp unit/test_pair_report.cpp unit/test_pair_record.cpp unit/test_family_record.cpp unit/test_fluid.cpp unit/test_softening.cpp unit/test_lattice_calibration.cpp ${PERI_SHALE_PURE_SOURCES})
 target_include_directories(test_physics PRIVATE ${PERI_SHALE_DIR} ${LAMMPS_SOURCE_DIR}/src)
 # the pair style's texts are formatted with LAMMPS's copy of {fmt}, which
 # liblammps compiles; here its header-only form
@@ -49,7 +49,7 @@ target_compile_definitions(peri_shale_testlib PUBLIC
   PERI_SHALE_POTENTIALS="${PERI_SHALE_POTENTIALS}"
   PERI_SHALE_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
 
-foreach(t pair bad_input restart load_crack hard_cases commands bedding fluid softening heterogeneity adr)
+foreach(t pair bad_input restart load_crack hard_cases commands bedding fluid softening heterogeneity adr lattice_calibration)
   add_executable(test_${t} lammps/test_${t}.cpp lammps_test_main.cpp)
   target_link_libraries(test_${t} PRIVATE peri_shale_testlib)
   add_test(NAME lammps.${t} COMMAND test_${t})

@@ -177,7 +177,7 @@ void FixPeriShaleBonds::configure(const Settings &s)
                "thickness {}, {} types for {})",
                style, s.horizon, s.thickness, s.model.ntypes(), atom->ntypes);
   cfg = s;
-  bedding_on = s.model.any_ply() ? 1 : 0;
+  bedding_on = s.model.entry_factors() ? 1 : 0;
   if (s.model.any_softening() && !store.enabled(field.kappa)) {
     store.enable(field.kappa);
     sync_views();
@@ -521,6 +521,15 @@ void FixPeriShaleBonds::build_families()
   in.ref_prd = ref.ref_prd;
   in.contact = cfg.contact;
   const int globalmax = builder.collect(list, in);
+  // the lattice calibration is for the bulk family of one lattice
+  if (cfg.model.lattice_calibrated() && globalmax != cfg.model.lattice_partners())
+    error->all(FLERR,
+               "Pair style peri/shale calibrate lattice: the fullest bond family has {} "
+               "partners, but a bulk particle of the {} lattice of spacing {:.6g} m has {} "
+               "within the horizon {:.6g} m: the particles are not on that lattice, or none is "
+               "farther than the horizon from every free surface; use calibrate continuum",
+               globalmax, domain->dimension == 2 ? "square" : "simple cubic",
+               cfg.model.calibration_lattice().dx, cfg.model.lattice_partners(), cfg.horizon);
 
   reallocate_partners(MAX(globalmax, 1));
   ensure_rows(atom->nlocal);

@@ -240,7 +240,7 @@ class FixPeriShaleBonds : public Fix {
   int **link;                     // >= 0 intact (local index or ID), < 0 broken (-ID)
   double **r0;                    // reference bond length
   double **kbond;                 // c A_j / xi of the entry (see bond_stiffness())
-  int bedding_on = 0;             // some type is an anisotropic ply
+  int bedding_on = 0;             // some type is an anisotropic ply, or the lattice calibration
   PeriShalePlyRows plies{lmp};    // its per-entry constants (peri_shale_ply_rows.h)
   double *vfamily;                // sum of partner volumes of the reference family
   double *vprecut;                // part of vfamily removed by pre-cracks

@@ -498,6 +498,7 @@ void PairPeriShale::init_style()
   }
 
   if (cfg.check_units) stop_if(FLERR, PeriShale::implausible_inputs(bmodel, materials, type2mat));
+  set_calibration_lattice();
   setup_tables();
   push_bond_settings();
   if (!reported) report();
@@ -537,8 +538,11 @@ void PairPeriShale::setup_tables()
                "weibull_strength k on its line of the material file or in pair_coeff)",
                cfg.seed);
   bmodel.set_seed(cfg.seed);
+  const PeriShale::LatticeSpec lattice = cfg.calibrate_lattice
+      ? PeriShale::LatticeSpec{cfg.lattice_dx, cfg.lattice_cell}
+      : PeriShale::LatticeSpec();
   try {
-    bmodel.calibrate(cfg.model, cfg.horizon, cfg.rule, forms, bm);
+    bmodel.calibrate(cfg.model, cfg.horizon, cfg.rule, forms, bm, lattice);
   } catch (PeriShale::PlyError &e) {
     error->all(FLERR, "pair_coeff peri/shale bedding for type {} (material {}): {}", e.itype,
                materials[type2mat[e.itype]].name, e.what());
@@ -548,8 +552,53 @@ void PairPeriShale::setup_tables()
                  materials[type2mat[e.itype]].name, e.what());
     error->all(FLERR, "pair_coeff peri/shale interface {} {} strength: {}", e.itype, e.jtype,
                e.what());
+  } catch (std::invalid_argument &e) {
+    error->all(FLERR, "Pair style peri/shale {}", e.what());
   }
+  // a ply whose tensor the lattice cannot hold: the nearest it can
+  if (bmodel.lattice_calibrated() && !reported && comm->me == 0)
+    for (int i = 1; i <= ntypes; i++)
+      if (bmodel.has_ply(i) && bmodel.lattice_correction_of(i).residual > 0.005)
+        error->warning(FLERR,
+                       "Pair style peri/shale calibrate lattice: the ply of type {} (material {}) "
+                       "has a stiffness tensor this lattice cannot hold at m = {:.4g}; it gets "
+                       "the nearest one, {:.2g} % of C11 off in some component (the log's "
+                       "calibrate lattice line; a larger horizon in spacings reaches it)",
+                       i, materials[type2mat[i]].name, cfg.horizon / cfg.lattice_dx,
+                       100.0 * bmodel.lattice_correction_of(i).residual);
   extract_views();
+}
+
+/* ----------------------------------------------------------------------
+   calibrate lattice: the lattice's spacing and a particle's area (2d) or
+   volume (3d), fixed at the first run with it (collective)
+------------------------------------------------------------------------- */
+
+void PairPeriShale::set_calibration_lattice()
+{
+  if (!cfg.calibrate_lattice || cfg.lattice_dx > 0.0) return;
+  double vmin = HUGE_VAL, vmax = -HUGE_VAL;
+  for (int i = 0; i < atom->nlocal; i++) {
+    vmin = MIN(vmin, atom->vfrac[i]);
+    vmax = MAX(vmax, atom->vfrac[i]);
+  }
+  double all[2] = {0.0, 0.0};
+  MPI_Allreduce(&vmin, &all[0], 1, MPI_DOUBLE, MPI_MIN, world);
+  MPI_Allreduce(&vmax, &all[1], 1, MPI_DOUBLE, MPI_MAX, world);
+  if (atom->natoms == 0 || !(all[0] > 0.0))
+    error->all(FLERR,
+               "Pair style peri/shale calibrate lattice needs the particles (with their "
+               "volumes) before the first run");
+  if (all[0] != all[1])
+    error->all(FLERR,
+               "Pair style peri/shale calibrate lattice is for particles of one volume (a "
+               "lattice's cell); their volumes range from {:.6g} to {:.6g} m^3",
+               all[0], all[1]);
+  const double dx = grid_spacing();
+  if (!(dx > 0.0))
+    error->all(FLERR, "Pair style peri/shale calibrate lattice: no particle spacing found");
+  cfg.lattice_dx = dx;
+  cfg.lattice_cell = (domain->dimension == 2) ? all[0] / thick : all[0];
 }
 
 /* ----------------------------------------------------------------------

@@ -169,6 +169,7 @@ class PairPeriShale : public Pair {
   void report();
   void check_densities();
   void check_volumes();
+  void set_calibration_lattice();
   void check_resolution();
   void stop_if(const char *file, int line, const std::string &why);
 };

@@ -127,9 +127,11 @@ void BondModel::take_inputs(const Record &r)
 
 void BondModel::calibrate(Model model, double horizon, InterlayerRule rule,
                           const std::vector<char> &forms_in,
-                          const std::vector<BondMaterial> &materials)
+                          const std::vector<BondMaterial> &materials,
+                          const LatticeSpec &lattice_spec)
 {
   dim_model = model;
+  lattice = lattice_spec;
   delta = horizon;
   forms = forms_in;
   forms.resize(nt, 0);
@@ -171,6 +173,21 @@ void BondModel::calibrate(Model model, double horizon, InterlayerRule rule,
       }
     }
   calibrate_softening(bm);
+  if (lattice.on()) {
+    for (int i = 1; i < nt; i++)
+      if (forms[i] && bm[i].strength > 0.0)
+        throw StrengthError(i, i,
+                            "calibrate lattice does not take strengths (the softening law's "
+                            "onset is calibrated on the continuum): give this type's material no "
+                            "strength, or use calibrate continuum");
+    for (int i = 1; i < nt; i++)
+      for (int j = 1; j < nt; j++)
+        if (forms[i] && forms[j] && st_iface[at(i, j)] > 0.0)
+          throw StrengthError(std::min(i, j), std::max(i, j),
+                              "calibrate lattice does not take strengths (the softening law's "
+                              "onset is calibrated on the continuum); use calibrate continuum");
+    calibrate_lattice();
+  }
   nhetero = 0;
   for (int i = 1; i < nt; i++) {
     wk_e[i] = forms[i] ? materials[i].weibull_modulus : 0.0;
@@ -248,13 +265,70 @@ void BondModel::calibrate_softening(const std::vector<BondMaterial> &bm)
 }
 
 /* ----------------------------------------------------------------------
+   the lattice calibration: one correction for every isotropic type (the
+   lattice alone decides it), one per ply from its direction factors
+------------------------------------------------------------------------- */
+
+void BondModel::calibrate_lattice()
+{
+  const int dim = model_dimension(dim_model);
+  auto one = [](const double *) {
+    return 1.0;
+  };
+  lcorr_iso = lattice_correction(dim, delta, lattice, one, one);
+  lcorr.assign(nt, LatticeCorrection());
+  for (int i = 1; i < nt; i++) {
+    if (!has_ply(i)) continue;
+    const Bedding &bed = plies[i];
+    auto g = [&bed](const double *n) {
+      return bedding_factors(bed, n).g;
+    };
+    auto h = [&bed](const double *n) {
+      const BondFactors f = bedding_factors(bed, n);
+      return f.g * f.q * f.q;
+    };
+    try {
+      lcorr[i] = lattice_correction(dim, delta, lattice, g, h);
+    } catch (std::exception &e) {
+      throw PlyError(i, e.what());
+    }
+  }
+}
+
+// one end's factors: its ply's (or 1), times the lattice's correction
+BondFactors BondModel::end_factors(int t, const double *d, bool ply) const
+{
+  BondFactors f;
+  if (ply) f = bedding_factors(plies[t], d);
+  if (!lattice.on()) return f;
+  const double dz = (dim_model == Model::THREE_D) ? d[2] : 0.0;
+  const double r = sqrt(d[0] * d[0] + d[1] * d[1] + dz * dz);
+  const double n[3] = {d[0] / r, d[1] / r, dz / r};
+  const LatticeCorrection &c = ply ? lcorr[t] : lcorr_iso;
+  const double l = lattice_stiffness_factor(c, n);
+  f.g *= l;
+  f.q *= sqrt(lattice_energy_factor(c, n) / l);
+  return f;
+}
+
+/* ----------------------------------------------------------------------
    a bond between two plies takes the mean of its ends' factors, a bond
-   across an interface none (the interface's own constants)
+   across an interface none (the interface's own constants); the lattice
+   calibration's correction on top (an interface's: the isotropic one)
 ------------------------------------------------------------------------- */
 
 BondFactors BondModel::factors(int i, int j, const double *d) const
 {
   BondFactors fac;
+  if (lattice.on()) {
+    if (is_interface(i, j)) return end_factors(i, d, false);
+    const BondFactors fi = end_factors(i, d, has_ply(i));
+    if (i == j) return fi;
+    const BondFactors fj = end_factors(j, d, has_ply(j));
+    fac.g = 0.5 * (fi.g + fj.g);
+    fac.q = 0.5 * (fi.q + fj.q);
+    return fac;
+  }
   if (is_interface(i, j) || !(has_ply(i) || has_ply(j))) return fac;
   BondFactors fi, fj;
   if (has_ply(i)) fi = bedding_factors(plies[i], d);
@@ -285,6 +359,8 @@ std::vector<double> BondModel::timestep_constants(double inv_thickness) const
     v.push_back(static_cast<double>(seed));
     for (int i = 1; i < nt; i++) v.insert(v.end(), {wk_e[i], wk_s[i]});
   }
+  // the lattice calibration: its lattice (none without)
+  if (lattice.on()) v.insert(v.end(), {lattice.dx, lattice.cell});
   // anisotropic plies: their stiffness factors too (none without plies)
   if (any_ply())
     for (int i = 1; i < nt; i++)

@@ -25,6 +25,7 @@
 #define LMP_PERI_SHALE_BOND_MODEL_H
 
 #include "peri_shale_bedding.h"
+#include "peri_shale_lattice_calibration.h"
 #include "peri_shale_physics.h"
 #include "peri_shale_record.h"
 #include "peri_shale_softening.h"
@@ -94,10 +95,29 @@ class BondModel {
   // forms[t] 0 for a type without bonds (NULL). Throws PlyError for a ply
   // the model cannot reach, for a ply with a strength (the softening law
   // is isotropic) and for a strength above what the bond can carry.
+  // With a lattice (calibrate lattice: its spacing and a partner's area
+  // or volume) each bond entry's factors also correct the continuum
+  // calibration for the square or cubic lattice's bulk family
+  // (peri_shale_lattice_calibration.h); a strength then throws
+  // StrengthError (the softening law is calibrated on the continuum).
   void calibrate(Model model, double delta, InterlayerRule rule, const std::vector<char> &forms,
-                 const std::vector<BondMaterial> &materials);
+                 const std::vector<BondMaterial> &materials,
+                 const LatticeSpec &lattice = LatticeSpec());
 
   // ---- per type and type pair (after calibrate) ----
+  // the lattice calibration is on; the lattice; type i's correction (a
+  // ply's own, else the isotropic one, which bonds across an interface use
+  // too); the bulk family's size it was computed for
+  bool lattice_calibrated() const { return lattice.on(); }
+  const LatticeSpec &calibration_lattice() const { return lattice; }
+  const LatticeCorrection &lattice_correction_of(int i) const
+  {
+    return has_ply(i) ? lcorr[i] : lcorr_iso;
+  }
+  int lattice_partners() const { return lcorr_iso.partners; }
+  // the bond entries carry their own factors and breaking stretches (plies
+  // or the lattice calibration)
+  bool entry_factors() const { return any_ply() || lattice.on(); }
   Model model() const { return dim_model; }
   double horizon() const { return delta; }
   bool forms_bonds(int i) const { return forms[i] != 0; }
@@ -195,6 +215,8 @@ class BondModel {
     return static_cast<std::size_t>(i) * static_cast<std::size_t>(nt) + static_cast<std::size_t>(j);
   }
   void calibrate_softening(const std::vector<BondMaterial> &bm);
+  void calibrate_lattice();
+  BondFactors end_factors(int t, const double *d, bool ply) const;
   int nt = 1;    // ntypes + 1
   Model dim_model = Model::PLANE_STRESS;
   double delta = 0.0;
@@ -209,7 +231,10 @@ class BondModel {
   std::vector<double> wk_e, wk_s;          // per type: Weibull shapes
   int nhetero = 0;                         // types with a shape
   long seed = 0;
-  std::vector<double> sc_min;    // per type
+  std::vector<double> sc_min;              // per type
+  LatticeSpec lattice;                     // off: the continuum calibration
+  std::vector<LatticeCorrection> lcorr;    // per type with a ply
+  LatticeCorrection lcorr_iso;             // every isotropic type's
 };
 
 }    // namespace PeriShale

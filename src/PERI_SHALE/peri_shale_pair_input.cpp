@@ -62,11 +62,20 @@ static void parse_pair_style_keyword(const std::string &key, const std::string &
       throw std::invalid_argument(
           "Pair style peri/shale seed must be an integer from 1 to 2147483647, got " + val);
     s.seed = static_cast<long>(v);
+  } else if (key == "calibrate") {
+    if (val == "continuum")
+      s.calibrate_lattice = 0;
+    else if (val == "lattice")
+      s.calibrate_lattice = 1;
+    else
+      throw std::invalid_argument(
+          "Pair style peri/shale calibrate must be continuum or lattice, got " + val);
   } else {
     throw std::invalid_argument(
         "Unknown pair style peri/shale keyword " + key +
         " (expected model, interlayer, thickness, timestep_check, timestep_safety, "
-        "timestep_estimate, contact, contact_scale, runaway, check_units, blocks, seed, tally)");
+        "timestep_estimate, contact, contact_scale, runaway, check_units, blocks, seed, tally, "
+        "calibrate)");
   }
 }
 
@@ -77,8 +86,11 @@ void parse_pair_style_words(const std::vector<std::string> &words, int dimension
   // each pair_style command starts from the defaults, but for the contact
   // spacing of an earlier run
   const double contact_dx = s.contact_dx;
+  const double lattice_dx = s.lattice_dx, lattice_cell = s.lattice_cell;
   s = PairSettings();
   s.contact_dx = contact_dx;
+  s.lattice_dx = lattice_dx;
+  s.lattice_cell = lattice_cell;
   s.horizon = read.value(words[0]);
   if (!(s.horizon > 0.0))
     throw std::invalid_argument("Pair style peri/shale horizon must be > 0, got " + words[0]);

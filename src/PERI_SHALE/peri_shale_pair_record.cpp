@@ -106,6 +106,12 @@ void put_settings(Record &r, const PairSettings &s)
   r.put("blocks", s.blocks);
   if (s.seed > 0) r.put("seed", static_cast<double>(s.seed));
   if (!s.tally_rows) r.put("tally_rows", 0.0);
+  // (only with calibrate lattice: a continuum record is the one it always was)
+  if (s.calibrate_lattice) {
+    r.put("calibrate_lattice", 1.0);
+    r.put("lattice_dx", s.lattice_dx);
+    r.put("lattice_cell", s.lattice_cell);
+  }
 }
 
 void take_settings(const Record &r, PairSettings &s)
@@ -128,6 +134,9 @@ void take_settings(const Record &r, PairSettings &s)
   s.blocks = static_cast<int>(r.value("blocks", 1.0));
   s.seed = static_cast<long>(r.value("seed", 0.0));
   s.tally_rows = static_cast<int>(r.value("tally_rows", 1.0));
+  s.calibrate_lattice = static_cast<int>(r.value("calibrate_lattice", 0.0));
+  s.lattice_dx = r.value("lattice_dx", 0.0);
+  s.lattice_cell = r.value("lattice_cell", 0.0);
 }
 
 /* ---------------------------------------------------------------------- */

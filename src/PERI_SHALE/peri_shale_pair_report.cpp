@@ -25,6 +25,7 @@ std::string pair_settings_report(const PairSettings &s, int dimension, double th
   mesg += fmt::format(", bond rows {}", rows_isa);
   if (s.blocks) mesg += fmt::format(", bond blocks {}", blocks_isa);
   if (!s.tally_rows) mesg += ", tally exact";
+  if (s.calibrate_lattice) mesg += ", calibrate lattice";
   mesg += "\n";
   if (dx > 0.0)
     mesg += fmt::format("  m = delta/dx = {:.4g} (dx = {:.6g} m from {})\n", s.horizon / dx, dx,
@@ -110,6 +111,33 @@ static std::string pair_report(const BondModel &model, InterlayerRule rule,
       softening_report(model, i, j);
 }
 
+/* ----------------------------------------------------------------------
+   the lattice calibration of type t's bonds (t = 0: the isotropic types'):
+   the continuum calibration's errors on this lattice, and what is left
+------------------------------------------------------------------------- */
+
+std::string lattice_report(const BondModel &model, int t, const char *indent)
+{
+  if (!model.lattice_calibrated()) return std::string();
+  const LatticeCorrection &c = model.lattice_correction_of(t);
+  const int dim = c.dim;
+  const int i11 = 0, i12 = 2, i22 = (dim == 2) ? 4 : 9;
+  auto pct = [](double got, double want) {
+    return 100.0 * (got / want - 1.0);
+  };
+  std::string mesg = fmt::format(
+      "{}calibrate lattice ({}): spacing {:.6g} m, {} partners; the continuum calibration "
+      "on it: C11 {:+.2f} %, C22 {:+.2f} %, C12 {:+.2f} %, cut energies",
+      indent, t == 0 ? "isotropic types" : "this ply", model.calibration_lattice().dx, c.partners,
+      pct(c.before[i11], c.target[i11]), pct(c.before[i22], c.target[i22]),
+      pct(c.before[i12], c.target[i12]));
+  for (int k = 0; k < dim; k++)
+    mesg += fmt::format(" {:+.2f} %", pct(c.g_before[k], c.g_target[k]));
+  mesg += fmt::format(" (normal x{}); corrected: within {:.1e} of C11, bond factors from {:.4f}\n",
+                      dim == 2 ? ", y" : ", y, z", c.residual, c.min_factor);
+  return mesg;
+}
+
 /* ---------------------------------------------------------------------- */
 
 std::string pair_type_report(const BondModel &model, InterlayerRule rule,
@@ -149,7 +177,9 @@ std::string pair_type_report(const BondModel &model, InterlayerRule rule,
                               ? fmt::format("{:g}", model.weibull_strength_shape(i))
                               : std::string("none"));
     if (model.ply_given(i)) mesg += ply_report(model, i);
+    if (model.has_ply(i)) mesg += lattice_report(model, i, "    ");
   }
+  if (model.lattice_calibrated()) mesg += lattice_report(model, 0, "  ");
   for (int i = 1; i <= ntypes; i++)
     for (int j = i + 1; j <= ntypes; j++) {
       if (!has_material(i) || !has_material(j)) continue;

@@ -36,6 +36,12 @@ std::string pair_type_report(const BondModel &model, InterlayerRule rule,
                              const std::vector<Material> &materials,
                              const std::vector<int> &type_material);
 
+// With calibrate lattice, the line of type t's correction (t = 0: the one
+// the isotropic types share): the continuum calibration's stiffness and
+// cut-energy errors on the lattice and what is left after it; empty
+// without
+std::string lattice_report(const BondModel &model, int t, const char *indent);
+
 }    // namespace PeriShale
 
 #endif

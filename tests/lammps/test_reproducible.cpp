@@ -163,7 +163,10 @@ State variant(int n, const std::string &name)
     Lammps l(comm);
     const bool no_blocks = (name == "no_blocks" || name == "bedding_no_blocks");
     const bool weibull = (name == "weibull" || name == "weibull_restart");
-    l.cmds(plate(setup, no_blocks ? " blocks no" : (weibull ? " seed 7" : "")));
+    const bool lattice = (name == "lattice" || name == "lattice_restart");
+    l.cmds(plate(setup,
+                 no_blocks ? " blocks no"
+                           : (weibull ? " seed 7" : (lattice ? " calibrate lattice" : ""))));
     if (weibull) l.cmd(WEIBULL_ROCK);
     const bool bedding =
         (name == "bedding" || name == "bedding_restart" || name == "bedding_no_blocks");
@@ -181,7 +184,7 @@ State variant(int n, const std::string &name)
     if (name == "frequent_reneighbor") l.cmd("neigh_modify every 10 delay 0 check no");
     if (name == "straight" || name == "sort" || name == "newton_off" || name == "skin" ||
         name == "frequent_reneighbor" || name == "thermo" || name == "bedding" || no_blocks ||
-        name == "softening" || name == "weibull" || name == "adr") {
+        name == "softening" || name == "weibull" || name == "adr" || name == "lattice") {
       l.cmd("run " + std::to_string(NSTEPS));
     } else if (name == "two_runs") {
       l.cmds({"run " + half, "run " + half});
@@ -209,18 +212,18 @@ State variant(int n, const std::string &name)
     } else if (name == "reset_ids") {
       l.cmds({"run " + half, "reset_atoms id sort yes", "run " + half});
     } else if (name == "restart" || name == "bedding_restart" || name == "softening_restart" ||
-               name == "weibull_restart") {
+               name == "weibull_restart" || name == "lattice_restart") {
       l.cmds({"run " + half, "write_restart " + restart});
     } else if (name == "fix_balance_shift_restart") {
       l.cmds(
           {"fix bal all balance 50 1.0 shift x 10 1.0", "run " + half, "write_restart " + restart});
     }
     if (name != "restart" && name != "bedding_restart" && name != "fix_balance_shift_restart" &&
-        name != "softening_restart" && name != "weibull_restart")
+        name != "softening_restart" && name != "weibull_restart" && name != "lattice_restart")
       s = gather(l, comm);
   }
   if (name == "restart" || name == "bedding_restart" || name == "fix_balance_shift_restart" ||
-      name == "softening_restart" || name == "weibull_restart") {
+      name == "softening_restart" || name == "weibull_restart" || name == "lattice_restart") {
     Lammps l(comm);
     l.cmd("read_restart " + restart);
     l.cmds(run_fixes());
@@ -357,6 +360,16 @@ TEST(Reproducible, WeibullOnAnyRankCount)
 {
   ASSERT_EQ(nprocs, 4) << "run this test under mpirun -np 4";
   expect_variant_on_any_rank_count("weibull", "weibull_restart", "straight");
+}
+
+// The lattice calibration (calibrate lattice): its correction is a pure
+// function of the lattice and the horizon, the same numbers on every rank;
+// it travels in the restart file (spacing and cell) and changes the run
+// (the straight run's cracks differ)
+TEST(Reproducible, LatticeCalibrationOnAnyRankCount)
+{
+  ASSERT_EQ(nprocs, 4) << "run this test under mpirun -np 4";
+  expect_variant_on_any_rank_count("lattice", "lattice_restart", "straight");
 }
 
 // Adaptive dynamic relaxation (fix peri/shale/adr): its damping is a
