@@ -179,7 +179,12 @@ std::string pair_type_report(const BondModel &model, InterlayerRule rule,
     if (model.ply_given(i)) mesg += ply_report(model, i);
     if (model.has_ply(i)) mesg += lattice_report(model, i, "    ");
   }
-  if (model.lattice_calibrated()) mesg += lattice_report(model, 0, "  ");
+  // (the isotropic correction: for the isotropic types and the interfaces)
+  bool iso = false;
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = 1; j <= ntypes; j++)
+      iso = iso || (has_material(i) && !model.has_ply(i)) || model.is_interface(i, j);
+  if (model.lattice_calibrated() && iso) mesg += lattice_report(model, 0, "  ");
   for (int i = 1; i <= ntypes; i++)
     for (int j = i + 1; j <= ntypes; j++) {
       if (!has_material(i) || !has_material(j)) continue;

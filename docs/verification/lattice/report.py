@@ -55,15 +55,17 @@ def summary(name, dx, m):
     return front * 1e3, tb * 1e6, span * 1e3
 
 
-ref = summary('s1_m8_continuum', 0.25, 8)
+ref = summary('s1_m8_lattice', 0.25, 8)
 print('| calibration | dx (mm) | m | particles | front (mm) | front error (mm) | crack length (mm) | length error (mm) | branching (us) | branching error (us) | wall time (s) |')
 print('|---|---|---|---|---|---|---|---|---|---|---|')
-for m, dx in (('3', 2 / 3), ('3.3', 2 / 3.3), ('4', 0.5)):
+for m, dx in (('3', 2 / 3), ('3.3', 2 / 3.3), ('4', 0.5), ('8', 0.25)):
     for cal in ('continuum', 'lattice'):
         name = 's1_m%s_%s' % (m, cal)
+        if name == 's1_m8_lattice':
+            continue
         f, tb, sp = summary(name, dx, float(m))
         atoms = round(100 / dx) * round(40 / dx)
         print('| %s | %.3f | %s | %d | %.2f | %.2f | %.2f | %.2f | %.1f | %.1f | %.2f |' % (
             cal, dx, m, atoms, f, abs(f - ref[0]), sp, abs(sp - ref[2]), tb, abs(tb - ref[1]), float(times[name])))
-print('| continuum (reference) | 0.250 | 8 | 64000 | %.2f | 0 | %.2f | 0 | %.1f | 0 | %.2f |' % (
-    ref[0], ref[2], ref[1], float(times['s1_m8_continuum'])))
+print('| lattice (reference) | 0.250 | 8 | 64000 | %.2f | 0 | %.2f | 0 | %.1f | 0 | %.2f |' % (
+    ref[0], ref[2], ref[1], float(times['s1_m8_lattice'])))

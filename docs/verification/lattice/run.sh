@@ -53,4 +53,5 @@ for cal in continuum lattice; do
   s1 "s1_m4_$cal" -var dx 0.5e-3 -var m 4 -var calibrate $cal
 done
 s1 s1_m8_continuum -var dx 0.25e-3 -var m 8
+s1 s1_m8_lattice -var dx 0.25e-3 -var m 8 -var calibrate lattice
 "$PYTHON" report.py "$OUT"
