@@ -239,6 +239,16 @@ if(PERI_SHALE_PY3)
     COMMAND ${PERI_SHALE_PY3} ${CMAKE_CURRENT_SOURCE_DIR}/python/check_vtk.py
       ${CMAKE_CURRENT_SOURCE_DIR}/../tools/peri_shale_vtk.py)
   set_tests_properties(python.dump_to_vtk PROPERTIES PASS_REGULAR_EXPRESSION "CHECK vtk passed")
+  # and ParaView itself opens what it writes (when pvpython is installed:
+  # Debian's python3-paraview; the set-up does not install it)
+  find_program(PERI_SHALE_PVPYTHON pvpython)
+  if(PERI_SHALE_PVPYTHON)
+    add_test(NAME python.paraview_opens_vtk
+      COMMAND ${PERI_SHALE_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/check_paraview.py
+        ${CMAKE_CURRENT_SOURCE_DIR}/../tools/peri_shale_vtk.py ${PERI_SHALE_PY3})
+    set_tests_properties(python.paraview_opens_vtk PROPERTIES
+      PASS_REGULAR_EXPRESSION "CHECK paraview passed" FAIL_REGULAR_EXPRESSION "Traceback")
+  endif()
 endif()
 # the plotting tool (tools/peri_shale_plot.py, Debian's python3 with numpy and
 # matplotlib) on small 2d and 3d dumps the test writes: figures, sheet, movie,

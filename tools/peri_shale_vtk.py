@@ -4,7 +4,9 @@ ParaView opens (ParaView 5.11 of Debian 12 has no reader for LAMMPS dumps):
 one POLYDATA file per snapshot, the particles as vertices at x y z, every
 other column as point data (id and type as integers), the simulation time
 (dump_modify ... time yes) as the field TimeValue. Files named PREFIX.N.vtk
-by their step open in ParaView as one time series.
+by their step open in ParaView as one time series; PREFIX.vtk.series (the
+JSON file-series index ParaView reads) gives that series the simulation
+times (the steps where a dump has no time): open it for time in seconds.
 
     /usr/bin/python3 tools/peri_shale_vtk.py out.*.dump            -> out.N.vtk beside each
     /usr/bin/python3 tools/peri_shale_vtk.py -o run run.dump       -> run.N.vtk (all snapshots)
@@ -85,11 +87,19 @@ def main(argv):
     ap.add_argument("-o", "--prefix", help="output prefix (default: each dump's name less .dump and its step)")
     a = ap.parse_args(argv)
     written = 0
+    series = {}    # prefix -> [(time or step, file name)]
     for path in a.dumps:
         base = a.prefix or re.sub(r"(\.\d+)?\.dump$", "", path)
         for step, time, cols, rows in snapshots(path):
             write_vtk(f"{base}.{step}.vtk", step, time, cols, rows, path)
+            series.setdefault(base, []).append((time if time is not None else float(step), step))
             written += 1
+    for base, files in series.items():
+        files.sort(key=lambda f: f[1])
+        entries = ",\n".join('    {"name": "%s.%d.vtk", "time": %r}' % (os.path.basename(base), step, t)
+                              for t, step in files)
+        with open(base + ".vtk.series", "w") as f:
+            f.write('{\n  "file-series-version": "1.0",\n  "files": [\n' + entries + "\n  ]\n}\n")
     print(f"peri_shale_vtk: wrote {written} VTK files")
     return 0
 
