@@ -27,6 +27,7 @@
 #include "peri_shale_physics.h"
 #include "peri_shale_row_constants.h"
 #include "peri_shale_row_records.h"
+#include "peri_shale_surface.h"
 #include "update.h"
 
 #include <algorithm>
@@ -84,6 +85,10 @@ FixPeriShaleBonds::FixPeriShaleBonds(LAMMPS *lmp, int narg, char **arg) :
   // drawn when the bonds are built; storage only with heterogeneity
   field.wfac = store.add_row_double("weibull_factors",
                                     Store::TRAVELS | Store::RESTART | Store::OPTIONAL, 1.0, 2);
+  // the surface correction: the particle's factors along the axes, from its
+  // family when the bonds are built; storage only with the correction
+  field.sfac = store.add_row_double("surface_factors",
+                                    Store::TRAVELS | Store::RESTART | Store::OPTIONAL, 1.0, 3);
   field.nintact = store.add_row_int("intact", 0, 0);
   field.vintact = store.add_row_double("intact_volume", 0, 0.0);
   sync_views();
@@ -177,7 +182,18 @@ void FixPeriShaleBonds::configure(const Settings &s)
                "thickness {}, {} types for {})",
                style, s.horizon, s.thickness, s.model.ntypes(), atom->ntypes);
   cfg = s;
-  bedding_on = s.model.entry_factors() ? 1 : 0;
+  surface_on = s.surface ? 1 : 0;
+  bedding_on = (s.model.entry_factors() || s.surface) ? 1 : 0;
+  if (surface_on && !store.enabled(field.sfac)) {
+    // (from the families when they are built: bonds built without it have none)
+    if (built_flag)
+      error->all(FLERR,
+                 "Pair style peri/shale surface energy: the bonds were built without the surface "
+                 "correction; give it on the pair_style line before the first run (or 'clear' "
+                 "and start again)");
+    store.enable(field.sfac);
+    sync_views();
+  }
   if (s.model.any_softening() && !store.enabled(field.kappa)) {
     store.enable(field.kappa);
     sync_views();
@@ -368,8 +384,18 @@ void FixPeriShaleBonds::update_bond_constants()
     forward_comm_vector3(wall);
     w = wall.data();
   }
+  // the surface factors likewise
+  const double *sf = nullptr;
+  if (surface_on && srow) {
+    const int nall = atom->nlocal + atom->nghost;
+    sall.assign(3 * static_cast<std::size_t>(nall), 1.0);
+    for (int i = 0; i < atom->nlocal; i++)
+      for (int k = 0; k < 3; k++) sall[3 * i + k] = srow[i][k];
+    forward_comm_vector3(sall);
+    sf = sall.data();
+  }
   PeriShale::row_constants(cfg.model, row_inputs(), r0, kbond, entries ? plies.g : nullptr, plies.s,
-                           plies.smin, kappa, w);
+                           plies.smin, kappa, w, sf);
 }
 
 /* ----------------------------------------------------------------------
@@ -503,6 +529,43 @@ void FixPeriShaleBonds::reference_minimum_image(double *d) const
 }
 
 /* ----------------------------------------------------------------------
+   the surface correction's factors of the local particles (pure:
+   peri_shale_surface.h) from the builder's candidates, and their range in
+   the log (collective)
+------------------------------------------------------------------------- */
+
+void FixPeriShaleBonds::surface_factors_from(const PeriShaleFamilyBuilder &builder, int nfull)
+{
+  const int dim = domain->dimension, nlocal = atom->nlocal;
+  std::vector<double> s(3 * static_cast<std::size_t>(nlocal) + 3, 0.0);
+  std::vector<char> full;
+  builder.surface_moments(dim, 1.0 / cfg.thickness, nfull, s.data(), full);
+  double bulk[3];
+  PeriShale::bulk_surface_moments(dim, cfg.horizon, cfg.lattice, bulk);
+  bigint partial = 0;
+  double range[2] = {HUGE_VAL, -HUGE_VAL};
+  for (int i = 0; i < nlocal; i++) {
+    PeriShale::surface_factors(dim, &s[3 * i], bulk, full[i] != 0, srow[i]);
+    if (full[i]) continue;
+    partial++;
+    for (int k = 0; k < dim; k++) {
+      range[0] = MIN(range[0], srow[i][k]);
+      range[1] = MAX(range[1], srow[i][k]);
+    }
+  }
+  bigint allpartial = 0;
+  double lo = 0.0, hi = 0.0;
+  MPI_Allreduce(&partial, &allpartial, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  MPI_Allreduce(&range[0], &lo, 1, MPI_DOUBLE, MPI_MIN, world);
+  MPI_Allreduce(&range[1], &hi, 1, MPI_DOUBLE, MPI_MAX, world);
+  if (comm->me == 0 && allpartial > 0)
+    utils::logmesg(lmp,
+                   "PERI_SHALE surface correction (energy method): {} particles with a partial "
+                   "family, their factors along the axes from {:.4f} to {:.4f}\n",
+                   allpartial, lo, hi);
+}
+
+/* ----------------------------------------------------------------------
    the families, from the reference positions: every partner within the
    horizon whose bond no pre-crack cuts, in the canonical order (by the
    reference vector to the partner); the builder collects the candidates,
@@ -521,15 +584,20 @@ void FixPeriShaleBonds::build_families()
   in.ref_prd = ref.ref_prd;
   in.contact = cfg.contact;
   const int globalmax = builder.collect(list, in);
-  // the lattice calibration is for the bulk family of one lattice
-  if (cfg.model.lattice_calibrated() && globalmax != cfg.model.lattice_partners())
+  // the lattice calibration and the surface correction are for the bulk
+  // family of one lattice
+  const int nfull = static_cast<int>(
+      PeriShale::lattice_family(domain->dimension, cfg.lattice.dx, cfg.horizon).size());
+  if ((cfg.model.lattice_calibrated() || cfg.surface) && globalmax != nfull)
     error->all(FLERR,
-               "Pair style peri/shale calibrate lattice: the fullest bond family has {} "
-               "partners, but a bulk particle of the {} lattice of spacing {:.6g} m has {} "
-               "within the horizon {:.6g} m: the particles are not on that lattice, or none is "
-               "farther than the horizon from every free surface; use calibrate continuum",
-               globalmax, domain->dimension == 2 ? "square" : "simple cubic",
-               cfg.model.calibration_lattice().dx, cfg.model.lattice_partners(), cfg.horizon);
+               "Pair style peri/shale {}: the fullest bond family has {} partners, but a bulk "
+               "particle of the {} lattice of spacing {:.6g} m has {} within the horizon {:.6g} "
+               "m: the particles are not on that lattice, or none is farther than the horizon "
+               "from every free surface; use {}",
+               cfg.model.lattice_calibrated() ? "calibrate lattice" : "surface energy", globalmax,
+               domain->dimension == 2 ? "square" : "simple cubic", cfg.lattice.dx, nfull,
+               cfg.horizon,
+               cfg.model.lattice_calibrated() ? "calibrate continuum" : "surface none");
 
   reallocate_partners(MAX(globalmax, 1));
   ensure_rows(atom->nlocal);
@@ -544,6 +612,8 @@ void FixPeriShaleBonds::build_families()
   if (wrow)
     for (int i = 0; i < atom->nlocal; i++)
       cfg.model.particle_factors(atom->type[i], atom->x0[i], wrow[i]);
+  // the surface correction's factors, from the geometric family
+  if (srow) surface_factors_from(builder, nfull);
   builder.release();
 
   built_flag = 1;
@@ -679,6 +749,7 @@ void FixPeriShaleBonds::sync_views()
   nbroken = store.row_int(field.nbroken);
   kappa = store.entry_double(field.kappa);
   wrow = store.row_double_rows(field.wfac);
+  srow = store.row_double_rows(field.sfac);
   nintact = store.row_int(field.nintact);
   vintact = store.row_double(field.vintact);
 }
@@ -826,6 +897,11 @@ void FixPeriShaleBonds::restart(char *buf)
   // (a file of a heterogeneous body: its particles' factors come with it)
   if (st.atom_fields.find("weibull_factors") != std::string::npos && !store.enabled(field.wfac)) {
     store.enable(field.wfac);
+    sync_views();
+  }
+  // (a file of a run with the surface correction: its factors come with it)
+  if (st.atom_fields.find("surface_factors") != std::string::npos && !store.enabled(field.sfac)) {
+    store.enable(field.sfac);
     sync_views();
   }
   // (a file of a softening run: its damage comes with it)

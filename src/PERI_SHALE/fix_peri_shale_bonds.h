@@ -123,6 +123,8 @@ class FixPeriShaleBonds : public Fix {
   // with Weibull heterogeneity (else nullptr): per local particle its
   // modulus and strength factors
   double *const *weibull_factors() const { return wrow; }
+  // the surface correction's factors of a local particle along x, y, z (nullptr: none)
+  double *const *surface_factors() const { return surface_on ? srow : nullptr; }
   // with a softening law (else nullptr): per entry its damage, the largest
   // stretch it reached beyond the onset (0: undamaged); the kernel's exact
   // row updates it, the entry's stiffness follows it (bond_stiffness())
@@ -223,6 +225,10 @@ class FixPeriShaleBonds : public Fix {
     // the bond model, calibrated: which types form bonds, each entry's
     // stiffness, direction factors and breaking stretch
     PeriShale::BondModel model;
+    // the surface correction (peri_shale_surface.h) and the lattice of its
+    // bulk reference (also calibrate lattice's)
+    bool surface = false;
+    PeriShale::LatticeSpec lattice;
   };
   void configure(const Settings &s);
 
@@ -253,6 +259,9 @@ class FixPeriShaleBonds : public Fix {
   double **wrow = nullptr;     // Weibull factors per local particle (nullptr: homogeneous)
   int hetero_on = 0;           // the model is heterogeneous
   std::vector<double> wall;    // the factors of local and ghost particles, 3 each
+  double **srow = nullptr;     // surface factors per local particle (nullptr: no correction)
+  int surface_on = 0;          // the surface correction applies
+  std::vector<double> sall;    // the surface factors of local and ghost particles, 3 each
   int *nintact;                // entries intact with the partner present
   double *vintact;             // volume of those partners
   int comm_mode = 0;           // forward communication: 0 no-fail flags, 1 tag0, 2 a 3-vector
@@ -285,6 +294,7 @@ class FixPeriShaleBonds : public Fix {
   int configured = 0;    // configure() was called since the last init()
   bool forms_bonds(int itype) const { return cfg.model.forms_bonds(itype); }
 
+  void surface_factors_from(const class PeriShaleFamilyBuilder &builder, int nfull);
   void build_families();
   void follow_renumbering();
   struct PeriShaleRowsView rows_view() const;
@@ -303,7 +313,8 @@ class FixPeriShaleBonds : public Fix {
   // them, set again whenever the rows change shape (sync_views)
   PeriShale::BondStore store;
   struct {
-    int link, r0, kbond, npartner, vfamily, vprecut, xkeep, nbroken, kappa, wfac, nintact, vintact;
+    int link, r0, kbond, npartner, vfamily, vprecut, xkeep, nbroken, kappa, wfac, sfac, nintact,
+        vintact;
   } field{};
   void sync_views();
   // the rows as exchange and restart records (peri_shale_row_records.h)

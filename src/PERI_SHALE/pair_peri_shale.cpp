@@ -576,7 +576,7 @@ void PairPeriShale::setup_tables()
 
 void PairPeriShale::set_calibration_lattice()
 {
-  if (!cfg.calibrate_lattice || cfg.lattice_dx > 0.0) return;
+  if (!(cfg.calibrate_lattice || cfg.surface) || cfg.lattice_dx > 0.0) return;
   double vmin = HUGE_VAL, vmax = -HUGE_VAL;
   for (int i = 0; i < atom->nlocal; i++) {
     vmin = MIN(vmin, atom->vfrac[i]);
@@ -587,16 +587,18 @@ void PairPeriShale::set_calibration_lattice()
   MPI_Allreduce(&vmax, &all[1], 1, MPI_DOUBLE, MPI_MAX, world);
   if (atom->natoms == 0 || !(all[0] > 0.0))
     error->all(FLERR,
-               "Pair style peri/shale calibrate lattice needs the particles (with their "
-               "volumes) before the first run");
+               "Pair style peri/shale {} needs the particles (with their volumes) before the "
+               "first run",
+               cfg.calibrate_lattice ? "calibrate lattice" : "surface energy");
   if (all[0] != all[1])
     error->all(FLERR,
-               "Pair style peri/shale calibrate lattice is for particles of one volume (a "
-               "lattice's cell); their volumes range from {:.6g} to {:.6g} m^3",
-               all[0], all[1]);
+               "Pair style peri/shale {} is for particles of one volume (a lattice's cell); "
+               "their volumes range from {:.6g} to {:.6g} m^3",
+               cfg.calibrate_lattice ? "calibrate lattice" : "surface energy", all[0], all[1]);
   const double dx = grid_spacing();
   if (!(dx > 0.0))
-    error->all(FLERR, "Pair style peri/shale calibrate lattice: no particle spacing found");
+    error->all(FLERR, "Pair style peri/shale {}: no particle spacing found",
+               cfg.calibrate_lattice ? "calibrate lattice" : "surface energy");
   cfg.lattice_dx = dx;
   cfg.lattice_cell = (domain->dimension == 2) ? all[0] / thick : all[0];
 }
@@ -631,6 +633,8 @@ void PairPeriShale::push_bond_settings()
   s.runaway = cfg.runaway;
   s.contact = cfg.contact != 0;
   s.model = bmodel;
+  s.surface = cfg.surface != 0;
+  s.lattice = PeriShale::LatticeSpec{cfg.lattice_dx, cfg.lattice_cell};
   bonds->configure(s);
 }
 

@@ -18,6 +18,7 @@
 #include "peri_shale_bond_rows.h"
 #include "peri_shale_family_shaper.h"
 #include "peri_shale_geometry.h"
+#include "peri_shale_surface.h"
 
 #include <algorithm>
 #include <climits>
@@ -333,6 +334,25 @@ void PeriShaleFamilyBuilder::report(const Totals &local, int maxpartner,
                "Pair peri/shale: no bonds were created; the horizon {} m must be larger than "
                "the particle spacing",
                in.horizon);
+}
+
+void PeriShaleFamilyBuilder::surface_moments(int dim, double inv_thickness, int full, double *s,
+                                             std::vector<char> &is_full) const
+{
+  const int nlocal = atom->nlocal;
+  double **x0 = atom->x0;
+  is_full.assign(nlocal, 0);
+  for (int i = 0; i < nlocal; i++) {
+    double *si = s + 3 * i;
+    si[0] = si[1] = si[2] = 0.0;
+    is_full[i] = static_cast<int>(counts[i]) == full ? 1 : 0;
+    for (std::size_t m = firsts[i]; m < firsts[i] + counts[i]; m++) {
+      const int j = cands[m].j;
+      double d[3] = {x0[j][0] - x0[i][0], x0[j][1] - x0[i][1], x0[j][2] - x0[i][2]};
+      minimum_image(d);
+      PeriShale::add_surface_moments(dim, d, atom->vfrac[j] * inv_thickness, in.horizon, si);
+    }
+  }
 }
 
 void PeriShaleFamilyBuilder::release()

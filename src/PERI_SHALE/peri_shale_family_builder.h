@@ -85,6 +85,11 @@ class PeriShaleFamilyBuilder : protected Pointers {
     tagint *tag0;
   };
   Totals fill(const Rows &rows) const;
+  // the surface correction's geometric moments (peri_shale_surface.h) of
+  // each local particle over all its candidates (pre-cracks' cuts
+  // included), 3 per particle, and whether its candidates number `full`
+  void surface_moments(int dim, double inv_thickness, int full, double *s,
+                       std::vector<char> &is_full) const;
   // the candidates are done with
   void release();
 

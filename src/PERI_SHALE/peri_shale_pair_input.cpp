@@ -70,12 +70,20 @@ static void parse_pair_style_keyword(const std::string &key, const std::string &
     else
       throw std::invalid_argument(
           "Pair style peri/shale calibrate must be continuum or lattice, got " + val);
+  } else if (key == "surface") {
+    if (val == "none")
+      s.surface = 0;
+    else if (val == "energy")
+      s.surface = 1;
+    else
+      throw std::invalid_argument("Pair style peri/shale surface must be none or energy, got " +
+                                  val);
   } else {
     throw std::invalid_argument(
         "Unknown pair style peri/shale keyword " + key +
         " (expected model, interlayer, thickness, timestep_check, timestep_safety, "
         "timestep_estimate, contact, contact_scale, runaway, check_units, blocks, seed, tally, "
-        "calibrate)");
+        "calibrate, surface)");
   }
 }
 

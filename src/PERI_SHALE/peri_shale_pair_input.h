@@ -59,7 +59,9 @@ struct PairSettings {
   // run with contact (0 until then), kept by later pair_style commands
   double contact_dx = 0.0;
   int calibrate_lattice = 0;    // 1: calibrate lattice (0: the paper's continuum calibration)
-  // the lattice of that calibration: its spacing (m) and a particle's area
+  int surface = 0;              // 1: surface energy (the surface correction)
+  // the lattice of that calibration (and of the surface correction's bulk
+  // reference): its spacing (m) and a particle's area
   // (2d) or volume (3d), fixed at the first run with it (0 until then) and
   // kept by later pair_style commands, as the contact spacing
   double lattice_dx = 0.0;

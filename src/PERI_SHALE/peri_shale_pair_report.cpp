@@ -26,6 +26,7 @@ std::string pair_settings_report(const PairSettings &s, int dimension, double th
   if (s.blocks) mesg += fmt::format(", bond blocks {}", blocks_isa);
   if (!s.tally_rows) mesg += ", tally exact";
   if (s.calibrate_lattice) mesg += ", calibrate lattice";
+  if (s.surface) mesg += ", surface correction energy";
   mesg += "\n";
   if (dx > 0.0)
     mesg += fmt::format("  m = delta/dx = {:.4g} (dx = {:.6g} m from {})\n", s.horizon / dx, dx,

@@ -9,6 +9,7 @@
 #include "peri_shale_bond_model.h"
 #include "peri_shale_bond_rows.h"
 #include "peri_shale_geometry.h"
+#include "peri_shale_surface.h"
 #include "peri_shale_weibull.h"
 
 #include <algorithm>
@@ -33,8 +34,10 @@ double softened_stiffness(const BondModel &model, int it, int jt, double xi, dou
 
 void row_constants(const BondModel &model, const RowInputs &in, double *const *r0,
                    double *const *kbond, double *const *gbond, double *const *sbond,
-                   double *smin_row, const double *const *kappa, const double *wfac)
+                   double *smin_row, const double *const *kappa, const double *wfac,
+                   const double *sfac)
 {
+  const int dim = model_dimension(model.model());
   const bool entries = gbond != nullptr;
   for (int i = 0; i < in.nrows; i++) {
     const int itype = in.type[i];
@@ -69,6 +72,7 @@ void row_constants(const BondModel &model, const RowInputs &in, double *const *r
         g *= bond_modulus_factor(wfac[3 * i], wfac[3 * j]);
         ws = bond_strength_factor(wfac[3 * i + 1], wfac[3 * j + 1]);
       }
+      if (sfac) g *= surface_bond_factor(dim, sfac + 3 * i, sfac + 3 * j, d);
       gbond[i][k] = g;
       if (model.softens(itype, jtype)) {
         // (softening pairs are isotropic: fac.q is 1)

@@ -39,11 +39,13 @@ struct RowInputs {
 // stretch sbond (infinite when broken): where it breaks (the plies' times
 // the bond's smaller strength factor) or, for a softening pair, where it
 // starts to soften (the pair's onset times that factor), and each row's
-// smallest in smin_row
+// smallest in smin_row. With sfac (3 per local and ghost atom: the surface
+// correction's factors along the axes, peri_shale_surface.h) g also takes
+// the bond's surface factor.
 void row_constants(const BondModel &model, const RowInputs &in, double *const *r0,
                    double *const *kbond, double *const *gbond, double *const *sbond,
                    double *smin_row, const double *const *kappa = nullptr,
-                   const double *wfac = nullptr);
+                   const double *wfac = nullptr, const double *sfac = nullptr);
 
 // the stiffness of an entry between types it and jt of reference length xi
 // to a partner of area (volume) aj, with factor g, softening from s0 to s1

@@ -8,6 +8,7 @@
 #include "lammps_test_env.h"
 
 #include "atom.h"
+#include "fix_peri_shale_bonds.h"
 #include "peri_shale_bedding.h"
 
 #include "gtest/gtest.h"
@@ -377,4 +378,92 @@ TEST(LatticeCalibration, BadInput)
   auto soft = plate_2d(20, 20, DX, 3 * DX, "s s p", 1, "calibrate lattice");
   soft.emplace_back(std::string("pair_coeff 1 1 ") + LONGMAXI + " strength 5e6");
   expect_error(soft, "run 0", {"calibrate lattice does not take strengths"});
+}
+
+// The surface correction (surface energy): the energy density, under a
+// uniaxial strain along a free edge, of the particles of the edge row and
+// the next, relative to the bulk's: 0.76 and 0.975 without the correction
+// (the missing half family), 0.993 and 1.065 with it (the energy method is
+// exact for no row: a bond between the first two rows takes the mean of
+// their factors); across the edge 0.50 and 0.71 without, 0.75 and 0.92
+// with it; the bulk, farther than two horizons from every edge, untouched
+// to the bit
+namespace {
+std::array<double, 4> edge_profile(const std::string &surface, bool along)
+{
+  Lammps l;
+  auto c = plate_2d(40, 20, DX, 3 * DX, "s s p", 1, "surface " + surface);
+  c.insert(c.end(), {std::string("pair_coeff 1 1 ") + LONGMAXI, "compute pea all pe/atom"});
+  // rows 0 and 1 (edge y = 0) and 10 (the middle), x from 15 to 25 spacings
+  for (int r : {0, 1, 10})
+    c.insert(c.end(),
+             {fmt::format("region r{0} block 15 25 {1} {2} INF INF", r, r - 0.5, r + 0.5),
+              fmt::format("group r{0} region r{0}", r),
+              fmt::format("compute w{0} r{0} reduce ave c_pea", r)});
+  c.insert(c.end(),
+           {"thermo_style custom step c_w0 c_w1 c_w10", "run 0",
+            along ? "variable p atom x*1.0001" : "variable p atom y*1.0001",
+            along ? "set group all x v_p" : "set group all y v_p", "run 0"});
+  l.cmds(c);
+  const double bulk = l.eval("c_w10");
+  return {l.eval("c_w0") / bulk, l.eval("c_w1") / bulk, bulk, 0.0};
+}
+}    // namespace
+
+TEST(SurfaceCorrection, EdgeRowsNearTheBulkStiffness)
+{
+  const auto none = edge_profile("none", true), energy = edge_profile("energy", true);
+  printf("strain along the edge: rows 0, 1 / bulk %.4f %.4f (none), %.4f %.4f (energy)\n", none[0],
+         none[1], energy[0], energy[1]);
+  EXPECT_LT(none[0], 0.8);
+  EXPECT_NEAR(energy[0], 1.0, 0.02);
+  EXPECT_NEAR(energy[1], 1.0, 0.08);
+  EXPECT_EQ(energy[2], none[2]);    // the bulk's, bit for bit
+  const auto none_y = edge_profile("none", false), energy_y = edge_profile("energy", false);
+  printf("strain across the edge: rows 0, 1 / bulk %.4f %.4f (none), %.4f %.4f (energy)\n",
+         none_y[0], none_y[1], energy_y[0], energy_y[1]);
+  // (across the edge half the bonds are gone, 0.50; the correction brings
+  // 0.75: a bond from the edge row takes the mean of its ends' factors,
+  // about 2 and 1)
+  EXPECT_LT(none_y[0], 0.55);
+  EXPECT_GT(energy_y[0], none_y[0] + 0.2);
+  EXPECT_LT(energy_y[1], 1.0);
+  EXPECT_EQ(energy_y[2], none_y[2]);
+}
+
+// the factors are kept in the restart file: a continued run is the straight
+// one bit for bit; bad input
+TEST(SurfaceCorrection, RestartAndBadInput)
+{
+  const std::string file = scratch_dir() + "/surface_correction.restart";
+  TaggedState straight, continued;
+  {
+    Lammps l;
+    l.cmds(opening_plate(30, 16, 6.0, "surface energy"));
+    l.cmd("run 100");
+    ASSERT_NE(bonds_of(l)->surface_factors(), nullptr);
+    l.cmd("write_restart " + file);
+    l.cmd("run 100");
+    straight = tagged_snapshot(l);
+  }
+  {
+    Lammps l;
+    l.cmds({"read_restart " + file, "timestep 2.0e-8", "fix 1 all nve", "run 100"});
+    continued = tagged_snapshot(l);
+  }
+  ASSERT_GT(straight.broken.size(), 20u);
+  EXPECT_EQ(continued.atoms, straight.atoms);
+  EXPECT_EQ(continued.broken, straight.broken);
+
+  auto plate = plate_2d(20, 20, DX, 3 * DX, "s s p");
+  plate.pop_back();
+  expect_error(plate, fmt::format("pair_style peri/shale {} surface volume", 3 * DX),
+               {"surface must be none or energy", "volume"});
+  // given after the bonds were built without it
+  auto late = plate_2d(20, 20, DX, 3 * DX, "s s p");
+  late.insert(late.end(),
+              {std::string("pair_coeff 1 1 ") + LONGMAXI, "run 0",
+               fmt::format("pair_style peri/shale {} surface energy", 3 * DX),
+               std::string("pair_coeff 1 1 ") + LONGMAXI});
+  expect_error(late, "run 0", {"surface energy", "built without the surface correction"});
 }

@@ -164,9 +164,13 @@ State variant(int n, const std::string &name)
     const bool no_blocks = (name == "no_blocks" || name == "bedding_no_blocks");
     const bool weibull = (name == "weibull" || name == "weibull_restart");
     const bool lattice = (name == "lattice" || name == "lattice_restart");
-    l.cmds(plate(setup,
-                 no_blocks ? " blocks no"
-                           : (weibull ? " seed 7" : (lattice ? " calibrate lattice" : ""))));
+    const bool surface = (name == "surface" || name == "surface_restart");
+    std::string pair_options;
+    if (no_blocks) pair_options = " blocks no";
+    if (weibull) pair_options = " seed 7";
+    if (lattice) pair_options = " calibrate lattice";
+    if (surface) pair_options = " surface energy";
+    l.cmds(plate(setup, pair_options));
     if (weibull) l.cmd(WEIBULL_ROCK);
     const bool bedding =
         (name == "bedding" || name == "bedding_restart" || name == "bedding_no_blocks");
@@ -184,7 +188,8 @@ State variant(int n, const std::string &name)
     if (name == "frequent_reneighbor") l.cmd("neigh_modify every 10 delay 0 check no");
     if (name == "straight" || name == "sort" || name == "newton_off" || name == "skin" ||
         name == "frequent_reneighbor" || name == "thermo" || name == "bedding" || no_blocks ||
-        name == "softening" || name == "weibull" || name == "adr" || name == "lattice") {
+        name == "softening" || name == "weibull" || name == "adr" || name == "lattice" ||
+        name == "surface") {
       l.cmd("run " + std::to_string(NSTEPS));
     } else if (name == "two_runs") {
       l.cmds({"run " + half, "run " + half});
@@ -212,18 +217,21 @@ State variant(int n, const std::string &name)
     } else if (name == "reset_ids") {
       l.cmds({"run " + half, "reset_atoms id sort yes", "run " + half});
     } else if (name == "restart" || name == "bedding_restart" || name == "softening_restart" ||
-               name == "weibull_restart" || name == "lattice_restart") {
+               name == "weibull_restart" || name == "lattice_restart" ||
+               name == "surface_restart") {
       l.cmds({"run " + half, "write_restart " + restart});
     } else if (name == "fix_balance_shift_restart") {
       l.cmds(
           {"fix bal all balance 50 1.0 shift x 10 1.0", "run " + half, "write_restart " + restart});
     }
     if (name != "restart" && name != "bedding_restart" && name != "fix_balance_shift_restart" &&
-        name != "softening_restart" && name != "weibull_restart" && name != "lattice_restart")
+        name != "softening_restart" && name != "weibull_restart" && name != "lattice_restart" &&
+        name != "surface_restart")
       s = gather(l, comm);
   }
   if (name == "restart" || name == "bedding_restart" || name == "fix_balance_shift_restart" ||
-      name == "softening_restart" || name == "weibull_restart" || name == "lattice_restart") {
+      name == "softening_restart" || name == "weibull_restart" || name == "lattice_restart" ||
+      name == "surface_restart") {
     Lammps l(comm);
     l.cmd("read_restart " + restart);
     l.cmds(run_fixes());
@@ -370,6 +378,15 @@ TEST(Reproducible, LatticeCalibrationOnAnyRankCount)
 {
   ASSERT_EQ(nprocs, 4) << "run this test under mpirun -np 4";
   expect_variant_on_any_rank_count("lattice", "lattice_restart", "straight");
+}
+
+// The surface correction (surface energy): each particle's factors are sums
+// over its candidates in canonical order, the ghosts' come from their
+// owners, and they travel and restart with the rows
+TEST(Reproducible, SurfaceCorrectionOnAnyRankCount)
+{
+  ASSERT_EQ(nprocs, 4) << "run this test under mpirun -np 4";
+  expect_variant_on_any_rank_count("surface", "surface_restart", "straight");
 }
 
 // Adaptive dynamic relaxation (fix peri/shale/adr): its damping is a

@@ -8,6 +8,7 @@
 
 #include "peri_shale_bedding.h"
 #include "peri_shale_lattice_calibration.h"
+#include "peri_shale_surface.h"
 
 #include "gtest/gtest.h"
 
@@ -262,4 +263,41 @@ TEST(LatticeCalibration, BadInput)
   const double n[3] = {0.6, 0.8, 0};
   EXPECT_EQ(lattice_stiffness_factor(none, n), 1.0);
   EXPECT_EQ(lattice_energy_factor(none, n), 1.0);
+}
+
+// The surface correction's pure parts (peri_shale_surface.h): a full family
+// has factors exactly 1 and its bonds 1; a particle on a straight free
+// edge (the partners with y < 0 missing) gets the bulk's moments over its
+// own, larger across the edge than along it; the bond factor is the ellipse
+// through the two ends' mean axis factors
+TEST(SurfaceCorrection, FactorsOfTheBulkAndOfAnEdge)
+{
+  const double m = 3.0, delta = m * DX;
+  double bulk[3], s[3] = {0, 0, 0}, g[3];
+  bulk_surface_moments(2, delta, spec(2), bulk);
+  for (const auto &p : family(2, m)) add_surface_moments(2, p.data(), DX * DX, delta, s);
+  surface_factors(2, s, bulk, true, g);
+  EXPECT_EQ(g[0], 1.0);
+  EXPECT_EQ(g[1], 1.0);
+  const double d[3] = {0.3e-3, 0.4e-3, 0};
+  EXPECT_EQ(surface_bond_factor(2, g, g, d), 1.0);
+  // (the same sums, not flagged full: the bulk's own moments, to round-off)
+  surface_factors(2, s, bulk, false, g);
+  EXPECT_NEAR(g[0], 1.0, 1e-14);
+  // an edge particle: the half family y >= 0 (y = 0 counted whole)
+  double e[3] = {0, 0, 0};
+  for (const auto &p : family(2, m))
+    if (p[1] >= 0) add_surface_moments(2, p.data(), DX * DX, delta, e);
+  surface_factors(2, e, bulk, false, g);
+  EXPECT_GT(g[1], 1.9);    // across the edge: about half the moment is gone
+  EXPECT_GT(g[0], 1.0);
+  EXPECT_LT(g[0], g[1]);
+  // the bond factor along the axes is the axis factor, between them the ellipse's
+  const double one[3] = {1, 1, 1};
+  const double ax[3] = {DX, 0, 0}, ay[3] = {0, DX, 0}, diag[3] = {DX, DX, 0};
+  EXPECT_NEAR(surface_bond_factor(2, g, g, ax), g[0], 1e-15);
+  EXPECT_NEAR(surface_bond_factor(2, g, g, ay), g[1], 1e-15);
+  EXPECT_NEAR(surface_bond_factor(2, g, g, diag),
+              1.0 / std::sqrt(0.5 / (g[0] * g[0]) + 0.5 / (g[1] * g[1])), 1e-15);
+  EXPECT_NEAR(surface_bond_factor(2, g, one, ay), 0.5 * (g[1] + 1), 1e-15);
 }
