@@ -83,5 +83,11 @@ for v in pstrain slab; do
     --title "S1, step tension 8.5 MPa, dx = 0.5 mm, m = 4: $what" \
     --panel-title "damage at t = {t}" > /dev/null
 done
+# sections 1 to 7 from these runs; the sections from 8 on come from their
+# own scripts (fluid/, softening/, lattice/, surface/, ...) and are kept
+keep=$(mktemp)
+awk '/^## 8\./{on=1} on' ../verification.md > "$keep"
 "$PYTHON" report.py "$OUT" > ../verification.md
+cat "$keep" >> ../verification.md
+rm -f "$keep"
 echo "wrote docs/verification.md"
