@@ -85,15 +85,10 @@ w('\nThe two columns agree to the overshoot of the last step before each bond br
 w('(stretch rate x dt / s0 < 0.3%); the remaining difference to 1 is the lattice quadrature.\n')
 
 w('## 3. Wave speed\n')
-rows = [list(map(float, l.split())) for l in open(os.path.join(runs, 'wave.dat')) if not l.startswith('#')]
-c = math.sqrt(E / (RHO * (1 - 1 / 9.0)))
-vinc = 1e6 / (RHO * c)
-def arrival(col):
-    for a, b in zip(rows, rows[1:]):
-        if a[col] < 0.5 * vinc <= b[col]:
-            return a[0] + (b[0] - a[0]) * (0.5 * vinc - a[col]) / (b[col] - a[col])
-t1, t2 = arrival(1), arrival(2)
-cm = 60 * DX / (t2 - t1)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import wave_arrival
+c = wave_arrival.classical_speed()
+t1, t2, cm = wave_arrival.arrivals(os.path.join(runs, 'wave.dat'))
 w('A step traction (1 MPa) on the bottom of a laterally periodic plate (`in.wave`, plane stress,')
 w('uniaxial strain); the front\'s half-amplitude arrival at probe rows 30 and 90 spacings away.')
 w('Classical speed c = sqrt(E / (rho (1 - nu^2))) = %.1f m/s.\n' % c)

@@ -41,6 +41,19 @@ for dim, ms in ((2, ('2.5', '3', '3.3', '4', '5')), (3, ('2.5', '3', '4'))):
         print('| ' + ' | '.join(row) + ' |')
 print()
 
+# the wave speed
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..'))
+import wave_arrival
+wt = dict(l.split() for l in open(os.path.join(runs, 'wave_timings.txt')))
+c = wave_arrival.classical_speed()
+print('| m | calibration | arrival at 15 mm, 45 mm (us) | speed between the probes / c | wall time (s) |')
+print('|---|---|---|---|---|')
+for m in ('3', '4'):
+    for cal in ('continuum', 'lattice'):
+        t1, t2, cm = wave_arrival.arrivals(os.path.join(runs, 'wave_%s_m%s.dat' % (cal, m)))
+        print('| %s | %s | %.3f, %.3f | %.4f | %s |' % (m, cal, t1 * 1e6, t2 * 1e6, cm / c, wt['wave_%s_m%s' % (cal, m)]))
+print()
+
 # S1 as in section 5: front, crack length, branching time against m = 8
 G0 = 0.99e6 ** 2 / 8.58e9
 times = dict(l.split() for l in open(os.path.join(runs, 's1_timings.txt')))
@@ -59,7 +72,9 @@ ref = summary('s1_m8_lattice', 0.25, 8)
 print('| calibration | dx (mm) | m | particles | front (mm) | front error (mm) | crack length (mm) | length error (mm) | branching (us) | branching error (us) | wall time (s) |')
 print('|---|---|---|---|---|---|---|---|---|---|---|')
 for m, dx in (('3', 2 / 3), ('3.3', 2 / 3.3), ('4', 0.5), ('8', 0.25)):
-    for cal in ('continuum', 'lattice'):
+    for cal in ('continuum', 'lattice', 'lattice+surface'):
+        if not os.path.exists(os.path.join(runs, 's1_m%s_%s_tips.dat' % (m, cal))):
+            continue
         name = 's1_m%s_%s' % (m, cal)
         if name == 's1_m8_lattice':
             continue

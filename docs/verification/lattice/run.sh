@@ -16,6 +16,7 @@ export LAMMPS_POTENTIALS="$(cd ../../../potentials && pwd)"
 OUT=runs
 mkdir -p "$OUT"
 : > "$OUT/results.txt"
+: > "$OUT/wave_timings.txt"
 timed() {    # name, then lmp args: the VERIF line and the wall time
   local name=$1
   shift
@@ -33,6 +34,14 @@ for cal in continuum lattice; do
   for m in 2.5 3 4; do
     timed "stretch_3d_${cal}_m$m" -in ../in.stretch -var model 3d -var kind 3 -var m $m -var cal $cal
     timed "uniaxial_3d_${cal}_m$m" -in in.uniaxial -var dim 3 -var m $m -var cal $cal
+  done
+done
+# the wave speed (in.wave: a step's front between two probe rows) at m = 3 and 4
+for cal in continuum lattice; do
+  for m in 3 4; do
+    t0=$(date +%s.%N)
+    "$LMP" -in ../in.wave -log none -screen none -var m $m -var cal $cal -var file "$OUT/wave_${cal}_m$m.dat"
+    printf "%s %.2f\n" "wave_${cal}_m$m" "$(echo "$(date +%s.%N) - $t0" | bc)" >> "$OUT/wave_timings.txt"
   done
 done
 # S1 at delta = 2 mm: m = 3, 3.3, 4 with both calibrations, and the m = 8 reference
@@ -54,4 +63,7 @@ for cal in continuum lattice; do
 done
 s1 s1_m8_continuum -var dx 0.25e-3 -var m 8
 s1 s1_m8_lattice -var dx 0.25e-3 -var m 8 -var calibrate lattice
+# the two options together (section 14's surface correction)
+s1 s1_m3_lattice+surface -var dx 0.66666666667e-3 -var m 3 -var calibrate lattice -var surface energy
+s1 s1_m4_lattice+surface -var dx 0.5e-3 -var m 4 -var calibrate lattice -var surface energy
 "$PYTHON" report.py "$OUT"
