@@ -562,10 +562,12 @@ void PairPeriShale::setup_tables()
         error->warning(FLERR,
                        "Pair style peri/shale calibrate lattice: the ply of type {} (material {}) "
                        "has a stiffness tensor this lattice cannot hold at m = {:.4g}; it gets "
-                       "the nearest one, {:.2g} % of C11 off in some component (the log's "
-                       "calibrate lattice line; a larger horizon in spacings reaches it)",
+                       "the nearest one, {:.2g} % of C11 off ({}; a larger horizon in spacings "
+                       "reaches it)",
                        i, materials[type2mat[i]].name, cfg.horizon / cfg.lattice_dx,
-                       100.0 * bmodel.lattice_correction_of(i).residual);
+                       100.0 * bmodel.lattice_correction_of(i).residual,
+                       PeriShale::unreached_components(bmodel.lattice_correction_of(i),
+                                                       0.5 * bmodel.peak_modulus(i, i), 0.005));
   extract_views();
 }
 

@@ -153,6 +153,32 @@ double lattice_energy_factor(const LatticeCorrection &c, const double *n)
   return mu;
 }
 
+std::string unreached_components(const LatticeCorrection &c, double scale, double tol)
+{
+  if (c.dim == 0) return std::string();
+  const int diag[3] = {0, (c.dim == 2) ? 4 : 9, 14};
+  double c11 = 0.0;
+  for (int k = 0; k < c.dim; k++) c11 = std::max(c11, c.target[diag[k]]);
+  std::string out;
+  int k = 0;
+  // (the monomials' order of degree4_monomials: the exponents of n1, n2, n3)
+  for (int a = 4; a >= 0; a--)
+    for (int b = 4 - a; b >= 0; b--) {
+      const int e3 = 4 - a - b;
+      if (c.dim == 2 && e3 > 0) continue;
+      const int i = k++;
+      if (!(std::fabs(c.after[i] - c.target[i]) > tol * c11)) continue;
+      const std::string name =
+          "C" + std::string(a, '1') + std::string(b, '2') + std::string(e3, '3');
+      char buf[96];
+      snprintf(buf, sizeof(buf), "%s asked %.4g GPa, nearest %.4g GPa", name.c_str(),
+               scale * c.target[i] * 1e-9, scale * c.after[i] * 1e-9);
+      if (!out.empty()) out += "; ";
+      out += buf;
+    }
+  return out;
+}
+
 LatticeCorrection lattice_correction(int dim, double delta, const LatticeSpec &spec,
                                      const DirectionFunction &g, const DirectionFunction &h)
 {

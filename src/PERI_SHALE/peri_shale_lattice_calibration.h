@@ -36,6 +36,7 @@
 
 #include <array>
 #include <functional>
+#include <string>
 #include <vector>
 
 namespace PeriShale {
@@ -82,6 +83,12 @@ LatticeCorrection lattice_correction(int dim, double delta, const LatticeSpec &s
 // L(n) and mu(n) for the unit vector n (1 for a correction of dim 0)
 double lattice_stiffness_factor(const LatticeCorrection &c, const double *n);
 double lattice_energy_factor(const LatticeCorrection &c, const double *n);
+
+// The components of the fully symmetric tensor that the lattice cannot
+// hold (|after - target| above `tol` times C11), as "C1112 asked A GPa,
+// nearest B GPa" items joined by "; " (empty when all are reached); the
+// moments times `scale` are the tensor in Pa (scale = c0/2 of the type)
+std::string unreached_components(const LatticeCorrection &c, double scale, double tol);
 
 // The degree-4 monomials of n in the correction's order: 5 in 2d (n1^a
 // n2^(4-a), a = 4..0), 15 in 3d (n1^a n2^b n3^c, a + b + c = 4, a then b

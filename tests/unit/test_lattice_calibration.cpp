@@ -301,3 +301,24 @@ TEST(SurfaceCorrection, FactorsOfTheBulkAndOfAnEdge)
               1.0 / std::sqrt(0.5 / (g[0] * g[0]) + 0.5 / (g[1] * g[1])), 1e-15);
   EXPECT_NEAR(surface_bond_factor(2, g, one, ay), 0.5 * (g[1] + 1), 1e-15);
 }
+
+// the unreached components are named with the asked and the nearest values
+TEST(LatticeCalibration, UnreachedComponentsAreNamed)
+{
+  BeddingInput in;
+  in.angle_deg = 37.0;
+  in.e_along = 23.4e9;
+  in.e_normal = 9.1e9;
+  in.nu12 = 0.35;
+  in.g0_across = in.g0_along = 100.0;
+  const Bedding bed = bedding_constants(Model::PLANE_STRESS, in);
+  auto g = [&](const double *n) {
+    return bedding_factors(bed, n).g;
+  };
+  const auto c = lattice_correction(2, 2 * DX, spec(2), g, one);
+  const std::string text = unreached_components(c, 1.0e9, 0.005);
+  EXPECT_NE(text.find("C1112 asked"), std::string::npos) << text;
+  EXPECT_NE(text.find("C1222 asked"), std::string::npos) << text;
+  EXPECT_EQ(text.find("C1111"), std::string::npos) << text;    // (the axes are reached)
+  EXPECT_EQ(unreached_components(lattice_correction(2, 3 * DX, spec(2), g, one), 1e9, 0.005), "");
+}
