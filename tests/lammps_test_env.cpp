@@ -82,6 +82,24 @@ std::vector<std::string> plate_2d(int nx, int ny, double dx, double delta,
   return c;
 }
 
+std::vector<std::string> cube_3d(int n, double dx, double delta, const std::string &boundary,
+                                 const std::string &pair_extra)
+{
+  char buf[256];
+  std::vector<std::string> c = {"units si", "dimension 3", "boundary " + boundary,
+                                "atom_style peri", "atom_modify map array"};
+  snprintf(buf, sizeof(buf), "lattice sc %.17g", dx);
+  c.emplace_back(buf);
+  snprintf(buf, sizeof(buf), "region box block 0 %d 0 %d 0 %d", n, n, n);
+  c.emplace_back(buf);
+  c.insert(c.end(), {"create_box 1 box", "create_atoms 1 box", "set group all density 2550"});
+  snprintf(buf, sizeof(buf), "set group all volume %.17g", dx * dx * dx);
+  c.emplace_back(buf);
+  snprintf(buf, sizeof(buf), "pair_style peri/shale %.17g %s", delta, pair_extra.c_str());
+  c.emplace_back(buf);
+  return c;
+}
+
 std::vector<std::string> fluid_strip(int na, const std::string &pair_extra)
 {
   const double dx = 0.5e-3, a = na * dx, b = 2 * a, yc = 4 * na * dx, tie = 1.0e-4 * dx;

@@ -60,6 +60,11 @@ std::vector<std::string> plate_2d(int nx, int ny, double dx, double delta,
                                   const std::string &boundary, int ntypes = 1,
                                   const std::string &pair_extra = "");
 
+// The commands of a 3D simple cubic block of n x n x n particles with spacing
+// dx (m), horizon delta; boundary e.g. "p p p" or "s s s".
+std::vector<std::string> cube_3d(int n, double dx, double delta, const std::string &boundary,
+                                 const std::string &pair_extra = "");
+
 // A plate of nx x ny particles (dx = 0.5 mm, m = 4, Longmaxi shale,
 // shrink-wrapped) whose left 12 columns start opening at +-v m/s about
 // y = 8 spacings, so a crack runs into it: the commands up to fix nve.

@@ -89,19 +89,7 @@ double cut_energy(Lammps &l)
 
 std::vector<std::string> cube_3d(int n)
 {
-  char buf[128];
-  std::vector<std::string> c = {"units si", "dimension 3", "boundary p p p", "atom_style peri",
-                                "atom_modify map array"};
-  snprintf(buf, sizeof(buf), "lattice sc %.17g", DX);
-  c.emplace_back(buf);
-  snprintf(buf, sizeof(buf), "region box block 0 %d 0 %d 0 %d", n, n, n);
-  c.emplace_back(buf);
-  c.insert(c.end(), {"create_box 1 box", "create_atoms 1 box", "set group all density 2550"});
-  snprintf(buf, sizeof(buf), "set group all volume %.17g", DX * DX * DX);
-  c.emplace_back(buf);
-  snprintf(buf, sizeof(buf), "pair_style peri/shale %.17g", DELTA);
-  c.emplace_back(buf);
-  return c;
+  return PeriShaleTest::cube_3d(n, DX, DELTA, "p p p");
 }
 
 std::vector<std::string> periodic_plate(const std::string &bedding)

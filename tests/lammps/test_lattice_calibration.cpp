@@ -15,6 +15,7 @@
 
 #include <array>
 #include <cmath>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -34,19 +35,7 @@ using Voigt = std::array<std::array<double, 6>, 6>;
 std::vector<std::string> body(int dim, int n, double m, const std::string &pair_extra)
 {
   if (dim == 2) return plate_2d(n, n, DX, m * DX, "s s p", 1, pair_extra);
-  char buf[160];
-  std::vector<std::string> c = {"units si", "dimension 3", "boundary s s s", "atom_style peri",
-                                "atom_modify map array"};
-  snprintf(buf, sizeof(buf), "lattice sc %.17g", DX);
-  c.emplace_back(buf);
-  snprintf(buf, sizeof(buf), "region box block 0 %d 0 %d 0 %d", n, n, n);
-  c.emplace_back(buf);
-  c.insert(c.end(), {"create_box 1 box", "create_atoms 1 box", "set group all density 2550"});
-  snprintf(buf, sizeof(buf), "set group all volume %.17g", DX * DX * DX);
-  c.emplace_back(buf);
-  snprintf(buf, sizeof(buf), "pair_style peri/shale %.17g %s", m * DX, pair_extra.c_str());
-  c.emplace_back(buf);
-  return c;
+  return cube_3d(n, DX, m * DX, "s s s", pair_extra);
 }
 
 // the ID of the particle nearest the body's centre
@@ -183,6 +172,34 @@ double worst(int dim, const Voigt &got, const Voigt &want)
   for (int a = 0; a < nv; a++)
     for (int b = 0; b < nv; b++) w = std::max(w, std::fabs(got[a][b] - want[a][b]) / c11);
   return w;
+}
+
+// an opening plate with these pair_style options, run 100 steps, written to
+// a restart file and run 100 more, against the same continued from the
+// file (no pair_style again): the same atoms and broken bonds, bit for bit;
+// check(l) on the first instance (may be null)
+void expect_restart_bitwise(const std::string &options, void (*check)(Lammps &))
+{
+  const std::string file = scratch_dir() + "/lattice_calibration_" +
+      std::to_string(std::hash<std::string>()(options) % 100000) + ".restart";
+  TaggedState straight, continued;
+  {
+    Lammps l;
+    l.cmds(opening_plate(30, 16, 6.0, options));
+    l.cmd("run 100");
+    if (check) check(l);
+    l.cmd("write_restart " + file);
+    l.cmd("run 100");
+    straight = tagged_snapshot(l);
+  }
+  {
+    Lammps l;
+    l.cmds({"read_restart " + file, "timestep 2.0e-8", "fix 1 all nve", "run 100"});
+    continued = tagged_snapshot(l);
+  }
+  ASSERT_GT(straight.broken.size(), 20u);
+  EXPECT_EQ(continued.atoms, straight.atoms);
+  EXPECT_EQ(continued.broken, straight.broken);
 }
 }    // namespace
 
@@ -334,24 +351,7 @@ TEST(LatticeCalibration, ContinuumIsTheDefault)
 // one is the straight run, bit for bit, without pair_style again
 TEST(LatticeCalibration, SurvivesARestart)
 {
-  const std::string file = scratch_dir() + "/lattice_calibration.restart";
-  TaggedState straight, continued;
-  {
-    Lammps l;
-    l.cmds(opening_plate(30, 16, 6.0, "calibrate lattice"));
-    l.cmd("run 100");
-    l.cmd("write_restart " + file);
-    l.cmd("run 100");
-    straight = tagged_snapshot(l);
-  }
-  {
-    Lammps l;
-    l.cmds({"read_restart " + file, "timestep 2.0e-8", "fix 1 all nve", "run 100"});
-    continued = tagged_snapshot(l);
-  }
-  ASSERT_GT(straight.broken.size(), 20u);
-  EXPECT_EQ(continued.atoms, straight.atoms);
-  EXPECT_EQ(continued.broken, straight.broken);
+  expect_restart_bitwise("calibrate lattice", nullptr);
 }
 
 TEST(LatticeCalibration, BadInput)
@@ -435,25 +435,9 @@ TEST(SurfaceCorrection, EdgeRowsNearTheBulkStiffness)
 // one bit for bit; bad input
 TEST(SurfaceCorrection, RestartAndBadInput)
 {
-  const std::string file = scratch_dir() + "/surface_correction.restart";
-  TaggedState straight, continued;
-  {
-    Lammps l;
-    l.cmds(opening_plate(30, 16, 6.0, "surface energy"));
-    l.cmd("run 100");
+  expect_restart_bitwise("surface energy", [](Lammps &l) {
     ASSERT_NE(bonds_of(l)->surface_factors(), nullptr);
-    l.cmd("write_restart " + file);
-    l.cmd("run 100");
-    straight = tagged_snapshot(l);
-  }
-  {
-    Lammps l;
-    l.cmds({"read_restart " + file, "timestep 2.0e-8", "fix 1 all nve", "run 100"});
-    continued = tagged_snapshot(l);
-  }
-  ASSERT_GT(straight.broken.size(), 20u);
-  EXPECT_EQ(continued.atoms, straight.atoms);
-  EXPECT_EQ(continued.broken, straight.broken);
+  });
 
   auto plate = plate_2d(20, 20, DX, 3 * DX, "s s p");
   plate.pop_back();

@@ -71,6 +71,20 @@ LatticeSpec spec(int dim)
 {
   return LatticeSpec{DX, std::pow(DX, dim)};
 }
+
+// the 2d ply (E 23.4 / E_normal 9.1 GPa, nu12 0.35) with its bedding
+// at 37 deg to the lattice, G0_along g_along (G0 100 J/m^2)
+Bedding rotated_ply(double g_along = 100.0)
+{
+  BeddingInput in;
+  in.angle_deg = 37.0;
+  in.e_along = 23.4e9;
+  in.e_normal = 9.1e9;
+  in.nu12 = 0.35;
+  in.g0_across = 100.0;
+  in.g0_along = g_along;
+  return bedding_constants(Model::PLANE_STRESS, in);
+}
 }    // namespace
 
 TEST(LatticeCalibration, FamilySizes)
@@ -127,14 +141,7 @@ TEST(LatticeCalibration, IsotropicBecomesExact)
 // 3, 3.3 and 4
 TEST(LatticeCalibration, RotatedPlyBecomesExact)
 {
-  BeddingInput in;
-  in.angle_deg = 37.0;
-  in.e_along = 23.4e9;
-  in.e_normal = 9.1e9;
-  in.nu12 = 0.35;
-  in.g0_across = 100.0;
-  in.g0_along = 60.0;
-  const Bedding bed = bedding_constants(Model::PLANE_STRESS, in);
+  const Bedding bed = rotated_ply(60.0);
   auto g = [&](const double *n) {
     return bedding_factors(bed, n).g;
   };
@@ -236,13 +243,7 @@ TEST(LatticeCalibration, TiltedPly3dBecomesExact)
 // the residual says how far the nearest reachable tensor is
 TEST(LatticeCalibration, UnreachableTensorIsReported)
 {
-  BeddingInput in;
-  in.angle_deg = 37.0;
-  in.e_along = 23.4e9;
-  in.e_normal = 9.1e9;
-  in.nu12 = 0.35;
-  in.g0_across = in.g0_along = 100.0;
-  const Bedding bed = bedding_constants(Model::PLANE_STRESS, in);
+  const Bedding bed = rotated_ply();
   auto g = [&](const double *n) {
     return bedding_factors(bed, n).g;
   };
@@ -305,13 +306,7 @@ TEST(SurfaceCorrection, FactorsOfTheBulkAndOfAnEdge)
 // the unreached components are named with the asked and the nearest values
 TEST(LatticeCalibration, UnreachedComponentsAreNamed)
 {
-  BeddingInput in;
-  in.angle_deg = 37.0;
-  in.e_along = 23.4e9;
-  in.e_normal = 9.1e9;
-  in.nu12 = 0.35;
-  in.g0_across = in.g0_along = 100.0;
-  const Bedding bed = bedding_constants(Model::PLANE_STRESS, in);
+  const Bedding bed = rotated_ply();
   auto g = [&](const double *n) {
     return bedding_factors(bed, n).g;
   };
