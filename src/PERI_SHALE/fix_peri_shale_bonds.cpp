@@ -184,33 +184,37 @@ void FixPeriShaleBonds::configure(const Settings &s)
   cfg = s;
   surface_on = s.surface ? 1 : 0;
   bedding_on = (s.model.entry_factors() || s.surface) ? 1 : 0;
-  if (surface_on && !store.enabled(field.sfac)) {
-    // (from the families when they are built: bonds built without it have none)
-    if (built_flag)
-      error->all(FLERR,
-                 "Pair style peri/shale surface energy: the bonds were built without the surface "
-                 "correction; give it on the pair_style line before the first run (or 'clear' "
-                 "and start again)");
-    store.enable(field.sfac);
-    sync_views();
-  }
+  // (the surface factors come from the families when they are built: bonds
+  // built without them have none)
+  enable_at_build(surface_on != 0, field.sfac,
+                  "Pair style peri/shale surface energy: the bonds were built without the "
+                  "surface correction; give it on the pair_style line before the first run (or "
+                  "'clear' and start again)");
   if (s.model.any_softening() && !store.enabled(field.kappa)) {
     store.enable(field.kappa);
     sync_views();
   }
+  // (the Weibull factors are drawn when the bonds are built: bonds built
+  // without them are homogeneous for good)
   hetero_on = s.model.heterogeneous() ? 1 : 0;
-  if (hetero_on && !store.enabled(field.wfac)) {
-    // (drawn when the bonds are built: bonds built without them are
-    // homogeneous for good)
-    if (built_flag)
-      error->all(FLERR,
-                 "Pair style peri/shale: a material has a Weibull shape now, but the bonds were "
-                 "built without heterogeneity; give the shapes and the seed before the first run "
-                 "(or 'clear' and start again)");
-    store.enable(field.wfac);
-    sync_views();
-  }
+  enable_at_build(hetero_on != 0, field.wfac,
+                  "Pair style peri/shale: a material has a Weibull shape now, but the bonds were "
+                  "built without heterogeneity; give the shapes and the seed before the first run "
+                  "(or 'clear' and start again)");
   configured = 1;
+}
+
+/* ----------------------------------------------------------------------
+   an optional per-particle field that the family build fills: its storage
+   when `on`, an error (why) when the bonds were built without it
+------------------------------------------------------------------------- */
+
+void FixPeriShaleBonds::enable_at_build(bool on, int which, const char *why)
+{
+  if (!on || store.enabled(which)) return;
+  if (built_flag) error->all(FLERR, why);
+  store.enable(which);
+  sync_views();
 }
 
 /* ----------------------------------------------------------------------

@@ -294,6 +294,7 @@ class FixPeriShaleBonds : public Fix {
   int configured = 0;    // configure() was called since the last init()
   bool forms_bonds(int itype) const { return cfg.model.forms_bonds(itype); }
 
+  void enable_at_build(bool on, int which, const char *why);
   void surface_factors_from(const class PeriShaleFamilyBuilder &builder, int nfull);
   void build_families();
   void follow_renumbering();
