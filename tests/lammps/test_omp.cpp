@@ -383,3 +383,27 @@ TEST(Omp, SofteningAsSerial)
   EXPECT_TRUE(ser.x == thr.x);
   EXPECT_NEAR(dthr / dser, 1.0, 1e-12);
 }
+
+// calibrate lattice and the surface correction: per-entry factors, as the
+// plies', and per-particle surface factors from the build: 2 threads give
+// the serial run's positions and broken bonds bit for bit
+TEST(Omp, LatticeCalibrationAndSurfaceAsSerial)
+{
+  auto run = [](bool omp) {
+    Lammps l;
+    if (omp) l.cmds({"package omp 2", "suffix omp"});
+    l.cmds(opening_plate(30, 16, 6.0, "calibrate lattice surface energy"));
+    l.cmd("run 300");
+    State s;
+    s.style = l.lmp->force->pair_style;
+    for (int i = 0; i < l.lmp->atom->nlocal; i++)
+      s.x[l.lmp->atom->tag[i]] = {l.lmp->atom->x[i][0], l.lmp->atom->x[i][1], l.lmp->atom->x[i][2]};
+    s.broken = tagged_snapshot(l).broken;
+    return s;
+  };
+  const State ser = run(false), thr = run(true);
+  ASSERT_EQ(thr.style, "peri/shale/omp");
+  EXPECT_GT(ser.broken.size(), 20u);
+  EXPECT_EQ(thr.broken, ser.broken);
+  EXPECT_TRUE(ser.x == thr.x);
+}
