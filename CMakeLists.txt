@@ -92,7 +92,8 @@ set(PERI_SHALE_PURE_SOURCES ${PERI_SHALE_DIR}/peri_shale_physics.cpp
                             ${PERI_SHALE_DIR}/peri_shale_softening.cpp
                             ${PERI_SHALE_DIR}/peri_shale_weibull.cpp
                             ${PERI_SHALE_DIR}/peri_shale_lattice_calibration.cpp
-                            ${PERI_SHALE_DIR}/peri_shale_surface.cpp)
+                            ${PERI_SHALE_DIR}/peri_shale_surface.cpp
+                            ${PERI_SHALE_DIR}/peri_shale_lps.cpp)
 # the vectorised bond rows: no fused multiply-add (every runtime clone rounds
 # as the baseline does, bitwise) and a sqrt without errno (so it vectorises);
 # source properties are per directory: set for the directory of each target

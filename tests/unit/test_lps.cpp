@@ -1,0 +1,136 @@
+// The linear peridynamic solid's pure parts (peri_shale_lps.h): at the
+// bond-based Poisson ratio it is the paper's conical model (the same c0 and
+// critical stretch in each of the three models); the cap fraction against
+// its closed form in 3d; on the lattice, the energy of homogeneous strains
+// gives the Poisson ratio asked for (0.15, 0.25, 0.3) to the lattice's
+// quadrature error, and the dilatation is exact; bad input.
+
+#include "peri_shale_lps.h"
+#include "peri_shale_physics.h"
+
+#include "gtest/gtest.h"
+
+#include <array>
+#include <cmath>
+#include <vector>
+
+using namespace PeriShale;
+
+namespace {
+constexpr double PI = 3.14159265358979323846;
+constexpr double DX = 1.0e-3;
+
+// the lattice's energy density of a bulk particle under the small strain
+// eps (linear extensions e = xi n.eps.n), and its dilatation
+double lattice_energy(const LpsModuli &k, double m, const double (&eps)[3][3], double *theta_out)
+{
+  const int dim = k.dim, n = static_cast<int>(m) + 1;
+  const double delta = m * DX, v = std::pow(DX, dim);
+  struct Bond {
+    double xi, e;
+  };
+  std::vector<Bond> fam;
+  double mw = 0.0, tsum = 0.0;
+  for (int i = -n; i <= n; i++)
+    for (int j = -n; j <= n; j++)
+      for (int l = (dim == 3 ? -n : 0); l <= (dim == 3 ? n : 0); l++) {
+        const double p[3] = {i * DX, j * DX, l * DX};
+        const double xi = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+        if (xi == 0.0 || xi > delta * (1 + 1e-12)) continue;
+        double s = 0.0;
+        for (int a = 0; a < 3; a++)
+          for (int b = 0; b < 3; b++) s += p[a] * eps[a][b] * p[b];
+        const double e = s / xi;
+        const double w = lps_influence(xi, delta);
+        mw += w * xi * xi * v;
+        tsum += w * xi * e * v;
+        fam.push_back({xi, e});
+      }
+  const double theta = dim * tsum / mw;
+  double dev = 0.0;
+  for (const auto &b : fam) {
+    const double ed = b.e - theta * b.xi / dim;
+    dev += lps_influence(b.xi, delta) * ed * ed * v;
+  }
+  if (theta_out) *theta_out = theta;
+  return lps_energy_density(k, theta, mw, dev);
+}
+}    // namespace
+
+TEST(Lps, BondBasedLimitIsThePapersModel)
+{
+  const double e = 8.58e9, g0 = 114.2, delta = 2e-3;
+  for (Model model : {Model::PLANE_STRESS, Model::PLANE_STRAIN, Model::THREE_D}) {
+    const LpsModuli k = lps_moduli(model, e, poisson_ratio(model));
+    const int d = k.dim;
+    // the equivalent conical micro-modulus's peak: 2 d (d + 2) mu / m
+    const double c0 = 2.0 * d * (d + 2) * k.shear / lps_weighted_volume(d, delta);
+    EXPECT_NEAR(c0 / conical_c0(model, e, delta), 1.0, 1e-12) << model_name(model);
+    EXPECT_NEAR(lps_critical_stretch(k, g0, delta) / critical_stretch(model, e, g0, delta), 1.0,
+                1e-9)
+        << model_name(model);
+  }
+}
+
+// 3d: f(z) = 2 pi int_z^delta (1 - xi/delta)(xi^3 - z xi^2) dxi / (pi delta^4 / 5)
+TEST(Lps, CapFractionAgainstItsClosedForm)
+{
+  const double delta = 1.0;
+  for (double z : {0.0, 0.1, 0.37, 0.5, 0.8, 0.99, 1.0}) {
+    auto prim = [&](double x) {
+      return x * x * x * x / 4 - x * x * x * x * x / (5 * delta) - z * x * x * x / 3 +
+          z * x * x * x * x / (4 * delta);
+    };
+    const double want = 2 * PI * (prim(delta) - prim(z)) / (PI * std::pow(delta, 4) / 5);
+    EXPECT_NEAR(lps_cap_fraction(3, z, delta), want, 1e-12) << z;
+  }
+  EXPECT_NEAR(lps_cap_fraction(2, 0.0, 1.0), 0.5, 1e-15);
+  double last = 0.5;
+  for (double z = 0.05; z < 1.0; z += 0.05) {
+    const double f = lps_cap_fraction(2, z, 1.0);
+    EXPECT_LT(f, last);
+    last = f;
+  }
+}
+
+// the Poisson ratio of the lattice: C12 / C11 (2d: (K - mu)/(K + mu) = nu in
+// plane stress) and C12 / (C11 + C12) in 3d, from the energies of axial and
+// biaxial strains; the dilatation is exact on the square and cubic lattices
+// (their second moments are isotropic), the deviatoric part carries the
+// lattice's fourth-moment error: within 0.02 of nu at m = 3 and 4
+TEST(Lps, PoissonRatioOnTheLattice)
+{
+  for (Model model : {Model::PLANE_STRESS, Model::THREE_D})
+    for (double nu : {0.15, 0.25, 0.3})
+      for (double m : {3.0, 4.0}) {
+        const LpsModuli k = lps_moduli(model, 10e9, nu);
+        const double s = 1e-4;
+        double x[3][3] = {}, xy[3][3] = {};
+        x[0][0] = s;
+        xy[0][0] = xy[1][1] = s;
+        double theta = 0.0;
+        const double w1 = lattice_energy(k, m, x, &theta);
+        EXPECT_NEAR(theta / s, 1.0, 1e-12);
+        const double w2 = lattice_energy(k, m, xy, nullptr);
+        const double c11 = 2 * w1 / (s * s), c12 = (w2 - 2 * w1) / (s * s);
+        const double got = (k.dim == 2) ? c12 / c11 : c12 / (c11 + c12);
+        printf("%s nu %.2f m %.0f: lattice nu %.4f, C11 / continuum %.4f\n", model_name(model), nu,
+               m, got, c11 / ((k.dim == 2) ? k.bulk + k.shear : k.bulk + 4 * k.shear / 3));
+        EXPECT_NEAR(got, nu, 0.02) << model_name(model) << " nu " << nu << " m " << m;
+        // and the continuum's C11 (2d: K + mu; 3d: K + 4 mu / 3) to the
+        // lattice's error
+        const double c11c = (k.dim == 2) ? k.bulk + k.shear : k.bulk + 4 * k.shear / 3;
+        EXPECT_NEAR(c11 / c11c, 1.0, 0.05) << model_name(model) << " nu " << nu << " m " << m;
+      }
+}
+
+TEST(Lps, BadInput)
+{
+  EXPECT_THROW(lps_moduli(Model::THREE_D, 1e9, 0.5), std::invalid_argument);
+  EXPECT_THROW(lps_moduli(Model::PLANE_STRAIN, 1e9, 0.6), std::invalid_argument);
+  EXPECT_NO_THROW(lps_moduli(Model::PLANE_STRESS, 1e9, 0.6));
+  EXPECT_THROW(lps_moduli(Model::PLANE_STRESS, 1e9, -1.0), std::invalid_argument);
+  EXPECT_THROW(lps_moduli(Model::THREE_D, 0.0, 0.25), std::invalid_argument);
+  EXPECT_THROW(lps_critical_stretch(lps_moduli(Model::THREE_D, 1e9, 0.25), 0.0, 1e-3),
+               std::invalid_argument);
+}
