@@ -289,7 +289,9 @@ void PairPeriShaleTimestep::update_reference(const Context &c, bool force_new)
 {
   FixPeriShaleBonds *bonds = c.bonds;
   auto ref = bonds->reference_timesteps();
-  const std::vector<double> now = c.model->timestep_constants(c.inv_thickness);
+  std::vector<double> now = c.model->timestep_constants(c.inv_thickness);
+  // (the surface correction's factors change the stiffness too)
+  if (bonds->surface_factors()) now.push_back(-1.0);
   if (!force_new) {
     if (now == ref.constants) return;
     if (ref.constants.empty() && ref.silling > 0.0) {
