@@ -38,26 +38,12 @@ plot=("$PYTHON" ../../tools/peri_shale_plot.py --grid 3x1 --vmin 0 --vmax 1 --si
   --panel-title "m = 2.5, dx = 0.8 mm, t = {t}" --panel-title "m = 4, dx = 0.5 mm, t = {t}" \
   --panel-title "m = 5, dx = 0.4 mm, t = {t}" \
   --title "S1 Longmaxi shale, step tension 8.5 MPa: damage at 60 µs, δ = 2 mm (m-convergence)"
-# crack front position against time for every run
-gnuplot <<'GP'
-set terminal pngcairo size 800,500 font 'Sans,11'
-set output 'figs/s1_crack_front.png'
-set xlabel 'time (us)'; set ylabel 'crack front x (mm)'; set key left top
-set title 'S1: crack front (damaged particle farthest along x; notch tip at 50 mm)'
-plot for [f in 's1_dx0.5e-3_m4 s1_dx0.4e-3_m4 s1_dx0.33333333333e-3_m4 s1_dx0.8e-3_m2.5 s1_dx0.4e-3_m5'] \
-  f.'_tips.dat' u ($1*1e6):($4>0?$4*1e3:NaN) w l lw 2 t f noenhanced
-GP
-# crack speed against time (the front's x, smoothed over 4 us)
+# crack front position and speed against time for every run (the speed:
+# the least-squares slope of the front over 4 us, ../crack_speed.py), drawn
+# by s1_fronts.py (matplotlib): figs/s1_crack_front.png, figs/s1_crack_speed.png
 for f in s1_dx0.5e-3_m4 s1_dx0.4e-3_m4 s1_dx0.33333333333e-3_m4 s1_dx0.8e-3_m2.5 s1_dx0.4e-3_m5; do
   "$PYTHON" ../crack_speed.py ${f}_tips.dat 4 > ${f}_speed.dat
 done
-gnuplot <<'GP'
-set terminal pngcairo size 800,500 font 'Sans,11'
-set output 'figs/s1_crack_speed.png'
-set xlabel 'time (us)'; set ylabel 'crack speed (m/s)'; set key left top
-set title 'S1: crack front speed (least-squares slope over 4 us)'
-plot for [f in 's1_dx0.5e-3_m4 s1_dx0.4e-3_m4 s1_dx0.33333333333e-3_m4 s1_dx0.8e-3_m2.5 s1_dx0.4e-3_m5'] \
-  f.'_speed.dat' u ($1*1e6):2 w l lw 2 t f noenhanced
-GP
+"$PYTHON" s1_fronts.py figs
 "$PYTHON" ../s1_table.py > figs/s1_table.md
 cat figs/s1_table.md

@@ -41,20 +41,18 @@ done
 "$PYTHON" ../../tools/peri_shale_plot.py "${sheet[@]}" -o figs/figs13-17_s3_sheet.png \
   --grid 5x4 --vmin 0 --vmax 1 --line y=0.075 --line-label "ply interface" --crack-label flaw \
   --dpi 110 --title "S3 two-ply shale, step compression σ0 = 11 MPa: damage (rows: flaw angle β; columns: time)"
-../sheet.sh figs/s3_rules_beta30.png 1 3 250 500 \
-  "S3 beta = 30 deg at 120 us: inter-layer break rule" \
-  s3_beta30_end.png "min (default)" s3_beta30_energy_end.png "energy" s3_beta30_max_end.png "max"
-gnuplot <<'GP'
-set terminal pngcairo size 1000,450 font 'Sans,11'
-set output 'figs/s3_crack_tips.png'
-set multiplot layout 1,2
-set xlabel 'time (us)'; set key left top
-set title 'ply 1 (upper): highest crack tip'; set ylabel 'y (mm)'
-plot for [b in '0 15 30 45 60'] 's3_beta'.b.'_tips.dat' u ($1*1e6):($3>0?$4*1e3:NaN) w l lw 2 t 'beta '.b
-set title 'ply 2 (lower): lowest crack tip'
-plot for [b in '0 15 30 45 60'] 's3_beta'.b.'_tips.dat' u ($1*1e6):($6>0?$7*1e3:NaN) w l lw 2 t 'beta '.b
-unset multiplot
-GP
+# the three inter-layer rules at beta = 30 deg (tools/peri_shale_plot.py,
+# from the deck's dumps at the end, 120 us): damage side by side, one colour
+# bar, the flaws and the ply interface
+"$PYTHON" ../../tools/peri_shale_plot.py s3_beta30_end.dump s3_beta30_energy_end.dump \
+  s3_beta30_max_end.dump -o figs/s3_rules_beta30.png --grid 1x3 --vmin 0 --vmax 1 \
+  --crack 0.0375,0.0825,0.0504903811,0.09 --crack 0.0375,0.0675,0.0245096189,0.06 --crack-label flaw \
+  --line y=0.075 --line-label "ply interface" --legend "lower left" \
+  --panel-title "rule min (default), t = {t}" --panel-title "rule energy, t = {t}" \
+  --panel-title "rule max, t = {t}" \
+  --title "S3 β = 30°, σ0 = 11 MPa: damage at 120 µs with each inter-layer break rule"
+# the farthest crack tip of each ply against time (s3_tips.py, matplotlib)
+"$PYTHON" s3_tips.py figs
 # tip speeds against time in each ply: the least-squares slope over 7
 # consecutive tip samples (6 us), never across a step faster than the ply's
 # Rayleigh wave speed (the record passing to another crack, or the damage

@@ -7,9 +7,11 @@ For every beta it runs this folder's in.s3 (its variables set from here),
 then reads as numpy arrays, straight from the running LAMMPS: the per-atom
 damage (compute dmg) and positions, the crack-tip computes' global vectors
 (compute tips1, tips2) and their branch tips (local arrays), the broken-bond
-count (compute nb) and the energy-balance residual (variable residual), and
-the deck's crack-tip history file. It draws one summary figure (damage maps
-and the ply-1 tip height against time) with matplotlib and prints a table.
+count (compute nb), the energy-balance residual (variable residual) and the
+time, and the deck's crack-tip history file. It draws one summary figure
+with matplotlib (damage maps at the end of each run: viridis, one colour
+bar, axes in mm, the time, the flaws, the ply interface and ply 1's branch
+tips; and the ply-1 tip height against time) and prints a table.
 
 usage: sweep.py [--betas 0 15 30 45 60] [--dx 0.5e-3] [--tend 120e-6]
                 [--out figs/s3_sweep.png] [--short]
@@ -59,11 +61,13 @@ def run_case(beta, dx, tend, workdir):
         branch1 = np.zeros((0, 6)) if branch1 is None else np.array(branch1).reshape(-1, 6)
         broken = lmp.numpy.extract_compute('nb', LMP_STYLE_GLOBAL, LMP_TYPE_VECTOR)[1]
         residual = lmp.extract_variable('residual')
+        time = lmp.get_thermo('time')
         history = np.loadtxt(out + '_tips.dat', comments='#', ndmin=2)
     finally:
         lmp.close()
     return dict(beta=beta, x=x, damage=damage, tips1=tips1, tips2=tips2, branch1=branch1,
-                broken=float(broken), residual=float(residual), history=history)
+                broken=float(broken), residual=float(residual), history=history,
+                time=float(time))
 
 
 def arrival(history, y):
@@ -72,36 +76,101 @@ def arrival(history, y):
     return hit[0, 0] if len(hit) else float('nan')
 
 
-def figure(results, path):
+W, H = 75e-3, 150e-3  # the deck's plate (m)
+
+
+def damage_image(x, damage, dx):
+    """The damage on the deck's square lattice: each particle fills the cell
+    of spacing dx it sits in (its reference cell while strains are small;
+    an opened crack can leave a cell empty: NaN, drawn as background)."""
+    nx, ny = int(round(W / dx)), int(round(H / dx))
+    img = np.full((ny, nx), np.nan)
+    i = np.clip(np.floor(x[:, 0] / dx).astype(int), 0, nx - 1)
+    j = np.clip(np.floor(x[:, 1] / dx).astype(int), 0, ny - 1)
+    order = np.argsort(damage)  # where two share a cell, the larger damage shows
+    img[j[order], i[order]] = damage[order]
+    return img
+
+
+def flaws(beta, flaw=15e-3, bridge=15e-3):
+    """The deck's two flaws at alpha = 90 deg (m): inner tips one above the
+    other, bridge apart about the plate centre, each flaw 15 mm long."""
+    c, s = np.cos(np.radians(beta)), np.sin(np.radians(beta))
+    ux, uy = W / 2, H / 2 + bridge / 2
+    lx, ly = W / 2, H / 2 - bridge / 2
+    return [((ux, ux + flaw * c), (uy, uy + flaw * s)), ((lx, lx - flaw * c), (ly, ly - flaw * s))]
+
+
+def figure(results, path, dx):
+    """Damage maps at the end of each run (viridis, one colour bar, axes in
+    mm, the flaws and the ply interface, ply 1's branch tips) and the
+    ply-1 tip height against time."""
     import matplotlib
     matplotlib.use('Agg')
+    import matplotlib.patheffects as pe
     import matplotlib.pyplot as plt
+    from matplotlib import colormaps
     n = len(results)
-    fig, axes = plt.subplots(1, n + 1, figsize=(2.4 * n + 4.5, 5.2),
-                             gridspec_kw={'width_ratios': [1] * n + [1.9]})
-    for ax, r in zip(axes[:n], results):
-        order = np.argsort(r['damage'])
-        ax.scatter(r['x'][order, 0] * 1e3, r['x'][order, 1] * 1e3, c=r['damage'][order],
-                   s=1.0, cmap='inferno', vmin=0.0, vmax=1.0, linewidths=0)
+    fig = plt.figure(figsize=(2.1 * n + 6.0, 5.6))
+    # maps, colour bar, a gap for the bar's label and the plot's y axis, plot
+    gs = fig.add_gridspec(1, n + 3, width_ratios=[1] * n + [0.07, 0.6, 2.1], wspace=0.12,
+                          left=0.05, right=0.985, top=0.83, bottom=0.18)
+    cmap = colormaps['viridis'].copy()
+    cmap.set_bad('0.82')  # opened cracks (an empty cell)
+    halo = [pe.Stroke(linewidth=3.0, foreground='black'), pe.Normal()]
+    im = None
+    for k, r in enumerate(results):
+        ax = fig.add_subplot(gs[0, k])
+        img = damage_image(r['x'], r['damage'], dx)
+        im = ax.imshow(img, origin='lower', extent=(0, W * 1e3, 0, H * 1e3), cmap=cmap,
+                       vmin=0.0, vmax=1.0, interpolation='nearest')
+        for fx, fy in flaws(r['beta']):
+            ax.plot(np.array(fx) * 1e3, np.array(fy) * 1e3, color='white', lw=1.4,
+                    path_effects=halo, solid_capstyle='butt')
+        ax.axhline(H / 2 * 1e3, color='white', lw=1.0, ls=(0, (4, 2)), path_effects=halo)
         if len(r['branch1']):
-            ax.plot(r['branch1'][:, 1] * 1e3, r['branch1'][:, 2] * 1e3, 'c^', ms=5)
+            ax.plot(r['branch1'][:, 1] * 1e3, r['branch1'][:, 2] * 1e3, '^', color='magenta',
+                    mec='white', mew=0.6, ms=5)
+        ax.set_xlim(0, W * 1e3)
+        ax.set_ylim(0, H * 1e3)
         ax.set_aspect('equal')
-        ax.set_title('beta = %g deg' % r['beta'], fontsize=10)
-        ax.set_xticks([])
-        ax.set_yticks([])
-    ax = axes[n]
+        ax.set_title('β = %g°, t = %.4g µs' % (r['beta'], r['time'] * 1e6), fontsize=9)
+        ax.set_xlabel('x (mm)', fontsize=9)
+        ax.tick_params(labelsize=8)
+        if k == 0:
+            ax.set_ylabel('y (mm)', fontsize=9)
+        else:
+            ax.tick_params(labelleft=False)
+    cax = fig.add_subplot(gs[0, n])
+    cb = fig.colorbar(im, cax=cax)
+    cb.set_label('damage (fraction of broken bonds)', fontsize=9)
+    cb.ax.tick_params(labelsize=8)
+    ax = fig.add_subplot(gs[0, n + 2])
     for r in results:
         h = r['history']
         grown = h[:, 1] > 0
-        ax.plot(h[grown, 0] * 1e6, h[grown, 3] * 1e3, lw=2, label='beta %g' % r['beta'])
-    ax.set_xlabel('time (us)')
-    ax.set_ylabel('ply 1: highest crack tip y (mm)')
-    ax.legend(loc='upper left', fontsize=9)
+        ax.plot(h[grown, 0] * 1e6, h[grown, 3] * 1e3, lw=1.6, label='β = %g°' % r['beta'])
+    ax.axhline(H * 1e3, color='0.35', ls=':', lw=1.0)
+    ax.text(0.02, H * 1e3 + 0.8, 'top edge', transform=ax.get_yaxis_transform(), fontsize=8,
+            color='0.3', va='bottom')
+    ax.set_ylim(top=H * 1e3 + 6)
+    ax.set_xlabel('time t (µs)')
+    ax.set_ylabel('ply 1: highest damaged particle y (mm)')
     ax.grid(alpha=0.3)
-    fig.suptitle('S3 two-ply shale through the Python module: damage at the end '
-                 '(cyan: branch tips in ply 1)', fontsize=11)
-    fig.tight_layout()
+    ax.legend(loc='lower right', fontsize=8.5)
+    from matplotlib.lines import Line2D
+    keys = [Line2D([], [], color='white', lw=1.4, path_effects=halo, label='flaw'),
+            Line2D([], [], color='white', lw=1.0, ls=(0, (4, 2)), path_effects=halo,
+                   label='ply interface (y = 75 mm)'),
+            Line2D([], [], ls='none', marker='^', color='magenta', mec='white', mew=0.6, ms=5,
+                   label='branch tips in ply 1 (compute peri/shale/crack/tips)')]
+    fig.legend(handles=keys, loc='lower left', bbox_to_anchor=(0.05, 0.0), ncol=3, fontsize=8.5,
+               frameon=True, facecolor='0.75', edgecolor='0.4')
+    fig.suptitle('S3 two-ply shale, step compression σ0 = 11 MPa, dx = %.3g mm, through the '
+                 'Python module:\ndamage at the end of each run (left) and the ply-1 crack tip '
+                 'against time (right)' % (dx * 1e3), fontsize=10.5)
     fig.savefig(path, dpi=110)
+    plt.close(fig)
 
 
 def main():
@@ -124,7 +193,7 @@ def main():
             r['beta'], len(r['damage']), r['damage'].max(), r['tips1'][0], r['tips2'][0],
             len(r['branch1']), r['broken'], arrival(r['history'], 0.140) * 1e6,
             100 * r['residual']))
-    figure(results, a.out)
+    figure(results, a.out, float(a.dx))
     ok = all(r['residual'] < 0.05 and r['broken'] > 0 and len(r['damage']) == len(r['x'])
              for r in results)
     print('CHECK sweep: %d runs, %s (figure %s)' % (len(results), 'ok' if ok else 'FAIL', a.out))

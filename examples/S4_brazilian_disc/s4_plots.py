@@ -196,11 +196,12 @@ def horizon_table(h):
 # --------------------------------------------------------------- figures
 
 def damage_maps(plt, prefix, label, out):
-    panels = [(prefix + '_theta%d_damage.dump' % t, 'theta = %d deg' % t) for t in ANGLES]
+    panels = [(prefix + '_theta%d_damage.dump' % t, 'θ = %d°' % t) for t in ANGLES]
     panels.append((prefix + '_noplanes_damage.dump', 'no bedding planes'))
-    disc_maps.draw_maps(plt, panels, 2, 4, (13, 7.2),
+    disc_maps.draw_maps(plt, panels, 2, 4, (13, 8.0),
                         'S4 Brazilian disc, laminated Longmaxi shale, %s bond law, platens at '
-                        '1 m/s: damage when the disc is split (theta: bedding to load)' % label,
+                        '1 m/s: damage when the disc is split\n(10 000 broken bonds; θ: the '
+                        'bedding planes to the load)' % label,
                         out, dx_mm=DX_MAPS, cbar_width=0.015)
 
 

@@ -1,7 +1,8 @@
 #!/bin/bash
-# Runs scene S5 at the given resolutions and draws the mid-plane slices
-# figs/s5_dx${DX}_slice.png (tools/peri_shale_plot.py, from the deck's dump
-# s5_dx${DX}_end.dump) and copies the crack-particle pictures to figs/.
+# Runs scene S5 at the given resolutions and draws, from the deck's dump
+# s5_dx${DX}_end.dump, the mid-plane slices figs/s5_dx${DX}_slice.png
+# (tools/peri_shale_plot.py) and the crack particles in 3d,
+# figs/s5_dx${DX}_cracks.png (s5_cracks.py, matplotlib).
 # usage: ./run.sh [MPI ranks, default 1] [DX (mm) ..., default 1 0.5]
 #   DX: 1 (48 000 particles, 60 us, about 13 s on 1 rank), 0.5 (384 000,
 #   60 us, about 80 s on 2 ranks) or 0.21 (the production body, 5.2 million
@@ -26,7 +27,9 @@ for d in "$@"; do
   t0=$(date +%s.%N)
   "${MPI[@]}" "$LMP" -in in.s5 -log "log.$out" -var dx $dx -var tend $tend -var out $out | grep CHECK
   printf "%s %.1f\n" "$out" "$(echo "$(date +%s.%N) - $t0" | bc)" >> timings_np$NP.txt
-  cp ${out}_cracks.png figs/${out}_cracks.png
+  # the crack surfaces in 3d: the particles with damage above 0.3, coloured
+  # by damage, the block's edges, the flaw and the ply interface outlined
+  "$PYTHON" s5_cracks.py ${out}_end.dump figs/${out}_cracks.png "S5, dx = $d mm: crack particles"
   # the mid-plane slice: the particle layer nearest y = D/2 = 10 mm from
   # below (D = 20 mm, round(D/dx) layers at (j + 1/2) dx), in the x-z plane;
   # the flaw's trace there (centre x = 20 mm, z = 30 mm, 12 mm at 45 deg) and

@@ -129,7 +129,7 @@ def main(grid):
         ax.set_xlim(15, 65)
         ax.set_ylim(13, 63)
     cb = fig.colorbar(im, ax=axes.ravel().tolist(), shrink=0.6)
-    cb.set_label("damage")
+    cb.set_label("damage (fraction of broken bonds)")
     fig.suptitle("S6: hydraulic fracture from a wellbore notch (red) in a ply between two bedding "
                  "planes (dashed), $\\sigma_h$ = 2 MPa", fontsize=9)
     fig.savefig("figs/s6_damage.png", dpi=130)

@@ -206,8 +206,8 @@ def factors_table(data):
 
 # --------------------------------------------------------------- figures
 
-def draw_maps(plt, panels, nrow, ncol, size, title, out):
-    disc_maps.draw_maps(plt, panels, nrow, ncol, size, title, out, dx_mm=DX)
+def draw_maps(plt, panels, nrow, ncol, size, title, out, tsep=', '):
+    disc_maps.draw_maps(plt, panels, nrow, ncol, size, title, out, dx_mm=DX, tsep=tsep)
 
 
 def damage_maps(plt, data, out):
@@ -228,8 +228,9 @@ def all_maps(plt, data, out):
             x = data.get(('s7', k, s))
             panels.append((name(k, s) + '_damage.dump', 'k %d, seed %d%s'
                            % (k, s, ': %.2f MPa' % (x['sig'] / 1e6) if x else '')))
-    draw_maps(plt, panels, len(SHAPES), len(SEEDS), (26, 9.4),
-              'S7: damage at the split, every run (rows: Weibull shape k = 3, 6, 12; columns: seeds)', out)
+    draw_maps(plt, panels, len(SHAPES), len(SEEDS), (26, 10.2),
+              'S7: damage at the split, every run (rows: Weibull shape k = 3, 6, 12; columns: seeds)', out,
+              tsep='\n')
 
 
 def strength_plot(plt, data, out):
