@@ -534,16 +534,14 @@ void FixPeriShaleBonds::reference_minimum_image(double *d) const
 
 /* ----------------------------------------------------------------------
    the surface correction's factors of the local particles (pure:
-   peri_shale_surface.h) from the builder's candidates, and their range in
-   the log (collective)
+   peri_shale_surface.h) from their geometric moments (3 each) and whether
+   their families are full, and their range in the log (collective)
 ------------------------------------------------------------------------- */
 
-void FixPeriShaleBonds::surface_factors_from(const PeriShaleFamilyBuilder &builder, int nfull)
+void FixPeriShaleBonds::surface_factors_from(const std::vector<double> &s,
+                                             const std::vector<char> &full)
 {
   const int dim = domain->dimension, nlocal = atom->nlocal;
-  std::vector<double> s(3 * static_cast<std::size_t>(nlocal) + 3, 0.0);
-  std::vector<char> full;
-  builder.surface_moments(dim, 1.0 / cfg.thickness, nfull, s.data(), full);
   double bulk[3];
   PeriShale::bulk_surface_moments(dim, cfg.horizon, cfg.lattice, bulk);
   bigint partial = 0;
@@ -572,8 +570,8 @@ void FixPeriShaleBonds::surface_factors_from(const PeriShaleFamilyBuilder &build
 /* ----------------------------------------------------------------------
    the families, from the reference positions: every partner within the
    horizon whose bond no pre-crack cuts, in the canonical order (by the
-   reference vector to the partner); the builder collects the candidates,
-   the rows are filled here
+   reference vector to the partner); the builder counts the candidates, the
+   rows are allocated to the longest family, the builder fills them
 ------------------------------------------------------------------------- */
 
 void FixPeriShaleBonds::build_families()
@@ -606,7 +604,20 @@ void FixPeriShaleBonds::build_families()
   reallocate_partners(MAX(globalmax, 1));
   ensure_rows(atom->nlocal);
   links.local = 0;
-  Builder::Totals totals = builder.fill({npartner, link, r0, vfamily, vprecut, tag0});
+  Builder::Rows rows{npartner, link, r0, vfamily, vprecut, tag0};
+  // (the surface correction's moments come from the same candidates)
+  std::vector<double> smom;
+  std::vector<char> sfull;
+  if (srow) {
+    smom.assign(3 * static_cast<std::size_t>(atom->nlocal) + 3, 0.0);
+    sfull.assign(atom->nlocal + 1, 0);
+    rows.surface = smom.data();
+    rows.full = sfull.data();
+    rows.nfull = nfull;
+    rows.dim = domain->dimension;
+    rows.inv_thickness = 1.0 / cfg.thickness;
+  }
+  Builder::Totals totals = builder.fill(rows);
   // (no bond has softened yet)
   if (kappa)
     for (int i = 0; i < atom->nlocal; i++)
@@ -617,8 +628,7 @@ void FixPeriShaleBonds::build_families()
     for (int i = 0; i < atom->nlocal; i++)
       cfg.model.particle_factors(atom->type[i], atom->x0[i], wrow[i]);
   // the surface correction's factors, from the geometric family
-  if (srow) surface_factors_from(builder, nfull);
-  builder.release();
+  if (srow) surface_factors_from(smom, sfull);
 
   built_flag = 1;
   ref.horizon = cfg.horizon;

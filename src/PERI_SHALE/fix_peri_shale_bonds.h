@@ -295,7 +295,7 @@ class FixPeriShaleBonds : public Fix {
   bool forms_bonds(int itype) const { return cfg.model.forms_bonds(itype); }
 
   void enable_at_build(bool on, int which, const char *why);
-  void surface_factors_from(const class PeriShaleFamilyBuilder &builder, int nfull);
+  void surface_factors_from(const std::vector<double> &s, const std::vector<char> &full);
   void build_families();
   void follow_renumbering();
   struct PeriShaleRowsView rows_view() const;

@@ -27,14 +27,9 @@
 using namespace LAMMPS_NS;
 
 namespace {
-// a neighbor within the horizon, while its particle's row is sorted
-struct Candidate {
-  double d[3];
-  double r;
-  tagint tag;
-  int j;
-};
-bool canonical_before(const Candidate &a, const Candidate &b)
+// the canonical order of a particle's candidates: by the reference vector
+// to the partner, then the partner's ID
+template <class C> bool canonical_before(const C &a, const C &b)
 {
   if (a.d[0] != b.d[0]) return a.d[0] < b.d[0];
   if (a.d[1] != b.d[1]) return a.d[1] < b.d[1];
@@ -123,22 +118,51 @@ void PeriShaleFamilyBuilder::check_displacement_room() const
 }
 
 /* ----------------------------------------------------------------------
-   the candidates: every partner within the horizon, in the canonical
-   order, with the verdict of the fixes that cut bonds
+   particle i's candidates into row: every partner within the horizon
+   whose type forms bonds, in the canonical order, duplicates (periodic
+   images of one partner) dropped
 ------------------------------------------------------------------------- */
 
-int PeriShaleFamilyBuilder::collect(NeighList *list, const Inputs &inputs)
+void PeriShaleFamilyBuilder::gather(int i)
 {
-  in = inputs;
-  check_list(list);
-  neighbor->build_one(list);
-
-  const int nlocal = atom->nlocal;
   const tagint *tag = atom->tag;
   const int *type = atom->type;
   double **x0 = atom->x0;
   const PeriShale::BondModel &model = *in.model;
   const double cut = in.horizon * (1.0 + 1.0e-10);    // lattice points exactly on the horizon bond
+  const int *jlist = nlist->firstneigh[i];
+  const int jnum = nlist->numneigh[i];
+  row.clear();
+  for (int jj = 0; jj < jnum; jj++) {
+    const int j = jlist[jj] & NEIGHMASK;
+    if (!model.forms_bonds(type[j])) continue;
+    Candidate cd;
+    for (int d = 0; d < 3; d++) cd.d[d] = x0[j][d] - x0[i][d];
+    minimum_image(cd.d);
+    cd.r = PeriShale::bond_vector_length(cd.d);
+    if (cd.r > cut || cd.r == 0.0) continue;
+    cd.tag = tag[j];
+    cd.j = j;
+    row.push_back(cd);
+  }
+  std::sort(row.begin(), row.end(), canonical_before<Candidate>);
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < row.size(); k++)
+    if (k == 0 || row[k].tag != row[n - 1].tag) row[n++] = row[k];
+  row.resize(n);
+}
+
+/* ----------------------------------------------------------------------
+   the checks, the list, each particle's candidates counted (the rows'
+   length: the largest count on any rank)
+------------------------------------------------------------------------- */
+
+int PeriShaleFamilyBuilder::collect(NeighList *list, const Inputs &inputs)
+{
+  in = inputs;
+  nlist = list;
+  check_list(list);
+  neighbor->build_one(list);
 
   cracks.clear();
   for (auto *f : modify->get_fix_list())
@@ -148,61 +172,13 @@ int PeriShaleFamilyBuilder::collect(NeighList *list, const Inputs &inputs)
   cut_by.assign(4 * ncr, 0);
   for (std::size_t c = 0; c < ncr; c++) cut_by[2 * ncr + c] = MAXTAGINT;
 
-  // candidates of each particle, sorted; duplicates (periodic images of one
-  // partner) dropped (all particles' candidates in one array, particle i's
-  // from first(i))
-  std::vector<Candidate> row;
-  firsts.assign(nlocal + 1, 0);
-  counts.assign(nlocal, 0);
-  cands.clear();
-  // (room for every neighbor at once: growing the array step by step cost
-  // a quarter of S3's set-up in copies and page faults)
-  std::size_t nall = 0;
-  for (int ii = 0; ii < list->inum; ii++) nall += list->numneigh[list->ilist[ii]];
-  cands.reserve(nall);
   int localmax = 0;
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
-    if (!model.forms_bonds(type[i])) continue;
-    for (std::size_t c = 0; c < cracks.size(); c++)
-      if (cracks[c]->touches(x0[i])) {
-        cut_by[ncr + c]++;
-        cut_by[2 * ncr + c] = MIN(cut_by[2 * ncr + c], static_cast<bigint>(tag[i]));
-      }
-    const int *jlist = list->firstneigh[i];
-    const int jnum = list->numneigh[i];
-    row.clear();
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      if (!model.forms_bonds(type[j])) continue;
-      Candidate cd;
-      for (int d = 0; d < 3; d++) cd.d[d] = x0[j][d] - x0[i][d];
-      minimum_image(cd.d);
-      cd.r = PeriShale::bond_vector_length(cd.d);
-      if (cd.r > cut || cd.r == 0.0) continue;
-      cd.tag = tag[j];
-      cd.j = j;
-      row.push_back(cd);
-    }
-    std::sort(row.begin(), row.end(), canonical_before);
-    firsts[i] = cands.size();
-    int nb = 0;
-    for (std::size_t k = 0; k < row.size(); k++) {
-      if (k > 0 && row[k].tag == row[k - 1].tag) continue;    // another image of the same partner
-      const Candidate &cd = row[k];
-      const int state = verdict(x0[i], cd.d);
-      if (state == BOND || state == CUT_BROKEN) nb++;
-      cands.push_back({cd.r, cd.j, state});
-    }
-    counts[i] = cands.size() - firsts[i];
-    localmax = MAX(localmax, nb);
+    if (!in.model->forms_bonds(atom->type[i])) continue;
+    gather(i);
+    localmax = MAX(localmax, static_cast<int>(row.size()));
   }
-  // the list is done with (the candidates keep local indices): its pages go
-  // back before the rows are allocated, which is the set-up's peak of memory
-  // (one page is kept; a list copied from another has none of its own)
-  if (list->ipage && !list->copy)
-    for (int t = 0; t < comm->nthreads; t++)
-      list->ipage[t].init(neighbor->oneatom, neighbor->pgsize);
   int globalmax = 0;
   MPI_Allreduce(&localmax, &globalmax, 1, MPI_INT, MPI_MAX, world);
   return globalmax;
@@ -336,72 +312,73 @@ void PeriShaleFamilyBuilder::report(const Totals &local, int maxpartner,
                in.horizon);
 }
 
-void PeriShaleFamilyBuilder::surface_moments(int dim, double inv_thickness, int full, double *s,
-                                             std::vector<char> &is_full) const
-{
-  const int nlocal = atom->nlocal;
-  double **x0 = atom->x0;
-  is_full.assign(nlocal, 0);
-  for (int i = 0; i < nlocal; i++) {
-    double *si = s + 3 * i;
-    si[0] = si[1] = si[2] = 0.0;
-    is_full[i] = static_cast<int>(counts[i]) == full ? 1 : 0;
-    for (std::size_t m = firsts[i]; m < firsts[i] + counts[i]; m++) {
-      const int j = cands[m].j;
-      double d[3] = {x0[j][0] - x0[i][0], x0[j][1] - x0[i][1], x0[j][2] - x0[i][2]};
-      minimum_image(d);
-      PeriShale::add_surface_moments(dim, d, atom->vfrac[j] * inv_thickness, in.horizon, si);
-    }
-  }
-}
-
-void PeriShaleFamilyBuilder::release()
-{
-  std::vector<Kept>().swap(cands);
-  std::vector<std::size_t>().swap(firsts);
-  std::vector<std::size_t>().swap(counts);
-}
-
 /* ---------------------------------------------------------------------- */
 
-PeriShaleFamilyBuilder::Totals PeriShaleFamilyBuilder::fill(const Rows &rows) const
+PeriShaleFamilyBuilder::Totals PeriShaleFamilyBuilder::fill(const Rows &rows)
 {
   const int nlocal = atom->nlocal;
   const tagint *tag = atom->tag;
   const int *type = atom->type;
   const double *vfrac = atom->vfrac;
+  double **x0 = atom->x0;
+  const std::size_t ncr = cracks.size();
   Totals totals;
   int nmin = INT_MAX;
   for (int i = 0; i < nlocal; i++) {
+    rows.tag0[i] = tag[i];
+    rows.npartner[i] = 0;
+    rows.vfamily[i] = rows.vprecut[i] = 0.0;
+    if (rows.surface) {
+      for (int k = 0; k < 3; k++) rows.surface[3 * i + k] = 0.0;
+      rows.full[i] = 0;
+    }
+  }
+  for (int ii = 0; ii < nlist->inum; ii++) {
+    const int i = nlist->ilist[ii];
+    if (!in.model->forms_bonds(type[i])) continue;
+    for (std::size_t c = 0; c < ncr; c++)
+      if (cracks[c]->touches(x0[i])) {
+        cut_by[ncr + c]++;
+        cut_by[2 * ncr + c] = MIN(cut_by[2 * ncr + c], static_cast<bigint>(tag[i]));
+      }
+    gather(i);
     int n = 0;
     double vf = 0.0, vp = 0.0;
-    rows.tag0[i] = tag[i];
-    for (std::size_t m = firsts[i]; m < firsts[i] + counts[i]; m++) {
-      const Kept &cd = cands[m];
+    for (const Candidate &cd : row) {
       const double v = vfrac[cd.j];
-      if (cd.state == BOND || cd.state == CUT_BROKEN) {
+      const int state = verdict(x0[i], cd.d);
+      if (rows.surface)
+        PeriShale::add_surface_moments(rows.dim, cd.d, v * rows.inv_thickness, in.horizon,
+                                       rows.surface + 3 * i);
+      if (state == BOND || state == CUT_BROKEN) {
         // (a pre-crack that keeps its bonds: an entry broken from the start)
-        rows.link[i][n] = static_cast<int>(cd.state == BOND ? tag[cd.j] : -tag[cd.j]);
+        rows.link[i][n] = static_cast<int>(state == BOND ? tag[cd.j] : -tag[cd.j]);
         rows.r0[i][n] = cd.r;
         n++;
         vf += v;
-        if (cd.state == CUT_BROKEN) totals.kept++;
+        if (state == CUT_BROKEN) totals.kept++;
       } else {
         totals.cut++;
-        if (cd.state == CUT_COUNTED) {
+        if (state == CUT_COUNTED) {
           vf += v;
           vp += v;
         }
       }
     }
+    if (rows.surface) rows.full[i] = static_cast<int>(row.size()) == rows.nfull ? 1 : 0;
     rows.npartner[i] = n;
     rows.vfamily[i] = vf;
     rows.vprecut[i] = vp;
-    if (!in.model->forms_bonds(type[i])) continue;
     totals.entries += n;
     totals.particles++;
     nmin = std::min(nmin, n);
   }
   totals.min_entries = nmin;
+  std::vector<Candidate>().swap(row);
+  // the list is done with: its pages go back (one page is kept; a list
+  // copied from another has none of its own)
+  if (nlist->ipage && !nlist->copy)
+    for (int t = 0; t < comm->nthreads; t++)
+      nlist->ipage[t].init(neighbor->oneatom, neighbor->pgsize);
   return totals;
 }

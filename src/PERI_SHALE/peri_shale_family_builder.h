@@ -44,22 +44,12 @@ class PeriShaleFamilyBuilder : protected Pointers {
   // counted in the damage or not), a bond a pre-crack keeps broken (an
   // entry broken from the start, which a fluid can fill)
   enum { BOND, CUT_COUNTED, CUT_IGNORED, CUT_BROKEN };
-  // what the families keep of a candidate until the rows are allocated
-  // (16 bytes: the build's peak memory is this array, about as large as
-  // the bond lists)
-  struct Kept {
-    double r;
-    int j;        // local index (owned or ghost) during the build
-    int state;    // BOND or a pre-crack's verdict
-  };
-  // the checks, the list (built here, its pages released after), the
-  // candidates; returns the largest number of bonds of a particle on any
-  // rank (collective)
+  // the checks and the list (built here); counts each particle's
+  // candidates (every partner within the horizon, pre-cracks' cuts
+  // included); returns the largest count on any rank (collective): the
+  // rows' length. Nothing is kept per candidate: fill() goes over the list
+  // again, so the build's peak of memory is the list and the rows
   int collect(class NeighList *list, const Inputs &in);
-  // particle i's kept candidates, in canonical order
-  std::size_t first(int i) const { return firsts[i]; }
-  std::size_t count(int i) const { return counts[i]; }
-  const Kept &kept(std::size_t m) const { return cands[m]; }
   // the size of the reference body (m; collective)
   double reference_extent() const;
   // after the rows are filled: the log of the families and pre-cracks, the
@@ -72,31 +62,39 @@ class PeriShaleFamilyBuilder : protected Pointers {
     double bytes = 0.0;
   };
   void report(const Totals &local, int maxpartner, std::size_t slot_bytes) const;
-  // the bond fix's rows of the local particles, filled from the kept
-  // candidates: per entry the partner's atom ID and the reference length,
-  // per particle the entry count, the family volume and its part that
-  // pre-cracks removed, and its own ID; returns this rank's totals (bytes
-  // not set)
+  // the bond fix's rows of the local particles, filled from the list's
+  // candidates in canonical order with the pre-cracks' verdicts: per entry
+  // the partner's atom ID and the reference length, per particle the entry
+  // count, the family volume and its part that pre-cracks removed, and its
+  // own ID; with `surface` (3 per particle) also the surface correction's
+  // geometric moments over all the candidates (peri_shale_surface.h) and in
+  // `full` whether a particle's candidates number `nfull`. Releases the
+  // list's pages; returns this rank's totals (bytes not set)
   struct Rows {
     int *npartner;
     int **link;
     double **r0;
     double *vfamily, *vprecut;
     tagint *tag0;
+    double *surface = nullptr;
+    char *full = nullptr;
+    int nfull = 0;
+    int dim = 3;
+    double inv_thickness = 1.0;
   };
-  Totals fill(const Rows &rows) const;
-  // the surface correction's geometric moments (peri_shale_surface.h) of
-  // each local particle over all its candidates (pre-cracks' cuts
-  // included), 3 per particle, and whether its candidates number `full`
-  void surface_moments(int dim, double inv_thickness, int full, double *s,
-                       std::vector<char> &is_full) const;
-  // the candidates are done with
-  void release();
+  Totals fill(const Rows &rows);
 
  private:
   Inputs in;
-  std::vector<Kept> cands;
-  std::vector<std::size_t> firsts, counts;
+  class NeighList *nlist = nullptr;
+  struct Candidate {
+    double d[3];
+    double r;
+    tagint tag;
+    int j;
+  };
+  std::vector<Candidate> row;    // one particle's candidates, sorted
+  void gather(int i);
   // the fixes that cut bonds, in the order they were defined; per fix the
   // bonds it cut, the particles lying on its cracks and the smallest ID of
   // those (3 per fix)
