@@ -6,6 +6,8 @@
 
 #include "peri_shale_lattice_calibration.h"
 
+#include "peri_shale_numerics.h"
+
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -17,31 +19,6 @@ namespace PeriShale {
 
 namespace {
   constexpr double PI = 3.14159265358979323846;
-
-  // Gauss-Legendre nodes and weights on (a, b), n points (Newton on the
-  // Legendre polynomial from the Chebyshev guesses)
-  void gauss_legendre(int n, double a, double b, std::vector<double> &t, std::vector<double> &w)
-  {
-    t.assign(n, 0.0);
-    w.assign(n, 0.0);
-    for (int i = 0; i < n; i++) {
-      double z = cos(PI * (i + 0.75) / (n + 0.5)), dp = 1.0;
-      for (int it = 0; it < 100; it++) {
-        double p0 = 1.0, p1 = z;
-        for (int k = 2; k <= n; k++) {
-          const double p2 = ((2.0 * k - 1.0) * z * p1 - (k - 1.0) * p0) / k;
-          p0 = p1;
-          p1 = p2;
-        }
-        dp = n * (z * p1 - p0) / (z * z - 1.0);
-        const double dz = p1 / dp;
-        z -= dz;
-        if (std::fabs(dz) < 1e-16) break;
-      }
-      t[i] = 0.5 * (a + b) + 0.5 * (b - a) * z;
-      w[i] = (b - a) / ((1.0 - z * z) * dp * dp);
-    }
-  }
 
   // the integral of f(n) over the unit circle (dim 2) or sphere (dim 3),
   // or over its half n_axis > 0 (axis >= 0): exact for the polynomials of

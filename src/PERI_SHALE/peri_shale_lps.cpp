@@ -5,6 +5,8 @@
 
 #include "peri_shale_lps.h"
 
+#include "peri_shale_numerics.h"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -14,30 +16,6 @@ namespace PeriShale {
 
 namespace {
   constexpr double PI = 3.14159265358979323846;
-
-  // Gauss-Legendre nodes and weights on (0, 1)
-  void unit_gauss_legendre(int n, std::vector<double> &t, std::vector<double> &w)
-  {
-    t.assign(n, 0.0);
-    w.assign(n, 0.0);
-    for (int i = 0; i < n; i++) {
-      double z = cos(PI * (i + 0.75) / (n + 0.5)), dp = 1.0;
-      for (int it = 0; it < 100; it++) {
-        double p0 = 1.0, p1 = z;
-        for (int k = 2; k <= n; k++) {
-          const double p2 = ((2.0 * k - 1.0) * z * p1 - (k - 1.0) * p0) / k;
-          p0 = p1;
-          p1 = p2;
-        }
-        dp = n * (z * p1 - p0) / (z * z - 1.0);
-        const double dz = p1 / dp;
-        z -= dz;
-        if (std::fabs(dz) < 1e-16) break;
-      }
-      t[i] = 0.5 * (1.0 + z);
-      w[i] = 1.0 / ((1.0 - z * z) * dp * dp);
-    }
-  }
 
   std::string num(double v)
   {
@@ -80,7 +58,7 @@ double lps_cap_fraction(int dim, double z, double delta)
   // xi = z + (delta - z) u^2 takes the square-root edge of the 2d cap's
   // angle at xi = z out of the integrand
   std::vector<double> t, w;
-  unit_gauss_legendre(48, t, w);
+  gauss_legendre(48, 0.0, 1.0, t, w);
   double sum = 0.0;
   for (std::size_t k = 0; k < t.size(); k++) {
     const double u = t[k];
@@ -103,7 +81,7 @@ double lps_critical_stretch(const LpsModuli &k, double g0, double delta)
                                 num(g0) + " and " + num(delta));
   const double d = k.dim;
   std::vector<double> t, w;
-  unit_gauss_legendre(64, t, w);
+  gauss_legendre(64, 0.0, 1.0, t, w);
   double integral = 0.0;
   for (std::size_t q = 0; q < t.size(); q++) {
     const double f = lps_cap_fraction(k.dim, t[q] * delta, delta);

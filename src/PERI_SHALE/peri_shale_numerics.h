@@ -48,6 +48,11 @@ std::vector<int> balanced_ranges(const int *w, int n, int nparts);
 // (a few rounding errors of that size; 64 ulps, far below any real move).
 double position_rounding(double scale);
 
+// Gauss-Legendre nodes t and weights w of n points on (a, b): exact for
+// polynomials of degree 2n - 1 (the lattice calibration's and the linear
+// peridynamic solid's quadratures)
+void gauss_legendre(int n, double a, double b, std::vector<double> &t, std::vector<double> &w);
+
 }    // namespace PeriShale
 
 #endif

@@ -157,3 +157,21 @@ TEST(Numerics, PositionRoundingBoundsTheBoxFractionRoundTrip)
   EXPECT_GT(changed, 1000);    // (the round trip does change coordinates)
   EXPECT_LT(worst, 0.25);      // (a factor 4 of room at least)
 }
+
+// Gauss-Legendre with n points integrates polynomials of degree 2n - 1
+// exactly on any interval, and its weights sum to the interval's length
+TEST(Numerics, GaussLegendreIsExactForItsDegree)
+{
+  std::vector<double> t, w;
+  for (int n : {3, 16, 48}) {
+    PeriShale::gauss_legendre(n, -0.5, 2.0, t, w);
+    double len = 0.0, moment = 0.0;
+    for (int k = 0; k < n; k++) {
+      len += w[k];
+      moment += w[k] * std::pow(t[k], 2 * n - 1);
+    }
+    EXPECT_NEAR(len, 2.5, 1e-13) << n;
+    const double want = (std::pow(2.0, 2 * n) - std::pow(-0.5, 2 * n)) / (2 * n);
+    EXPECT_NEAR(moment / want, 1.0, 1e-12) << n;
+  }
+}
