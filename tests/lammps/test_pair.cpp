@@ -14,6 +14,7 @@
 #include "gtest/gtest.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <map>
 
 using namespace PeriShaleTest;
@@ -585,4 +586,36 @@ TEST(PairPeriShale, BondBlocksKeepParticlesWrappedThroughAPeriodicBoundary)
   // which tally the global energy and virial, as the last step does: the
   // blocks tally them)
   EXPECT_EQ(pair->particle_steps_in_blocks(), 800L * 202);
+}
+
+// The blocks' memory rule: with less memory than a build needs
+// (PERI_SHALE_BLOCKS_MEMORY, GB per node, in place of MemAvailable) the
+// blocks stand aside and the rows compute every particle, the same run bit
+// for bit as blocks no; with enough, they compute
+TEST(Pair, BlocksStandAsideWhenMemoryIsShort)
+{
+  auto run = [](const char *gb, const std::string &options, long *in_blocks) {
+    if (gb)
+      setenv("PERI_SHALE_BLOCKS_MEMORY", gb, 1);
+    else
+      unsetenv("PERI_SHALE_BLOCKS_MEMORY");
+    Lammps l;
+    l.cmds(opening_plate(30, 16, 6.0, options));
+    l.cmd("run 200");
+    *in_blocks = LAMMPS_NS::PairPeriShale::lookup(l.lmp)->particles_in_blocks();
+    unsetenv("PERI_SHALE_BLOCKS_MEMORY");
+    return tagged_snapshot(l);
+  };
+  long short_blocks = -1, plenty_blocks = -1, none_blocks = -1;
+  // (the plate's build wants about 20 bytes x 23 000 entries: 0.5 MB)
+  const auto short_mem = run("0.0001", "", &short_blocks);
+  const auto plenty = run("100", "", &plenty_blocks);
+  const auto none = run(nullptr, "blocks no", &none_blocks);
+  EXPECT_EQ(short_blocks, 0);
+  EXPECT_GT(plenty_blocks, 300);
+  EXPECT_EQ(none_blocks, 0);
+  ASSERT_GT(none.broken.size(), 20u);
+  EXPECT_EQ(short_mem.atoms, none.atoms);
+  EXPECT_EQ(short_mem.broken, none.broken);
+  EXPECT_EQ(plenty.atoms, none.atoms);
 }
