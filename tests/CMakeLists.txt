@@ -49,7 +49,7 @@ target_compile_definitions(peri_shale_testlib PUBLIC
   PERI_SHALE_POTENTIALS="${PERI_SHALE_POTENTIALS}"
   PERI_SHALE_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}")
 
-foreach(t pair bad_input restart load_crack hard_cases commands bedding fluid softening heterogeneity adr lattice_calibration)
+foreach(t pair bad_input restart load_crack hard_cases commands bedding fluid softening heterogeneity adr lattice_calibration state_based)
   add_executable(test_${t} lammps/test_${t}.cpp lammps_test_main.cpp)
   target_link_libraries(test_${t} PRIVATE peri_shale_testlib)
   add_test(NAME lammps.${t} COMMAND test_${t})

@@ -107,6 +107,11 @@ void ComputePeriShaleEnergy::compute_vector()
     const double ai = vfrac[i] * inv_h;
     local[0] += 0.5 * rmass[i] * ai * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
     if (!bonds->built()) continue;
+    if (model.state_based()) {
+      // (the state-based model: the particle's energy density, whole)
+      local[1] += pair->state_energy_density(i, jlocal) * ai;
+      continue;
+    }
     for (int k = 0; k < npartner[i]; k++) {
       const int j = jlocal[i][k];
       if (j < 0) continue;

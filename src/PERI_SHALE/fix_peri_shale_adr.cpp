@@ -14,6 +14,7 @@
 #include "group.h"
 #include "memory.h"
 #include "modify.h"
+#include "pair_peri_shale.h"
 #include "peri_shale_adr.h"
 #include "peri_shale_mpi_sums.h"
 #include "peri_shale_record.h"
@@ -77,6 +78,14 @@ int FixPeriShaleADR::setmask()
 void FixPeriShaleADR::init()
 {
   bonds = FixPeriShaleBonds::find(lmp, std::string("Fix ") + style);
+  // (its damping reads the bond network's stiffness: the bond-based model's)
+  const PairPeriShale *pair = PairPeriShale::find(lmp, std::string("Fix ") + style);
+  if (pair->bond_model().state_based())
+    error->all(FLERR,
+               "Fix {} {}: adaptive dynamic relaxation takes the bond-based model; the "
+               "materials have a Poisson ratio (nu), the state-based model (relax it with fix "
+               "viscous or minimize instead)",
+               style, id);
   dtv = update->dt;
   // a particle integrated twice (fix nve and this) would not relax: refuse
   for (auto *f : modify->get_fix_list()) {

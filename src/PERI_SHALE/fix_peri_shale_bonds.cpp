@@ -89,6 +89,10 @@ FixPeriShaleBonds::FixPeriShaleBonds(LAMMPS *lmp, int narg, char **arg) :
   // family when the bonds are built; storage only with the correction
   field.sfac = store.add_row_double("surface_factors",
                                     Store::TRAVELS | Store::RESTART | Store::OPTIONAL, 1.0, 3);
+  // the state-based model: the particle's weighted volume m (fixed by the
+  // reference family when the bonds are built); storage only with it
+  field.wvol = store.add_row_double("weighted_volume",
+                                    Store::TRAVELS | Store::RESTART | Store::OPTIONAL, 0.0);
   field.nintact = store.add_row_int("intact", 0, 0);
   field.vintact = store.add_row_double("intact_volume", 0, 0.0);
   sync_views();
@@ -201,6 +205,13 @@ void FixPeriShaleBonds::configure(const Settings &s)
                   "Pair style peri/shale: a material has a Weibull shape now, but the bonds were "
                   "built without heterogeneity; give the shapes and the seed before the first run "
                   "(or 'clear' and start again)");
+  // (the weighted volumes come from the reference families: bonds built
+  // bond-based have none)
+  state_on = s.model.state_based() ? 1 : 0;
+  enable_at_build(state_on != 0, field.wvol,
+                  "Pair style peri/shale: a material has a Poisson ratio (nu) now, but the bonds "
+                  "were built bond-based, without the state-based model's weighted volumes; give "
+                  "nu before the first run (or 'clear' and start again)");
   configured = 1;
 }
 
@@ -617,6 +628,10 @@ void FixPeriShaleBonds::build_families()
     rows.dim = domain->dimension;
     rows.inv_thickness = 1.0 / cfg.thickness;
   }
+  if (state_on && wvol) {
+    rows.weighted = wvol;
+    rows.inv_thickness = 1.0 / cfg.thickness;
+  }
   Builder::Totals totals = builder.fill(rows);
   // (no bond has softened yet)
   if (kappa)
@@ -764,6 +779,7 @@ void FixPeriShaleBonds::sync_views()
   kappa = store.entry_double(field.kappa);
   wrow = store.row_double_rows(field.wfac);
   srow = store.row_double_rows(field.sfac);
+  wvol = store.row_double(field.wvol);
   nintact = store.row_int(field.nintact);
   vintact = store.row_double(field.vintact);
 }
@@ -916,6 +932,11 @@ void FixPeriShaleBonds::restart(char *buf)
   // (a file of a run with the surface correction: its factors come with it)
   if (st.atom_fields.find("surface_factors") != std::string::npos && !store.enabled(field.sfac)) {
     store.enable(field.sfac);
+    sync_views();
+  }
+  // (a file of a state-based run: its weighted volumes come with it)
+  if (st.atom_fields.find("weighted_volume") != std::string::npos && !store.enabled(field.wvol)) {
+    store.enable(field.wvol);
     sync_views();
   }
   // (a file of a softening run: its damage comes with it)

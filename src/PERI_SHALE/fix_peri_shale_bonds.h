@@ -125,6 +125,9 @@ class FixPeriShaleBonds : public Fix {
   double *const *weibull_factors() const { return wrow; }
   // the surface correction's factors of a local particle along x, y, z (nullptr: none)
   double *const *surface_factors() const { return surface_on ? srow : nullptr; }
+  // the state-based model's weighted volume m of each local particle, from
+  // its reference family (nullptr: bond-based)
+  const double *weighted_volume() const { return state_on ? wvol : nullptr; }
   // with a softening law (else nullptr): per entry its damage, the largest
   // stretch it reached beyond the onset (0: undamaged); the kernel's exact
   // row updates it, the entry's stiffness follows it (bond_stiffness())
@@ -262,6 +265,8 @@ class FixPeriShaleBonds : public Fix {
   double **srow = nullptr;     // surface factors per local particle (nullptr: no correction)
   int surface_on = 0;          // the surface correction applies
   std::vector<double> sall;    // the surface factors of local and ghost particles, 3 each
+  double *wvol = nullptr;      // weighted volumes per local particle (nullptr: bond-based)
+  int state_on = 0;            // the state-based model applies
   int *nintact;                // entries intact with the partner present
   double *vintact;             // volume of those partners
   int comm_mode = 0;           // forward communication: 0 no-fail flags, 1 tag0, 2 a 3-vector
@@ -314,8 +319,8 @@ class FixPeriShaleBonds : public Fix {
   // them, set again whenever the rows change shape (sync_views)
   PeriShale::BondStore store;
   struct {
-    int link, r0, kbond, npartner, vfamily, vprecut, xkeep, nbroken, kappa, wfac, sfac, nintact,
-        vintact;
+    int link, r0, kbond, npartner, vfamily, vprecut, xkeep, nbroken, kappa, wfac, sfac, wvol,
+        nintact, vintact;
   } field{};
   void sync_views();
   // the rows as exchange and restart records (peri_shale_row_records.h)

@@ -12,6 +12,7 @@
 
 #include "pair_peri_shale_files.h"
 #include "pair_peri_shale_kernel.h"
+#include "pair_peri_shale_state_kernel.h"
 #include "peri_shale_bond_rows.h"
 #include "peri_shale_geometry.h"
 #include "peri_shale_pair_checks.h"
@@ -88,6 +89,10 @@ PairPeriShale *PairPeriShale::find(LAMMPS *lmp, const std::string &who)
 
 void PairPeriShale::compute(int eflag, int vflag)
 {
+  if (bmodel.state_based()) {
+    compute_state(eflag, vflag);
+    return;
+  }
   bonds->require_local_links();
   ev_init(eflag, vflag);
   double dissipated = 0.0;
@@ -113,6 +118,95 @@ void PairPeriShale::compute(int eflag, int vflag)
   bonds->add_dissipated(dissipated);
   if (lost) bonds->add_lost(lost);
   if (update->whichflag == 2) check_minimize_losses(lost);
+}
+
+/* ----------------------------------------------------------------------
+   the state-based model (pair_peri_shale_state_kernel.h): the states of
+   the local particles, their coefficients to the ghosts, the forces
+------------------------------------------------------------------------- */
+
+void PairPeriShale::compute_state(int eflag, int vflag)
+{
+  bonds->require_local_links();
+  ev_init(eflag, vflag);
+  double dissipated = 0.0;
+  bigint lost = 0;
+  if (cfg.contact) contact.update(list, bonds, bmodel, cfg.contact_dx);
+  const int inum = cfg.contact ? list->inum : 0;
+  const int nlocal = atom->nlocal;
+  const PairPeriShaleLoops run = loops();
+  const PairPeriShaleStateLoops state = state_loops(run);
+  if (domain->dimension == 2)
+    state.states<1>(0, nlocal, dissipated, lost);
+  else
+    state.states<0>(0, nlocal, dissipated, lost);
+  bonds->forward_comm_vector3(state_coef);
+  auto forces = [&](auto &tally) {
+    if (domain->dimension == 2)
+      state.forces<1, 1>(0, nlocal, atom->f, tally);
+    else
+      state.forces<1, 0>(0, nlocal, atom->f, tally);
+    if (inum) run.contact_loop<1>(0, inum, atom->f, tally);
+  };
+  auto tally = [this](int i, double evdwl, double fpair, double delx, double dely, double delz) {
+    ev_tally_full(i, evdwl, 0.0, fpair, delx, dely, delz);
+  };
+  if (evflag && global_tally_only()) {
+    PairPeriShaleGlobalTally sums;
+    forces(sums);
+    if (eflag_global) eng_vdwl += sums.e;
+    if (vflag_global)
+      for (int k = 0; k < 6; k++) virial[k] += sums.v[k];
+  } else if (evflag) {
+    forces(tally);
+  } else {
+    if (domain->dimension == 2)
+      state.forces<0, 1>(0, nlocal, atom->f, tally);
+    else
+      state.forces<0, 0>(0, nlocal, atom->f, tally);
+    if (inum) run.contact_loop<0>(0, inum, atom->f, tally);
+  }
+  bonds->add_dissipated(dissipated);
+  if (lost) bonds->add_lost(lost);
+  if (update->whichflag == 2) check_minimize_losses(lost);
+}
+
+PairPeriShaleStateLoops PairPeriShale::state_loops(const PairPeriShaleLoops &run)
+{
+  const double *wvol = bonds->weighted_volume();
+  if (!wvol)
+    error->all(FLERR,
+               "Pair style peri/shale: the state-based model (nu) has no weighted volumes; the "
+               "bonds were built bond-based");
+  state_coef.assign(3 * static_cast<std::size_t>(atom->nlocal + atom->nghost), 0.0);
+  return PairPeriShaleStateLoops{run, wvol, state_coef.data()};
+}
+
+double PairPeriShale::state_energy_density(int i, int *const *jlocal) const
+{
+  const double *wvol = bonds->weighted_volume();
+  if (!wvol || !(wvol[i] > 0.0)) return 0.0;
+  double **x = atom->x;
+  const double *vfrac = atom->vfrac;
+  const int *npartner = bonds->npartner_of();
+  double *const *r0 = bonds->reference_length();
+  const double delta = cfg.horizon, inv_h = inv_thickness();
+  const bool twod = domain->dimension == 2;
+  double p = 0.0, q = 0.0, r = 0.0;
+  for (int k = 0; k < npartner[i]; k++) {
+    const int j = jlocal[i][k];
+    if (j < 0) continue;
+    const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1];
+    const double dz = twod ? 0.0 : x[j][2] - x[i][2];
+    const double xi = r0[i][k];
+    const double e = sqrt(dx * dx + dy * dy + dz * dz) - xi;
+    const double wa = PeriShale::lps_influence(xi, delta) * vfrac[j] * inv_h;
+    p += wa * e * e;
+    q += wa * xi * e;
+    r += wa * xi * xi;
+  }
+  return PeriShale::lps_energy_density_of_sums(bmodel.lps_moduli_of(atom->type[i]), wvol[i], p, q,
+                                               r);
 }
 
 /* ----------------------------------------------------------------------
@@ -519,8 +613,9 @@ void PairPeriShale::setup_tables()
     if (!has_material(i)) continue;
     const Material &m = materials[type2mat[i]];
     forms[i] = 1;
-    bm[i] = PeriShale::BondMaterial{m.youngs_modulus, m.g0(cfg.model), m.strength,
-                                    m.weibull_modulus, m.weibull_strength};
+    bm[i] =
+        PeriShale::BondMaterial{m.youngs_modulus,   m.g0(cfg.model), m.strength, m.weibull_modulus,
+                                m.weibull_strength, m.poisson_given, m.poisson};
   }
   // the heterogeneity needs its seed, and a seed needs a heterogeneous material
   int hetero_type = 0;
@@ -552,6 +647,11 @@ void PairPeriShale::setup_tables()
                  materials[type2mat[e.itype]].name, e.what());
     error->all(FLERR, "pair_coeff peri/shale interface {} {} strength: {}", e.itype, e.jtype,
                e.what());
+  } catch (PeriShale::StateBasedError &e) {
+    if (e.itype == e.jtype)
+      error->all(FLERR, "pair_coeff peri/shale nu: type {} (material {}): {}", e.itype,
+                 materials[type2mat[e.itype]].name, e.what());
+    error->all(FLERR, "pair_coeff peri/shale nu: interface {} {}: {}", e.itype, e.jtype, e.what());
   } catch (std::invalid_argument &e) {
     error->all(FLERR, "Pair style peri/shale {}", e.what());
   }

@@ -93,6 +93,10 @@ class PairPeriShale : public Pair {
   // bond energy density w (J/m^6, J/m^4 in 2D) of a bond of types it-jt;
   // g: the bond's direction factor of an anisotropic ply (exactly 1 otherwise)
   double bond_energy(int itype, int jtype, double r, double r0, double g = 1.0) const;
+  // the state-based model: the strain energy density (J/m^3, J/m^2 in 2d)
+  // of local particle i from its intact bonds now (jlocal: the current
+  // partner indices; 0 without the weighted volumes)
+  double state_energy_density(int i, int *const *jlocal) const;
   double critical_stretch(int itype, int jtype) const
   {
     return bmodel.breaking_stretch(itype, jtype);
@@ -142,6 +146,12 @@ class PairPeriShale : public Pair {
   // the bond and contact loops (pair_peri_shale_kernel.h) with what they
   // read for this force call
   struct PairPeriShaleLoops loops() const;
+  // the state-based model (every bonded material with nu): its force call,
+  // and its loops with the per-particle coefficients (state_coef: 3 per
+  // local and ghost particle, sized for this call)
+  void compute_state(int eflag, int vflag);
+  struct PairPeriShaleStateLoops state_loops(const struct PairPeriShaleLoops &run);
+  std::vector<double> state_coef;
   bool global_tally_only() const { return !eflag_atom && !vflag_atom && !cvflag_atom; }
   // contact candidates (contact yes), updated at each force call
   PairPeriShaleContact contact;
@@ -151,7 +161,10 @@ class PairPeriShale : public Pair {
   // same bits as the rows (pair_style keyword blocks)
   // (the blocks copy each entry's stiffness when they are built; a
   // softening bond's changes as it softens: the rows compute such bodies)
-  bool blocks_active() const { return cfg.blocks != 0 && !bmodel.any_softening(); }
+  bool blocks_active() const
+  {
+    return cfg.blocks != 0 && !bmodel.any_softening() && !bmodel.state_based();
+  }
   PairPeriShaleBlocks blocks;
   // before a step's loops (serial): whether the blocks compute this step
   // (blocks.on() then says so to the loops)

@@ -79,11 +79,14 @@ void PairPeriShaleFiles::bcast_material(PeriShale::Material &m)
   PeriShale::material_to_record(m, v);
   MPI_Bcast(v, PeriShale::MATERIAL_RECORD, MPI_DOUBLE, 0, world);
   PeriShale::material_from_record(m, v);
-  double extra[3] = {m.strength, m.weibull_modulus, m.weibull_strength};
-  MPI_Bcast(extra, 3, MPI_DOUBLE, 0, world);
+  double extra[5] = {m.strength, m.weibull_modulus, m.weibull_strength, m.poisson_given ? 1.0 : 0.0,
+                     m.poisson};
+  MPI_Bcast(extra, 5, MPI_DOUBLE, 0, world);
   m.strength = extra[0];
   m.weibull_modulus = extra[1];
   m.weibull_strength = extra[2];
+  m.poisson_given = extra[3] > 0.5;
+  m.poisson = extra[4];
 }
 
 /* ----------------------------------------------------------------------

@@ -16,11 +16,15 @@
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "pair_peri_shale_kernel.h"
+#include "pair_peri_shale_state_kernel.h"
 #include "peri_shale_numerics.h"
 #include "suffix.h"
 #include "update.h"
 
 #include "omp_compat.h"
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
 
 using namespace LAMMPS_NS;
 
@@ -36,6 +40,10 @@ PairPeriShaleOMP::PairPeriShaleOMP(LAMMPS *lmp) : PairPeriShale(lmp), ThrOMP(lmp
 
 void PairPeriShaleOMP::compute(int eflag, int vflag)
 {
+  if (bmodel.state_based()) {
+    compute_state_thr(eflag, vflag);
+    return;
+  }
   bonds->require_local_links();
   ev_init(eflag, vflag);
   const int nall = atom->nlocal + atom->nghost;
@@ -76,6 +84,88 @@ void PairPeriShaleOMP::compute(int eflag, int vflag)
       run.run<1>(ifrom, ito, cfrom, cto, f, tally, dissipated, lost);
     } else {
       run.run<0>(ifrom, ito, cfrom, cto, f, tally, dissipated, lost);
+    }
+    thr->timer(Timer::PAIR);
+    reduce_thr(this, eflag, vflag, thr);
+  }
+  bonds->add_dissipated(dissipated);
+  if (lost) bonds->add_lost(lost);
+  if (update->whichflag == 2) check_minimize_losses(lost);
+}
+
+/* ----------------------------------------------------------------------
+   the state-based model on threads: the states in one parallel region,
+   the ghosts' coefficients (MPI, outside it), the forces in another; each
+   thread its own particles, so the bits are the serial style's
+------------------------------------------------------------------------- */
+
+void PairPeriShaleOMP::compute_state_thr(int eflag, int vflag)
+{
+  bonds->require_local_links();
+  ev_init(eflag, vflag);
+  const int nall = atom->nlocal + atom->nghost;
+  const int nthreads = comm->nthreads;
+  const int nlocal = atom->nlocal;
+  const int inum = cfg.contact ? list->inum : 0;
+  const bool twod = domain->dimension == 2;
+  double dissipated = 0.0;
+  bigint lost = 0;
+  if (cfg.contact) contact.update(list, bonds, bmodel, cfg.contact_dx);
+  split_bonds(nthreads);
+  const PairPeriShaleLoops run = loops();
+  const PairPeriShaleStateLoops state = state_loops(run);
+#if defined(_OPENMP)
+#pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(state, twod) reduction(+ : dissipated, lost)
+#endif
+  {
+    int tid = 0;
+#if defined(_OPENMP)
+    tid = omp_get_thread_num();
+#endif
+    if (twod)
+      state.states<1>(thr_first[tid], thr_first[tid + 1], dissipated, lost);
+    else
+      state.states<0>(thr_first[tid], thr_first[tid + 1], dissipated, lost);
+  }
+  bonds->forward_comm_vector3(state_coef);
+#if defined(_OPENMP)
+#pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(eflag, vflag, run, state, twod)
+#endif
+  {
+    int ifrom, ito, tid;
+    loop_setup_thr(ifrom, ito, tid, nlocal, nthreads);
+    ifrom = thr_first[tid];
+    ito = thr_first[tid + 1];
+    ThrData *thr = fix->get_thr(tid);
+    thr->timer(Timer::START);
+    ev_setup_thr(eflag, vflag, nall, eatom, vatom, nullptr, thr);
+    auto tally = [this, thr](int i, double evdwl, double fpair, double delx, double dely,
+                             double delz) {
+      ev_tally_full_thr(this, i, evdwl, 0.0, fpair, delx, dely, delz, thr);
+    };
+    double **f = thr->get_f();
+    int cfrom = 0, cto = 0;
+    if (cfg.contact) loop_setup_thr(cfrom, cto, tid, inum, nthreads);
+    auto forces = [&](auto &t) {
+      if (twod)
+        state.forces<1, 1>(ifrom, ito, f, t);
+      else
+        state.forces<1, 0>(ifrom, ito, f, t);
+      if (cto > cfrom) run.contact_loop<1>(cfrom, cto, f, t);
+    };
+    if (evflag && global_tally_only()) {
+      PairPeriShaleGlobalTally sums;
+      forces(sums);
+      e_tally_thr(this, 0, 0, nlocal, 1, sums.e, 0.0, thr);
+      v_tally_thr(this, 0, 0, nlocal, 1, sums.v, thr);
+    } else if (evflag) {
+      forces(tally);
+    } else {
+      if (twod)
+        state.forces<0, 1>(ifrom, ito, f, tally);
+      else
+        state.forces<0, 0>(ifrom, ito, f, tally);
+      if (cto > cfrom) run.contact_loop<0>(cfrom, cto, f, tally);
     }
     thr->timer(Timer::PAIR);
     reduce_thr(this, eflag, vflag, thr);

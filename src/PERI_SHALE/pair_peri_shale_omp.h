@@ -35,6 +35,7 @@ class PairPeriShaleOMP : public PairPeriShale, public ThrOMP {
   std::vector<int> thr_weight;    // per particle: its weight in the split
   bigint thr_refresh = -1;
   void split_bonds(int nthreads);
+  void compute_state_thr(int eflag, int vflag);
 };
 
 }    // namespace LAMMPS_NS

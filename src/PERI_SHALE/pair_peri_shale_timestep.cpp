@@ -6,6 +6,8 @@
 
 #include "pair_peri_shale_timestep.h"
 
+#include "peri_shale_lps.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "domain.h"
@@ -68,6 +70,10 @@ bool PairPeriShaleTimestep::keyword(const std::string &key, const std::string &v
 
 void PairPeriShaleTimestep::run_setup(const Context &c)
 {
+  if (estimate == NETWORK && c.model->state_based())
+    error->all(FLERR,
+               "Pair style peri/shale timestep_estimate network: the network limit is the bond "
+               "network's; the state-based model (nu) takes silling or directional");
   update_reference(c, c.bonds->built_at_this_setup());
   check_timestep(c);
 }
@@ -91,18 +97,33 @@ double PairPeriShaleTimestep::family_timestep(const Context &c, bool directional
   const double *rmass = atom->rmass;
   double **x = atom->x;
   const double inv_h = c.inv_thickness;
+  // the state-based model: the bond part with the particle's own weighted
+  // volume (the model's c0 has the continuum's) and the dilatation's part
+  const double *wvol = bmodel.state_based() ? bonds->weighted_volume() : nullptr;
+  const double m0 = PeriShale::lps_weighted_volume(domain->dimension, bmodel.horizon());
+  const double dim = domain->dimension;
   double dtmin = HUGE_VAL;
   for (int i = 0; i < nlocal; i++) {
-    double sum = 0.0;
+    double sum = 0.0, swx = 0.0, sbwx = 0.0;
     double t[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    const double mscale = (wvol && wvol[i] > 0.0) ? m0 / wvol[i] : 1.0;
     for (int k = 0; k < npartner[i]; k++) {
       const int j = jlocal[i][k];
       if (j < 0) continue;
       const double xi = r0[i][k];
       // (a partner at the horizon's rounding counts zero)
-      const double cxi =
+      const double cxi = mscale *
           std::max(0.0, bmodel.micro_modulus(type[i], type[j], xi, gfac ? gfac[i][k] : 1.0));
       const double kb = vfrac[j] * inv_h * cxi / xi;
+      if (wvol) {
+        const double wxa = PeriShale::lps_influence(xi, bmodel.horizon()) * xi * vfrac[j] * inv_h;
+        swx += wxa;
+        sbwx +=
+            wxa *
+            std::max(
+                std::fabs(PeriShale::lps_dilatation_coefficient(bmodel.lps_moduli_of(type[i]))),
+                std::fabs(PeriShale::lps_dilatation_coefficient(bmodel.lps_moduli_of(type[j]))));
+      }
       sum += kb;
       if (directional) {
         double e[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
@@ -116,6 +137,15 @@ double PairPeriShaleTimestep::family_timestep(const Context &c, bool directional
         t[4] += kb * e[0] * e[2];
         t[5] += kb * e[1] * e[2];
       }
+    }
+    if (wvol && wvol[i] > 0.0) {
+      // the dilatation couples a particle to its partners' partners: by
+      // Gershgorin's bound its row of the linearised equations adds at most
+      // 4 d S sum_j |beta| w xi A_j / m^2 (S = sum_j w xi A_j), half of it
+      // here as Silling and Askari's sum counts the bond part
+      const double add = 2.0 * dim * swx * sbwx / (wvol[i] * wvol[i]);
+      sum += add;
+      for (int d = 0; d < 3; d++) t[d] += add;
     }
     if (!(sum > 0.0)) continue;
     const double dt = directional ? PeriShale::stable_time_step_directional(rmass[i], t)

@@ -35,6 +35,8 @@ void BondModel::resize(int ntypes)
   s0i.assign(n * n, 0.0);
   s0j.assign(n * n, 0.0);
   sc_min.assign(n, 0.0);
+  lpsk.assign(n, LpsModuli());
+  nlps = 0;
 }
 
 void BondModel::set_interface(int i, int j, double g0, double e, double strength)
@@ -172,6 +174,7 @@ void BondModel::calibrate(Model model, double horizon, InterlayerRule rule,
         sc[ij] = plane_critical_stretch(model, c0[ij], g0_iface[ij], delta);
       }
     }
+  calibrate_state_based(materials, rule);
   calibrate_softening(bm);
   if (lattice.on()) {
     for (int i = 1; i < nt; i++)
@@ -203,6 +206,94 @@ void BondModel::calibrate(Model model, double horizon, InterlayerRule rule,
       if (forms[i] && forms[j]) smin = std::min(smin, soft_s0[at(i, j)]);
     sc_min[i] = forms[i] ? smin : 0.0;
   }
+}
+
+/* ----------------------------------------------------------------------
+   the linear peridynamic solid: every bond-forming material a Poisson
+   ratio, or none; per type its moduli, per pair the breaking stretch of
+   the two ends' halves (each half its own material's state) by the rule,
+   an interface's from its G0 over the mean cut integral of its two sides
+------------------------------------------------------------------------- */
+
+void BondModel::calibrate_state_based(const std::vector<BondMaterial> &bm, InterlayerRule rule)
+{
+  lpsk.assign(nt, LpsModuli());
+  nlps = 0;
+  int first = 0, without = 0;
+  for (int i = 1; i < nt; i++) {
+    if (!forms[i]) continue;
+    if (bm[i].lps) {
+      nlps++;
+      if (!first) first = i;
+    } else if (!without) {
+      without = i;
+    }
+  }
+  if (!nlps) return;
+  if (without)
+    throw StateBasedError(without, without,
+                          "has no Poisson ratio, but the material of type " +
+                              std::to_string(first) +
+                              " has one (nu): the state-based model needs every bonded "
+                              "material's (give nu on its line or in pair_coeff)");
+  auto refuse = [](int i, int j, const std::string &what) {
+    throw StateBasedError(i, j,
+                          what +
+                              " is a bond-based idea the state-based model (nu) does not "
+                              "take yet; drop nu to use it");
+  };
+  const int dim = model_dimension(dim_model);
+  const double m0 = lps_weighted_volume(dim, delta);
+  std::vector<double> cut(nt, 0.0), s_own(nt, 0.0);
+  for (int i = 1; i < nt; i++) {
+    if (!forms[i]) continue;
+    if (ply_set[i]) refuse(i, i, "an anisotropic ply (pair_coeff bedding)");
+    if (bm[i].strength > 0.0) refuse(i, i, "a tensile strength (the softening law)");
+    if (bm[i].weibull_modulus > 0.0 || bm[i].weibull_strength > 0.0)
+      refuse(i, i, "a Weibull shape (heterogeneity)");
+    try {
+      lpsk[i] = lps_moduli(dim_model, bm[i].youngs_modulus, bm[i].poisson);
+      cut[i] = lps_cut_integral(lpsk[i], delta);
+      s_own[i] = lps_critical_stretch(lpsk[i], bm[i].g0, delta);
+    } catch (std::invalid_argument &e) {
+      throw StateBasedError(i, i, e.what());
+    }
+  }
+  if (lattice.on()) refuse(first, first, "calibrate lattice");
+  for (int i = 1; i < nt; i++)
+    for (int j = 1; j < nt; j++) {
+      if (!forms[i] || !forms[j]) continue;
+      const std::size_t ij = at(i, j);
+      const LpsModuli &ki = lpsk[i], &kj = lpsk[j];
+      c0[ij] = dim * (dim + 2.0) * (ki.shear + kj.shear) / m0;
+      s0i[ij] = s_own[i];
+      s0j[ij] = s_own[j];
+      if (g0_iface[ij] > 0.0) {
+        if (e_iface[ij] > 0.0 || st_iface[ij] > 0.0)
+          refuse(std::min(i, j), std::max(i, j),
+                 "an interface's own modulus or strength (its bonds take their ends' moduli)");
+        sc[ij] = sqrt(2.0 * g0_iface[ij] / (cut[i] + cut[j]));
+        continue;
+      }
+      if (bm[i].youngs_modulus == bm[j].youngs_modulus && bm[i].g0 == bm[j].g0 &&
+          bm[i].poisson == bm[j].poisson) {
+        sc[ij] = s_own[i];
+        continue;
+      }
+      switch (rule) {
+        case InterlayerRule::MIN:
+          sc[ij] = std::min(s_own[i], s_own[j]);
+          break;
+        case InterlayerRule::MAX:
+          sc[ij] = std::max(s_own[i], s_own[j]);
+          break;
+        case InterlayerRule::ENERGY:
+          // (the cut integrals weigh the halves, as E does for bonds)
+          sc[ij] = sqrt((cut[i] * s_own[i] * s_own[i] + cut[j] * s_own[j] * s_own[j]) /
+                        (cut[i] + cut[j]));
+          break;
+      }
+    }
 }
 
 /* ----------------------------------------------------------------------
@@ -359,6 +450,9 @@ std::vector<double> BondModel::timestep_constants(double inv_thickness) const
     v.push_back(static_cast<double>(seed));
     for (int i = 1; i < nt; i++) v.insert(v.end(), {wk_e[i], wk_s[i]});
   }
+  // the state-based model: the moduli (none without)
+  if (state_based())
+    for (int i = 1; i < nt; i++) v.insert(v.end(), {lpsk[i].bulk, lpsk[i].shear});
   // the lattice calibration: its lattice (none without)
   if (lattice.on()) v.insert(v.end(), {lattice.dx, lattice.cell});
   // anisotropic plies: their stiffness factors too (none without plies)

@@ -26,6 +26,7 @@
 
 #include "peri_shale_bedding.h"
 #include "peri_shale_lattice_calibration.h"
+#include "peri_shale_lps.h"
 #include "peri_shale_physics.h"
 #include "peri_shale_record.h"
 #include "peri_shale_softening.h"
@@ -48,6 +49,17 @@ class PlyError : public std::invalid_argument {
 class StrengthError : public std::invalid_argument {
  public:
   StrengthError(int i, int j, const std::string &why) :
+      std::invalid_argument(why), itype(i), jtype(j)
+  {
+  }
+  int itype, jtype;
+};
+
+// A state-based (LPS) model the calibration cannot build: the types (j ==
+// i: a material's) and why.
+class StateBasedError : public std::invalid_argument {
+ public:
+  StateBasedError(int i, int j, const std::string &why) :
       std::invalid_argument(why), itype(i), jtype(j)
   {
   }
@@ -104,6 +116,17 @@ class BondModel {
                  const std::vector<BondMaterial> &materials,
                  const LatticeSpec &lattice = LatticeSpec());
 
+  // ---- the linear peridynamic solid (after calibrate) ----
+  // every bond-forming material has a Poisson ratio: the state-based model
+  // (peri_shale_lps.h), whose loops read a type's moduli below; a pair's
+  // breaking stretch is its rule's (energy: the cut integrals' weights),
+  // an interface's from its G0 and the mean cut integral of its two sides;
+  // its peak_modulus() the deviatoric part's, d (d + 2) (mu_i + mu_j) / m0
+  // (contact and the time-step estimates). Plies, strengths, Weibull
+  // shapes, the lattice calibration and an interface modulus are bond-based
+  // ideas: calibrate() throws StateBasedError naming the type
+  bool state_based() const { return nlps > 0; }
+  const LpsModuli &lps_moduli_of(int i) const { return lpsk[i]; }
   // ---- per type and type pair (after calibrate) ----
   // the lattice calibration is on; the lattice; type i's correction (a
   // ply's own, else the isotropic one, which bonds across an interface use
@@ -216,6 +239,7 @@ class BondModel {
   }
   void calibrate_softening(const std::vector<BondMaterial> &bm);
   void calibrate_lattice();
+  void calibrate_state_based(const std::vector<BondMaterial> &bm, InterlayerRule rule);
   BondFactors end_factors(int t, const double *d, bool ply) const;
   int nt = 1;    // ntypes + 1
   Model dim_model = Model::PLANE_STRESS;
@@ -235,6 +259,8 @@ class BondModel {
   LatticeSpec lattice;                     // off: the continuum calibration
   std::vector<LatticeCorrection> lcorr;    // per type with a ply
   LatticeCorrection lcorr_iso;             // every isotropic type's
+  std::vector<LpsModuli> lpsk;             // per type: the state-based moduli
+  int nlps = 0;                            // bond-forming types with a Poisson ratio
 };
 
 }    // namespace PeriShale

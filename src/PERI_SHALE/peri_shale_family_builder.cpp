@@ -18,6 +18,7 @@
 #include "peri_shale_bond_rows.h"
 #include "peri_shale_family_shaper.h"
 #include "peri_shale_geometry.h"
+#include "peri_shale_lps.h"
 #include "peri_shale_surface.h"
 
 #include <algorithm>
@@ -328,6 +329,7 @@ PeriShaleFamilyBuilder::Totals PeriShaleFamilyBuilder::fill(const Rows &rows)
     rows.tag0[i] = tag[i];
     rows.npartner[i] = 0;
     rows.vfamily[i] = rows.vprecut[i] = 0.0;
+    if (rows.weighted) rows.weighted[i] = 0.0;
     if (rows.surface) {
       for (int k = 0; k < 3; k++) rows.surface[3 * i + k] = 0.0;
       rows.full[i] = 0;
@@ -343,9 +345,11 @@ PeriShaleFamilyBuilder::Totals PeriShaleFamilyBuilder::fill(const Rows &rows)
       }
     gather(i);
     int n = 0;
-    double vf = 0.0, vp = 0.0;
+    double vf = 0.0, vp = 0.0, wv = 0.0;
     for (const Candidate &cd : row) {
       const double v = vfrac[cd.j];
+      if (rows.weighted)
+        wv += PeriShale::lps_influence(cd.r, in.horizon) * cd.r * cd.r * v * rows.inv_thickness;
       const int state = verdict(x0[i], cd.d);
       if (rows.surface)
         PeriShale::add_surface_moments(rows.dim, cd.d, v * rows.inv_thickness, in.horizon,
@@ -368,6 +372,7 @@ PeriShaleFamilyBuilder::Totals PeriShaleFamilyBuilder::fill(const Rows &rows)
     if (rows.surface) rows.full[i] = static_cast<int>(row.size()) == rows.nfull ? 1 : 0;
     rows.npartner[i] = n;
     rows.vfamily[i] = vf;
+    if (rows.weighted) rows.weighted[i] = wv;
     rows.vprecut[i] = vp;
     totals.entries += n;
     totals.particles++;

@@ -77,6 +77,10 @@ class PeriShaleFamilyBuilder : protected Pointers {
     double *vfamily, *vprecut;
     tagint *tag0;
     double *surface = nullptr;
+    // the state-based model's weighted volume per particle, sum w xi^2 A_j
+    // over all the candidates (pre-crack cuts included: a pre-crack is a
+    // crack grown before the run), nullptr: none
+    double *weighted = nullptr;
     char *full = nullptr;
     int nfull = 0;
     int dim = 3;

@@ -73,12 +73,8 @@ double lps_cap_fraction(int dim, double z, double delta)
   return sum / lps_weighted_volume(dim, delta);
 }
 
-double lps_critical_stretch(const LpsModuli &k, double g0, double delta)
+double lps_cut_integral(const LpsModuli &k, double delta)
 {
-  if (!(g0 > 0.0) || !(delta > 0.0))
-    throw std::invalid_argument("the linear peridynamic solid's critical stretch needs G0 > 0 and "
-                                "a horizon > 0, got " +
-                                num(g0) + " and " + num(delta));
   const double d = k.dim;
   std::vector<double> t, w;
   gauss_legendre(64, 0.0, 1.0, t, w);
@@ -87,8 +83,31 @@ double lps_critical_stretch(const LpsModuli &k, double g0, double delta)
     const double f = lps_cap_fraction(k.dim, t[q] * delta, delta);
     integral += w[q] * (k.bulk * d * d * f * f + d * (d + 2.0) * k.shear * f * (1.0 - f));
   }
-  integral *= delta;
-  return sqrt(g0 / integral);
+  return integral * delta;
+}
+
+double lps_critical_stretch(const LpsModuli &k, double g0, double delta)
+{
+  if (!(g0 > 0.0) || !(delta > 0.0))
+    throw std::invalid_argument("the linear peridynamic solid's critical stretch needs G0 > 0 and "
+                                "a horizon > 0, got " +
+                                num(g0) + " and " + num(delta));
+  return sqrt(g0 / lps_cut_integral(k, delta));
+}
+
+double lps_dilatation_coefficient(const LpsModuli &k)
+{
+  const double d = k.dim;
+  return d * k.bulk - (d + 2.0) * k.shear;
+}
+
+double lps_energy_density_of_sums(const LpsModuli &k, double m, double p, double q, double r)
+{
+  const double d = k.dim;
+  const double theta = d * q / m;
+  // sum w e_dev^2 V = P - 2 theta Q / d + theta^2 R / d^2
+  const double dev = p - 2.0 * theta * q / d + theta * theta * r / (d * d);
+  return lps_energy_density(k, theta, m, dev);
 }
 
 }    // namespace PeriShale

@@ -85,9 +85,25 @@ inline double lps_energy_density(const LpsModuli &k, double theta, double m, dou
 // (0 <= z <= delta) from the particle, in the continuum
 double lps_cap_fraction(int dim, double z, double delta);
 
+// The cut integral I = int_0^delta [K d^2 f^2 + d (d + 2) mu f (1 - f)] dz
+// (Pa m): breaking every bond across a plane at the stretch s costs s^2 I
+// per unit area of the plane. Linear in K and mu: between two materials
+// (each half-space its own) it is the mean of the two.
+double lps_cut_integral(const LpsModuli &k, double delta);
+
 // The critical stretch for the fracture energy g0 (J/m^2) of a body of
-// moduli k and horizon delta (the derivation above)
+// moduli k and horizon delta (the derivation above): sqrt(g0 / I)
 double lps_critical_stretch(const LpsModuli &k, double g0, double delta);
+
+// The force state split as t = d (d + 2) mu w e / m + beta theta w xi / m:
+// beta = d K - (d + 2) mu, 0 at the bond-based Poisson ratio
+double lps_dilatation_coefficient(const LpsModuli &k);
+
+// A particle's energy density from its family sums over the intact bonds:
+// P = sum w e^2 V, Q = sum w xi e V (theta = d Q / m) and R = sum w xi^2 V
+// (R = m while no bond has broken): the energy of lps_energy_density with
+// sum w e_dev^2 V = P - 2 theta Q / d + theta^2 R / d^2
+double lps_energy_density_of_sums(const LpsModuli &k, double m, double p, double q, double r);
 
 }    // namespace PeriShale
 

@@ -16,6 +16,8 @@ namespace PeriShale {
 double Material::g0(Model model) const
 {
   if (fracture == FractureInput::G0) return fracture_value;
+  if (poisson_given && model != Model::PLANE_STRESS)
+    return fracture_value * fracture_value / youngs_modulus * (1.0 - poisson * poisson);
   return fracture_energy_from_toughness(model, youngs_modulus, fracture_value);
 }
 
@@ -67,9 +69,11 @@ void validate_material(const Material &m)
     throw std::invalid_argument("strength must be > 0 (Pa), got " + num(m.strength));
   if (m.weibull_modulus < 0.0 || m.weibull_strength < 0.0)
     throw std::invalid_argument("a Weibull shape must be > 0");
+  if (m.poisson_given && !(m.poisson > -1.0 && m.poisson < 0.5))
+    throw std::invalid_argument("Poisson's ratio nu must be in (-1, 0.5), got " + num(m.poisson));
 }
 
-// the optional keywords of a material: strength, weibull_E, weibull_strength
+// the optional keywords of a material: strength, weibull_E, weibull_strength, nu
 static bool material_keyword(Material &m, const std::string &key, const std::string &val,
                              const std::string &who)
 {
@@ -85,6 +89,15 @@ static bool material_keyword(Material &m, const std::string &key, const std::str
     if (!(v > 0.0))
       throw std::invalid_argument(key + who + " (a Weibull shape) must be > 0, got '" + val + "'");
     (key == "weibull_E" ? m.weibull_modulus : m.weibull_strength) = v;
+    return true;
+  }
+  if (key == "nu") {
+    const double v = parse_number(val, "nu" + who);
+    if (!(v > -1.0 && v < 0.5))
+      throw std::invalid_argument("nu" + who + " (Poisson's ratio) must be in (-1, 0.5), got '" +
+                                  val + "'");
+    m.poisson = v;
+    m.poisson_given = true;
     return true;
   }
   return false;
@@ -125,14 +138,15 @@ Material parse_material_line(const std::string &line)
   // name E G0|KIC value [density], then keyword value pairs
   std::size_t npos = words.size();
   for (std::size_t k = 4; k < words.size(); k++)
-    if (words[k] == "strength" || words[k] == "weibull_E" || words[k] == "weibull_strength") {
+    if (words[k] == "strength" || words[k] == "weibull_E" || words[k] == "weibull_strength" ||
+        words[k] == "nu") {
       npos = k;
       break;
     }
   if ((npos != 4 && npos != 5) || (words.size() - npos) % 2 != 0)
     throw std::invalid_argument(
         "expected 'name E G0|KIC value [density] [strength value] [weibull_E k] "
-        "[weibull_strength k]', got " +
+        "[weibull_strength k] [nu value]', got " +
         std::to_string(words.size()) + " words");
   Material m;
   m.name = words[0];
@@ -175,7 +189,7 @@ Material parse_material_keywords(const std::vector<std::string> &words)
     } else if (!material_keyword(m, key, val, "")) {
       throw std::invalid_argument(
           "unknown keyword '" + key +
-          "' (expected E, G0, KIC, density, strength, weibull_E, weibull_strength)");
+          "' (expected E, G0, KIC, density, strength, weibull_E, weibull_strength, nu)");
     }
   }
   if (!have_e) throw std::invalid_argument("missing Young's modulus: 'E value'");

@@ -30,8 +30,14 @@ struct Material {
   // Weibull shapes of the per-particle modulus and strength factors (0:
   // homogeneous; peri_shale_weibull.h)
   double weibull_modulus = 0.0, weibull_strength = 0.0;
+  // Poisson's ratio (keyword nu): given, the material is a linear
+  // peridynamic solid (state-based, peri_shale_lps.h); not given, the
+  // paper's bond-based model with its fixed ratio
+  bool poisson_given = false;
+  double poisson = 0.0;
 
-  // G0 (J/m^2) for a dimension model (K_IC is converted, G0 used as given)
+  // G0 (J/m^2) for a dimension model (K_IC is converted, G0 used as given;
+  // with the material's own Poisson ratio when it has one)
   double g0(Model model) const;
 };
 
@@ -43,13 +49,14 @@ double parse_number(const std::string &word, const std::string &what);
 std::vector<std::string> split_words(const std::string &line);
 
 // One material line: "name E G0|KIC value [density] [keyword value ...]",
-// keywords strength, weibull_E, weibull_strength. E, the fracture value,
-// the density, the strength and the Weibull shapes must be > 0.
+// keywords strength, weibull_E, weibull_strength, nu. E, the fracture
+// value, the density, the strength and the Weibull shapes must be > 0, nu
+// in (-1, 1/2).
 Material parse_material_line(const std::string &line);
 
 // Explicit per-type form of pair_coeff after the two type arguments:
 // "E value G0|KIC value [density value] [strength value] [weibull_E k]
-// [weibull_strength k]".
+// [weibull_strength k] [nu value]".
 Material parse_material_keywords(const std::vector<std::string> &words);
 
 // Check a material's numbers (positive, finite); throws with a message.

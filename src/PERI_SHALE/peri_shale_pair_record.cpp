@@ -159,6 +159,8 @@ void put_type_tables(Record &r, int ntypes, const std::vector<Material> &materia
     if (materials[m].weibull_modulus > 0.0 || materials[m].weibull_strength > 0.0)
       r.put("material." + std::to_string(m) + ".weibull",
             std::vector<double>{materials[m].weibull_modulus, materials[m].weibull_strength});
+    if (materials[m].poisson_given)
+      r.put("material." + std::to_string(m) + ".nu", materials[m].poisson);
   }
   std::vector<double> tmap;
   for (int i = 1; i <= ntypes; i++) tmap.push_back(type_material[i]);
@@ -187,6 +189,11 @@ void take_type_tables(const Record &r, int ntypes, std::vector<Material> &materi
       if (w.size() != 2) throw std::invalid_argument("corrupt restart materials");
       materials[m].weibull_modulus = w[0];
       materials[m].weibull_strength = w[1];
+    }
+    const std::string ntag = "material." + std::to_string(m) + ".nu";
+    if (r.has(ntag)) {
+      materials[m].poisson_given = true;
+      materials[m].poisson = r.value(ntag, 0.0);
     }
     try {
       validate_material(materials[m]);

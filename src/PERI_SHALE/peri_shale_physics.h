@@ -99,6 +99,10 @@ struct BondMaterial {
   // Weibull shapes of the per-particle modulus and strength factors (0:
   // homogeneous)
   double weibull_modulus = 0.0, weibull_strength = 0.0;
+  // Poisson's ratio of a linear peridynamic solid (lps true; else the
+  // bond-based model's fixed ratio)
+  bool lps = false;
+  double poisson = 0.0;
 };
 
 // Constants of one bond between two materials (possibly the same).

@@ -92,7 +92,10 @@ TEST(BadInput, ExplicitCoefficients)
   expect_error(c, "pair_coeff 1 1 E 8.58e9 G0 -30", {"pair_coeff peri/shale", "G0", "-30"});
   expect_error(c, "pair_coeff 1 1 E 8.58e9 KIC 0", {"pair_coeff peri/shale", "KIC"});
   expect_error(c, "pair_coeff 1 1 E 8.58e9", {"pair_coeff peri/shale", "G0", "KIC"});
-  expect_error(c, "pair_coeff 1 1 E 8.58e9 G0 30 nu 0.3", {"pair_coeff peri/shale", "nu"});
+  // (nu is the state-based model's keyword now: its values in (-1, 0.5))
+  expect_error(c, "pair_coeff 1 1 E 8.58e9 G0 30 nu 0.7", {"pair_coeff peri/shale", "nu", "0.7"});
+  expect_error(c, "pair_coeff 1 1 E 8.58e9 G0 30 poisson 0.3",
+               {"pair_coeff peri/shale", "poisson"});
   expect_error(c, "pair_coeff 1 2 E 8.58e9 G0 30", {"pair_coeff peri/shale", "per type", "1 2"});
   expect_error(c, "pair_coeff 3 3 E 8.58e9 G0 30", {"3"});
   // a type left without material: named

@@ -177,6 +177,8 @@ State variant(int n, const std::string &name)
     if (bedding) l.cmd("pair_coeff 1 1 bedding 30 E_normal 5.148e9 G0_along 62.8 nu12 0.3");
     const bool softening = (name == "softening" || name == "softening_restart");
     if (softening) l.cmd(SOFT_ROCK);
+    const bool state = (name == "state" || name == "state_restart");
+    if (state) l.cmd("pair_coeff * * E 8.58e9 KIC 0.99e6 density 2550 nu 0.2");
     l.cmds(run_fixes(name == "skin" ? "1.0e-3" : "2.5e-4"));
     if (name == "adr") l.cmds({"unfix 1", "fix 1 all peri/shale/adr"});
     if (name == "thermo") {
@@ -189,7 +191,7 @@ State variant(int n, const std::string &name)
     if (name == "straight" || name == "sort" || name == "newton_off" || name == "skin" ||
         name == "frequent_reneighbor" || name == "thermo" || name == "bedding" || no_blocks ||
         name == "softening" || name == "weibull" || name == "adr" || name == "lattice" ||
-        name == "surface") {
+        name == "surface" || name == "state") {
       l.cmd("run " + std::to_string(NSTEPS));
     } else if (name == "two_runs") {
       l.cmds({"run " + half, "run " + half});
@@ -218,7 +220,7 @@ State variant(int n, const std::string &name)
       l.cmds({"run " + half, "reset_atoms id sort yes", "run " + half});
     } else if (name == "restart" || name == "bedding_restart" || name == "softening_restart" ||
                name == "weibull_restart" || name == "lattice_restart" ||
-               name == "surface_restart") {
+               name == "surface_restart" || name == "state_restart") {
       l.cmds({"run " + half, "write_restart " + restart});
     } else if (name == "fix_balance_shift_restart") {
       l.cmds(
@@ -226,12 +228,12 @@ State variant(int n, const std::string &name)
     }
     if (name != "restart" && name != "bedding_restart" && name != "fix_balance_shift_restart" &&
         name != "softening_restart" && name != "weibull_restart" && name != "lattice_restart" &&
-        name != "surface_restart")
+        name != "surface_restart" && name != "state_restart")
       s = gather(l, comm);
   }
   if (name == "restart" || name == "bedding_restart" || name == "fix_balance_shift_restart" ||
       name == "softening_restart" || name == "weibull_restart" || name == "lattice_restart" ||
-      name == "surface_restart") {
+      name == "surface_restart" || name == "state_restart") {
     Lammps l(comm);
     l.cmd("read_restart " + restart);
     l.cmds(run_fixes());
@@ -387,6 +389,15 @@ TEST(Reproducible, SurfaceCorrectionOnAnyRankCount)
 {
   ASSERT_EQ(nprocs, 4) << "run this test under mpirun -np 4";
   expect_variant_on_any_rank_count("surface", "surface_restart", "straight");
+}
+
+// The state-based model (nu): each particle's dilatation is a sum over its
+// entries in canonical order, its coefficients go to the ghosts from their
+// owners, and the weighted volumes travel and restart with the rows
+TEST(Reproducible, StateBasedOnAnyRankCount)
+{
+  ASSERT_EQ(nprocs, 4) << "run this test under mpirun -np 4";
+  expect_variant_on_any_rank_count("state", "state_restart", "straight");
 }
 
 // Adaptive dynamic relaxation (fix peri/shale/adr): its damping is a

@@ -223,3 +223,62 @@ TEST(BondModel, InputsRoundTripThroughItsRestartRecord)
   two.resize(2);
   EXPECT_THROW(two.take_inputs(r), std::invalid_argument);
 }
+
+// the state-based model in the bond model: every bonded material with nu,
+// each pair's breaking stretch by the rule (energy: weighed by the cut
+// integrals), an interface's from its G0 and the mean cut integral; the
+// bond-based ideas refused with the type named
+TEST(BondModel, StateBasedCalibration)
+{
+  using namespace PeriShale;
+  const double delta = 2e-3;
+  BondModel b;
+  b.resize(3);
+  BondMaterial m1{20e9, 60.0}, m2{8e9, 30.0};
+  m1.lps = m2.lps = true;
+  m1.poisson = 0.2;
+  m2.poisson = 0.3;
+  const std::vector<char> forms = {0, 1, 1, 1};
+  b.calibrate(Model::THREE_D, delta, InterlayerRule::ENERGY, forms,
+              {BondMaterial{0, 0}, m1, m2, m1});
+  ASSERT_TRUE(b.state_based());
+  const LpsModuli k1 = lps_moduli(Model::THREE_D, 20e9, 0.2),
+                  k2 = lps_moduli(Model::THREE_D, 8e9, 0.3);
+  const double s1 = lps_critical_stretch(k1, 60.0, delta),
+               s2 = lps_critical_stretch(k2, 30.0, delta);
+  const double i1 = lps_cut_integral(k1, delta), i2 = lps_cut_integral(k2, delta);
+  EXPECT_DOUBLE_EQ(b.breaking_stretch(1, 1), s1);
+  EXPECT_DOUBLE_EQ(b.breaking_stretch(1, 3), s1);
+  EXPECT_NEAR(b.breaking_stretch(1, 2), std::sqrt((i1 * s1 * s1 + i2 * s2 * s2) / (i1 + i2)),
+              1e-15);
+  EXPECT_EQ(b.breaking_stretch(1, 2), b.breaking_stretch(2, 1));
+  EXPECT_NEAR(b.peak_modulus(1, 2), 15.0 * (k1.shear + k2.shear) / lps_weighted_volume(3, delta),
+              1e-6 * b.peak_modulus(1, 2));
+  // an interface: G0 = s^2 (I1 + I2) / 2
+  b.set_interface(1, 2, 10.0, 0.0);
+  b.calibrate(Model::THREE_D, delta, InterlayerRule::MIN, forms, {BondMaterial{0, 0}, m1, m2, m1});
+  EXPECT_NEAR(b.breaking_stretch(1, 2), std::sqrt(2.0 * 10.0 / (i1 + i2)), 1e-15);
+  // refused: a material without nu, an interface modulus, a strength
+  BondMaterial plain{8e9, 30.0};
+  try {
+    b.calibrate(Model::THREE_D, delta, InterlayerRule::MIN, forms,
+                {BondMaterial{0, 0}, m1, plain, m1});
+    FAIL() << "no error for a material without nu";
+  } catch (StateBasedError &e) {
+    EXPECT_EQ(e.itype, 2);
+  }
+  b.set_interface(1, 2, 10.0, 5e9);
+  EXPECT_THROW(b.calibrate(Model::THREE_D, delta, InterlayerRule::MIN, forms,
+                           {BondMaterial{0, 0}, m1, m2, m1}),
+               StateBasedError);
+  b.set_interface(1, 2, 0.0, 0.0);
+  BondMaterial strong = m2;
+  strong.strength = 5e6;
+  EXPECT_THROW(b.calibrate(Model::THREE_D, delta, InterlayerRule::MIN, forms,
+                           {BondMaterial{0, 0}, m1, strong, m1}),
+               StateBasedError);
+  // without nu anywhere: the bond-based model
+  b.calibrate(Model::THREE_D, delta, InterlayerRule::MIN, forms,
+              {BondMaterial{0, 0}, BondMaterial{20e9, 60.0}, plain, plain});
+  EXPECT_FALSE(b.state_based());
+}

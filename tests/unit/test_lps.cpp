@@ -134,3 +134,32 @@ TEST(Lps, BadInput)
   EXPECT_THROW(lps_critical_stretch(lps_moduli(Model::THREE_D, 1e9, 0.25), 0.0, 1e-3),
                std::invalid_argument);
 }
+
+// the energy density from the family sums P, Q, R is the one from theta and
+// the deviatoric sum: sum w (e - theta xi / d)^2 V expands to P - 2 theta Q
+// / d + theta^2 R / d^2 (the kernel's dissipation and energy use the sums)
+TEST(Lps, EnergyFromFamilySums)
+{
+  const LpsModuli k = lps_moduli(Model::THREE_D, 20e9, 0.3);
+  const double w[3] = {2.0, 1.5, 0.7}, xi[3] = {1e-3, 1.4e-3, 2.1e-3}, e[3] = {1e-6, -3e-7, 2e-6};
+  double p = 0.0, q = 0.0, r = 0.0;
+  for (int b = 0; b < 3; b++) {
+    p += w[b] * e[b] * e[b];
+    q += w[b] * xi[b] * e[b];
+    r += w[b] * xi[b] * xi[b];
+  }
+  const double m = 1.3 * r;    // (some bonds broken: R < m)
+  const double theta = 3.0 * q / m;
+  double dev = 0.0;
+  for (int b = 0; b < 3; b++) dev += w[b] * std::pow(e[b] - theta * xi[b] / 3.0, 2);
+  EXPECT_NEAR(lps_energy_density_of_sums(k, m, p, q, r) / lps_energy_density(k, theta, m, dev), 1.0,
+              1e-12);
+  // the dilatation coefficient vanishes at the bond-based ratio
+  EXPECT_NEAR(lps_dilatation_coefficient(lps_moduli(Model::THREE_D, 20e9, 0.25)) / 20e9, 0.0,
+              1e-15);
+  EXPECT_NEAR(lps_dilatation_coefficient(lps_moduli(Model::PLANE_STRESS, 20e9, 1.0 / 3.0)) / 20e9,
+              0.0, 1e-15);
+  // the cut integral gives the critical stretch: G0 = s_c^2 I
+  const double sc = lps_critical_stretch(k, 50.0, 2e-3);
+  EXPECT_NEAR(sc * sc * lps_cut_integral(k, 2e-3) / 50.0, 1.0, 1e-12);
+}

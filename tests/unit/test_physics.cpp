@@ -319,7 +319,7 @@ TEST(Material, Keywords)
   EXPECT_THROW(parse_material_keywords({"E", "1e9", "G0", "10", "KIC", "1"}),
                std::invalid_argument);
   EXPECT_THROW(parse_material_keywords({"E", "1e9", "G0"}), std::invalid_argument);
-  EXPECT_THROW(parse_material_keywords({"E", "1e9", "G0", "10", "nu", "0.3"}),
+  EXPECT_THROW(parse_material_keywords({"E", "1e9", "G0", "10", "poisson", "0.3"}),
                std::invalid_argument);
   EXPECT_THROW(parse_material_keywords({"E", "-1e9", "G0", "10"}), std::invalid_argument);
 }
@@ -386,5 +386,30 @@ TEST(Physics, MaterialRecordRoundTrip)
     EXPECT_EQ(back.fracture, m.fracture);
     EXPECT_EQ(back.fracture_value, m.fracture_value);
     EXPECT_EQ(back.density, m.density);
+  }
+}
+
+// nu on a material line or in pair_coeff's keywords: the state-based model's
+// Poisson ratio, given or not (the bond-based model); in (-1, 0.5); a
+// toughness converts with it in plane strain and 3d
+TEST(Material, PoissonRatio)
+{
+  const auto m = parse_material_line("glass_nu 72e9 G0 3.8 2440 nu 0.22");
+  EXPECT_TRUE(m.poisson_given);
+  EXPECT_DOUBLE_EQ(m.poisson, 0.22);
+  EXPECT_DOUBLE_EQ(m.density, 2440.0);
+  EXPECT_FALSE(parse_material_line("glass 72e9 G0 3.8 2440").poisson_given);
+  const auto k = parse_material_keywords({"E", "8.58e9", "KIC", "0.99e6", "nu", "0.2"});
+  EXPECT_TRUE(k.poisson_given);
+  EXPECT_NEAR(k.g0(Model::THREE_D), 0.99e6 * 0.99e6 / 8.58e9 * (1.0 - 0.04), 1e-9);
+  EXPECT_NEAR(k.g0(Model::PLANE_STRESS), 0.99e6 * 0.99e6 / 8.58e9, 1e-9);
+  for (const char *bad :
+       {"x 1e9 G0 1 nu 0.5", "x 1e9 G0 1 nu -1", "x 1e9 G0 1 nu a", "x 1e9 G0 1 nu"})
+    EXPECT_THROW(parse_material_line(bad), std::invalid_argument) << bad;
+  try {
+    parse_material_line("rock 1e9 G0 1 nu 0.7");
+    FAIL();
+  } catch (std::invalid_argument &e) {
+    EXPECT_NE(std::string(e.what()).find("0.7"), std::string::npos) << e.what();
   }
 }
