@@ -655,6 +655,13 @@ void PairPeriShale::setup_tables()
   } catch (std::invalid_argument &e) {
     error->all(FLERR, "Pair style peri/shale {}", e.what());
   }
+  // (the state-based model's weighted volumes correct free surfaces
+  // themselves; the energy method's factors scale bond-based bonds)
+  if (bmodel.state_based() && cfg.surface)
+    error->all(FLERR,
+               "Pair style peri/shale surface energy: the materials have a Poisson ratio (nu), "
+               "the state-based model, whose weighted volumes already correct free surfaces; use "
+               "surface none");
   // a ply whose tensor the lattice cannot hold: the nearest it can
   if (bmodel.lattice_calibrated() && !reported && comm->me == 0)
     for (int i = 1; i <= ntypes; i++)

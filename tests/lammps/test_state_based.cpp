@@ -322,6 +322,7 @@ TEST(StateBased, BadInput)
   fails({a, "pair_coeff 2 2 E 9e9 G0 100 density 2550 nu 0.2",
          "pair_coeff 1 2 interface G0 20 E 5e9"},
         "", {"nu", "interface 1 2", "modulus"});
+  fails({a, a2}, "surface energy", {"surface energy", "nu", "surface none"});
   fails({a, a2}, "timestep_estimate network", {"timestep_estimate network", "state-based"});
   fails({a, a2, "fix r all peri/shale/adr"}, "", {"peri/shale/adr", "nu"});
   // (nu itself: in (-1, 0.5), a number)
