@@ -93,7 +93,8 @@ set(PERI_SHALE_PURE_SOURCES ${PERI_SHALE_DIR}/peri_shale_physics.cpp
                             ${PERI_SHALE_DIR}/peri_shale_weibull.cpp
                             ${PERI_SHALE_DIR}/peri_shale_lattice_calibration.cpp
                             ${PERI_SHALE_DIR}/peri_shale_surface.cpp
-                            ${PERI_SHALE_DIR}/peri_shale_lps.cpp)
+                            ${PERI_SHALE_DIR}/peri_shale_lps.cpp
+                            ${PERI_SHALE_DIR}/peri_shale_state_rows.cpp)
 # the vectorised bond rows: no fused multiply-add (every runtime clone rounds
 # as the baseline does, bitwise) and a sqrt without errno (so it vectorises);
 # source properties are per directory: set for the directory of each target
@@ -114,7 +115,8 @@ endif()
 # (per directory: called for the directory of each target that compiles them)
 macro(peri_shale_kernel_flags)
   set_source_files_properties(${PERI_SHALE_DIR}/peri_shale_bond_rows.cpp
-    ${PERI_SHALE_DIR}/peri_shale_bond_blocks.cpp ${ARGN}
+    ${PERI_SHALE_DIR}/peri_shale_bond_blocks.cpp ${PERI_SHALE_DIR}/peri_shale_state_rows.cpp
+    ${ARGN}
     PROPERTIES COMPILE_OPTIONS "${PERI_SHALE_KERNEL_FLAGS_default}")
   set_source_files_properties(${PERI_SHALE_DIR}/peri_shale_bond_blocks_avx2.cpp ${ARGN}
     PROPERTIES COMPILE_OPTIONS "${PERI_SHALE_KERNEL_FLAGS_avx2}")

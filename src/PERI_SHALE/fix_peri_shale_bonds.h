@@ -106,7 +106,8 @@ class FixPeriShaleBonds : public Fix {
   double *const *reference_length() const { return r0; }
   // per entry, for the kernel (valid from re-neighboring to re-neighboring):
   // K = c(xi) A_j / xi, the force density per unit of (r - xi)/r along the
-  // bond. Broken and lost entries have partner index -1.
+  // bond (the state-based model: w(xi) A_j, the influence times the
+  // partner's area or volume). Broken and lost entries have partner index -1.
   double *const *bond_stiffness() const { return kbond; }
   // with anisotropic plies (else nullptr): per entry the micro-modulus
   // factor g and the breaking stretch, and per row the smallest breaking

@@ -186,27 +186,15 @@ double PairPeriShale::state_energy_density(int i, int *const *jlocal) const
 {
   const double *wvol = bonds->weighted_volume();
   if (!wvol || !(wvol[i] > 0.0)) return 0.0;
-  double **x = atom->x;
-  const double *vfrac = atom->vfrac;
-  const int *npartner = bonds->npartner_of();
-  double *const *r0 = bonds->reference_length();
-  const double delta = cfg.horizon, inv_h = inv_thickness();
-  const bool twod = domain->dimension == 2;
-  double p = 0.0, q = 0.0, r = 0.0;
-  for (int k = 0; k < npartner[i]; k++) {
-    const int j = jlocal[i][k];
-    if (j < 0) continue;
-    const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1];
-    const double dz = twod ? 0.0 : x[j][2] - x[i][2];
-    const double xi = r0[i][k];
-    const double e = sqrt(dx * dx + dy * dy + dz * dz) - xi;
-    const double wa = PeriShale::lps_influence(xi, delta) * vfrac[j] * inv_h;
-    p += wa * e * e;
-    q += wa * xi * e;
-    r += wa * xi * xi;
-  }
-  return PeriShale::lps_energy_density_of_sums(bmodel.lps_moduli_of(atom->type[i]), wvol[i], p, q,
-                                               r);
+  const int n = bonds->npartner_of()[i];
+  const PeriShale::StateRow row{
+      n, jlocal[i], bonds->reference_length()[i], bonds->bond_stiffness()[i], atom->x[0], i};
+  std::vector<double> len(n + PeriShale::BOND_LANES), scratch(PeriShale::state_row_scratch(n));
+  double pqr[3];
+  PeriShale::state_row_lengths(row, domain->dimension, len.data());
+  PeriShale::state_row_sums(row, len.data(), scratch.data(), pqr);
+  return PeriShale::lps_energy_density_of_sums(bmodel.lps_moduli_of(atom->type[i]), wvol[i], pqr[0],
+                                               pqr[1], pqr[2]);
 }
 
 /* ----------------------------------------------------------------------

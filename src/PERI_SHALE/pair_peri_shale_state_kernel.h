@@ -19,7 +19,8 @@
    Each particle writes its own entries and its own force only, so the
    result is bitwise the same on any rank count, thread count and after a
    restart (the ghosts' coefficients are their owners' bits, and b_i + b_j
-   is b_j + b_i). No rows, no blocks: every entry in the exact loop.
+   is b_j + b_i). The row sums are the vectorised ones of
+   peri_shale_state_rows.h; the breaking decisions and the tallies scalar.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_PAIR_PERI_SHALE_STATE_KERNEL_H
@@ -27,8 +28,10 @@
 
 #include "pair_peri_shale_kernel.h"
 #include "peri_shale_lps.h"
+#include "peri_shale_state_rows.h"
 
 #include <cmath>
+#include <vector>
 
 namespace LAMMPS_NS {
 
@@ -44,6 +47,17 @@ struct PairPeriShaleStateLoops {
   // came); EVFLAG: energy density and virial through tally
   template <int EVFLAG, int TWOD, class Tally>
   void forces(int ifrom, int ito, double **f, Tally &tally) const;
+  // row i as the state rows read it (peri_shale_state_rows.h)
+  PeriShale::StateRow row(int i) const
+  {
+    FixPeriShaleBonds *b = l.bonds;
+    return {b->npartner_of()[i],
+            b->partner_index()[i],
+            b->reference_length()[i],
+            b->bond_stiffness()[i],
+            l.x,
+            i};
+  }
 };
 
 template <int TWOD>
@@ -54,65 +68,64 @@ void PairPeriShaleStateLoops::states(int ifrom, int ito, double &dissipated, big
   FixPeriShaleBonds *bonds = l.bonds;
   const tagint *ids = bonds->list_ids();
   const int *nofail = bonds->nofail_flags();
-  const int *npartner = bonds->npartner_of();
-  int *const *jlocal = bonds->partner_index();
-  double *const *r0 = bonds->reference_length();
-  const double delta = bmodel.horizon();
+  const int stride = bonds->max_partner();
+  std::vector<double> len(stride + PeriShale::BOND_LANES),
+      scratch(PeriShale::state_row_scratch(stride));
   const double d = TWOD ? 2.0 : 3.0;
   for (int i = ifrom; i < ito; i++) {
     const int it = l.type[i];
     const PeriShale::LpsModuli &km = bmodel.lps_moduli_of(it);
     const double *sc_i = bmodel.breaking_stretches(it);
+    const double smin = bmodel.min_breaking_stretch(it);
     const double m = wvol[i];
-    int *ij = jlocal[i];
-    const double *ir0 = r0[i];
-    const int inofail = nofail[i];
-    const double xi0 = xx[3 * i], xi1 = xx[3 * i + 1], xi2 = xx[3 * i + 2];
-    // the family sums of the intact bonds and of those that break now
-    double p = 0.0, q = 0.0, r = 0.0, pb = 0.0, qb = 0.0, rb = 0.0;
+    const PeriShale::StateRow r = row(i);
+    int *ij = bonds->partner_index()[i];
+    // the lengths and sums in one pass where no entry may break (the row's
+    // smallest breaking stretch), else the decisions first
+    double pqr[3];
+    double pb = 0.0, qb = 0.0, rb = 0.0;
     bool changed = false, broke = false;
-    for (int k = 0; k < npartner[i]; k++) {
+    const int inofail = nofail[i];
+    const int suspect = PeriShale::state_row_states(r, TWOD ? 2 : 3, smin, l.reach, len.data(),
+                                                    scratch.data(), pqr);
+    for (int k = 0; suspect && k < r.n; k++) {
       const int j = ij[k];
       if (j < 0) continue;
-      const double dx = xx[3 * j] - xi0, dy = xx[3 * j + 1] - xi1;
-      const double dz = TWOD ? 0.0 : xx[3 * j + 2] - xi2;
-      const double len = sqrt(dx * dx + dy * dy + dz * dz);
-      const double xi = ir0[k];
-      if (len > l.reach) {
+      const double xi = r.xi[k], lk = len[k];
+      if (!(lk > l.reach) && !PeriShale::BondModel::breaks(lk, xi, smin)) continue;
+      if (lk > l.reach) {
         // (beyond the reach every decomposition sees: lost, as bond-based)
-        if (l.log_breaks) l.log_break(i, j, len, xi, 1);
+        if (l.log_breaks) l.log_break(i, j, lk, xi, 1);
         ij[k] = -static_cast<int>(ids[j]);
         changed = true;
         lost++;
         continue;
       }
-      const double e = len - xi;
-      const double wa = PeriShale::lps_influence(xi, delta) * l.vfrac[j] * l.inv_h;
-      if (PeriShale::BondModel::breaks(len, xi, sc_i[l.type[j]]) && !(inofail | nofail[j]) &&
+      if (PeriShale::BondModel::breaks(lk, xi, sc_i[l.type[j]]) && !(inofail | nofail[j]) &&
           !l.freeze) {
+        const double e = lk - xi, wa = r.wa[k];
         pb += wa * e * e;
         qb += wa * xi * e;
         rb += wa * xi * xi;
-        if (l.log_breaks) l.log_break(i, j, len, xi, 0);
+        if (l.log_breaks) l.log_break(i, j, lk, xi, 0);
         ij[k] = -static_cast<int>(ids[j]);
         changed = broke = true;
-        continue;
       }
-      p += wa * e * e;
-      q += wa * xi * e;
-      r += wa * xi * xi;
     }
-    const double theta = (m > 0.0) ? d * q / m : 0.0;
+    if (suspect) PeriShale::state_row_sums(r, len.data(), scratch.data(), pqr);
+    const double theta = (m > 0.0) ? d * pqr[1] / m : 0.0;
     coef[3 * i] = (m > 0.0) ? PeriShale::lps_dilatation_coefficient(km) * theta / m : 0.0;
     coef[3 * i + 1] = (m > 0.0) ? d * (d + 2.0) * km.shear / m : 0.0;
     coef[3 * i + 2] = theta;
     if (broke) {
       // the particle's strain energy with its broken bonds and without
-      const double before = PeriShale::lps_energy_density_of_sums(km, m, p + pb, q + qb, r + rb);
-      const double after = PeriShale::lps_energy_density_of_sums(km, m, p, q, r);
+      const double before =
+          PeriShale::lps_energy_density_of_sums(km, m, pqr[0] + pb, pqr[1] + qb, pqr[2] + rb);
+      const double after = PeriShale::lps_energy_density_of_sums(km, m, pqr[0], pqr[1], pqr[2]);
       dissipated += (before - after) * l.vfrac[i] * l.inv_h;
     }
     if (changed) bonds->recount_row(i);
+    (void) xx;
   }
 }
 
@@ -121,48 +134,41 @@ void PairPeriShaleStateLoops::forces(int ifrom, int ito, double **f, Tally &tall
 {
   const double *const xx = l.x;
   const PeriShale::BondModel &bmodel = *l.model;
-  FixPeriShaleBonds *bonds = l.bonds;
-  const int *npartner = bonds->npartner_of();
-  int *const *jlocal = bonds->partner_index();
-  double *const *r0 = bonds->reference_length();
-  const double delta = bmodel.horizon();
+  const int stride = l.bonds->max_partner();
+  std::vector<double> scratch(PeriShale::state_row_scratch(stride)),
+      len(EVFLAG ? stride + PeriShale::BOND_LANES : 0);
   for (int i = ifrom; i < ito; i++) {
-    const int *ij = jlocal[i];
-    const double *ir0 = r0[i];
+    const PeriShale::StateRow r = row(i);
+    double out[3];
+    PeriShale::state_row_force(r, TWOD ? 2 : 3, coef, scratch.data(), out);
+    f[i][0] += out[0];
+    f[i][1] += out[1];
+    f[i][2] += out[2];
+    if (!EVFLAG) continue;
+    // the tallies: each bond's virial (this end's half), the particle's
+    // energy density whole (the tally halves it)
     const double ai = coef[3 * i], bi = coef[3 * i + 1];
     const double vi = l.vfrac[i] * l.inv_h;
     const double xi0 = xx[3 * i], xi1 = xx[3 * i + 1], xi2 = xx[3 * i + 2];
-    double f0 = 0.0, f1 = 0.0, f2 = 0.0, p = 0.0, q = 0.0, r = 0.0;
-    for (int k = 0; k < npartner[i]; k++) {
-      const int j = ij[k];
+    for (int k = 0; k < r.n; k++) {
+      const int j = r.j[k];
       if (j < 0) continue;
       const double dx = xx[3 * j] - xi0, dy = xx[3 * j + 1] - xi1;
       const double dz = TWOD ? 0.0 : xx[3 * j + 2] - xi2;
-      const double len = sqrt(dx * dx + dy * dy + dz * dz);
-      const double xi = ir0[k];
-      const double e = len - xi;
-      const double wa = PeriShale::lps_influence(xi, delta) * l.vfrac[j] * l.inv_h;
-      const double fmag = (bi + coef[3 * j + 1]) * e * wa + (ai + coef[3 * j]) * xi * wa;
-      const double fk = (len > 0.0) ? fmag / len : 0.0;
-      f0 += fk * dx;
-      f1 += fk * dy;
-      f2 += fk * dz;
-      if (EVFLAG) {
-        p += wa * e * e;
-        q += wa * xi * e;
-        r += wa * xi * xi;
-        tally(i, 0.0, -fk * vi, -dx, -dy, -dz);
-      }
+      const double rr = sqrt(dx * dx + dy * dy + dz * dz);
+      if (!(rr > 0.0)) continue;
+      const double e = rr - r.xi[k];
+      const double fk = ((bi + coef[3 * j + 1]) * e + (ai + coef[3 * j]) * r.xi[k]) * r.wa[k] / rr;
+      tally(i, 0.0, -fk * vi, -dx, -dy, -dz);
     }
-    f[i][0] += f0;
-    f[i][1] += f1;
-    f[i][2] += f2;
-    if (EVFLAG && l.eflag) {
-      // the particle's energy density, tallied whole (the tally halves it)
+    if (l.eflag) {
       const double m = wvol[i];
-      const double w = (m > 0.0)
-          ? PeriShale::lps_energy_density_of_sums(bmodel.lps_moduli_of(l.type[i]), m, p, q, r)
-          : 0.0;
+      double pqr[3];
+      PeriShale::state_row_lengths(r, TWOD ? 2 : 3, len.data());
+      PeriShale::state_row_sums(r, len.data(), scratch.data(), pqr);
+      const double w = (m > 0.0) ? PeriShale::lps_energy_density_of_sums(
+                                       bmodel.lps_moduli_of(l.type[i]), m, pqr[0], pqr[1], pqr[2])
+                                 : 0.0;
       tally(i, 2.0 * w, 0.0, 0.0, 0.0, 0.0);
     }
   }

@@ -209,8 +209,11 @@ class BondModel {
   // the stiffness the force loops use, K = c(xi) A_j / xi: the force
   // density per unit of (r - xi) / r along the bond, for a partner of area
   // (2d) or volume (3d) a_j
+  // (the state-based model: the entry's influence times the partner's area
+  // or volume, w(xi) A_j, what its loops read; peri_shale_state_rows.h)
   double entry_stiffness(int i, int j, double xi, double a_j, double g = 1.0) const
   {
+    if (nlps > 0) return lps_influence(xi, delta) * a_j;
     return micro_modulus(i, j, xi, g) * a_j / xi;
   }
   // the breaking test: a bond of reference length xi stretched to length
