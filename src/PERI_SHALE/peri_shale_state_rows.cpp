@@ -72,13 +72,17 @@ namespace {
                                    double *__restrict tp, double *__restrict tq,
                                    double *__restrict tr)
   {
+    // (selects, not products with 0: a broken entry's reference length and
+    // factor may be anything, even NaN after a restart, which does not
+    // store them)
     for (int k = 0; k < n; k++) {
-      const double live = (jl[k] >= 0) ? 1.0 : 0.0;
-      const double w = wa[k] * live;
+      const bool live = jl[k] >= 0;
+      const double w = wa[k];
       const double e = len[k] - xi[k];
-      tp[k] = w * e * e;
-      tq[k] = w * xi[k] * e;
-      tr[k] = w * xi[k] * xi[k];
+      const double p = w * e * e, q = w * xi[k] * e, r = w * xi[k] * xi[k];
+      tp[k] = live ? p : 0.0;
+      tq[k] = live ? q : 0.0;
+      tr[k] = live ? r : 0.0;
     }
   }
 

@@ -7,6 +7,7 @@
 
 #include "peri_shale_lps.h"
 #include "peri_shale_physics.h"
+#include "peri_shale_state_rows.h"
 
 #include "gtest/gtest.h"
 
@@ -162,4 +163,67 @@ TEST(Lps, EnergyFromFamilySums)
   // the cut integral gives the critical stretch: G0 = s_c^2 I
   const double sc = lps_critical_stretch(k, 50.0, 2e-3);
   EXPECT_NEAR(sc * sc * lps_cut_integral(k, 2e-3) / 50.0, 1.0, 1e-12);
+}
+
+// the vectorised state rows against plain loops: the same sums and force to
+// round-off, broken entries ignored even when their reference length and
+// factor are NaN (a restart stores neither: NaN once made every sum NaN)
+TEST(StateRows, MatchPlainLoopsAndIgnoreBrokenEntries)
+{
+  const int n = 29, natoms = 40;
+  std::vector<double> x(3 * natoms), coef(3 * natoms), xi(n), wa(n);
+  std::vector<int> j(n);
+  unsigned s = 12345u;
+  auto uni = [&s]() {
+    s = s * 1664525u + 1013904223u;
+    return (s >> 8) * (1.0 / 16777216.0);
+  };
+  for (int a = 0; a < natoms; a++)
+    for (int c = 0; c < 3; c++) {
+      x[3 * a + c] = 1e-3 * uni();
+      coef[3 * a + c] = 1e12 * (uni() - 0.3);
+    }
+  const double nan = std::nan("");
+  for (int k = 0; k < n; k++) {
+    j[k] = (k % 5 == 3) ? -(k + 2) : 1 + (k % (natoms - 1));
+    const int jj = j[k] < 0 ? 0 : j[k];
+    double d2 = 0.0;
+    for (int c = 0; c < 3; c++) d2 += std::pow(x[3 * jj + c] - x[c], 2);
+    xi[k] = j[k] < 0 ? nan : std::sqrt(d2) * (1.0 - 1e-4 * uni());
+    wa[k] = j[k] < 0 ? nan : 1e-9 * (1.0 + uni());
+  }
+  for (int dim : {2, 3}) {
+    const StateRow row{n, j.data(), xi.data(), wa.data(), x.data(), 0};
+    std::vector<double> len(n + 8), scratch(state_row_scratch(n));
+    double pqr[3], f[3];
+    state_row_lengths(row, dim, len.data());
+    state_row_sums(row, len.data(), scratch.data(), pqr);
+    state_row_force(row, dim, coef.data(), scratch.data(), f);
+    double p = 0, q = 0, r = 0, g[3] = {0, 0, 0};
+    for (int k = 0; k < n; k++) {
+      if (j[k] < 0) continue;
+      double d[3] = {0, 0, 0}, l2 = 0;
+      for (int c = 0; c < dim; c++) {
+        d[c] = x[3 * j[k] + c] - x[c];
+        l2 += d[c] * d[c];
+      }
+      const double l = std::sqrt(l2), e = l - xi[k];
+      p += wa[k] * e * e;
+      q += wa[k] * xi[k] * e;
+      r += wa[k] * xi[k] * xi[k];
+      const double fk =
+          ((coef[1] + coef[3 * j[k] + 1]) * e + (coef[0] + coef[3 * j[k]]) * xi[k]) * wa[k] / l;
+      for (int c = 0; c < 3; c++) g[c] += fk * d[c];
+    }
+    EXPECT_NEAR(pqr[0] / p, 1.0, 1e-12) << dim;
+    EXPECT_NEAR(pqr[1] / q, 1.0, 1e-12) << dim;
+    EXPECT_NEAR(pqr[2] / r, 1.0, 1e-12) << dim;
+    const double gmax = std::max(std::fabs(g[0]), std::fabs(g[1]));
+    for (int c = 0; c < 3; c++) EXPECT_NEAR(f[c], g[c], 1e-12 * gmax) << dim << " " << c;
+    // the quick test: no intact entry beyond the row's stretch here
+    double pqr2[3];
+    EXPECT_EQ(state_row_states(row, dim, 1.0, 1.0, len.data(), scratch.data(), pqr2), 0);
+    EXPECT_EQ(pqr2[1], pqr[1]);
+    EXPECT_EQ(state_row_states(row, dim, -0.5, 1.0, len.data(), scratch.data(), pqr2), 1);
+  }
 }
