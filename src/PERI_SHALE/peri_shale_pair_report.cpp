@@ -16,7 +16,8 @@ std::string pair_settings_report(const PairSettings &s, int dimension, double th
                                  double dx, const std::string &dx_source)
 {
   std::string mesg = fmt::format(
-      "PERI_SHALE pair peri/shale: horizon {:.6g} m, model {} (nu = {:.4g}), interlayer rule {}",
+      "PERI_SHALE pair peri/shale: horizon {:.6g} m, model {} (bond-based nu = {:.4g}), interlayer "
+      "rule {}",
       s.horizon, model_name(s.model), poisson_ratio(s.model), interlayer_rule_name(s.rule));
   if (dimension == 2)
     mesg += fmt::format(", thickness {:.6g} m ({})", thickness,
@@ -165,6 +166,12 @@ std::string pair_type_report(const BondModel &model, InterlayerRule rule,
                         m.strength > 0.0 ? fmt::format(", strength {:.6g} Pa", m.strength)
                                          : std::string(),
                         model.peak_modulus(i, i), model.breaking_stretch(i, i));
+    if (model.state_based())
+      mesg +=
+          fmt::format("    state-based (linear peridynamic solid): nu = {:.4g}, K = {:.6g} Pa, mu "
+                      "= {:.6g} Pa (c0 above: its deviatoric part's), s0 from the cut "
+                      "integral\n",
+                      m.poisson, model.lps_moduli_of(i).bulk, model.lps_moduli_of(i).shear);
     mesg += softening_report(model, i, i);
     if (model.weibull_modulus_shape(i) > 0.0 || model.weibull_strength_shape(i) > 0.0)
       mesg += fmt::format("    Weibull heterogeneity (seed {}): per-particle factors of mean 1, "

@@ -111,15 +111,40 @@ TEST(PairReport, SettingsLines)
   s.horizon = 0.002;
   const std::string a =
       PeriShale::pair_settings_report(s, 2, 5e-4, "avx2", "avx512f", 5e-4, "lattice");
-  EXPECT_EQ(a,
-            "PERI_SHALE pair peri/shale: horizon 0.002 m, model plane_stress (nu = 0.3333), "
-            "interlayer rule min, thickness 0.0005 m (z box length), contact off, bond rows "
-            "avx2, bond blocks avx512f\n"
-            "  m = delta/dx = 4 (dx = 0.0005 m from lattice)\n");
+  EXPECT_EQ(
+      a,
+      "PERI_SHALE pair peri/shale: horizon 0.002 m, model plane_stress (bond-based nu = 0.3333), "
+      "interlayer rule min, thickness 0.0005 m (z box length), contact off, bond rows "
+      "avx2, bond blocks avx512f\n"
+      "  m = delta/dx = 4 (dx = 0.0005 m from lattice)\n");
   s.model = Model::THREE_D;
   s.contact = 1;
   s.blocks = 0;
   EXPECT_EQ(PeriShale::pair_settings_report(s, 3, 1.0, "default", "default", 0.0, "lattice"),
-            "PERI_SHALE pair peri/shale: horizon 0.002 m, model 3d (nu = 0.25), interlayer rule "
+            "PERI_SHALE pair peri/shale: horizon 0.002 m, model 3d (bond-based nu = 0.25), "
+            "interlayer rule "
             "min, contact on, bond rows default\n");
+}
+
+// a state-based material says so, with its nu and moduli
+TEST(PairReport, StateBasedTypeLine)
+{
+  Material m;
+  m.name = "glass_nu";
+  m.youngs_modulus = 72e9;
+  m.fracture_value = 3.8;
+  m.poisson_given = true;
+  m.poisson = 0.22;
+  BondModel model;
+  model.resize(1);
+  PeriShale::BondMaterial bm{72e9, 3.8};
+  bm.lps = true;
+  bm.poisson = 0.22;
+  model.calibrate(Model::PLANE_STRESS, 2e-3, InterlayerRule::MIN, {0, 1},
+                  {PeriShale::BondMaterial{0, 0}, bm});
+  const std::string r = PeriShale::pair_type_report(model, InterlayerRule::MIN, {m}, {-1, 0});
+  EXPECT_NE(r.find("state-based (linear peridynamic solid): nu = 0.22, K = 4.61538e+10 Pa, mu = "
+                   "2.95082e+10 Pa"),
+            std::string::npos)
+      << r;
 }
