@@ -117,6 +117,38 @@ namespace {
       if (DIM == 3) t2[k] = fk * dz;
     }
   }
+
+  // the lengths, whether an intact entry may break or be lost, and the
+  // sums' terms (the same arithmetic as lengths() and sum_terms()), in one
+  // pass over the partners
+  template <int DIM>
+  PERI_SHALE_INLINE int states_terms(int n, int i, const int *__restrict jl,
+                                     const double *__restrict xi, const double *__restrict wa,
+                                     const double *__restrict x, double smin, double reach,
+                                     double *__restrict len, double *__restrict tp,
+                                     double *__restrict tq, double *__restrict tr)
+  {
+    const double x0 = x[3 * i], x1 = x[3 * i + 1], x2 = x[3 * i + 2];
+    int suspect = 0;
+    for (int k = 0; k < n; k++) {
+      const int j = jl[k];
+      const int js = j & ~(j >> 31);
+      const double dx = x[3 * js] - x0;
+      const double dy = x[3 * js + 1] - x1;
+      const double dz = (DIM == 3) ? x[3 * js + 2] - x2 : 0.0;
+      const double l = std::sqrt(dx * dx + dy * dy + dz * dz);
+      len[k] = l;
+      const int live = j >= 0;
+      const double xk = xi[k], w = wa[k];
+      suspect |= live & ((l > xk + smin * xk) | (l > reach));
+      const double e = l - xk;
+      const double p = w * e * e, q = w * xk * e, r = w * xk * xk;
+      tp[k] = live ? p : 0.0;
+      tq[k] = live ? q : 0.0;
+      tr[k] = live ? r : 0.0;
+    }
+    return suspect;
+  }
 }    // namespace
 
 PERI_SHALE_CLONES void state_row_lengths(const StateRow &row, int dimension, double *len)
@@ -140,15 +172,11 @@ PERI_SHALE_CLONES int state_row_states(const StateRow &row, int dimension, doubl
                                        double reach, double *len, double *scratch, double *pqr)
 {
   const int n = row.n, np = padded(n);
-  lengths(n, row.i, dimension == 3, row.j, row.x, len);
-  int suspect = 0;
-  const int *__restrict jl = row.j;
-  const double *__restrict xi = row.xi;
-  for (int k = 0; k < n; k++)
-    suspect |= (jl[k] >= 0) & ((len[k] > xi[k] + smin * xi[k]) | (len[k] > reach));
-  if (suspect) return 1;
   double *tp = scratch, *tq = scratch + np, *tr = scratch + 2 * np;
-  sum_terms(n, row.j, row.xi, row.wa, len, tp, tq, tr);
+  const int suspect = (dimension == 3)
+      ? states_terms<3>(n, row.i, row.j, row.xi, row.wa, row.x, smin, reach, len, tp, tq, tr)
+      : states_terms<2>(n, row.i, row.j, row.xi, row.wa, row.x, smin, reach, len, tp, tq, tr);
+  if (suspect) return 1;
   for (int k = n; k < np; k++) tp[k] = tq[k] = tr[k] = 0.0;
   pqr[0] = lanes_sum(tp, np);
   pqr[1] = lanes_sum(tq, np);
