@@ -71,13 +71,20 @@ done
   --title "S1 Longmaxi, step tension 8.5 MPa, dx = 0.5 mm, m = 4" \
   --panel-title "bond-based (longmaxi), t = {t}" \
   --panel-title "state-based (longmaxi_nu, nu = 0.2), t = {t}" > /dev/null
+# (in.s4's dump has x y but no z, which the tool needs: a copy with z = 0)
+withz() {    # name: WORK/name_damage.dump -> WORK/name_damage_z.dump
+  awk '/^ITEM: ATOMS/ { sub(/ x y /, " x y z "); atoms = 1; print; next }
+       /^ITEM:/ { atoms = 0 }
+       atoms { $4 = $4 " 0" } { print }' "$WORK/$1_damage.dump" > "$WORK/$1_damage_z.dump"
+  echo "$WORK/$1_damage_z.dump"
+}
 maps=() titles=()
 for sfx in "" _nu; do
   for th in 0 30 60 90; do
-    maps+=("$WORK/s4_theta$th${sfx}_damage.dump")
+    maps+=("$(withz "s4_theta$th$sfx")")
     titles+=(--panel-title "theta = $th deg, t = {t}")
   done
-  maps+=("$WORK/s4_noplanes${sfx}_damage.dump")
+  maps+=("$(withz "s4_noplanes$sfx")")
   titles+=(--panel-title "no bedding planes, t = {t}")
 done
 "$PYTHON" "$PLOT" "${maps[@]}" -o "$FIGS/verification_lps_s4.png" --vmin 0 --vmax 1 \
