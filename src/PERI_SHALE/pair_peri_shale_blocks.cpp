@@ -80,6 +80,7 @@ void PairPeriShaleBlocks::rebuild_if_needed(FixPeriShaleBonds *bonds, const doub
   const int nlocal = atom->nlocal, nall = atom->nlocal + atom->nghost;
   if (refresh == bonds->refresh_count() && built_nlocal == nlocal && built_nall == nall) return;
   refresh = bonds->refresh_count();
+  nbuilds++;
   built_nlocal = nlocal;
   built_nall = nall;
   // a build costs some 16 (2d) to 35 (3d) steps of what the blocks save:
@@ -202,19 +203,45 @@ bool PairPeriShaleBlocks::step(bool enabled, FixPeriShaleBonds *bonds, const dou
   steps_in_blocks += particles_in_blocks();
   // (cleared by the row loop as it takes them)
   exact.resize(atom->nlocal, 0);
+  // (the positions' copy on the OpenMP style's threads too: each grid
+  // cell is written by one copy entry, so any split gives the same grid)
   double *const *x = atom->x;
-  for (auto &lb : lattice)
-    for (const auto &c : lb.copy) {
-      lb.grid[0][c.second] = x[c.first][0];
-      lb.grid[1][c.second] = x[c.first][1];
-      lb.grid[2][c.second] = x[c.first][2];
+  const int nthreads = comm->nthreads;
+  for (auto &lb : lattice) {
+    const long n = static_cast<long>(lb.copy.size());
+    const std::pair<int, long> *cp = lb.copy.data();
+    double *g0 = lb.grid[0].data(), *g1 = lb.grid[1].data(), *g2 = lb.grid[2].data();
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthreads) if (nthreads > 1 && n > 4096) schedule(static)
+#endif
+    for (long m = 0; m < n; m++) {
+      const int a = cp[m].first;
+      const long c = cp[m].second;
+      g0[c] = x[a][0];
+      g1[c] = x[a][1];
+      g2[c] = x[a][2];
     }
+  }
+  (void) nthreads;
   // the particles' areas (volumes in 3d) for the tally (1 where no particle)
-  if (tallying)
+  // (and whether they are all one value: then the kernel's energy term
+  // needs no division)
+  // (once per build: the areas change only with the kernel's stiffnesses,
+  // at a set-up or re-neighboring, where the blocks are built again)
+  if (tallying && area_stamp != nbuilds) {
+    area_stamp = nbuilds;
+    uniform_area = true;
+    double first = -1.0;
     for (int p = 0; p < 2; p++) {
       area[p].assign(lattice[p].grid[0].size(), 1.0);
-      for (const auto &c : lattice[p].copy) area[p][c.second] = atom->vfrac[c.first] * inv_h;
+      for (const auto &c : lattice[p].copy) {
+        const double a = atom->vfrac[c.first] * inv_h;
+        area[p][c.second] = a;
+        if (first < 0.0) first = a;
+        uniform_area = uniform_area && a == first;
+      }
     }
+  }
   computing = true;
   return true;
 }
@@ -260,8 +287,9 @@ void PairPeriShaleBlocks::force(const FixPeriShaleBonds *bonds, double reach, do
   for (int q = 0; q < 2; q++) {
     auto &lb = lattice[q];
     const std::size_t nb = lb.blocks.size();
-    const double *g[4] = {lb.grid[0].data(), lb.grid[1].data(), lb.grid[2].data(),
-                          tally ? area[q].data() : nullptr};
+    const double *g[5] = {lb.grid[0].data(), lb.grid[1].data(), lb.grid[2].data(),
+                          tally ? area[q].data() : nullptr,
+                          (tally && uniform_area) ? area[q].data() : nullptr};
     for (std::size_t b = nb * part / nparts; b < nb * (part + 1) / nparts; b++) {
       const unsigned suspect = kern(lb.blocks[b], g, reach, out, tally);
       const int *atoms = lb.cell_atom.data() + b * W;

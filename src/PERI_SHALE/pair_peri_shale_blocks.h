@@ -82,6 +82,9 @@ class PairPeriShaleBlocks : protected Pointers {
   bool computing = false;
   bool tallying = false;          // this step's blocks tally
   std::vector<double> area[2];    // per lattice: the particles' areas by grid index
+  bool uniform_area = false;      // ... all one value
+  bigint area_stamp = -1;         // the build they are of (nbuilds)
+  bigint nbuilds = 0;             // builds (or clearings) of the blocks so far
   bool any = false;
   PeriShale::BondBlockKernel kernel = nullptr;    // (chosen at each build)
   bigint refresh = -1;

@@ -53,7 +53,9 @@ struct BondBlock {
 // doubles): each cell's share of the global energy and virial, as the
 // bond rows' tally computes them (bond_rows_tally_*), from g[3], the grid
 // of the particles' areas (volumes in 3d); tally[c * 8 + l] = component c
-// (energy, xx, yy, zz, xy, xz, yz) of cell l.
+// (energy, xx, yy, zz, xy, xz, yz) of cell l. g[4] (read only with
+// tally): nullptr, or set when every particle of the grid has the same
+// area (the energy term then needs no division; the same bits).
 using BondBlockKernel = unsigned (*)(const BondBlock &block, const double *const *g, double reach,
                                      double *f, double *tally);
 

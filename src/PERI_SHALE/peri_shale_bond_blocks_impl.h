@@ -53,8 +53,10 @@ namespace {
   // virial, as the rows' tally computes them (peri_shale_bond_rows.h), from
   // the grid of areas g[3], into tally[c * 8 + cell] (c: energy, xx, yy,
   // zz, xy, xz, yz), summed in one accumulator per component (to round-off
-  // the rows' sums; the forces are untouched)
-  template <int DIM, int VW, bool MASK, bool TALLY>
+  // the rows' sums; the forces are untouched). UNIFORM: every particle of
+  // the grid has the same area (g[4] set), so 1 + a_i / a_j is 2 and the
+  // energy term needs no division (the same bits: a power of 2)
+  template <int DIM, int VW, bool MASK, bool TALLY, bool UNIFORM = false>
   unsigned block_force(const BondBlock &b, const double *const *g, double reach, double *f,
                        double *tally)
   {
@@ -108,35 +110,40 @@ namespace {
           }
           const vd q = kb * (r - len) / (use ? r : one);
           const vd fk = use ? q : zero;
-          a0[l] += fk * dx;
-          a1[l] += fk * dy;
-          if (DIM == 3) a2[l] += fk * dz;
+          const vd fx = fk * dx, fy = fk * dy, fz = fk * dz;
+          a0[l] += fx;
+          a1[l] += fy;
+          if (DIM == 3) a2[l] += fz;
           if (TALLY) {
             // (computed for every entry, then selected: a padding or broken
             // entry's length may be anything, NaN after a restart)
             const vd ext = r - len;
-            const vd eterm = (zero + 0.125) * kb * ext * ext * (one + ai / load<VW>(g[3] + cj));
+            const vd eterm = UNIFORM
+                ? (zero + 0.125) * kb * ext * ext * (zero + 2.0)
+                : (zero + 0.125) * kb * ext * ext * (one + ai / load<VW>(g[3] + cj));
             te += use ? eterm : zero;
-            const vd vq = (zero - 0.5) * ai * fk;
-            txx += vq * dx * dx;
-            tyy += vq * dy * dy;
-            txy += vq * dx * dy;
+            // (the virial from the force's own products, times -a_i / 2
+            // once per cell below: the rows' terms to round-off)
+            txx += fx * dx;
+            tyy += fy * dy;
+            txy += fx * dy;
             if (DIM == 3) {
-              tzz += vq * dz * dz;
-              txz += vq * dx * dz;
-              tyz += vq * dy * dz;
+              tzz += fz * dz;
+              txz += fx * dz;
+              tyz += fy * dz;
             }
           }
         }
       }
       if (TALLY) {
+        const vd vs = (zero - 0.5) * ai;
         store<VW>(tally + h, te);
-        store<VW>(tally + L + h, txx);
-        store<VW>(tally + 2 * L + h, tyy);
-        store<VW>(tally + 3 * L + h, tzz);
-        store<VW>(tally + 4 * L + h, txy);
-        store<VW>(tally + 5 * L + h, txz);
-        store<VW>(tally + 6 * L + h, tyz);
+        store<VW>(tally + L + h, vs * txx);
+        store<VW>(tally + 2 * L + h, vs * tyy);
+        store<VW>(tally + 3 * L + h, vs * tzz);
+        store<VW>(tally + 4 * L + h, vs * txy);
+        store<VW>(tally + 5 * L + h, vs * txz);
+        store<VW>(tally + 6 * L + h, vs * tyz);
       }
       store<VW>(f + h, ((a0[0] + a0[1]) + (a0[2] + a0[3])) + ((a0[4] + a0[5]) + (a0[6] + a0[7])));
       store<VW>(f + L + h,
@@ -156,6 +163,9 @@ namespace {
   unsigned block_force_any(const BondBlock &b, const double *const *g, double reach, double *f,
                            double *tally)
   {
+    if (tally && g[4])
+      return b.live ? block_force<DIM, VW, true, true, true>(b, g, reach, f, tally)
+                    : block_force<DIM, VW, false, true, true>(b, g, reach, f, tally);
     if (tally)
       return b.live ? block_force<DIM, VW, true, true>(b, g, reach, f, tally)
                     : block_force<DIM, VW, false, true>(b, g, reach, f, tally);
