@@ -340,3 +340,44 @@ TEST(StateBased, PoissonRatioAfterTheBondsExist)
             "pair_coeff * * E 8.58e9 G0 100 density 2550 nu 0.2"});
   expect_error(c, "run 0", {"nu", "built bond-based"});
 }
+
+// the stable time step with the dilatation's bound: a periodic cube of
+// random velocities keeps its energy bounded at the estimate itself
+// (safety 1: velocity Verlet's energy error near its limit, 2 to 8 % here,
+// the bond-based model's at its estimate alike), and blows up at 4.5 times
+// it, at low and high Poisson ratios (measured: it holds to 1.8 to 2.0
+// times the estimate up to nu = 0.3, 3.8 times at 0.45; the bond-based
+// Silling-Askari estimate 1.66 times; verification.md)
+TEST(StateBased, StableAtTheEstimatedTimestep)
+{
+  for (double nu : {0.1, 0.3, 0.45}) {
+    for (double f : {1.0, 4.5}) {
+      Lammps l;
+      l.cmds(cube_3d(8, DX, 3.0 * DX, "p p p", "timestep_check no"));
+      l.cmds({fmt::format("pair_coeff * * E 8.58e9 G0 1e6 density 2550 nu {}", nu),
+              "velocity all create 1e24 4711 dist gaussian mom yes",
+              "compute en all peri/shale/energy", "fix dt all peri/shale/timestep 1.0",
+              "fix 1 all nve", "thermo_style custom step c_en[5]", "thermo 0", "run 0", "unfix dt",
+              fmt::format("timestep $({}*dt)", f)});
+      const double e0 = l.eval("c_en[5]");
+      if (f > 1.0) {
+        // (blown up: the runaway check stops it, or the energy has grown)
+        bool blew = false;
+        try {
+          l.cmd("run 3000");
+          blew = !(l.eval("c_en[5]") / e0 < 10.0);
+        } catch (std::exception &) {
+          blew = true;
+        }
+        printf("nu %.2f, %.1f x dt_crit: %s\n", nu, f, blew ? "blew up" : "stable");
+        EXPECT_TRUE(blew) << nu;
+        continue;
+      }
+      l.cmd("run 3000");
+      const double e1 = l.eval("c_en[5]");
+      printf("nu %.2f, %.1f x dt_crit: energy after 3000 steps %.4g of the initial\n", nu, f,
+             e1 / e0);
+      EXPECT_NEAR(e1 / e0, 1.0, 0.1) << nu;
+    }
+  }
+}
