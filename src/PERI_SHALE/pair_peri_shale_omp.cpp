@@ -22,6 +22,8 @@
 #include "update.h"
 
 #include "omp_compat.h"
+
+#include <type_traits>
 #if defined(_OPENMP)
 #include <omp.h>
 #endif
@@ -46,48 +48,17 @@ void PairPeriShaleOMP::compute(int eflag, int vflag)
   }
   bonds->require_local_links();
   ev_init(eflag, vflag);
-  const int nall = atom->nlocal + atom->nghost;
-  const int nthreads = comm->nthreads;
-  const int nlocal = atom->nlocal;
-  const int inum = cfg.contact ? list->inum : 0;
   double dissipated = 0.0;
   bigint lost = 0;
   if (cfg.contact) contact.update(list, bonds, bmodel, cfg.contact_dx);
   blocks_step(evflag);
-  split_bonds(nthreads);
+  split_bonds(comm->nthreads);
   const PairPeriShaleLoops run = loops();
-
-#if defined(_OPENMP)
-#pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(eflag, vflag, run) reduction(+ : dissipated, lost)
-#endif
-  {
-    int ifrom, ito, tid;
-    loop_setup_thr(ifrom, ito, tid, nlocal, nthreads);
-    ifrom = thr_first[tid];
-    ito = thr_first[tid + 1];
-    ThrData *thr = fix->get_thr(tid);
-    thr->timer(Timer::START);
-    ev_setup_thr(eflag, vflag, nall, eatom, vatom, nullptr, thr);
-    auto tally = [this, thr](int i, double evdwl, double fpair, double delx, double dely,
-                             double delz) {
-      ev_tally_full_thr(this, i, evdwl, 0.0, fpair, delx, dely, delz, thr);
-    };
-    double **f = thr->get_f();
-    int cfrom = 0, cto = 0;
-    if (cfg.contact) loop_setup_thr(cfrom, cto, tid, inum, nthreads);
-    if (evflag && global_tally_only()) {
-      PairPeriShaleGlobalTally sums;
-      run.run<1>(ifrom, ito, cfrom, cto, f, sums, dissipated, lost);
-      e_tally_thr(this, 0, 0, nlocal, 1, sums.e, 0.0, thr);
-      v_tally_thr(this, 0, 0, nlocal, 1, sums.v, thr);
-    } else if (evflag) {
-      run.run<1>(ifrom, ito, cfrom, cto, f, tally, dissipated, lost);
-    } else {
-      run.run<0>(ifrom, ito, cfrom, cto, f, tally, dissipated, lost);
-    }
-    thr->timer(Timer::PAIR);
-    reduce_thr(this, eflag, vflag, thr);
-  }
+  thread_region(eflag, vflag, dissipated, lost,
+                [&run](auto ev, int ifrom, int ito, int cfrom, int cto, double **f, auto &tally,
+                       double &d, bigint &l) {
+                  run.run<decltype(ev)::value>(ifrom, ito, cfrom, cto, f, tally, d, l);
+                });
   bonds->add_dissipated(dissipated);
   if (lost) bonds->add_lost(lost);
   if (update->whichflag == 2) check_minimize_losses(lost);
@@ -103,15 +74,11 @@ void PairPeriShaleOMP::compute_state_thr(int eflag, int vflag)
 {
   bonds->require_local_links();
   ev_init(eflag, vflag);
-  const int nall = atom->nlocal + atom->nghost;
-  const int nthreads = comm->nthreads;
-  const int nlocal = atom->nlocal;
-  const int inum = cfg.contact ? list->inum : 0;
   const bool twod = domain->dimension == 2;
   double dissipated = 0.0;
   bigint lost = 0;
   if (cfg.contact) contact.update(list, bonds, bmodel, cfg.contact_dx);
-  split_bonds(nthreads);
+  split_bonds(comm->nthreads);
   const PairPeriShaleLoops run = loops();
   const PairPeriShaleStateLoops state = state_loops(run);
 #if defined(_OPENMP)
@@ -128,8 +95,41 @@ void PairPeriShaleOMP::compute_state_thr(int eflag, int vflag)
       state.states<0>(thr_first[tid], thr_first[tid + 1], dissipated, lost);
   }
   bonds->forward_comm_vector3(state_coef);
+  thread_region(eflag, vflag, dissipated, lost,
+                [&run, &state, twod](auto ev, int ifrom, int ito, int cfrom, int cto, double **f,
+                                     auto &tally, double &, bigint &) {
+                  constexpr int EV = decltype(ev)::value;
+                  if (twod)
+                    state.forces<EV, 1>(ifrom, ito, f, tally);
+                  else
+                    state.forces<EV, 0>(ifrom, ito, f, tally);
+                  if (cto > cfrom) run.contact_loop<EV>(cfrom, cto, f, tally);
+                });
+  bonds->add_dissipated(dissipated);
+  if (lost) bonds->add_lost(lost);
+  if (update->whichflag == 2) check_minimize_losses(lost);
+}
+
+/* ----------------------------------------------------------------------
+   one parallel region of the bond (and contact) loops: each thread its
+   particles [thr_first[t], thr_first[t+1]), its share of the contact
+   entries, its force array and tallies; body(EVFLAG, ifrom, ito, cfrom,
+   cto, f, tally, dissipated, lost) with EVFLAG a std::integral_constant
+   and the tally the global sums, LAMMPS's per-thread tally or none
+------------------------------------------------------------------------- */
+
+template <class Body>
+void PairPeriShaleOMP::thread_region(int eflag, int vflag, double &dissipated, bigint &lost,
+                                     const Body &body)
+{
+  const int nall = atom->nlocal + atom->nghost;
+  const int nthreads = comm->nthreads;
+  const int nlocal = atom->nlocal;
+  const int inum = cfg.contact ? list->inum : 0;
+  double dsum = 0.0;
+  bigint lsum = 0;
 #if defined(_OPENMP)
-#pragma omp parallel LMP_DEFAULT_NONE LMP_SHARED(eflag, vflag, run, state, twod)
+#pragma omp parallel reduction(+ : dsum, lsum)
 #endif
   {
     int ifrom, ito, tid;
@@ -146,33 +146,21 @@ void PairPeriShaleOMP::compute_state_thr(int eflag, int vflag)
     double **f = thr->get_f();
     int cfrom = 0, cto = 0;
     if (cfg.contact) loop_setup_thr(cfrom, cto, tid, inum, nthreads);
-    auto forces = [&](auto &t) {
-      if (twod)
-        state.forces<1, 1>(ifrom, ito, f, t);
-      else
-        state.forces<1, 0>(ifrom, ito, f, t);
-      if (cto > cfrom) run.contact_loop<1>(cfrom, cto, f, t);
-    };
     if (evflag && global_tally_only()) {
       PairPeriShaleGlobalTally sums;
-      forces(sums);
+      body(std::integral_constant<int, 1>(), ifrom, ito, cfrom, cto, f, sums, dsum, lsum);
       e_tally_thr(this, 0, 0, nlocal, 1, sums.e, 0.0, thr);
       v_tally_thr(this, 0, 0, nlocal, 1, sums.v, thr);
     } else if (evflag) {
-      forces(tally);
+      body(std::integral_constant<int, 1>(), ifrom, ito, cfrom, cto, f, tally, dsum, lsum);
     } else {
-      if (twod)
-        state.forces<0, 1>(ifrom, ito, f, tally);
-      else
-        state.forces<0, 0>(ifrom, ito, f, tally);
-      if (cto > cfrom) run.contact_loop<0>(cfrom, cto, f, tally);
+      body(std::integral_constant<int, 0>(), ifrom, ito, cfrom, cto, f, tally, dsum, lsum);
     }
     thr->timer(Timer::PAIR);
     reduce_thr(this, eflag, vflag, thr);
   }
-  bonds->add_dissipated(dissipated);
-  if (lost) bonds->add_lost(lost);
-  if (update->whichflag == 2) check_minimize_losses(lost);
+  dissipated += dsum;
+  lost += lsum;
 }
 
 /* ----------------------------------------------------------------------

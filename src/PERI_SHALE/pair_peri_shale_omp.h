@@ -36,6 +36,8 @@ class PairPeriShaleOMP : public PairPeriShale, public ThrOMP {
   bigint thr_refresh = -1;
   void split_bonds(int nthreads);
   void compute_state_thr(int eflag, int vflag);
+  template <class Body>
+  void thread_region(int eflag, int vflag, double &dissipated, bigint &lost, const Body &body);
 };
 
 }    // namespace LAMMPS_NS

@@ -29,13 +29,12 @@ namespace {
 
   inline int padded(int n)
   {
-    return (n + L - 1) / L * L;
+    return bond_lanes_padded(n);
   }
 
-  // the lanes' sum, in a fixed tree
   inline double lane_sum(const double *a)
   {
-    return ((a[0] + a[1]) + (a[2] + a[3])) + ((a[4] + a[5]) + (a[6] + a[7]));
+    return bond_lane_sum(a);
   }
 
   // First pass, vectorisable: each entry's force terms (zero for a broken

@@ -40,6 +40,17 @@ struct BondRow {
 
 // lanes of a row's sum (fixed: part of the arithmetic, not of the CPU)
 constexpr int BOND_LANES = 8;
+// a row's entries padded to a multiple of the lanes, and the lanes' sum in
+// the one fixed tree every vectorised row sum uses
+inline int bond_lanes_padded(int n)
+{
+  return (n + BOND_LANES - 1) / BOND_LANES * BOND_LANES;
+}
+inline double bond_lane_sum(const double *a)
+{
+  return ((a[0] + a[1]) + (a[2] + a[3])) + ((a[4] + a[5]) + (a[6] + a[7]));
+}
+
 // rows per call of bond_rows_force_*
 constexpr int BOND_ROWS_PER_CALL = 4;
 

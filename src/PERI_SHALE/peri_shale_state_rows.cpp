@@ -24,25 +24,20 @@ namespace PeriShale {
 namespace {
   constexpr int L = BOND_LANES;
 
-  inline int padded(int n)
-  {
-    return (n + L - 1) / L * L;
-  }
-
   // the sum of n terms (n a multiple of the lanes): entry k in lane k mod L,
-  // the lanes in a fixed tree
+  // the lanes in the rows' fixed tree
   inline double lanes_sum(const double *t, int n)
   {
     double a[L] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
     for (int k = 0; k < n; k += L)
       for (int l = 0; l < L; l++) a[l] += t[k + l];
-    return ((a[0] + a[1]) + (a[2] + a[3])) + ((a[4] + a[5]) + (a[6] + a[7]));
+    return bond_lane_sum(a);
   }
 }    // namespace
 
 int state_row_scratch(int n)
 {
-  return 3 * padded(n) + L;
+  return 3 * bond_lanes_padded(n) + L;
 }
 
 // (the loops' arrays as restrict parameters: GCC gathers only there)
@@ -159,7 +154,7 @@ PERI_SHALE_CLONES void state_row_lengths(const StateRow &row, int dimension, dou
 PERI_SHALE_CLONES void state_row_sums(const StateRow &row, const double *len, double *scratch,
                                       double *pqr)
 {
-  const int n = row.n, np = padded(n);
+  const int n = row.n, np = bond_lanes_padded(n);
   double *tp = scratch, *tq = scratch + np, *tr = scratch + 2 * np;
   sum_terms(n, row.j, row.xi, row.wa, len, tp, tq, tr);
   for (int k = n; k < np; k++) tp[k] = tq[k] = tr[k] = 0.0;
@@ -171,7 +166,7 @@ PERI_SHALE_CLONES void state_row_sums(const StateRow &row, const double *len, do
 PERI_SHALE_CLONES int state_row_states(const StateRow &row, int dimension, double smin,
                                        double reach, double *len, double *scratch, double *pqr)
 {
-  const int n = row.n, np = padded(n);
+  const int n = row.n, np = bond_lanes_padded(n);
   double *tp = scratch, *tq = scratch + np, *tr = scratch + 2 * np;
   const int suspect = (dimension == 3)
       ? states_terms<3>(n, row.i, row.j, row.xi, row.wa, row.x, smin, reach, len, tp, tq, tr)
@@ -187,7 +182,7 @@ PERI_SHALE_CLONES int state_row_states(const StateRow &row, int dimension, doubl
 PERI_SHALE_CLONES void state_row_force(const StateRow &row, int dimension, const double *coef,
                                        double *scratch, double *f)
 {
-  const int n = row.n, np = padded(n);
+  const int n = row.n, np = bond_lanes_padded(n);
   double *t0 = scratch, *t1 = scratch + np, *t2 = scratch + 2 * np;
   if (dimension == 3)
     force_terms<3>(n, row.i, row.j, row.xi, row.wa, row.x, coef, t0, t1, t2);

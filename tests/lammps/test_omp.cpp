@@ -384,15 +384,16 @@ TEST(Omp, SofteningAsSerial)
   EXPECT_NEAR(dthr / dser, 1.0, 1e-12);
 }
 
-// calibrate lattice and the surface correction: per-entry factors, as the
-// plies', and per-particle surface factors from the build: 2 threads give
-// the serial run's positions and broken bonds bit for bit
-TEST(Omp, LatticeCalibrationAndSurfaceAsSerial)
+// the opening plate with pair options and extra commands, serial against 2
+// threads: the same positions and broken bonds bit for bit
+void expect_opening_plate_as_serial(const std::string &pair_extra,
+                                    const std::vector<std::string> &extra)
 {
-  auto run = [](bool omp) {
+  auto run = [&](bool omp) {
     Lammps l;
     if (omp) l.cmds({"package omp 2", "suffix omp"});
-    l.cmds(opening_plate(30, 16, 6.0, "calibrate lattice surface energy"));
+    l.cmds(opening_plate(30, 16, 6.0, pair_extra));
+    l.cmds(extra);
     l.cmd("run 300");
     State s;
     s.style = l.lmp->force->pair_style;
@@ -408,27 +409,18 @@ TEST(Omp, LatticeCalibrationAndSurfaceAsSerial)
   EXPECT_TRUE(ser.x == thr.x);
 }
 
+// calibrate lattice and the surface correction: per-entry factors, as the
+// plies', and per-particle surface factors from the build: 2 threads give
+// the serial run's positions and broken bonds bit for bit
+TEST(Omp, LatticeCalibrationAndSurfaceAsSerial)
+{
+  expect_opening_plate_as_serial("calibrate lattice surface energy", {});
+}
+
 // the state-based model (nu): the states and the forces in two parallel
 // regions, the coefficients communicated between them: 2 threads give the
 // serial run's positions and broken bonds bit for bit
 TEST(Omp, StateBasedAsSerial)
 {
-  auto run = [](bool omp) {
-    Lammps l;
-    if (omp) l.cmds({"package omp 2", "suffix omp"});
-    l.cmds(opening_plate(30, 16, 6.0, ""));
-    l.cmd("pair_coeff * * E 8.58e9 KIC 0.99e6 density 2550 nu 0.2");
-    l.cmd("run 300");
-    State s;
-    s.style = l.lmp->force->pair_style;
-    for (int i = 0; i < l.lmp->atom->nlocal; i++)
-      s.x[l.lmp->atom->tag[i]] = {l.lmp->atom->x[i][0], l.lmp->atom->x[i][1], l.lmp->atom->x[i][2]};
-    s.broken = tagged_snapshot(l).broken;
-    return s;
-  };
-  const State ser = run(false), thr = run(true);
-  ASSERT_EQ(thr.style, "peri/shale/omp");
-  EXPECT_GT(ser.broken.size(), 20u);
-  EXPECT_EQ(thr.broken, ser.broken);
-  EXPECT_TRUE(ser.x == thr.x);
+  expect_opening_plate_as_serial("", {"pair_coeff * * E 8.58e9 KIC 0.99e6 density 2550 nu 0.2"});
 }
