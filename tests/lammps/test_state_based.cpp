@@ -381,3 +381,44 @@ TEST(StateBased, StableAtTheEstimatedTimestep)
     }
   }
 }
+
+// the tallies: thermo's global energy and virial (the loops' global sums)
+// against LAMMPS's per-atom tallies on the same steps (forced by pe/atom and
+// stress/atom computes), serial and on 2 threads, and pe against the energy
+// compute's elastic energy over the particles' one area: the same numbers to
+// round-off, and the trajectory bitwise the same with or without them
+TEST(StateBased, TalliesAgree)
+{
+  for (const bool omp : {false, true}) {
+    double pe[2], pxx[2], sum[2], elastic = 0.0, area = DX * DX;
+    std::map<long, std::array<double, 3>> x[2];
+    for (const int peratom : {0, 1}) {
+      Lammps l;
+      if (omp) l.cmds({"package omp 2", "suffix omp"});
+      l.cmds(opening_plate(30, 16, 6.0, ""));
+      l.cmds({material(E_LM, 0.2), "compute en all peri/shale/energy"});
+      if (peratom)
+        l.cmds({"compute pea all pe/atom", "compute sa all stress/atom NULL pair",
+                "compute sum all reduce sum c_pea c_sa[1]",
+                "thermo_style custom step pe pxx c_en[2] c_sum[1] c_sum[2]"});
+      else
+        l.cmds({"thermo_style custom step pe pxx c_en[2]"});
+      l.cmds({"thermo 50", "run 300"});
+      pe[peratom] = l.eval("pe");
+      pxx[peratom] = l.eval("pxx");
+      if (peratom) sum[0] = l.eval("c_sum[1]");
+      elastic = l.eval("c_en[2]");
+      for (int i = 0; i < l.lmp->atom->nlocal; i++)
+        x[peratom][l.lmp->atom->tag[i]] = {l.lmp->atom->x[i][0], l.lmp->atom->x[i][1],
+                                           l.lmp->atom->x[i][2]};
+    }
+    (void) sum[1];
+    const std::string tag = omp ? "2 threads" : "serial";
+    EXPECT_GT(pe[0], 0.0) << tag;
+    EXPECT_NEAR(pe[0], pe[1], 1e-12 * pe[1]) << tag;
+    EXPECT_NEAR(pxx[0], pxx[1], 1e-10 * std::fabs(pxx[1])) << tag;
+    EXPECT_NEAR(sum[0], pe[1], 1e-12 * pe[1]) << tag;
+    EXPECT_NEAR(elastic / area, pe[0], 1e-12 * pe[0]) << tag;
+    EXPECT_TRUE(x[0] == x[1]) << tag;
+  }
+}
