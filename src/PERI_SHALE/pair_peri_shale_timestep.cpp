@@ -70,10 +70,6 @@ bool PairPeriShaleTimestep::keyword(const std::string &key, const std::string &v
 
 void PairPeriShaleTimestep::run_setup(const Context &c)
 {
-  if (estimate == NETWORK && c.model->state_based())
-    error->all(FLERR,
-               "Pair style peri/shale timestep_estimate network: the network limit is the bond "
-               "network's; the state-based model (nu) takes silling or directional");
   update_reference(c, c.bonds->built_at_this_setup());
   check_timestep(c);
 }
@@ -253,10 +249,37 @@ double PairPeriShaleTimestep::network_timestep(const Context &c, int *iterations
   std::vector<double> alpha, beta;
   double theta = 0.0;
   int it = 0;
+  // the state-based model: its linearised force, from each particle's
+  // linearised dilatation (its coefficients a = beta theta / m and b = d (d
+  // + 2) mu / m, sent to the ghosts each iteration; the entries hold w A_j)
+  const double *wvol = bmodel.state_based() ? bonds->weighted_volume() : nullptr;
+  std::vector<double> coef(wvol ? 3 * static_cast<size_t>(nall) : 0, 0.0);
+  auto extension = [&](int i, int j, const double *e, double r) {
+    const double *qi = &lanczos[3 * i], *qj = &lanczos[3 * j];
+    return ((qj[0] - qi[0]) * e[0] + (qj[1] - qi[1]) * e[1] + (qj[2] - qi[2]) * e[2]) / r;
+  };
   for (it = 1; it <= MAXITER; it++) {
     // w = A q - beta q_prev, with A q from each particle's entries in order
     std::copy(q.begin(), q.end(), lanczos.begin());
     bonds->forward_comm_vector3(lanczos);
+    if (wvol) {
+      for (int i = 0; i < nlocal; i++) {
+        double t = 0.0;
+        for (int k = 0; k < npartner[i]; k++) {
+          const int j = jlocal[i][k];
+          if (j < 0) continue;
+          const double e[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
+          const double r = sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+          if (r > 0.0) t += kbond[i][k] * r0[i][k] * extension(i, j, e, r);
+        }
+        const PeriShale::LpsModuli &km = bmodel.lps_moduli_of(type[i]);
+        const double m = wvol[i];
+        coef[3 * i] = (m > 0.0) ? PeriShale::lps_dilatation_coefficient(km) * (ndim * t / m) / m
+                                : 0.0;
+        coef[3 * i + 1] = (m > 0.0) ? ndim * (ndim + 2.0) * km.shear / m : 0.0;
+      }
+      bonds->forward_comm_vector3(coef);
+    }
     for (int i = 0; i < nlocal; i++) {
       double acc[3] = {0.0, 0.0, 0.0};
       const double *qi = &lanczos[3 * i];
@@ -267,13 +290,16 @@ double PairPeriShaleTimestep::network_timestep(const Context &c, int *iterations
         const double rsq = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
         if (!(rsq > 0.0)) continue;
         const double *qj = &lanczos[3 * j];
-        double kb = kbond[i][k];
+        // (the state-based bond part's stiffness, (b_i + b_j) w A_j)
+        double kb = wvol ? (coef[3 * i + 1] + coef[3 * j + 1]) * kbond[i][k] : kbond[i][k];
         if (r0[i][k] <= contact_xi)
           kb = MAX(kb,
                    c.contact_scale * bmodel.peak_modulus(type[i], type[j]) / delta * vfrac[j] *
                        inv_h);
-        const double s =
+        double s =
             kb * ((qi[0] - qj[0]) * e[0] + (qi[1] - qj[1]) * e[1] + (qi[2] - qj[2]) * e[2]) / rsq;
+        // (and its dilatation part along the bond)
+        if (wvol) s -= (coef[3 * i] + coef[3 * j]) * r0[i][k] * kbond[i][k] / sqrt(rsq);
         acc[0] += s * e[0];
         acc[1] += s * e[1];
         acc[2] += s * e[2];

@@ -323,7 +323,6 @@ TEST(StateBased, BadInput)
          "pair_coeff 1 2 interface G0 20 E 5e9"},
         "", {"nu", "interface 1 2", "modulus"});
   fails({a, a2}, "surface energy", {"surface energy", "nu", "surface none"});
-  fails({a, a2}, "timestep_estimate network", {"timestep_estimate network", "state-based"});
   fails({a, a2, "fix r all peri/shale/adr"}, "", {"peri/shale/adr", "nu"});
   // (nu itself: in (-1, 0.5), a number)
   auto c = plate_2d(12, 12, DX, 3.0 * DX, "s s p", 1, "");
@@ -420,5 +419,35 @@ TEST(StateBased, TalliesAgree)
     EXPECT_NEAR(sum[0], pe[1], 1e-12 * pe[1]) << tag;
     EXPECT_NEAR(elastic / area, pe[0], 1e-12 * pe[0]) << tag;
     EXPECT_TRUE(x[0] == x[1]) << tag;
+  }
+}
+
+// timestep_estimate network with the state-based model: the Lanczos
+// iteration on its linearised force (the dilatation of every particle
+// linearised too) gives velocity Verlet's limit itself: bounded at 0.9
+// times it, blown up at 1.05 times it, at a low and a high Poisson ratio
+// (2.4 and 4.1 times the Silling-Askari-type estimate here)
+TEST(StateBased, NetworkLimitIsTheStabilityLimit)
+{
+  for (double nu : {0.1, 0.45}) {
+    for (double f : {0.9, 1.05}) {
+      Lammps l;
+      l.cmds(cube_3d(8, DX, 3.0 * DX, "p p p", "timestep_check no timestep_estimate network"));
+      l.cmds({fmt::format("pair_coeff * * E 8.58e9 G0 1e6 density 2550 nu {}", nu),
+              "velocity all create 1e24 4711 dist gaussian mom yes",
+              "compute en all peri/shale/energy", "fix dt all peri/shale/timestep 1.0",
+              "fix 1 all nve", "thermo_style custom step c_en[5]", "thermo 0", "run 0", "unfix dt",
+              fmt::format("timestep $({}*dt)", f)});
+      const double e0 = l.eval("c_en[5]");
+      bool blew = false;
+      try {
+        l.cmd("run 6000");
+        blew = !(l.eval("c_en[5]") / e0 < 10.0);
+      } catch (std::exception &) {
+        blew = true;
+      }
+      printf("nu %.2f, %.2f x the network limit: %s\n", nu, f, blew ? "blew up" : "bounded");
+      EXPECT_EQ(blew, f > 1.0) << nu << " " << f;
+    }
   }
 }
