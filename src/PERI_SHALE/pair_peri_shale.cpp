@@ -244,6 +244,14 @@ PairPeriShaleLoops PairPeriShale::loops() const
   l.freeze = (update->whichflag == 2);
   l.tally_rows = cfg.tally_rows != 0;
   l.eflag = eflag_either != 0;
+  // (steps that tally: whether the rows' energy term needs its division)
+  if (eflag_either || vflag_either) {
+    const int nall = atom->nlocal + atom->nghost;
+    const double *vf = atom->vfrac;
+    bool same = nall > 0;
+    for (int i = 1; i < nall && same; i++) same = vf[i] == vf[0];
+    l.uniform_volume = same;
+  }
   l.dimension = domain->dimension;
   l.log_breaks = bonds->break_log();
   l.time = update->atime + static_cast<double>(update->ntimestep - update->atimestep) * update->dt;

@@ -92,6 +92,8 @@ struct PairPeriShaleLoops {
   // rows tally them (false: every row through the exact loop)
   bool tally_rows = true;
   bool eflag = false;    // energies asked for
+  // every local and ghost particle has one volume (set on steps that tally)
+  bool uniform_volume = false;
   int dimension = 3;
   // the log of broken bonds is on (the bond fix keeps it); the time now
   bool log_breaks = false;
@@ -320,6 +322,7 @@ void PairPeriShaleLoops::bond_loop(int ifrom, int ito, double **f, Tally &tally,
   PeriShale::RowTallyInputs tin;
   tin.vfrac = vfrac;
   tin.inv_h = inv_h;
+  tin.uniform = uniform_volume;
   double tl[PeriShale::TALLY_TERMS * W];
   PeriShale::BondRow batch[W];
   int rows[W];

@@ -46,7 +46,7 @@ namespace {
   // micro-potential c s^2 xi / 2 times a_i + a_j, with c = K xi / a_j) and
   // v_ab = -a_i q d_a d_b / 2, into t[3 .. 9] (energy, xx, yy, zz, xy, xz,
   // yz; the z ones 0 in 2d).
-  template <int DIM, int TALLY>
+  template <int DIM, int TALLY, bool UNI = false>
   PERI_SHALE_INLINE int
   row_terms(int n, int self, const int *__restrict jl, const double *__restrict xi,
             const double *__restrict kb, const double *__restrict x, double smin, double reach,
@@ -90,7 +90,10 @@ namespace {
         // division kept the loop scalar; a broken entry's reference length
         // may be NaN, after a restart or a migration, so it must be a
         // select, not a factor 0)
-        const double eterm = 0.125 * kb[k] * ext * ext * (1.0 + ai / aj);
+        // (UNI: every particle has one area, 1 + a_i / a_j is 2: the same
+        // bits without the division)
+        const double eterm = UNI ? 0.125 * kb[k] * ext * ext * 2.0
+                                 : 0.125 * kb[k] * ext * ext * (1.0 + ai / aj);
         te[k] = use ? eterm : 0.0;
         const double vq = -0.5 * ai * fk;
         txx[k] = vq * dx * dx;
@@ -129,7 +132,7 @@ namespace {
     if (DIM == 2) f[2] = 0.0;
   }
 
-  template <int DIM, int TALLY>
+  template <int DIM, int TALLY, bool UNI = false>
   PERI_SHALE_INLINE int rows_force(const BondRow *rows, int nrows, int stride, double *f,
                                    double *scratch, int *exact, const RowTallyInputs *tin,
                                    double *tally)
@@ -140,7 +143,7 @@ namespace {
       const BondRow &row = rows[r];
       double *s = scratch + r * block;
       const int np = padded(row.n);
-      exact[r] = row_terms<DIM, TALLY>(
+      exact[r] = row_terms<DIM, TALLY, UNI>(
           row.n, row.i, row.j, row.xi, row.k, row.x, row.stretch_min, row.reach, s, s + np,
           s + 2 * np, TALLY ? tin->vfrac : nullptr, TALLY ? tin->inv_h : 0.0,
           TALLY ? tin->vfrac[row.i] * tin->inv_h : 0.0, s + 3 * np, s + 4 * np, s + 5 * np,
@@ -184,6 +187,8 @@ PERI_SHALE_CLONES int bond_rows_tally_2d(const BondRow *rows, int nrows, int str
                                          double *scratch, int *exact, const RowTallyInputs &in,
                                          double *tally)
 {
+  if (in.uniform)
+    return rows_force<2, TALLY_TERMS, true>(rows, nrows, stride, f, scratch, exact, &in, tally);
   return rows_force<2, TALLY_TERMS>(rows, nrows, stride, f, scratch, exact, &in, tally);
 }
 
@@ -191,6 +196,8 @@ PERI_SHALE_CLONES int bond_rows_tally_3d(const BondRow *rows, int nrows, int str
                                          double *scratch, int *exact, const RowTallyInputs &in,
                                          double *tally)
 {
+  if (in.uniform)
+    return rows_force<3, TALLY_TERMS, true>(rows, nrows, stride, f, scratch, exact, &in, tally);
   return rows_force<3, TALLY_TERMS>(rows, nrows, stride, f, scratch, exact, &in, tally);
 }
 

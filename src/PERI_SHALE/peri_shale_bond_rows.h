@@ -68,6 +68,9 @@ constexpr int TALLY_TERMS = 7;
 struct RowTallyInputs {
   const double *vfrac = nullptr;    // per local and ghost particle
   double inv_h = 1.0;
+  // every local and ghost particle has the same volume (the energy term
+  // then needs no division: the same bits)
+  bool uniform = false;
 };
 
 // Up to BOND_ROWS_PER_CALL rows at once: per row r, exact[r] = 1 when some
