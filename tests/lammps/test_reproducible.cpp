@@ -413,37 +413,42 @@ TEST(Reproducible, AdrOnAnyRankCount)
 // iteration whose inner products are fixed-point sums and whose start vector
 // hashes positions, so it is bitwise the same on 1 to 4 ranks, and 2 ranks
 // with tiled communication.
+// (and for the state-based model, whose iteration also sends each
+// particle's linearised dilatation to the ghosts)
 TEST(Reproducible, NetworkTimestep)
 {
   ASSERT_EQ(nprocs, 4) << "run this test under mpirun -np 4";
-  auto limit = [](int n, bool tiled) {
-    MPI_Comm comm;
-    MPI_Comm_split(MPI_COMM_WORLD, me < n ? 0 : MPI_UNDEFINED, me, &comm);
-    double dt = 0.0;
-    if (me >= n) return dt;
-    {
-      Lammps l(comm);
-      l.cmds(plate(tiled ? "comm_style tiled" : "", " timestep_estimate network"));
-      if (tiled) l.cmd("balance 1.0 rcb");
-      l.cmds(run_fixes());
-      l.cmd("run 0");
-      auto *fix = dynamic_cast<LAMMPS_NS::FixPeriShaleBonds *>(
-          l.lmp->modify->get_fix_by_id(LAMMPS_NS::FixPeriShaleBonds::ID));
-      dt = fix->network_limit_timestep();
-      EXPECT_EQ(l.lmp->update->dt, 0.8 * dt);
+  for (const bool state : {false, true}) {
+    auto limit = [state](int n, bool tiled) {
+      MPI_Comm comm;
+      MPI_Comm_split(MPI_COMM_WORLD, me < n ? 0 : MPI_UNDEFINED, me, &comm);
+      double dt = 0.0;
+      if (me >= n) return dt;
+      {
+        Lammps l(comm);
+        l.cmds(plate(tiled ? "comm_style tiled" : "", " timestep_estimate network"));
+        if (state) l.cmd("pair_coeff * * E 8.58e9 KIC 0.99e6 density 2550 nu 0.2");
+        if (tiled) l.cmd("balance 1.0 rcb");
+        l.cmds(run_fixes());
+        l.cmd("run 0");
+        auto *fix = dynamic_cast<LAMMPS_NS::FixPeriShaleBonds *>(
+            l.lmp->modify->get_fix_by_id(LAMMPS_NS::FixPeriShaleBonds::ID));
+        dt = fix->network_limit_timestep();
+        EXPECT_EQ(l.lmp->update->dt, 0.8 * dt);
+      }
+      MPI_Comm_free(&comm);
+      return dt;
+    };
+    const double ref = limit(1, false);
+    // a free plate with a notch: above the directional bound
+    if (me == 0) EXPECT_GT(ref, 1.0e-7);
+    for (int n = 2; n <= 4; n++) {
+      const double dt = limit(n, false);
+      if (me == 0) EXPECT_EQ(dt, ref) << n << " ranks";
     }
-    MPI_Comm_free(&comm);
-    return dt;
-  };
-  const double ref = limit(1, false);
-  // a free plate with a notch: above the directional bound
-  if (me == 0) EXPECT_GT(ref, 1.0e-7);
-  for (int n = 2; n <= 4; n++) {
-    const double dt = limit(n, false);
-    if (me == 0) EXPECT_EQ(dt, ref) << n << " ranks";
+    const double tiled = limit(2, true);
+    if (me == 0) EXPECT_EQ(tiled, ref) << "2 ranks, tiled";
   }
-  const double tiled = limit(2, true);
-  if (me == 0) EXPECT_EQ(tiled, ref) << "2 ranks, tiled";
 }
 
 // Compression with contact: a notched plate squeezed by 40 MPa, crack
