@@ -278,9 +278,9 @@ TEST(StateBased, EnergyBalanceOfACrackingRun)
 
 // pulling the halves of a plate apart: the energy the bonds across the line
 // released, per unit length, against G0 (the critical stretch's
-// derivation: every bond across at s_c); the continuum calibration at
-// m = 3 misses it by the lattice's quadrature, as the bond-based model
-// does (-6.4 %, verification.md)
+// derivation: every bond across at s_c), within 3.5 % at m = 3 (the
+// lattice's quadrature of the cap fractions and the one-step overshoot;
+// measured 1.001, 0.991, 0.970), where the bond-based model misses by 6 %
 TEST(StateBased, CutEnergyIsG0)
 {
   auto cut = [](const std::string &coeff) {
@@ -299,7 +299,9 @@ TEST(StateBased, CutEnergyIsG0)
   for (double nu : {0.15, 0.22, 0.3333333333333333}) {
     const double g = cut(material(E_LM, nu));
     printf("cut energy / G0: nu %.3f %.4f (bond-based %.4f)\n", nu, g, bb);
-    EXPECT_NEAR(g, 1.0, 0.08) << nu;
+    // (the bond-based model's 0.939 is outside: a bond-based critical
+    // stretch in the state-based model would fail here)
+    EXPECT_NEAR(g, 1.0, 0.035) << nu;
   }
 }
 
@@ -340,6 +342,34 @@ TEST(StateBased, PoissonRatioAfterTheBondsExist)
   expect_error(c, "run 0", {"nu", "built bond-based"});
 }
 
+// a periodic cube of random velocities at f times the stable time step of
+// the estimate (pair_style options `estimate`), nu given: steps of velocity
+// Verlet, then whether it blew up (the runaway check stopped it, or the
+// energy grew tenfold) and the energy over its start
+struct CubeRun {
+  bool blew = false;
+  double energy = 0.0;
+};
+CubeRun random_cube(double nu, const std::string &estimate, double f, int steps)
+{
+  Lammps l;
+  l.cmds(cube_3d(8, DX, 3.0 * DX, "p p p", "timestep_check no " + estimate));
+  l.cmds({fmt::format("pair_coeff * * E 8.58e9 G0 1e6 density 2550 nu {}", nu),
+          "velocity all create 1e24 4711 dist gaussian mom yes", "compute en all peri/shale/energy",
+          "fix dt all peri/shale/timestep 1.0", "fix 1 all nve", "thermo_style custom step c_en[5]",
+          "thermo 0", "run 0", "unfix dt", fmt::format("timestep $({}*dt)", f)});
+  const double e0 = l.eval("c_en[5]");
+  CubeRun r;
+  try {
+    l.cmd("run " + std::to_string(steps));
+    r.energy = l.eval("c_en[5]") / e0;
+    r.blew = !(r.energy < 10.0);
+  } catch (std::exception &) {
+    r.blew = true;
+  }
+  return r;
+}
+
 // the stable time step with the dilatation's bound: a periodic cube of
 // random velocities keeps its energy bounded at the estimate itself
 // (safety 1: velocity Verlet's energy error near its limit, 2 to 8 % here,
@@ -350,34 +380,12 @@ TEST(StateBased, PoissonRatioAfterTheBondsExist)
 TEST(StateBased, StableAtTheEstimatedTimestep)
 {
   for (double nu : {0.1, 0.3, 0.45}) {
-    for (double f : {1.0, 4.5}) {
-      Lammps l;
-      l.cmds(cube_3d(8, DX, 3.0 * DX, "p p p", "timestep_check no"));
-      l.cmds({fmt::format("pair_coeff * * E 8.58e9 G0 1e6 density 2550 nu {}", nu),
-              "velocity all create 1e24 4711 dist gaussian mom yes",
-              "compute en all peri/shale/energy", "fix dt all peri/shale/timestep 1.0",
-              "fix 1 all nve", "thermo_style custom step c_en[5]", "thermo 0", "run 0", "unfix dt",
-              fmt::format("timestep $({}*dt)", f)});
-      const double e0 = l.eval("c_en[5]");
-      if (f > 1.0) {
-        // (blown up: the runaway check stops it, or the energy has grown)
-        bool blew = false;
-        try {
-          l.cmd("run 3000");
-          blew = !(l.eval("c_en[5]") / e0 < 10.0);
-        } catch (std::exception &) {
-          blew = true;
-        }
-        printf("nu %.2f, %.1f x dt_crit: %s\n", nu, f, blew ? "blew up" : "stable");
-        EXPECT_TRUE(blew) << nu;
-        continue;
-      }
-      l.cmd("run 3000");
-      const double e1 = l.eval("c_en[5]");
-      printf("nu %.2f, %.1f x dt_crit: energy after 3000 steps %.4g of the initial\n", nu, f,
-             e1 / e0);
-      EXPECT_NEAR(e1 / e0, 1.0, 0.1) << nu;
-    }
+    const CubeRun at = random_cube(nu, "", 1.0, 3000), beyond = random_cube(nu, "", 4.5, 3000);
+    printf("nu %.2f: energy after 3000 steps at dt_crit %.4g of the initial; at 4.5 x: %s\n", nu,
+           at.energy, beyond.blew ? "blew up" : "stable");
+    EXPECT_FALSE(at.blew) << nu;
+    EXPECT_NEAR(at.energy, 1.0, 0.1) << nu;
+    EXPECT_TRUE(beyond.blew) << nu;
   }
 }
 
@@ -389,7 +397,8 @@ TEST(StateBased, StableAtTheEstimatedTimestep)
 TEST(StateBased, TalliesAgree)
 {
   for (const bool omp : {false, true}) {
-    double pe[2], pxx[2], sum[2], elastic = 0.0, area = DX * DX;
+    double pe[2], pxx[2], sum = 0.0, elastic = 0.0;
+    const double area = DX * DX;
     std::map<long, std::array<double, 3>> x[2];
     for (const int peratom : {0, 1}) {
       Lammps l;
@@ -405,18 +414,17 @@ TEST(StateBased, TalliesAgree)
       l.cmds({"thermo 50", "run 300"});
       pe[peratom] = l.eval("pe");
       pxx[peratom] = l.eval("pxx");
-      if (peratom) sum[0] = l.eval("c_sum[1]");
+      if (peratom) sum = l.eval("c_sum[1]");
       elastic = l.eval("c_en[2]");
       for (int i = 0; i < l.lmp->atom->nlocal; i++)
         x[peratom][l.lmp->atom->tag[i]] = {l.lmp->atom->x[i][0], l.lmp->atom->x[i][1],
                                            l.lmp->atom->x[i][2]};
     }
-    (void) sum[1];
     const std::string tag = omp ? "2 threads" : "serial";
     EXPECT_GT(pe[0], 0.0) << tag;
     EXPECT_NEAR(pe[0], pe[1], 1e-12 * pe[1]) << tag;
     EXPECT_NEAR(pxx[0], pxx[1], 1e-10 * std::fabs(pxx[1])) << tag;
-    EXPECT_NEAR(sum[0], pe[1], 1e-12 * pe[1]) << tag;
+    EXPECT_NEAR(sum, pe[1], 1e-12 * pe[1]) << tag;
     EXPECT_NEAR(elastic / area, pe[0], 1e-12 * pe[0]) << tag;
     EXPECT_TRUE(x[0] == x[1]) << tag;
   }
@@ -429,25 +437,10 @@ TEST(StateBased, TalliesAgree)
 // (2.4 and 4.1 times the Silling-Askari-type estimate here)
 TEST(StateBased, NetworkLimitIsTheStabilityLimit)
 {
-  for (double nu : {0.1, 0.45}) {
+  for (double nu : {0.1, 0.45})
     for (double f : {0.9, 1.05}) {
-      Lammps l;
-      l.cmds(cube_3d(8, DX, 3.0 * DX, "p p p", "timestep_check no timestep_estimate network"));
-      l.cmds({fmt::format("pair_coeff * * E 8.58e9 G0 1e6 density 2550 nu {}", nu),
-              "velocity all create 1e24 4711 dist gaussian mom yes",
-              "compute en all peri/shale/energy", "fix dt all peri/shale/timestep 1.0",
-              "fix 1 all nve", "thermo_style custom step c_en[5]", "thermo 0", "run 0", "unfix dt",
-              fmt::format("timestep $({}*dt)", f)});
-      const double e0 = l.eval("c_en[5]");
-      bool blew = false;
-      try {
-        l.cmd("run 6000");
-        blew = !(l.eval("c_en[5]") / e0 < 10.0);
-      } catch (std::exception &) {
-        blew = true;
-      }
-      printf("nu %.2f, %.2f x the network limit: %s\n", nu, f, blew ? "blew up" : "bounded");
-      EXPECT_EQ(blew, f > 1.0) << nu << " " << f;
+      const CubeRun r = random_cube(nu, "timestep_estimate network", f, 6000);
+      printf("nu %.2f, %.2f x the network limit: %s\n", nu, f, r.blew ? "blew up" : "bounded");
+      EXPECT_EQ(r.blew, f > 1.0) << nu << " " << f;
     }
-  }
 }
