@@ -219,3 +219,26 @@ TEST(Mpi, StrainBetweenRunsAfterAtomsMoved)
     if (line.find(" 0 0 0 0") == std::string::npos) nonzero++;
   EXPECT_GT(nonzero, 600);
 }
+
+// A state-based material from the material file (glass_nu: nu on its line)
+// on 2 ranks: rank 0 reads the file and sends every rank the material with
+// its Poisson ratio (it once sent no nu: rank 1 took the bond-based path
+// and the first force call waited forever); the run's pe then equals the
+// serial run's to round-off (the same bits of every force, the sum's order
+// aside)
+TEST(Mpi, StateBasedMaterialFromTheFile)
+{
+  ASSERT_EQ(nprocs, 2) << "run this test under mpirun -np 2";
+  auto pe = [](MPI_Comm comm) {
+    Lammps l(comm);
+    l.cmds(plate_2d(20, 12, DX, 3.0 * DX, "s s p", 1, ""));
+    l.cmds({"pair_coeff * * " + potential_file() + " glass_nu", "set group all density 2440",
+            "displace_atoms all ramp x 0.0 2.0e-6 x 0.0 0.01 units box", "run 0"});
+    return l.eval("pe");
+  };
+  const double two = pe(MPI_COMM_WORLD);
+  if (me != 0) return;
+  const double one = pe(MPI_COMM_SELF);
+  EXPECT_GT(one, 0.0);
+  EXPECT_NEAR(two, one, 1e-12 * one);
+}
