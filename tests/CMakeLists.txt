@@ -115,6 +115,18 @@ set_tests_properties(mpi.blocks_memory_rule PROPERTIES
   PASS_REGULAR_EXPRESSION "compute 800 of 800 particles.*stand aside on 2 of 2 ranks for memory.*compute 0 of 800 particles.*CHECK same trajectory: CHECK blocks tally: 19200 bonds"
   FAIL_REGULAR_EXPRESSION "ERROR" PROCESSORS 2)
 
+# the blocks' table of distinct columns within the memory rule
+# (PERI_SHALE_BLOCKS_MEMORY 0.7 MB, serial): a homogeneous plate (few
+# distinct columns) keeps its blocks, where the estimate of 20 bytes per
+# entry before the shared columns refused them; a Weibull modulus (every
+# bond its own stiffness) would need a column per entry: the blocks stand
+# aside for memory, the trajectory the same bits as with the blocks
+add_test(NAME deck.blocks_memory_columns
+  COMMAND sh -c "B='${CMAKE_CURRENT_BINARY_DIR}/blocks_columns'; for c in '0 0.0007' '6 0.0007' '6 100'; do set -- $c; PERI_SHALE_BLOCKS_MEMORY=$2 '$<TARGET_FILE:lmp>' -in '${DECKS}/in.blocks_tally' -log none -var thermo 1000 -var weibull $1 -var pot '${PERI_SHALE_POTENTIALS}/shale.peri_shale' > \"$B\"_$1_$2.screen || exit 1; done; grep -h 'for memory\\|bond blocks (' \"$B\"_0_0.0007.screen \"$B\"_6_0.0007.screen \"$B\"_6_100.screen; a=$(grep 'CHECK blocks' \"$B\"_6_0.0007.screen); b=$(grep 'CHECK blocks' \"$B\"_6_100.screen); [ -n \"$a\" ] && [ \"$a\" = \"$b\" ] && echo \"CHECK same trajectory: $a\"")
+set_tests_properties(deck.blocks_memory_columns PROPERTIES
+  PASS_REGULAR_EXPRESSION "compute 800 of 800 particles.*stand aside on 1 of 1 ranks for memory.*compute 0 of 800 particles.*compute 800 of 800 particles.*CHECK same trajectory: CHECK blocks tally: 19200 bonds, vx -0.0273763"
+  FAIL_REGULAR_EXPRESSION "ERROR")
+
 # a restart file of a body with a NULL type runs on, with the same bonds
 add_test(NAME deck.restart_null_type
   COMMAND $<TARGET_FILE:lmp> -in ${DECKS}/in.restart_null_type -log none

@@ -101,7 +101,8 @@ void PairPeriShaleBlocks::rebuild_if_needed(FixPeriShaleBonds *bonds, const doub
     any = false;
     return;
   }
-  if (!memory_allows(bonds)) {
+  double column_budget = -1.0;
+  if (!memory_allows(bonds, column_budget)) {
     for (auto &lb : lattice) lb.clear();
     nbroken.assign(nlocal, -1);
     any = false;
@@ -134,10 +135,23 @@ void PairPeriShaleBlocks::rebuild_if_needed(FixPeriShaleBonds *bonds, const doub
   };
   // blocks along x, then the particles left (the edge columns, whose
   // family shape changes along x) in blocks along y
+  v.column_budget = column_budget;
   PeriShale::build_lattice_blocks(v, lattice[0]);
   v.skip = lattice[0].in_block.data();
   v.fast_axis = 1;
+  if (column_budget >= 0.0)
+    v.column_budget = MAX(0.0, column_budget - lattice[0].cols.size() * sizeof(double));
   PeriShale::build_lattice_blocks(v, lattice[1]);
+  if (lattice[0].over_budget || lattice[1].over_budget) {
+    // (the columns are distinct enough, as for random stiffnesses, that the
+    // table would not fit: the rule's verdict as if it had been foreseen)
+    for (auto &lb : lattice) lb.clear();
+    nbroken.assign(nlocal, -1);
+    any = false;
+    memory_refused = 1;
+    memory_wanted = memory_worst;
+    return;
+  }
   // per owned particle: its broken entries when its block was built (-1:
   // in no block); while they are the same, the block computes it
   nbroken.assign(nlocal, -1);
@@ -313,18 +327,22 @@ void PairPeriShaleBlocks::force(const FixPeriShaleBonds *bonds, double reach, do
 }
 
 /* ----------------------------------------------------------------------
-   the blocks take some 16 to 20 bytes per bond entry on top of the bond
-   lists (S5 at 5 million particles: 10 GB): before a build, the memory it
-   would add beyond what the blocks hold already must fit in this rank's
-   share of the node's available memory (MEMORY_SHARE of MemAvailable,
-   split evenly among the node's ranks; the environment variable
+   the blocks take some 6 to 8 bytes per bond entry on top of the bond
+   lists, and their table of distinct columns up to 16 more (on a lattice
+   a few hundredths of that): before a build, the memory it would add
+   beyond what the blocks hold already must fit in this rank's share of
+   the node's available memory (MEMORY_SHARE of MemAvailable, split evenly
+   among the node's ranks; the environment variable
    PERI_SHALE_BLOCKS_MEMORY, in GB per node, sets the node's amount
-   instead). Otherwise the blocks stand aside until the next build (the
-   rows compute every particle: the same results) and the log says so.
+   instead), and the rest of that share bounds the table (a build that
+   would pass it is dropped). Otherwise the blocks stand aside until the
+   next build (the rows compute every particle: the same results) and the
+   log says so.
 ------------------------------------------------------------------------- */
 
-bool PairPeriShaleBlocks::memory_allows(const FixPeriShaleBonds *bonds)
+bool PairPeriShaleBlocks::memory_allows(const FixPeriShaleBonds *bonds, double &column_budget)
 {
+  column_budget = -1.0;
   const int nlocal = atom->nlocal, nall = atom->nlocal + atom->nghost;
   const int *npartner = bonds->npartner_of();
   double entries = 0.0;
@@ -342,7 +360,9 @@ bool PairPeriShaleBlocks::memory_allows(const FixPeriShaleBonds *bonds)
   const double allowed = node_bytes / MAX(node_ranks, 1);
   memory_refused = (wanted > allowed) ? 1 : 0;
   memory_wanted = wanted;
+  memory_worst = wanted + COLUMN_BYTES_PER_ENTRY * entries;
   memory_allowed = allowed;
+  if (!memory_refused) column_budget = allowed - wanted;
   return !memory_refused;
 }
 
@@ -357,7 +377,7 @@ double PairPeriShaleBlocks::memory_usage() const
          lb.scratch_offsets.capacity()) *
             sizeof(int) +
         lb.copy.capacity() * 16.0 + lb.offsets.capacity() * sizeof(long) + lb.live.capacity() +
-        (lb.grid[0].capacity() * 3 + lb.xi.capacity() + lb.k.capacity() + lb.smin.capacity()) *
-            sizeof(double);
+        (lb.col.capacity() + lb.scratch_slots.capacity()) * sizeof(unsigned) +
+        (lb.grid[0].capacity() * 3 + lb.cols.capacity() + lb.smin.capacity()) * sizeof(double);
   return bytes;
 }

@@ -68,11 +68,14 @@ class PairPeriShaleBlocks : protected Pointers {
   static constexpr bigint MIN_INTERVAL_2D = 20, MIN_INTERVAL_3D = 40;
   // the log's note on steps that tally comes after this many steps of a run
   static constexpr bigint TALLY_NOTE_STEPS = 100;
-  // what a build may take (an upper estimate): bytes per bond entry (the
-  // lengths and stiffnesses by lane, the offsets) and per owned or ghost
-  // particle (the grids, the copy list, the cells); the share of the
-  // node's available memory the blocks may take
-  static constexpr double BYTES_PER_ENTRY = 20.0, BYTES_PER_PARTICLE = 64.0;
+  // what a build takes before its table of distinct columns (an upper
+  // estimate): bytes per bond entry (the offsets, the column numbers, the
+  // columns' hash table) and per owned or ghost particle (the grids, the
+  // copy list, the cells); the columns take at most COLUMN_BYTES_PER_ENTRY
+  // (every column distinct), on a lattice some 0.01 to 0.3; the share of
+  // the node's available memory the blocks may take
+  static constexpr double BYTES_PER_ENTRY = 8.0, BYTES_PER_PARTICLE = 64.0;
+  static constexpr double COLUMN_BYTES_PER_ENTRY = 16.0;
   static constexpr double MEMORY_SHARE = 0.8;
 
  private:
@@ -106,9 +109,11 @@ class PairPeriShaleBlocks : protected Pointers {
   double env_node_bytes = -1.0;    // PERI_SHALE_BLOCKS_MEMORY in bytes (-1: not set)
   int memory_refused = 0;
   double memory_wanted = 0.0, memory_allowed = 0.0;
+  double memory_worst = 0.0;    // ... with every column distinct
   // whether a build for these bond lists fits in this rank's share of the
-  // node's available memory (no communication: ranks decide alone)
-  bool memory_allows(const FixPeriShaleBonds *bonds);
+  // node's available memory (no communication: ranks decide alone), with
+  // the bytes its column table may then take (< 0: no limit)
+  bool memory_allows(const FixPeriShaleBonds *bonds, double &column_budget);
 
   // (re)builds the blocks when the partner indices changed
   void rebuild_if_needed(FixPeriShaleBonds *bonds, const double *smin);

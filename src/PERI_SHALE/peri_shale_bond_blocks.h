@@ -28,15 +28,24 @@ namespace PeriShale {
 // particles (cells) per block; a multiple of every vector width used
 constexpr int BLOCK_CELLS = 8;
 
+// doubles per column of a block's constants: entry k's reference lengths of
+// the eight cells, then their stiffnesses K
+constexpr int BLOCK_COLUMN = 2 * BLOCK_CELLS;
+
 // One block: cells c0 .. c0 + 7 of the grid, all with the same pattern of
 // partners (entry k of cell c is the particle at grid index c + off[k]).
+// Entry k's constants are a column of a table the blocks share: on a
+// lattice most blocks' entries carry the same lengths and stiffnesses (the
+// slab: 264 distinct columns among 116 800), so a block holds a column
+// index per entry instead of 16 bytes per cell and entry.
 struct BondBlock {
-  long c0;               // grid index of the block's first cell
-  int npad;              // entries per cell, padded to a multiple of 8
-  const long *off;       // per entry: grid offset to the partner (0 for padding)
-  const double *xi;      // [npad][8]: reference length of entry k of cell l (0: padding)
-  const double *k;       // [npad][8]: K of the entry (0: padding)
-  const double *smin;    // [8]: each cell's smallest breaking stretch
+  long c0;                // grid index of the block's first cell
+  int npad;               // entries per cell, padded to a multiple of 8
+  const long *off;        // per entry: grid offset to the partner (0 for padding)
+  const unsigned *col;    // per entry: its column of `cols`
+  const double *cols;     // the columns: cols[BLOCK_COLUMN * col[k] + l] = xi of entry k
+                          // of cell l, [... + BLOCK_CELLS + l] its K (0: padding, unused)
+  const double *smin;     // [8]: each cell's smallest breaking stretch
   // [npad] or nullptr (every entry intact): bit l of live[k] set when entry
   // k of cell l is intact; a masked entry adds nothing and never flags its
   // cell, as a broken entry of the rows

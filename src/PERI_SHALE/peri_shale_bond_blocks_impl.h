@@ -97,8 +97,9 @@ namespace {
             r2 = r2 + dz * dz;
           }
           const vd r = vsqrt<VW>(r2);
-          const vd len = load<VW>(b.xi + L * k + h);
-          const vd kb = load<VW>(b.k + L * k + h);
+          const double *cc = b.cols + static_cast<long>(BLOCK_COLUMN) * b.col[k];
+          const vd len = load<VW>(cc + h);
+          const vd kb = load<VW>(cc + L + h);
           vm use = r > zero;
           if (MASK) {
             const vm live = ((lane * 0 + static_cast<long long>(b.live[k])) >> lane) & 1;

@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <unordered_map>
 
 namespace PeriShale {
@@ -21,9 +22,10 @@ void LatticeBlocks::clear()
   for (auto &g : grid) g.clear();
   rows_in_blocks = entries_in_blocks = 0;
   offsets.clear();
-  xi.clear();
-  k.clear();
+  col.clear();
+  cols.clear();
   smin.clear();
+  over_budget = false;
   live.clear();
   cell_nbroken.clear();
 }
@@ -160,6 +162,8 @@ namespace {
     void patterns_in_grid_order();
     bool runs();
     void fill();
+    static constexpr std::uint32_t EMPTY_SLOT = 0xffffffffu;
+    unsigned column_index(const double *column, std::vector<std::uint32_t> &slots);
   };
 
   /* ----------------------------------------------------------------------
@@ -399,17 +403,24 @@ namespace {
       out.offsets.insert(out.offsets.end(), patterns[t].begin(), patterns[t].end());
       out.offsets.insert(out.offsets.end(), npad - n, 0L);
     }
-    std::size_t nvals = 0, nmask = 0;
+    std::size_t nmask = 0, ncols = 0;
     std::vector<char> damaged(pending.size(), 0);
     for (std::size_t b = 0; b < pending.size(); b++) {
-      nvals += static_cast<std::size_t>(pattern_npad[pending[b].pattern]) * 8;
+      ncols += pattern_npad[pending[b].pattern];
       for (int l = 0; l < BLOCK_CELLS; l++)
         if (pending[b].atoms[l] >= 0 && v.nbroken[pending[b].atoms[l]]) damaged[b] = 1;
       if (damaged[b]) nmask += pattern_npad[pending[b].pattern];
     }
-    out.xi.assign(nvals, 0.0);
-    out.k.assign(nvals, 0.0);
+    out.col.assign(ncols, 0u);
+    out.cols.clear();
     out.live.assign(nmask, 0);
+    // the distinct columns by an open-addressing hash table of column
+    // numbers (4 bytes per slot, at least twice as many slots as columns)
+    std::size_t nslots = 64;
+    while (nslots < 2 * ncols) nslots *= 2;
+    std::vector<std::uint32_t> &slots = out.scratch_slots;
+    slots.assign(nslots, EMPTY_SLOT);
+    double column[BLOCK_COLUMN];
     out.smin.assign(pending.size() * BLOCK_CELLS, 0.0);
     out.cell_atom.assign(pending.size() * BLOCK_CELLS, -1);
     out.cell_nbroken.assign(pending.size() * BLOCK_CELLS, 0);
@@ -430,24 +441,74 @@ namespace {
         out.smin[b * BLOCK_CELLS + l] = v.smin[i];
         needed[i] = 1;
         for (int k = 0; k < v.npartner[i]; k++) {
-          out.xi[at + 8 * k + l] = v.r0[i][k];
-          if (v.link[i][k] < 0) continue;    // broken: K 0, masked
-          out.k[at + 8 * k + l] = v.kbond[i][k];
+          if (v.link[i][k] < 0) continue;    // broken: masked
           needed[v.link[i][k]] = 1;
           if (live) live[k] |= static_cast<unsigned char>(1u << l);
         }
       }
+      // entry k's column: the cells' lengths, then their K (both 0 where a
+      // cell is unused, for the padding and for a broken entry, which the
+      // mask leaves out: more blocks share a column)
+      for (int k = 0; k < npad; k++) {
+        for (int l = 0; l < BLOCK_CELLS; l++) {
+          const int i = pb.atoms[l];
+          const bool on = i >= 0 && k < v.npartner[i] && v.link[i][k] >= 0;
+          column[l] = on ? v.r0[i][k] : 0.0;
+          column[BLOCK_CELLS + l] = on ? v.kbond[i][k] : 0.0;
+        }
+        out.col[at + k] = column_index(column, slots);
+      }
+      if (v.column_budget >= 0.0 &&
+          static_cast<double>(out.cols.size()) * sizeof(double) > v.column_budget) {
+        // (too many distinct columns for the memory allowed: no blocks)
+        out.clear();
+        out.in_block.assign(v.nlocal, 0);
+        out.over_budget = true;
+        return;
+      }
       out.blocks.push_back({pb.c0, npad, nullptr, nullptr, nullptr, nullptr, live});
       out.blocks.back().off = out.offsets.data() + pattern_start[pb.pattern];
-      out.blocks.back().xi = out.xi.data() + at;
-      out.blocks.back().k = out.k.data() + at;
+      out.blocks.back().col = out.col.data() + at;
       out.blocks.back().smin = out.smin.data() + b * BLOCK_CELLS;
-      at += static_cast<std::size_t>(npad) * 8;
+      at += static_cast<std::size_t>(npad);
       if (live) atm += npad;
     }
+    // (the table is final: now the blocks may point into it)
+    for (auto &blk : out.blocks) blk.cols = out.cols.data();
     for (int j = 0; j < nall; j++)
       if (needed[j]) out.copy.emplace_back(j, linear(cell[j]));
     for (auto &g : out.grid) g.assign(ngrid, 0.0);
+  }
+
+  /* ----------------------------------------------------------------------
+   the number of a column in out.cols: an equal one's (bit for bit), or
+   the column appended
+------------------------------------------------------------------------- */
+
+  unsigned LatticeBuild::column_index(const double *column, std::vector<std::uint32_t> &slots)
+  {
+    std::uint64_t w[BLOCK_COLUMN];
+    std::memcpy(w, column, sizeof(w));
+    std::uint64_t h = 0x9e3779b97f4a7c15ULL;
+    for (int c = 0; c < BLOCK_COLUMN; c++) {
+      h ^= w[c] + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+    }
+    h ^= h >> 29;
+    h *= 0xbf58476d1ce4e5b9ULL;
+    h ^= h >> 32;
+    const std::size_t mask = slots.size() - 1;
+    for (std::size_t s = h & mask;; s = (s + 1) & mask) {
+      const std::uint32_t c = slots[s];
+      if (c == EMPTY_SLOT) {
+        const std::uint32_t n = static_cast<std::uint32_t>(out.cols.size() / BLOCK_COLUMN);
+        out.cols.insert(out.cols.end(), column, column + BLOCK_COLUMN);
+        slots[s] = n;
+        return n;
+      }
+      if (std::memcmp(out.cols.data() + static_cast<std::size_t>(BLOCK_COLUMN) * c, column,
+                      sizeof(double) * BLOCK_COLUMN) == 0)
+        return c;
+    }
   }
 }    // namespace
 

@@ -55,6 +55,10 @@ struct LatticeRowsView {
   std::function<int(int)> broken_partner;
   const char *skip = nullptr;    // per row: 1 = leave out (in other blocks)
   int fast_axis = 0;             // the axis along which a block's cells lie (0 x, 1 y)
+  // the most bytes the blocks' table of distinct columns may take (< 0: no
+  // limit); a build whose table would grow beyond it leaves no block (and
+  // says so in over_budget)
+  double column_budget = -1.0;
 };
 
 struct LatticeBlocks {
@@ -66,11 +70,15 @@ struct LatticeBlocks {
   std::vector<double> grid[3];               // the grid's positions (x, y, z)
   long rows_in_blocks = 0;                   // owned particles in blocks
   long entries_in_blocks = 0;                // their entries
-  // storage the blocks point into
+  // storage the blocks point into: the patterns' offsets, each block's
+  // column per entry, the distinct columns (BLOCK_COLUMN doubles each)
   std::vector<long> offsets;
-  std::vector<double> xi, k, smin;
+  std::vector<unsigned> col;
+  std::vector<double> cols, smin;
   std::vector<unsigned char> live;
   std::vector<std::uint32_t> scratch_offsets;    // (the build's, kept for its capacity)
+  std::vector<std::uint32_t> scratch_slots;      // (the columns' hash table, the same)
+  bool over_budget = false;    // the last build's columns would not fit column_budget
   void clear();
 };
 

@@ -352,3 +352,78 @@ TEST(BondBlocks, EdgeColumnsInBlocksAlongY)
   expect_blocks_equal_rows(lat, by, bond_block_kernel(2), 1.0, cells, flagged);
   EXPECT_EQ(cells, bx.rows_in_blocks + by.rows_in_blocks);
 }
+
+// The blocks' constants are columns of one shared table: on a lattice few
+// columns are distinct (the slab of bench/in.slab: 264 of 116 800), each
+// block entry's column holds its cells' lengths and stiffnesses bit for bit
+// (0 for unused cells, padding and broken entries); with a stiffness of
+// its own per bond (a random modulus) nearly every column is distinct and
+// the blocks still give the rows' bits
+TEST(BondBlocks, BlocksShareTheirColumns)
+{
+  for (bool random_k : {false, true}) {
+    SCOPED_TRACE(random_k ? "random K" : "one K per length");
+    Lattice lat(3, 24, 12, 10, 2.25, 1.0e-3, false, 41);
+    if (random_k) {
+      std::mt19937 gen(7);
+      std::uniform_real_distribution<double> u(0.5, 1.5);
+      for (auto &row : lat.kb)
+        for (double &k : row) k *= u(gen);
+      lat.refresh();
+    }
+    LatticeBlocks lb;
+    build_lattice_blocks(lat.view(), lb);
+    ASSERT_FALSE(lb.blocks.empty());
+    const std::size_t distinct = lb.cols.size() / BLOCK_COLUMN, used = lb.col.size();
+    if (random_k)
+      EXPECT_GT(distinct, used * 9 / 10);
+    else
+      EXPECT_LT(distinct * 50, used) << distinct << " distinct of " << used;
+    for (std::size_t b = 0; b < lb.blocks.size(); b++) {
+      const BondBlock &blk = lb.blocks[b];
+      ASSERT_EQ(blk.cols, lb.cols.data());
+      for (int k = 0; k < blk.npad; k++) {
+        ASSERT_LT(blk.col[k], distinct);
+        const double *c = blk.cols + static_cast<std::size_t>(BLOCK_COLUMN) * blk.col[k];
+        for (int l = 0; l < BLOCK_CELLS; l++) {
+          const int i = lb.cell_atom[b * BLOCK_CELLS + l];
+          const bool on = i >= 0 && k < lat.npartner[i] && lat.link[i][k] >= 0;
+          const double xi = on ? lat.r0[i][k] : 0.0, kb = on ? lat.kb[i][k] : 0.0;
+          ASSERT_EQ(0, std::memcmp(c + l, &xi, sizeof(double))) << "block " << b << " entry " << k;
+          ASSERT_EQ(0, std::memcmp(c + BLOCK_CELLS + l, &kb, sizeof(double)));
+        }
+      }
+    }
+    long cells = 0, flagged = 0;
+    expect_blocks_equal_rows(lat, lb, bond_block_kernel(3), 1.0, cells, flagged);
+    EXPECT_EQ(cells, lb.rows_in_blocks);
+  }
+}
+
+// A column table that would pass the build's budget leaves no block (the
+// rows compute every particle) and says so; the budget the table needs
+// exactly is enough
+TEST(BondBlocks, ColumnBudgetLeavesNoBlock)
+{
+  Lattice lat(2, 30, 20, 1, 3.015, 1.0e-3, false, 42);
+  LatticeBlocks full;
+  build_lattice_blocks(lat.view(), full);
+  ASSERT_FALSE(full.blocks.empty());
+  EXPECT_FALSE(full.over_budget);
+  const double need = static_cast<double>(full.cols.size() * sizeof(double));
+  LatticeRowsView v = lat.view();
+  v.column_budget = need;
+  LatticeBlocks fits;
+  build_lattice_blocks(v, fits);
+  EXPECT_FALSE(fits.over_budget);
+  EXPECT_EQ(fits.rows_in_blocks, full.rows_in_blocks);
+  EXPECT_EQ(fits.cols, full.cols);
+  v.column_budget = need - sizeof(double);
+  LatticeBlocks over;
+  build_lattice_blocks(v, over);
+  EXPECT_TRUE(over.over_budget);
+  EXPECT_TRUE(over.blocks.empty());
+  EXPECT_EQ(over.rows_in_blocks, 0);
+  ASSERT_EQ(over.in_block.size(), static_cast<std::size_t>(lat.n));
+  for (char c : over.in_block) EXPECT_EQ(c, 0);
+}
