@@ -140,10 +140,20 @@ int main(int argc, char **argv)
   v.nbroken = nbroken.data();
   v.smin = smin.data();
   LatticeBlocks lb[2];
-  build_lattice_blocks(v, lb[0]);
-  v.skip = lb[0].in_block.data();
-  v.fast_axis = 1;
-  build_lattice_blocks(v, lb[1]);
+  // (the build, timed: both grids, 5 times, after one to warm the caches)
+  std::vector<double> tb;
+  for (int rep = 0; rep < 6; rep++) {
+    const auto t0 = std::chrono::steady_clock::now();
+    v.skip = nullptr;
+    v.fast_axis = 0;
+    build_lattice_blocks(v, lb[0]);
+    v.skip = lb[0].in_block.data();
+    v.fast_axis = 1;
+    build_lattice_blocks(v, lb[1]);
+    if (rep)
+      tb.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::sort(tb.begin(), tb.end());
   const BondBlockKernel kernel = bond_block_kernel(dim);
   std::vector<double> fb(3 * n, 0.0);
   long in_blocks = 0, block_entries = 0;
@@ -180,6 +190,8 @@ int main(int argc, char **argv)
               "components differing from the rows': %ld)\n",
               bond_block_isa(), dim, in_blocks, n, s[reps / 2] * 1e9 / block_entries,
               s[0] * 1e9 / block_entries, differ);
+  std::printf("blocks build, %dd: %.2f ms (median of 5), %.1f ns per entry of the rows\n", dim,
+              tb[2] * 1e3, tb[2] * 1e9 / entries);
   return differ ? 1 : 0;
 }
 #endif

@@ -69,6 +69,9 @@ namespace {
     double a[3] = {0.0, 0.0, 0.0}, inv_a[3] = {0.0, 0.0, 0.0};
     int first = -1;
     long wrap_cells[3] = {0, 0, 0};    // cells per box length (periodic axes; 0: not whole)
+    long ref_cells[3] = {0, 0, 0};     // ... per reference box length
+    std::vector<Cell> own;             // each atom's cell from its reference position
+    std::vector<char> on_lattice;      // ... and whether that is a lattice point
     std::vector<Cell> cell;
     std::vector<char> has, bad;
     Cell rlo{0, 0, 0}, rhi{0, 0, 0};    // cells read for broken entries (not claimed)
@@ -153,7 +156,7 @@ namespace {
       if (!has[j]) {
         cell[j] = cj;
         has[j] = 1;
-      } else if (cell[j] != cj)
+      } else if (cell[j][0] != cj[0] || cell[j][1] != cj[1] || cell[j][2] != cj[2])
         bad[j] = 1;
     }
     bool spacings();
@@ -164,6 +167,7 @@ namespace {
     void fill();
     static constexpr std::uint32_t EMPTY_SLOT = 0xffffffffu;
     unsigned column_index(const double *column, std::vector<std::uint32_t> &slots);
+    static std::uint64_t column_hash(const std::uint64_t *w);
   };
 
   /* ----------------------------------------------------------------------
@@ -220,6 +224,35 @@ namespace {
     cell.assign(nall, Cell{0, 0, 0});
     has.assign(nall, 0);
     bad.assign(nall, 0);
+    // Each atom's own cell from its reference position, when every periodic
+    // axis's reference box is a whole number of cells (the minimum image is
+    // then an integer one): an entry's offset is the difference of two
+    // cells. (Otherwise each entry's reference vector is rounded, as the
+    // minimum image of the reference box gives it.) Either way the claims
+    // below check that the layout is one atom per cell.
+    bool by_atom = true;
+    for (int c = 0; c < 3; c++) {
+      ref_cells[c] = 0;
+      if (!v.periodic[c] || !(v.prd[c] > 0.0)) continue;
+      if (!(a[c] > 0.0)) {
+        by_atom = false;
+        continue;
+      }
+      const double q = v.prd[c] / a[c];
+      if (std::fabs(q - static_cast<double>(nearest(q))) <= ON_LATTICE * q)
+        ref_cells[c] = nearest(q);
+      else
+        by_atom = false;
+    }
+    if (by_atom) {
+      own.resize(nall);
+      on_lattice.assign(nall, 0);
+      for (int j = 0; j < nall; j++) {
+        bool ok = true;
+        for (int c = 0; c < 3 && ok; c++) ok = to_int(v.x0[3 * j + c] - o[c], c, own[j][c]);
+        on_lattice[j] = ok;
+      }
+    }
     ofirst.assign(nlocal + 1, 0);
     for (int i = 0; i < nlocal; i++) ofirst[i + 1] = ofirst[i] + (cand[i] ? v.npartner[i] : 0);
     // (kept in `out` between builds: fresh pages of this size cost more than
@@ -238,12 +271,31 @@ namespace {
         if (v.x && v.periodic[c] && wrap_cells[c] > 0)
           ci[c] -= wrap_cells[c] * nearest((v.x0[3 * i + c] - v.x[3 * i + c]) / v.box[c]);
       std::uint32_t *oi = offs.data() + ofirst[i];
-      for (int k = 0; k < v.npartner[i] && ok; k++) {
-        double d[3];
-        Cell ok3;
-        vec(i, partner(i, k), d);
-        for (int c = 0; c < 3 && ok; c++) ok = to_int(d[c], c, ok3[c]) && std::labs(ok3[c]) < 512;
-        if (ok) oi[k] = pack(ok3);
+      if (by_atom) {
+        // (the offsets from the atoms' own cells: integers only)
+        ok = on_lattice[i];
+        for (int k = 0; k < v.npartner[i] && ok; k++) {
+          const int j = partner(i, k);
+          ok = on_lattice[j];
+          Cell ok3;
+          for (int c = 0; c < 3 && ok; c++) {
+            long d = own[j][c] - own[i][c];
+            const long w = ref_cells[c];
+            if (w > 0 && (2 * d >= w || 2 * d <= -w))
+              d -= w * nearest(static_cast<double>(d) / static_cast<double>(w));
+            ok3[c] = d;
+            ok = d > -512 && d < 512;
+          }
+          if (ok) oi[k] = pack(ok3);
+        }
+      } else {
+        for (int k = 0; k < v.npartner[i] && ok; k++) {
+          double d[3];
+          Cell ok3;
+          vec(i, partner(i, k), d);
+          for (int c = 0; c < 3 && ok; c++) ok = to_int(d[c], c, ok3[c]) && std::labs(ok3[c]) < 512;
+          if (ok) oi[k] = pack(ok3);
+        }
       }
       if (!ok) {
         cand[i] = 0;
@@ -415,11 +467,10 @@ namespace {
     out.cols.clear();
     out.live.assign(nmask, 0);
     // the distinct columns by an open-addressing hash table of column
-    // numbers (4 bytes per slot, at least twice as many slots as columns)
-    std::size_t nslots = 64;
-    while (nslots < 2 * ncols) nslots *= 2;
+    // numbers (4 bytes per slot, at least twice as many slots as distinct
+    // columns: it grows with them, and a lattice's few stay in the caches)
     std::vector<std::uint32_t> &slots = out.scratch_slots;
-    slots.assign(nslots, EMPTY_SLOT);
+    slots.assign(1024, EMPTY_SLOT);
     double column[BLOCK_COLUMN];
     out.smin.assign(pending.size() * BLOCK_CELLS, 0.0);
     out.cell_atom.assign(pending.size() * BLOCK_CELLS, -1);
@@ -485,29 +536,48 @@ namespace {
    the column appended
 ------------------------------------------------------------------------- */
 
+  std::uint64_t LatticeBuild::column_hash(const std::uint64_t *w)
+  {
+    // (a sum of independent products, not a chain: the words mix in parallel)
+    std::uint64_t h = 0;
+    for (int c = 0; c < BLOCK_COLUMN; c++)
+      h += (w[c] ^ (w[c] >> 29)) * (0x9e3779b97f4a7c15ULL + 2 * static_cast<std::uint64_t>(c));
+    h ^= h >> 31;
+    h *= 0xbf58476d1ce4e5b9ULL;
+    return h ^ (h >> 32);
+  }
+
   unsigned LatticeBuild::column_index(const double *column, std::vector<std::uint32_t> &slots)
   {
     std::uint64_t w[BLOCK_COLUMN];
     std::memcpy(w, column, sizeof(w));
-    std::uint64_t h = 0x9e3779b97f4a7c15ULL;
-    for (int c = 0; c < BLOCK_COLUMN; c++) {
-      h ^= w[c] + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
-    }
-    h ^= h >> 29;
-    h *= 0xbf58476d1ce4e5b9ULL;
-    h ^= h >> 32;
     const std::size_t mask = slots.size() - 1;
-    for (std::size_t s = h & mask;; s = (s + 1) & mask) {
+    for (std::size_t s = column_hash(w) & mask;; s = (s + 1) & mask) {
       const std::uint32_t c = slots[s];
       if (c == EMPTY_SLOT) {
         const std::uint32_t n = static_cast<std::uint32_t>(out.cols.size() / BLOCK_COLUMN);
         out.cols.insert(out.cols.end(), column, column + BLOCK_COLUMN);
         slots[s] = n;
+        if (2 * (static_cast<std::size_t>(n) + 1) > slots.size()) {
+          // (half full: twice the slots, every column hashed again)
+          slots.assign(2 * slots.size(), EMPTY_SLOT);
+          const std::size_t m2 = slots.size() - 1;
+          for (std::uint32_t q = 0; q <= n; q++) {
+            std::uint64_t u[BLOCK_COLUMN];
+            std::memcpy(u, out.cols.data() + static_cast<std::size_t>(BLOCK_COLUMN) * q, sizeof(u));
+            std::size_t t = column_hash(u) & m2;
+            while (slots[t] != EMPTY_SLOT) t = (t + 1) & m2;
+            slots[t] = q;
+          }
+        }
         return n;
       }
-      if (std::memcmp(out.cols.data() + static_cast<std::size_t>(BLOCK_COLUMN) * c, column,
-                      sizeof(double) * BLOCK_COLUMN) == 0)
-        return c;
+      // (bit for bit, word by word)
+      std::uint64_t u[BLOCK_COLUMN];
+      std::memcpy(u, out.cols.data() + static_cast<std::size_t>(BLOCK_COLUMN) * c, sizeof(u));
+      std::uint64_t diff = 0;
+      for (int q = 0; q < BLOCK_COLUMN; q++) diff |= u[q] ^ w[q];
+      if (!diff) return c;
     }
   }
 }    // namespace
