@@ -111,7 +111,9 @@ bool FixPeriShaleCrack::cuts(const double *p, const double *q) const
   if (!seg_a.empty()) {
     const Eigen::Vector2d p2(p[0], p[1]), q2(q[0], q[1]);
     for (std::size_t k = 0; k < seg_a.size(); k++)
-      if (PeriShale::segment_cuts_bond(seg_a[k], seg_b[k], p2, q2)) return true;
+      if (!PeriShale::segment_boxes_apart(seg_a[k], seg_b[k], p2, q2, far_margin(k, p2, q2)) &&
+          PeriShale::segment_cuts_bond(seg_a[k], seg_b[k], p2, q2))
+        return true;
   }
   if (!polygons.empty()) {
     const Eigen::Vector3d p3(p[0], p[1], p[2]), q3(q[0], q[1], q[2]);
@@ -129,10 +131,13 @@ bool FixPeriShaleCrack::end_on_bond(const double *p, const double *q) const
   constexpr double REL = 1.0e-9;
   const Eigen::Vector2d p2(p[0], p[1]), q2(q[0], q[1]);
   const double tol = REL * (q2 - p2).norm();
-  for (std::size_t k = 0; k < seg_a.size(); k++)
+  for (std::size_t k = 0; k < seg_a.size(); k++) {
+    // (tol is far below the margin)
+    if (PeriShale::segment_boxes_apart(seg_a[k], seg_b[k], p2, q2, far_margin(k, p2, q2))) continue;
     if (PeriShale::segment_touches_point(p2, q2, seg_a[k], tol) ||
         PeriShale::segment_touches_point(p2, q2, seg_b[k], tol))
       return true;
+  }
   return false;
 }
 

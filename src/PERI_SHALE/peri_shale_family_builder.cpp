@@ -124,7 +124,7 @@ void PeriShaleFamilyBuilder::check_displacement_room() const
    images of one partner) dropped
 ------------------------------------------------------------------------- */
 
-void PeriShaleFamilyBuilder::gather(int i)
+void PeriShaleFamilyBuilder::gather(int i, bool canonical)
 {
   const tagint *tag = atom->tag;
   const int *type = atom->type;
@@ -146,6 +146,7 @@ void PeriShaleFamilyBuilder::gather(int i)
     cd.j = j;
     row.push_back(cd);
   }
+  if (!canonical) return;
   std::sort(row.begin(), row.end(), canonical_before<Candidate>);
   std::size_t n = 0;
   for (std::size_t k = 0; k < row.size(); k++)
@@ -173,11 +174,18 @@ int PeriShaleFamilyBuilder::collect(NeighList *list, const Inputs &inputs)
   cut_by.assign(4 * ncr, 0);
   for (std::size_t c = 0; c < ncr; c++) cut_by[2 * ncr + c] = MAXTAGINT;
 
+  // (the count needs no canonical order unless one partner can appear
+  // twice, as two periodic images within the list's reach: a periodic box
+  // shorter than twice its cutoff, or a triclinic one)
+  bool images = domain->triclinic != 0;
+  for (int c = 0; c < domain->dimension; c++)
+    if (domain->periodicity[c] && !(domain->prd[c] > 2.0 * in.list_cutoff * (1.0 + 1.0e-6)))
+      images = true;
   int localmax = 0;
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     if (!in.model->forms_bonds(atom->type[i])) continue;
-    gather(i);
+    gather(i, images);
     localmax = MAX(localmax, static_cast<int>(row.size()));
   }
   int globalmax = 0;

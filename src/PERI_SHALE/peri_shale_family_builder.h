@@ -98,7 +98,9 @@ class PeriShaleFamilyBuilder : protected Pointers {
     int j;
   };
   std::vector<Candidate> row;    // one particle's candidates, sorted
-  void gather(int i);
+  // (canonical false: unsorted, duplicates kept, for a count where no
+  // partner can appear twice)
+  void gather(int i, bool canonical = true);
   // the fixes that cut bonds, in the order they were defined; per fix the
   // bonds it cut, the particles lying on its cracks and the smallest ID of
   // those (3 per fix)

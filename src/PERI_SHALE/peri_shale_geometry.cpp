@@ -4,6 +4,8 @@
 
 #include "peri_shale_geometry.h"
 
+#include <algorithm>
+
 #include <Eigen/Geometry>
 #include <cmath>
 #include <stdexcept>
@@ -23,6 +25,17 @@ bool segment_cuts_bond(const Eigen::Vector2d &a, const Eigen::Vector2d &b, const
   if (!((sp > 0.0 && sq < 0.0) || (sp < 0.0 && sq > 0.0))) return false;
   const double sa = cross2(pq, a - p), sb = cross2(pq, b - p);
   return !((sa > 0.0 && sb > 0.0) || (sa < 0.0 && sb < 0.0));
+}
+
+bool segment_boxes_apart(const Eigen::Vector2d &a, const Eigen::Vector2d &b,
+                         const Eigen::Vector2d &p, const Eigen::Vector2d &q, double margin)
+{
+  for (int c = 0; c < 2; c++) {
+    const double lo1 = std::min(a[c], b[c]), hi1 = std::max(a[c], b[c]);
+    const double lo2 = std::min(p[c], q[c]), hi2 = std::max(p[c], q[c]);
+    if (lo2 > hi1 + margin || lo1 > hi2 + margin) return true;
+  }
+  return false;
 }
 
 bool segment_touches_point(const Eigen::Vector2d &a, const Eigen::Vector2d &b,

@@ -40,6 +40,13 @@ bool segment_cuts_bond(const Eigen::Vector2d &a, const Eigen::Vector2d &b, const
 bool segment_touches_point(const Eigen::Vector2d &a, const Eigen::Vector2d &b,
                            const Eigen::Vector2d &p, double tol);
 
+// Are the axis-aligned boxes of the segments a-b and p-q more than margin
+// apart along some axis? Then neither segment_cuts_bond(a, b, p, q) nor
+// segment_touches_point of one's end on the other (tol <= margin) can be
+// true: a test to skip those for the bonds far from a crack.
+bool segment_boxes_apart(const Eigen::Vector2d &a, const Eigen::Vector2d &b,
+                         const Eigen::Vector2d &p, const Eigen::Vector2d &q, double margin);
+
 // A planar crack polygon in 3D (vertices in order, at least 3, coplanar).
 class CrackPolygon {
  public:

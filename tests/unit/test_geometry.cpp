@@ -31,6 +31,37 @@ TEST(Geometry, SegmentCrossing)
   EXPECT_FALSE(segment_cuts_bond(c, d, {1.6, 1.4}, {1.4, 1.6}));
 }
 
+// The boxes' test skips only bonds the exact tests call uncut and clear of
+// the crack's ends: every bond of a grid around a segment, the two agree
+TEST(Geometry, FarBondsSkipOnlyWhatTheExactTestsReject)
+{
+  using PeriShale::segment_boxes_apart;
+  const Vector2d a(0.1, 0.2), b(0.7, 0.45);
+  long apart = 0, near = 0;
+  for (int i = -10; i <= 90; i++)
+    for (int j = -10; j <= 70; j++)
+      for (int k = 0; k < 4; k++) {
+        const Vector2d p(0.01 * i, 0.01 * j);
+        const Vector2d q = p + 0.02 * Vector2d(std::cos(0.7 * k), std::sin(0.7 * k));
+        const double margin = 1.0e-6 * (0.6 + 0.02);
+        const double tol = 1.0e-9 * (q - p).norm();
+        if (!segment_boxes_apart(a, b, p, q, margin)) {
+          near++;
+          continue;
+        }
+        apart++;
+        EXPECT_FALSE(segment_cuts_bond(a, b, p, q)) << p.transpose() << " " << q.transpose();
+        EXPECT_FALSE(segment_touches_point(p, q, a, tol));
+        EXPECT_FALSE(segment_touches_point(p, q, b, tol));
+      }
+  EXPECT_GT(apart, 20000);    // (both kinds, many of each)
+  EXPECT_GT(near, 5000);
+  // boxes that touch, or lie within the margin, are not apart
+  EXPECT_FALSE(segment_boxes_apart({0, 0}, {1, 0}, {1.0 + 1e-9, -1}, {2, 1}, 1e-8));
+  EXPECT_TRUE(segment_boxes_apart({0, 0}, {1, 0}, {1.0 + 1e-7, -1}, {2, 1}, 1e-8));
+  EXPECT_FALSE(segment_boxes_apart({0, 0}, {1, 0}, {0.5, -1}, {0.5, 1}, 0.0));
+}
+
 // A point on a crack: within tol of the segment (ends included), not
 // beside it or beyond its tips; and on a polygon: within tol of its plane
 // and inside it.
