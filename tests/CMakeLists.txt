@@ -127,6 +127,16 @@ set_tests_properties(deck.blocks_memory_columns PROPERTIES
   PASS_REGULAR_EXPRESSION "compute 800 of 800 particles.*stand aside on 1 of 1 ranks for memory.*compute 0 of 800 particles.*compute 800 of 800 particles.*CHECK same trajectory: CHECK blocks tally: 19200 bonds, vx -0.0273763"
   FAIL_REGULAR_EXPRESSION "ERROR")
 
+# the blocks kept across set-ups that change nothing they read (run 0, then
+# runs) and built again after a new modulus between two runs: the same
+# trajectory as without the blocks (a version that kept them through the
+# new modulus gave vx -0.0580155 instead of -0.0799789)
+add_test(NAME deck.blocks_kept
+  COMMAND sh -c "B='${CMAKE_CURRENT_BINARY_DIR}/blocks_kept'; for b in yes no; do '$<TARGET_FILE:lmp>' -in '${DECKS}/in.blocks_kept' -log none -var blocks $b > \"$B\"_$b.screen || exit 1; done; a=$(grep 'CHECK blocks kept' \"$B\"_yes.screen); b=$(grep 'CHECK blocks kept' \"$B\"_no.screen); [ -n \"$a\" ] && [ \"$a\" = \"$b\" ] && echo \"CHECK same trajectory: $a\"")
+set_tests_properties(deck.blocks_kept PROPERTIES
+  PASS_REGULAR_EXPRESSION "CHECK same trajectory: CHECK blocks kept: vx -0.07997893"
+  FAIL_REGULAR_EXPRESSION "ERROR")
+
 # a restart file of a body with a NULL type runs on, with the same bonds
 add_test(NAME deck.restart_null_type
   COMMAND $<TARGET_FILE:lmp> -in ${DECKS}/in.restart_null_type -log none

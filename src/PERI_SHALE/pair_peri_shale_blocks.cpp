@@ -81,6 +81,19 @@ void PairPeriShaleBlocks::rebuild_if_needed(FixPeriShaleBonds *bonds, const doub
   if (refresh == bonds->refresh_count() && built_nlocal == nlocal && built_nall == nall) return;
   refresh = bonds->refresh_count();
   nbuilds++;
+  // the lists were refreshed with the same atom counts: when every block
+  // cell still reads what a build would give it (the second set-up of `run
+  // 0` then a run, a re-neighboring where no atom moved), the blocks stay
+  // (checked entry by entry: some 2 % of a build; the same bits either way)
+  if (any && built_nlocal == nlocal && built_nall == nall) {
+    const PeriShale::LatticeRowsView v = rows_view(bonds, smin);
+    if (PeriShale::lattice_blocks_still_valid(v, lattice[0]) &&
+        PeriShale::lattice_blocks_still_valid(v, lattice[1])) {
+      seen_step = update->ntimestep;
+      nkept++;
+      return;
+    }
+  }
   built_nlocal = nlocal;
   built_nall = nall;
   // a build costs some 16 (2d) to 35 (3d) steps of what the blocks save:
@@ -108,31 +121,8 @@ void PairPeriShaleBlocks::rebuild_if_needed(FixPeriShaleBonds *bonds, const doub
     any = false;
     return;
   }
-  const double *srow = bonds->row_min_stretch();
-  smin_row.resize(nlocal);
-  for (int i = 0; i < nlocal; i++) smin_row[i] = srow ? srow[i] : smin[atom->type[i]];
   kernel = PeriShale::bond_block_kernel(domain->dimension);
-  PeriShale::LatticeRowsView v;
-  v.nlocal = nlocal;
-  v.nall = nall;
-  v.x0 = nall ? atom->x0[0] : nullptr;
-  v.npartner = bonds->npartner_of();
-  v.link = bonds->partner_index();
-  v.r0 = bonds->reference_length();
-  v.kbond = bonds->bond_stiffness();
-  v.nbroken = bonds->nbroken_of();
-  v.smin = smin_row.data();
-  v.x = nall ? atom->x[0] : nullptr;
-  for (int c = 0; c < 3; c++) {
-    v.prd[c] = bonds->reference_box_length(c);
-    v.periodic[c] = domain->periodicity[c];
-    v.box[c] = domain->prd[c];
-  }
-  // a broken entry's partner, for its offset (any image: only its
-  // reference position is read)
-  v.broken_partner = [this](int link) {
-    return (link < 0 && link != FixPeriShaleBonds::LOST_PARTNER) ? atom->map(-link) : -1;
-  };
+  PeriShale::LatticeRowsView v = rows_view(bonds, smin);
   // blocks along x, then the particles left (the edge columns, whose
   // family shape changes along x) in blocks along y
   v.column_budget = column_budget;
@@ -159,6 +149,42 @@ void PairPeriShaleBlocks::rebuild_if_needed(FixPeriShaleBonds *bonds, const doub
     for (std::size_t c = 0; c < lb.cell_atom.size(); c++)
       if (lb.cell_atom[c] >= 0) nbroken[lb.cell_atom[c]] = lb.cell_nbroken[c];
   any = !lattice[0].blocks.empty() || !lattice[1].blocks.empty();
+}
+
+/* ----------------------------------------------------------------------
+   what a build reads: the bond fix's rows, the rows' smallest breaking
+   stretches (into smin_row), the reference box
+------------------------------------------------------------------------- */
+
+PeriShale::LatticeRowsView PairPeriShaleBlocks::rows_view(FixPeriShaleBonds *bonds,
+                                                          const double *smin)
+{
+  const int nlocal = atom->nlocal, nall = atom->nlocal + atom->nghost;
+  const double *srow = bonds->row_min_stretch();
+  smin_row.resize(nlocal);
+  for (int i = 0; i < nlocal; i++) smin_row[i] = srow ? srow[i] : smin[atom->type[i]];
+  PeriShale::LatticeRowsView v;
+  v.nlocal = nlocal;
+  v.nall = nall;
+  v.x0 = nall ? atom->x0[0] : nullptr;
+  v.npartner = bonds->npartner_of();
+  v.link = bonds->partner_index();
+  v.r0 = bonds->reference_length();
+  v.kbond = bonds->bond_stiffness();
+  v.nbroken = bonds->nbroken_of();
+  v.smin = smin_row.data();
+  v.x = nall ? atom->x[0] : nullptr;
+  for (int c = 0; c < 3; c++) {
+    v.prd[c] = bonds->reference_box_length(c);
+    v.periodic[c] = domain->periodicity[c];
+    v.box[c] = domain->prd[c];
+  }
+  // a broken entry's partner, for its offset (any image: only its
+  // reference position is read)
+  v.broken_partner = [this](int link) {
+    return (link < 0 && link != FixPeriShaleBonds::LOST_PARTNER) ? atom->map(-link) : -1;
+  };
+  return v;
 }
 
 void PairPeriShaleBlocks::report(FixPeriShaleBonds *bonds, const double *smin)

@@ -87,7 +87,8 @@ class PairPeriShaleBlocks : protected Pointers {
   std::vector<double> area[2];    // per lattice: the particles' areas by grid index
   bool uniform_area = false;      // ... all one value
   bigint area_stamp = -1;         // the build they are of (nbuilds)
-  bigint nbuilds = 0;             // builds (or clearings) of the blocks so far
+  bigint nbuilds = 0;             // builds (or clearings, or checks) of the blocks so far
+  bigint nkept = 0;               // refreshes after which the blocks were kept
   bool any = false;
   PeriShale::BondBlockKernel kernel = nullptr;    // (chosen at each build)
   bigint refresh = -1;
@@ -115,8 +116,10 @@ class PairPeriShaleBlocks : protected Pointers {
   // the bytes its column table may then take (< 0: no limit)
   bool memory_allows(const FixPeriShaleBonds *bonds, double &column_budget);
 
-  // (re)builds the blocks when the partner indices changed
+  // (re)builds the blocks when the partner indices changed (keeps them when
+  // a refresh changed nothing they read)
   void rebuild_if_needed(FixPeriShaleBonds *bonds, const double *smin);
+  PeriShale::LatticeRowsView rows_view(FixPeriShaleBonds *bonds, const double *smin);
   // logs how many particles the blocks compute (collective; at the first
   // step of a run that uses them, when the share changed since the last
   // report)

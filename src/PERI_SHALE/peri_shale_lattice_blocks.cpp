@@ -587,4 +587,49 @@ void build_lattice_blocks(const LatticeRowsView &v, LatticeBlocks &out)
   LatticeBuild(v, out).run();
 }
 
+bool lattice_blocks_still_valid(const LatticeRowsView &v, const LatticeBlocks &lb)
+{
+  if (lb.blocks.empty()) return true;
+  if (static_cast<int>(lb.in_block.size()) != v.nlocal) return false;
+  // the atom each grid cell is copied from
+  long ngrid = 0;
+  for (const auto &c : lb.copy) ngrid = std::max(ngrid, c.second + 1);
+  std::vector<int> at(ngrid, -1);
+  for (const auto &c : lb.copy) {
+    if (c.first < 0 || c.first >= v.nall) return false;
+    at[c.second] = c.first;
+  }
+  auto same = [](double a, double b) {
+    return std::memcmp(&a, &b, sizeof(double)) == 0;
+  };
+  for (std::size_t b = 0; b < lb.blocks.size(); b++) {
+    const BondBlock &blk = lb.blocks[b];
+    for (int l = 0; l < BLOCK_CELLS; l++) {
+      const int i = lb.cell_atom[b * BLOCK_CELLS + l];
+      if (i < 0) continue;
+      const long ci = blk.c0 + l;
+      if (i >= v.nlocal || ci >= ngrid || at[ci] != i) return false;
+      if (v.nbroken[i] != lb.cell_nbroken[b * BLOCK_CELLS + l]) return false;
+      if (!same(v.smin[i], blk.smin[l])) return false;
+      const int n = v.npartner[i];
+      if (n > blk.npad) return false;
+      for (int k = 0; k < blk.npad; k++) {
+        const double *col = blk.cols + static_cast<std::size_t>(BLOCK_COLUMN) * blk.col[k];
+        const int j = k < n ? v.link[i][k] : -1;
+        const bool on = j >= 0;
+        if (!same(col[l], on ? v.r0[i][k] : 0.0) ||
+            !same(col[BLOCK_CELLS + l], on ? v.kbond[i][k] : 0.0))
+          return false;
+        if (blk.live && (((blk.live[k] >> l) & 1u) != 0) != on) return false;
+        if (!blk.live && k < n && !on) return false;
+        if (on) {
+          const long cj = ci + blk.off[k];
+          if (cj < 0 || cj >= ngrid || at[cj] != j) return false;
+        }
+      }
+    }
+  }
+  return true;
+}
+
 }    // namespace PeriShale

@@ -86,6 +86,16 @@ struct LatticeBlocks {
 // Leaves no block when the particles are not on a lattice.
 void build_lattice_blocks(const LatticeRowsView &v, LatticeBlocks &out);
 
+// Whether the blocks `lb` compute exactly what a build for the rows in `v`
+// would let them compute: every block cell's particle has the broken
+// count, smallest breaking stretch, lengths and stiffnesses (bit for bit)
+// and live entries the block holds, and each live entry's partner is the
+// atom the grid copies into the cell the entry reads. Then the blocks may
+// be kept when the lists were refreshed with nothing changed (a run after
+// `run 0`), at a fraction of a build's cost. v.nlocal and v.nall must be
+// those of the build.
+bool lattice_blocks_still_valid(const LatticeRowsView &v, const LatticeBlocks &lb);
+
 }    // namespace PeriShale
 
 #endif

@@ -427,3 +427,62 @@ TEST(BondBlocks, ColumnBudgetLeavesNoBlock)
   ASSERT_EQ(over.in_block.size(), static_cast<std::size_t>(lat.n));
   for (char c : over.in_block) EXPECT_EQ(c, 0);
 }
+
+// Blocks kept across a refresh of the lists only while every block cell
+// reads what a build would give it: the unchanged rows pass; a stiffness,
+// a length, a breaking stretch, a broken bond or a partner of a block cell
+// changed each fail; a row left to the rows may change freely
+TEST(BondBlocks, StillValidUntilSomethingTheyReadChanges)
+{
+  Lattice lat(2, 30, 20, 1, 3.015, 1.0e-3, false, 43);
+  lat.find_broken = true;
+  LatticeBlocks lb;
+  build_lattice_blocks(lat.view(), lb);
+  ASSERT_FALSE(lb.blocks.empty());
+  EXPECT_TRUE(lattice_blocks_still_valid(lat.view(), lb));
+  int in = -1, out = -1;
+  for (int i = 0; i < lat.n; i++) {
+    if (lb.in_block[i] && in < 0 && i > lat.n / 2) in = i;
+    if (!lb.in_block[i] && out < 0) out = i;
+  }
+  ASSERT_GE(in, 0);
+  ASSERT_GE(out, 0);
+  const int k = 3;
+  {
+    Lattice l2 = lat;
+    l2.kb[in][k] *= 1.0 + 1e-15;
+    l2.refresh();
+    EXPECT_FALSE(lattice_blocks_still_valid(l2.view(), lb)) << "stiffness";
+  }
+  {
+    Lattice l2 = lat;
+    l2.r0[in][k] = std::nextafter(l2.r0[in][k], 1.0);
+    l2.refresh();
+    EXPECT_FALSE(lattice_blocks_still_valid(l2.view(), lb)) << "length";
+  }
+  {
+    Lattice l2 = lat;
+    l2.smin[in] *= 0.5;
+    l2.refresh();
+    EXPECT_FALSE(lattice_blocks_still_valid(l2.view(), lb)) << "breaking stretch";
+  }
+  {
+    Lattice l2 = lat;
+    l2.break_bond(in, k);
+    l2.refresh();
+    EXPECT_FALSE(lattice_blocks_still_valid(l2.view(), lb)) << "broken bond";
+  }
+  {
+    Lattice l2 = lat;
+    std::swap(l2.link[in][k], l2.link[in][k + 1]);
+    l2.refresh();
+    EXPECT_FALSE(lattice_blocks_still_valid(l2.view(), lb)) << "partners";
+  }
+  {
+    Lattice l2 = lat;
+    l2.kb[out][0] *= 2.0;
+    l2.smin[out] *= 0.5;
+    l2.refresh();
+    EXPECT_TRUE(lattice_blocks_still_valid(l2.view(), lb)) << "a row outside the blocks";
+  }
+}
