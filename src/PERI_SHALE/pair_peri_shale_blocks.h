@@ -70,11 +70,13 @@ class PairPeriShaleBlocks : protected Pointers {
   static constexpr bigint TALLY_NOTE_STEPS = 100;
   // what a build takes before its table of distinct columns (an upper
   // estimate): bytes per bond entry (the offsets, the column numbers, the
-  // columns' hash table) and per owned or ghost particle (the grids, the
-  // copy list, the cells); the columns take at most COLUMN_BYTES_PER_ENTRY
+  // columns' hash table) and per owned or ghost particle (kept: the grids,
+  // the areas, the copy list, the cells' atoms, counts and stretches, some
+  // 70; during the build: each atom's cell twice, the occupants, the rows'
+  // order and patterns, some 90); the columns take at most COLUMN_BYTES_PER_ENTRY
   // (every column distinct), on a lattice some 0.01 to 0.3; the share of
   // the node's available memory the blocks may take
-  static constexpr double BYTES_PER_ENTRY = 8.0, BYTES_PER_PARTICLE = 64.0;
+  static constexpr double BYTES_PER_ENTRY = 8.0, BYTES_PER_PARTICLE = 160.0;
   static constexpr double COLUMN_BYTES_PER_ENTRY = 16.0;
   static constexpr double MEMORY_SHARE = 0.8;
 
