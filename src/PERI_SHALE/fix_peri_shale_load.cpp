@@ -20,6 +20,7 @@
 #include "input.h"
 #include "memory.h"
 #include "modify.h"
+#include "neighbor.h"
 #include "pair_peri_shale.h"
 #include "peri_shale_record.h"
 #include "respa.h"
@@ -214,6 +215,7 @@ void FixPeriShaleLoad::mark_zone(FixPeriShaleBonds *bonds)
 void FixPeriShaleLoad::setup(int vflag)
 {
   have_prev = 0;
+  members_ncalls = -1;
   if (utils::strmatch(update->integrate_style, "^respa")) {
     auto *respa = dynamic_cast<Respa *>(update->integrate);
     respa->copy_flevel_f(ilevel_respa);
@@ -239,6 +241,7 @@ void FixPeriShaleLoad::min_setup(int vflag)
                "Fix {} {} under minimize needs 'fix_modify {} energy yes': the minimizer must "
                "see the load's potential energy, or the loaded layer is pushed on without end",
                style, id, id);
+  members_ncalls = -1;
   apply(vflag, false);
 }
 
@@ -311,6 +314,22 @@ void FixPeriShaleLoad::current_traction(double *t)
    add the body force density; tally total force, energy, virial, work
 ------------------------------------------------------------------------- */
 
+const std::vector<int> &FixPeriShaleLoad::group_members()
+{
+  const int nlocal = atom->nlocal;
+  if (members_ncalls == neighbor->ncalls && members_nlocal == nlocal && !group->dynamic[igroup])
+    return members;
+  members_ncalls = neighbor->ncalls;
+  members_nlocal = nlocal;
+  members.clear();
+  const int *mask = atom->mask;
+  for (int i = 0; i < nlocal; i++)
+    if (mask[i] & groupbit) members.push_back(i);
+  return members;
+}
+
+/* ---------------------------------------------------------------------- */
+
 void FixPeriShaleLoad::apply(int vflag, bool accumulate_work)
 {
   const double time = clock();
@@ -323,17 +342,14 @@ void FixPeriShaleLoad::apply(int vflag, bool accumulate_work)
   double **x = atom->x;
   double **v = atom->v;
   double **f = atom->f;
-  const int *mask = atom->mask;
   const imageint *image = atom->image;
   const double *vfrac = atom->vfrac;
-  const int nlocal = atom->nlocal;
   const double inv_h = pair->inv_thickness();
   const double dt = update->dt;
 
   double local[5] = {0.0, 0.0, 0.0, 0.0, 0.0};    // Fx Fy Fz energy work
   double unwrap[3];
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
+  for (const int i : group_members()) {
     const double a = vfrac[i] * inv_h;    // physical measure (per thickness in 2d)
     f[i][0] += bnow[0];
     f[i][1] += bnow[1];

@@ -15,6 +15,7 @@ FixStyle(peri/shale/load,FixPeriShaleLoad);
 #include "peri_shale_family_shaper.h"
 
 #include <string>
+#include <vector>
 
 namespace LAMMPS_NS {
 
@@ -87,6 +88,15 @@ class FixPeriShaleLoad : public Fix, public PeriShaleFamilyShaper {
   double clock_t0, clock_dt;
   bigint clock_s0;
   double clock();
+
+  // the group's local atoms in increasing index (the loop of apply()),
+  // found again at every set-up, when LAMMPS re-neighbored (atoms move, are
+  // sorted or exchanged only then) or the atom count changed; every step
+  // for a dynamic group
+  std::vector<int> members;
+  bigint members_ncalls = -1;
+  int members_nlocal = -1;
+  const std::vector<int> &group_members();
 
   double time_factor(double t) const;
   void current_traction(double *t);

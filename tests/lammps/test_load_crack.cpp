@@ -78,6 +78,22 @@ TEST(Load, TotalForceIsTractionTimesLength)
   EXPECT_NEAR(l.eval("f_down[2]") / (3.0e6 * length), 1.0, 1e-14);
 }
 
+// The load acts on its group as it is at each run: after the group changes
+// between runs the total force is the traction times the new layer's
+// length (the fix keeps its group's atoms between re-neighborings)
+TEST(Load, FollowsItsGroupAcrossRuns)
+{
+  Lammps l;
+  l.cmds(plate(20, 10));
+  l.cmds({"region top block INF INF 9.5 INF INF INF", "group top region top",
+          "fix up top peri/shale/load traction 0 8.5e6 0", "fix 1 all nve", "timestep 1e-8",
+          "thermo_style custom step f_up[2]", "run 20"});
+  EXPECT_NEAR(l.eval("f_up[2]") / (8.5e6 * 21 * DX), 1.0, 1e-14);
+  l.cmds({"region right block 9.5 INF 9.5 INF INF INF", "group top clear", "group top region right",
+          "run 20"});
+  EXPECT_NEAR(l.eval("f_up[2]") / (8.5e6 * 11 * DX), 1.0, 1e-14);
+}
+
 // Work of the load for a rigid translation of the loaded layer: force times
 // displacement, to round-off.
 TEST(Load, WorkForRigidTranslation)
