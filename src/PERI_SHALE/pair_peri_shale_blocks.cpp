@@ -81,19 +81,7 @@ void PairPeriShaleBlocks::rebuild_if_needed(FixPeriShaleBonds *bonds, const doub
   if (refresh == bonds->refresh_count() && built_nlocal == nlocal && built_nall == nall) return;
   refresh = bonds->refresh_count();
   nbuilds++;
-  // the lists were refreshed with the same atom counts: when every block
-  // cell still reads what a build would give it (the second set-up of `run
-  // 0` then a run, a re-neighboring where no atom moved), the blocks stay
-  // (checked entry by entry: some 2 % of a build; the same bits either way)
-  if (any && built_nlocal == nlocal && built_nall == nall) {
-    const PeriShale::LatticeRowsView v = rows_view(bonds, smin);
-    if (PeriShale::lattice_blocks_still_valid(v, lattice[0]) &&
-        PeriShale::lattice_blocks_still_valid(v, lattice[1])) {
-      seen_step = update->ntimestep;
-      nkept++;
-      return;
-    }
-  }
+  const bool same_counts = built_nlocal == nlocal && built_nall == nall;
   built_nlocal = nlocal;
   built_nall = nall;
   // a build costs some 16 (2d) to 35 (3d) steps of what the blocks save:
@@ -113,6 +101,19 @@ void PairPeriShaleBlocks::rebuild_if_needed(FixPeriShaleBonds *bonds, const doub
     nbroken.assign(nlocal, -1);
     any = false;
     return;
+  }
+  // the lists were refreshed with the same atom counts: when every block
+  // cell still reads what a build would give it (the second set-up of `run
+  // 0` then a run, a re-neighboring where no atom moved), the blocks stay
+  // (checked entry by entry, about a third of a build: S3's rows 11 against
+  // 35 ms in bench/rows.sh; the same bits either way)
+  if (any && same_counts) {
+    const PeriShale::LatticeRowsView v = rows_view(bonds, smin);
+    if (PeriShale::lattice_blocks_still_valid(v, lattice[0]) &&
+        PeriShale::lattice_blocks_still_valid(v, lattice[1])) {
+      nkept++;
+      return;
+    }
   }
   double column_budget = -1.0;
   if (!memory_allows(bonds, column_budget)) {

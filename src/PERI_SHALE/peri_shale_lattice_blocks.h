@@ -92,7 +92,7 @@ void build_lattice_blocks(const LatticeRowsView &v, LatticeBlocks &out);
 // and live entries the block holds, and each live entry's partner is the
 // atom the grid copies into the cell the entry reads. Then the blocks may
 // be kept when the lists were refreshed with nothing changed (a run after
-// `run 0`), at a fraction of a build's cost. v.nlocal and v.nall must be
+// `run 0`), at about a third of a build's cost. v.nlocal and v.nall must be
 // those of the build.
 bool lattice_blocks_still_valid(const LatticeRowsView &v, const LatticeBlocks &lb);
 
