@@ -26,6 +26,7 @@ void LatticeBlocks::clear()
   cols.clear();
   smin.clear();
   over_budget = false;
+  offsets_by_cell = false;
   live.clear();
   cell_nbroken.clear();
 }
@@ -230,20 +231,19 @@ namespace {
     // cells. (Otherwise each entry's reference vector is rounded, as the
     // minimum image of the reference box gives it.) Either way the claims
     // below check that the layout is one atom per cell.
+    // (an axis without a spacing, z in 2d, holds every atom in one plane:
+    // its offsets are 0 whatever its periodicity)
     bool by_atom = true;
     for (int c = 0; c < 3; c++) {
       ref_cells[c] = 0;
-      if (!v.periodic[c] || !(v.prd[c] > 0.0)) continue;
-      if (!(a[c] > 0.0)) {
-        by_atom = false;
-        continue;
-      }
+      if (!v.periodic[c] || !(v.prd[c] > 0.0) || !(a[c] > 0.0)) continue;
       const double q = v.prd[c] / a[c];
       if (std::fabs(q - static_cast<double>(nearest(q))) <= ON_LATTICE * q)
         ref_cells[c] = nearest(q);
       else
         by_atom = false;
     }
+    out.offsets_by_cell = by_atom;
     if (by_atom) {
       own.resize(nall);
       on_lattice.assign(nall, 0);

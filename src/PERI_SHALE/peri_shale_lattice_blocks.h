@@ -79,6 +79,10 @@ struct LatticeBlocks {
   std::vector<std::uint32_t> scratch_offsets;    // (the build's, kept for its capacity)
   std::vector<std::uint32_t> scratch_slots;      // (the columns' hash table, the same)
   bool over_budget = false;    // the last build's columns would not fit column_budget
+  // the last build took its offsets from the atoms' own cells (else from
+  // each entry's reference vector: a periodic box not a whole number of
+  // cells)
+  bool offsets_by_cell = false;
   void clear();
 };
 

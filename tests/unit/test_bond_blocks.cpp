@@ -142,6 +142,11 @@ struct Lattice {
     v.smin = smin.data();
     v.prd[0] = nx * dx;
     v.periodic[0] = periodic_x;
+    // (a 2d body as LAMMPS has it: periodic in z, one spacing thick)
+    if (dim == 2) {
+      v.periodic[2] = 1;
+      v.prd[2] = dx;
+    }
     if (find_broken)
       v.broken_partner = [](int l) {
         return -l - 1;
@@ -484,5 +489,31 @@ TEST(BondBlocks, StillValidUntilSomethingTheyReadChanges)
     l2.smin[out] *= 0.5;
     l2.refresh();
     EXPECT_TRUE(lattice_blocks_still_valid(l2.view(), lb)) << "a row outside the blocks";
+  }
+}
+
+// The offsets come from the atoms' own cells (integers) where every
+// periodic reference box is a whole number of cells, z of a 2d body
+// included; otherwise from each entry's reference vector: the same blocks
+// and the rows' bits either way
+TEST(BondBlocks, OffsetsFromCellsOrFromVectors)
+{
+  for (bool px : {false, true}) {
+    Lattice lat(2, 30, 20, 1, 3.015, 1.0e-3, px, 44);
+    LatticeBlocks by_cell, by_vector;
+    build_lattice_blocks(lat.view(), by_cell);
+    EXPECT_TRUE(by_cell.offsets_by_cell);
+    LatticeRowsView v = lat.view();
+    // (a periodic y box of 20.5 spacings: not whole, so the vectors)
+    v.periodic[1] = 1;
+    v.prd[1] = 20.5 * lat.dx;
+    build_lattice_blocks(v, by_vector);
+    EXPECT_FALSE(by_vector.offsets_by_cell);
+    EXPECT_EQ(by_cell.rows_in_blocks, by_vector.rows_in_blocks);
+    EXPECT_EQ(by_cell.in_block, by_vector.in_block);
+    EXPECT_EQ(by_cell.offsets, by_vector.offsets);
+    long cells = 0, flagged = 0;
+    expect_blocks_equal_rows(lat, by_cell, bond_block_kernel(2), 1.0, cells, flagged);
+    EXPECT_EQ(cells, by_cell.rows_in_blocks);
   }
 }
