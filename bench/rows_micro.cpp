@@ -154,16 +154,19 @@ int main(int argc, char **argv)
       tb.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
   std::sort(tb.begin(), tb.end());
-  // (and the check that keeps them across a refresh that changed nothing)
-  std::vector<double> tv;
+  // (and the check that keeps them across a refresh that changed nothing;
+  // older sources have none)
+  std::vector<double> tv(5, 0.0);
   bool still = true;
+#ifdef PERI_SHALE_HAVE_BLOCKS_STILL_VALID
   for (int rep = 0; rep < 5; rep++) {
     const auto t0 = std::chrono::steady_clock::now();
     v.skip = nullptr;
     still = still && lattice_blocks_still_valid(v, lb[0]) && lattice_blocks_still_valid(v, lb[1]);
-    tv.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    tv[rep] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   std::sort(tv.begin(), tv.end());
+#endif
   const BondBlockKernel kernel = bond_block_kernel(dim);
   std::vector<double> fb(3 * n, 0.0);
   long in_blocks = 0, block_entries = 0;
@@ -202,7 +205,13 @@ int main(int argc, char **argv)
               s[0] * 1e9 / block_entries, differ);
   std::printf("blocks build, %dd: %.2f ms (median of 5), %.1f ns per entry of the rows; the check "
               "that keeps them %.2f ms (%s)\n",
-              dim, tb[2] * 1e3, tb[2] * 1e9 / entries, tv[2] * 1e3, still ? "kept" : "NOT KEPT");
+              dim, tb[2] * 1e3, tb[2] * 1e9 / entries, tv[2] * 1e3,
+#ifdef PERI_SHALE_HAVE_BLOCKS_STILL_VALID
+              still ? "kept" : "NOT KEPT"
+#else
+              "not in these sources"
+#endif
+  );
   return differ ? 1 : 0;
 }
 #endif

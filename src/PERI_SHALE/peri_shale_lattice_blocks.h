@@ -99,6 +99,8 @@ void build_lattice_blocks(const LatticeRowsView &v, LatticeBlocks &out);
 // `run 0`), at about a third of a build's cost. v.nlocal and v.nall must be
 // those of the build.
 bool lattice_blocks_still_valid(const LatticeRowsView &v, const LatticeBlocks &lb);
+// (for bench/rows_micro.cpp, which also builds against older sources)
+#define PERI_SHALE_HAVE_BLOCKS_STILL_VALID 1
 
 }    // namespace PeriShale
 
