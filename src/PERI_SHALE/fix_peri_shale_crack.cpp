@@ -49,6 +49,7 @@ FixPeriShaleCrack::FixPeriShaleCrack(LAMMPS *lmp, int narg, char **arg) :
                    arg[iarg + 2], arg[iarg + 3], arg[iarg + 4]);
       seg_a.push_back(a);
       seg_b.push_back(b);
+      seg_extent.push_back((b - a).lpNorm<Eigen::Infinity>());
       iarg += 5;
     } else if (strcmp(arg[iarg], "polygon") == 0) {
       if (dim != 3) error->all(FLERR, "Fix {} polygon is for 3d; use segment in 2d", style);

@@ -45,13 +45,13 @@ class FixPeriShaleCrack : public Fix, public PeriShaleFamilyShaper {
   int broken_flag = 0;    // bonds broken (kept as broken entries) rather than cut
   std::vector<Eigen::Vector2d> seg_a, seg_b;
   std::vector<PeriShale::CrackPolygon> polygons;
+  std::vector<double> seg_extent;    // per segment: its largest coordinate extent
   // how far apart segment k's box and a bond's must be for the exact tests
-  // to be skipped: 1e-6 of their lengths, far beyond those tests' 1e-9 and
+  // to be skipped: 1e-6 of their extents, far beyond those tests' 1e-9 and
   // their round-off
   double far_margin(std::size_t k, const Eigen::Vector2d &p, const Eigen::Vector2d &q) const
   {
-    return 1.0e-6 *
-        ((seg_b[k] - seg_a[k]).lpNorm<Eigen::Infinity>() + (q - p).lpNorm<Eigen::Infinity>());
+    return 1.0e-6 * (seg_extent[k] + (q - p).lpNorm<Eigen::Infinity>());
   }
 };
 

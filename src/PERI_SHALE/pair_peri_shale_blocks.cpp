@@ -107,14 +107,10 @@ void PairPeriShaleBlocks::rebuild_if_needed(FixPeriShaleBonds *bonds, const doub
   // 0` then a run, a re-neighboring where no atom moved), the blocks stay
   // (checked entry by entry, about a third of a build: S3's rows 11 against
   // 35 ms in bench/rows.sh; the same bits either way)
-  if (any && same_counts) {
-    const PeriShale::LatticeRowsView v = rows_view(bonds, smin);
-    if (PeriShale::lattice_blocks_still_valid(v, lattice[0]) &&
-        PeriShale::lattice_blocks_still_valid(v, lattice[1])) {
-      nkept++;
-      return;
-    }
-  }
+  PeriShale::LatticeRowsView v = rows_view(bonds, smin);
+  if (any && same_counts && PeriShale::lattice_blocks_still_valid(v, lattice[0]) &&
+      PeriShale::lattice_blocks_still_valid(v, lattice[1]))
+    return;
   double column_budget = -1.0;
   if (!memory_allows(bonds, column_budget)) {
     for (auto &lb : lattice) lb.clear();
@@ -123,7 +119,6 @@ void PairPeriShaleBlocks::rebuild_if_needed(FixPeriShaleBonds *bonds, const doub
     return;
   }
   kernel = PeriShale::bond_block_kernel(domain->dimension);
-  PeriShale::LatticeRowsView v = rows_view(bonds, smin);
   // blocks along x, then the particles left (the edge columns, whose
   // family shape changes along x) in blocks along y
   v.column_budget = column_budget;

@@ -90,7 +90,6 @@ class PairPeriShaleBlocks : protected Pointers {
   bool uniform_area = false;      // ... all one value
   bigint area_stamp = -1;         // the build they are of (nbuilds)
   bigint nbuilds = 0;             // builds (or clearings, or checks) of the blocks so far
-  bigint nkept = 0;               // refreshes after which the blocks were kept
   bool any = false;
   PeriShale::BondBlockKernel kernel = nullptr;    // (chosen at each build)
   bigint refresh = -1;

@@ -94,6 +94,29 @@ TEST(Load, FollowsItsGroupAcrossRuns)
   EXPECT_NEAR(l.eval("f_up[2]") / (8.5e6 * 11 * DX), 1.0, 1e-14);
 }
 
+// The fix keeps its group's local indices between re-neighborings: with the
+// atoms sorted at every re-neighboring (every step here) the loaded row
+// moves exactly as without sorting (velocities, load energy and work to
+// the last bit); a stale list would push other particles
+TEST(Load, SameParticlesWhenAtomsAreSortedEveryStep)
+{
+  auto run = [](bool sort) {
+    Lammps l;
+    l.cmds(plate(20, 10));
+    l.cmds({"region top block INF INF 9.5 INF INF INF", "group top region top",
+            "fix up top peri/shale/load traction 0 8.5e6 0", "fix 1 all nve", "timestep 1e-8",
+            "compute vt top reduce max vy", "compute vb all reduce min vy",
+            "thermo_style custom step f_up[2] f_up[3] f_up[4] c_vt c_vb"});
+    if (sort) l.cmds({"atom_modify sort 1 0.0012", "neigh_modify every 1 delay 0 check no"});
+    l.cmds({"run 200"});
+    return std::array<double, 4>{l.eval("c_vt"), l.eval("c_vb"), l.eval("f_up[3]"),
+                                 l.eval("f_up[4]")};
+  };
+  const auto plain = run(false), sorted = run(true);
+  EXPECT_GT(plain[0], 0.0);
+  for (int c = 0; c < 4; c++) EXPECT_EQ(plain[c], sorted[c]) << "value " << c;
+}
+
 // Work of the load for a rigid translation of the loaded layer: force times
 // displacement, to round-off.
 TEST(Load, WorkForRigidTranslation)
