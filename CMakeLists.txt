@@ -81,6 +81,7 @@ set(PERI_SHALE_PURE_SOURCES ${PERI_SHALE_DIR}/peri_shale_physics.cpp
                             ${PERI_SHALE_DIR}/peri_shale_bedding.cpp
                             ${PERI_SHALE_DIR}/peri_shale_bond_model.cpp
                             ${PERI_SHALE_DIR}/peri_shale_bond_store.cpp
+                            ${PERI_SHALE_DIR}/peri_shale_entry_constants.cpp
                             ${PERI_SHALE_DIR}/peri_shale_record.cpp
                             ${PERI_SHALE_DIR}/peri_shale_pair_record.cpp
                             ${PERI_SHALE_DIR}/peri_shale_family_record.cpp

@@ -15,6 +15,12 @@
 #include "peri_shale_lattice_blocks.h"
 #define PERI_SHALE_HAVE_BLOCKS 1
 #endif
+// (and the lengths and stiffnesses may be per entry only, read from rows)
+#if __has_include("peri_shale_entry_constants.h")
+#include "peri_shale_bond_store.h"
+#include "peri_shale_entry_constants.h"
+#define PERI_SHALE_HAVE_ENTRY_CONSTANTS 1
+#endif
 
 #include <algorithm>
 #include <chrono>
@@ -135,8 +141,26 @@ int main(int argc, char **argv)
   v.x0 = x0.data();
   v.npartner = npartner.data();
   v.link = plink.data();
+#ifdef PERI_SHALE_HAVE_ENTRY_CONSTANTS
+  // (the blocks read them as the bond fix holds them: shared pairs)
+  BondStore store;
+  const int fxi = store.add_entry_double("xi", BondStore::WIDENS | BondStore::OPTIONAL);
+  const int fk = store.add_entry_double("k", BondStore::OPTIONAL);
+  const int fc = store.add_entry_int("c", BondStore::WIDENS | BondStore::OPTIONAL);
+  EntryConstants cst(store, fxi, fk, fc);
+  store.rewidth(stride, n, 0);
+  cst.reset(EntryConstants::FULL);
+  for (int i = 0; i < n; i++)
+    for (int k = 0; k < npartner[i]; k++) {
+      cst.full_xi()[i][k] = pr0[i][k];
+      cst.full_k()[i][k] = pkb[i][k];
+    }
+  cst.arrange(EntryConstants::SHARED, n, npartner.data());
+  v.constants = &cst;
+#else
   v.r0 = pr0.data();
   v.kbond = pkb.data();
+#endif
   v.nbroken = nbroken.data();
   v.smin = smin.data();
   LatticeBlocks lb[2];

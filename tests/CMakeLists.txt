@@ -29,7 +29,7 @@ set(TEST_ENV "LAMMPS_POTENTIALS=${PERI_SHALE_POTENTIALS};OMP_NUM_THREADS=1;OMPI_
 if(PERI_SHALE_GTEST)
 # --- pure physics, no LAMMPS ---
 peri_shale_kernel_flags()
-add_executable(test_physics unit/test_physics.cpp unit/test_bond_model.cpp unit/test_bond_store.cpp unit/test_record.cpp unit/test_bond_rows.cpp unit/test_bond_blocks.cpp unit/test_bedding.cpp unit/test_geometry.cpp unit/test_cracks.cpp unit/test_strain.cpp unit/test_pair_input.cpp unit/test_pair_checks.cpp unit/test_pair_report.cpp unit/test_pair_record.cpp unit/test_family_record.cpp unit/test_fluid.cpp unit/test_softening.cpp unit/test_lattice_calibration.cpp unit/test_lps.cpp ${PERI_SHALE_PURE_SOURCES})
+add_executable(test_physics unit/test_physics.cpp unit/test_bond_model.cpp unit/test_bond_store.cpp unit/test_entry_constants.cpp unit/test_record.cpp unit/test_bond_rows.cpp unit/test_bond_blocks.cpp unit/test_bedding.cpp unit/test_geometry.cpp unit/test_cracks.cpp unit/test_strain.cpp unit/test_pair_input.cpp unit/test_pair_checks.cpp unit/test_pair_report.cpp unit/test_pair_record.cpp unit/test_family_record.cpp unit/test_fluid.cpp unit/test_softening.cpp unit/test_lattice_calibration.cpp unit/test_lps.cpp ${PERI_SHALE_PURE_SOURCES})
 target_include_directories(test_physics PRIVATE ${PERI_SHALE_DIR} ${LAMMPS_SOURCE_DIR}/src)
 # the pair style's texts are formatted with LAMMPS's copy of {fmt}, which
 # liblammps compiles; here its header-only form

@@ -93,7 +93,7 @@ void ComputePeriShaleEnergy::compute_vector()
   double **x = atom->x;
   double **v = atom->v;
   const int *npartner = bonds->npartner_of();
-  double *const *r0 = bonds->reference_length();
+  const PeriShale::EntryConstants &cst = bonds->constants();
   int *const *jlocal = bonds->current_partner_index("Compute peri/shale/energy");
   double *const *gfac = bonds->bond_factor();             // anisotropic plies (else nullptr)
   double *const *kap = bonds->peak_stretch();             // softening damage (else nullptr)
@@ -127,8 +127,8 @@ void ComputePeriShaleEnergy::compute_vector()
                               : model.softening_end(type[i], type[j]);
         soft = PeriShale::softening_factor(s0, s1, kap[i][k]);
       }
-      local[1] +=
-          0.5 * pair->bond_energy(type[i], type[j], r, r0[i][k], g) * soft * ai * vfrac[j] * inv_h;
+      local[1] += 0.5 * pair->bond_energy(type[i], type[j], r, cst.xi(i, k), g) * soft * ai *
+          vfrac[j] * inv_h;
     }
   }
   (void) tag;

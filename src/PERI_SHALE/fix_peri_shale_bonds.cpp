@@ -47,9 +47,9 @@ using namespace FixConst;
 
 FixPeriShaleBonds::FixPeriShaleBonds(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), built_flag(0), maxpartner(1), npartner(nullptr), link(nullptr),
-    r0(nullptr), kbond(nullptr), vfamily(nullptr), vprecut(nullptr), tag0(nullptr),
-    nbroken(nullptr), nintact(nullptr), vintact(nullptr), dissipated_local(0.0),
-    dissipated_restart(0.0), lost_local(0), lost_restart(0), list(nullptr)
+    vfamily(nullptr), vprecut(nullptr), tag0(nullptr), nbroken(nullptr), nintact(nullptr),
+    vintact(nullptr), dissipated_local(0.0), dissipated_restart(0.0), lost_local(0),
+    lost_restart(0), list(nullptr)
 {
   if (narg != 3)
     error->all(FLERR, "Fix {} is internal to pair peri/shale and takes no arguments", style);
@@ -70,8 +70,14 @@ FixPeriShaleBonds::FixPeriShaleBonds(LAMMPS *lmp, int narg, char **arg) :
   using Store = PeriShale::BondStore;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   field.link = store.add_entry_int("partner", Store::WIDENS);
-  field.r0 = store.add_entry_double("reference_length", Store::WIDENS);
-  field.kbond = store.add_entry_double("stiffness", 0);
+  // (the length and the stiffness of each entry: two doubles, or an index
+  // of a shared pair, peri_shale_entry_constants.h; the shared layout until
+  // the settings say otherwise)
+  field.r0 = store.add_entry_double("reference_length", Store::WIDENS | Store::OPTIONAL);
+  field.kbond = store.add_entry_double("stiffness", Store::OPTIONAL);
+  field.cidx = store.add_entry_int("constants", Store::WIDENS | Store::OPTIONAL);
+  consts = std::make_unique<PeriShale::EntryConstants>(store, field.r0, field.kbond, field.cidx);
+  consts->reset(PeriShale::EntryConstants::SHARED);
   field.npartner = store.add_row_int("entries", 0, 0);
   field.vfamily = store.add_row_double("family_volume", Store::TRAVELS | Store::RESTART, 0.0);
   field.vprecut = store.add_row_double("precut_volume", Store::TRAVELS | Store::RESTART, 0.0);
@@ -212,7 +218,20 @@ void FixPeriShaleBonds::configure(const Settings &s)
                   "Pair style peri/shale: a material has a Poisson ratio (nu) now, but the bonds "
                   "were built bond-based, without the state-based model's weighted volumes; give "
                   "nu before the first run (or 'clear' and start again)");
+  // (the layout of the lengths and stiffnesses: shared pairs unless the
+  // model or the keyword needs them per entry; the rows keep their numbers)
+  if (consts->layout() != wanted_layout())
+    consts->arrange(wanted_layout(), MIN(atom->nlocal, nrows), npartner);
   configured = 1;
+}
+
+PeriShale::EntryConstants::Layout FixPeriShaleBonds::wanted_layout() const
+{
+  // (the softening law changes an entry's stiffness in the kernel, bond by
+  // bond; the state-based rows read the per-entry rows)
+  const bool per_entry = !cfg.shared_constants || cfg.model.any_softening() ||
+      cfg.model.state_based();
+  return per_entry ? PeriShale::EntryConstants::FULL : PeriShale::EntryConstants::SHARED;
 }
 
 /* ----------------------------------------------------------------------
@@ -409,7 +428,7 @@ void FixPeriShaleBonds::update_bond_constants()
     forward_comm_vector3(sall);
     sf = sall.data();
   }
-  PeriShale::row_constants(cfg.model, row_inputs(), r0, kbond, entries ? plies.g : nullptr, plies.s,
+  PeriShale::row_constants(cfg.model, row_inputs(), *consts, entries ? plies.g : nullptr, plies.s,
                            plies.smin, kappa, w, sf);
 }
 
@@ -615,7 +634,8 @@ void FixPeriShaleBonds::build_families()
   reallocate_partners(MAX(globalmax, 1));
   ensure_rows(atom->nlocal);
   links.local = 0;
-  Builder::Rows rows{npartner, link, r0, vfamily, vprecut, tag0};
+  consts->reset(wanted_layout());
+  Builder::Rows rows{npartner, link, consts.get(), vfamily, vprecut, tag0};
   // (the surface correction's moments come from the same candidates)
   std::vector<double> smom;
   std::vector<char> sfull;
@@ -652,7 +672,7 @@ void FixPeriShaleBonds::build_families()
   // the size of the reference body, for the blow-up check
   ref.body_size = builder.reference_extent();
   totals.bytes = memory_usage();
-  builder.report(totals, maxpartner, sizeof(int) + 2 * sizeof(double));
+  builder.report(totals, maxpartner, consts->layout() == PeriShale::EntryConstants::SHARED);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -754,7 +774,7 @@ PeriShaleRowsView FixPeriShaleBonds::rows_view() const
   PeriShaleRowsView v;
   v.npartner = npartner;
   v.link = link;
-  v.r0 = r0;
+  v.constants = consts.get();
   v.vfamily = vfamily;
   v.vprecut = vprecut;
   v.nbroken = nbroken;
@@ -769,8 +789,7 @@ PeriShaleRowsView FixPeriShaleBonds::rows_view() const
 void FixPeriShaleBonds::sync_views()
 {
   link = store.entry_int(field.link);
-  r0 = store.entry_double(field.r0);
-  kbond = store.entry_double(field.kbond);
+  if (consts) consts->sync();
   npartner = store.row_int(field.npartner);
   vfamily = store.row_double(field.vfamily);
   vprecut = store.row_double(field.vprecut);
@@ -972,7 +991,7 @@ void FixPeriShaleBonds::restart(char *buf)
 void FixPeriShaleBonds::restore_reference_lengths()
 {
   links.lengths_pending = 0;
-  PeriShale::restore_reference_lengths(row_inputs(), r0);
+  PeriShale::restore_reference_lengths(row_inputs(), *consts);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -980,10 +999,13 @@ void FixPeriShaleBonds::restore_reference_lengths()
 double FixPeriShaleBonds::memory_usage()
 {
   const double rows = nrows;
-  double bytes = atom->nmax * (sizeof(int) + sizeof(tagint));         // no-fail flags, list IDs
-  bytes += rows * (3 * sizeof(int) + 3 * sizeof(double));             // per-particle numbers
-  bytes += rows * 3 * sizeof(double);                                 // kept positions
-  bytes += rows * maxpartner * (sizeof(int) + 2 * sizeof(double));    // entries
+  double bytes = atom->nmax * (sizeof(int) + sizeof(tagint));    // no-fail flags, list IDs
+  bytes += rows * (3 * sizeof(int) + 3 * sizeof(double));        // per-particle numbers
+  bytes += rows * 3 * sizeof(double);                            // kept positions
+  bytes += rows * maxpartner * sizeof(int);                      // partners
+  bytes += rows * maxpartner *
+      (consts->layout() == PeriShale::EntryConstants::SHARED ? sizeof(int) : 2 * sizeof(double));
+  bytes += consts->memory_usage();    // the shared pairs
   bytes += plies.memory_usage();
   bytes += breaks.memory_usage();
   return bytes;

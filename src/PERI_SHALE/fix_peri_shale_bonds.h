@@ -16,6 +16,7 @@ FixStyle(PERI_SHALE_BONDS,FixPeriShaleBonds);
 #include "peri_shale_bond_model.h"
 #include "peri_shale_bond_store.h"
 #include "peri_shale_break_log.h"
+#include "peri_shale_entry_constants.h"
 #include "peri_shale_family_record.h"
 #include "peri_shale_nofail.h"
 #include "peri_shale_partner_links.h"
@@ -24,6 +25,7 @@ FixStyle(PERI_SHALE_BONDS,FixPeriShaleBonds);
 #include "peri_shale_row_constants.h"
 #include "peri_shale_row_records.h"
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -103,12 +105,17 @@ class FixPeriShaleBonds : public Fix {
   // per local and ghost atom, its ID as the partner lists know it (the atom
   // ID during a run)
   const tagint *list_ids() const { return tag0; }
-  double *const *reference_length() const { return r0; }
-  // per entry, for the kernel (valid from re-neighboring to re-neighboring):
-  // K = c(xi) A_j / xi, the force density per unit of (r - xi)/r along the
-  // bond (the state-based model: w(xi) A_j, the influence times the
-  // partner's area or volume). Broken and lost entries have partner index -1.
-  double *const *bond_stiffness() const { return kbond; }
+  // each entry's reference length xi and, for the kernel (valid from
+  // re-neighboring to re-neighboring), its K = c(xi) A_j / xi, the force
+  // density per unit of (r - xi)/r along the bond (the state-based model:
+  // w(xi) A_j, the influence times the partner's area or volume); shared
+  // pairs or two doubles per entry (peri_shale_entry_constants.h). Broken
+  // and lost entries have partner index -1.
+  const PeriShale::EntryConstants &constants() const { return *consts; }
+  // the same as rows of doubles: only in the per-entry layout (the
+  // state-based model always has it; nullptr otherwise)
+  double *const *reference_length() const { return consts->full_xi(); }
+  double *const *bond_stiffness() const { return consts->full_k(); }
   // with anisotropic plies (else nullptr): per entry the micro-modulus
   // factor g and the breaking stretch, and per row the smallest breaking
   // stretch of its entries (valid from re-neighboring to re-neighboring)
@@ -226,6 +233,9 @@ class FixPeriShaleBonds : public Fix {
     double thickness = 1.0;      // 2d thickness (m; 1 in 3d)
     double runaway = 0.0;        // blow-up limit in sizes of the body (0: off)
     bool contact = false;        // the pair has a contact force (for messages)
+    // the lengths and stiffnesses as shared pairs where the model allows
+    // (pair keyword constants; else two doubles per entry)
+    bool shared_constants = true;
     // the bond model, calibrated: which types form bonds, each entry's
     // stiffness, direction factors and breaking stretch
     PeriShale::BondModel model;
@@ -247,9 +257,9 @@ class FixPeriShaleBonds : public Fix {
   int built_flag;
   int maxpartner;
   int *npartner;
-  int **link;                     // >= 0 intact (local index or ID), < 0 broken (-ID)
-  double **r0;                    // reference bond length
-  double **kbond;                 // c A_j / xi of the entry (see bond_stiffness())
+  int **link;    // >= 0 intact (local index or ID), < 0 broken (-ID)
+  // each entry's reference length and stiffness (see constants())
+  std::unique_ptr<PeriShale::EntryConstants> consts;
   int bedding_on = 0;             // some type is an anisotropic ply, or the lattice calibration
   PeriShalePlyRows plies{lmp};    // its per-entry constants (peri_shale_ply_rows.h)
   double *vfamily;                // sum of partner volumes of the reference family
@@ -276,7 +286,7 @@ class FixPeriShaleBonds : public Fix {
   int restart_layout = 5;    // bond-family format of the restart file read (per-atom layout)
   // which the links are, local indices or IDs (peri_shale_partner_links.h)
   PeriShalePartnerLinks links{lmp};
-  PeriShaleLinkRows link_rows() const { return {npartner, link, r0, tag0, nrows}; }
+  PeriShaleLinkRows link_rows() const { return {npartner, link, consts.get(), tag0, nrows}; }
   // positions kept across LAMMPS's rounding of them (peri_shale_positions.h)
   double **xkeep = nullptr;
   PeriShalePositions positions{lmp};
@@ -312,6 +322,8 @@ class FixPeriShaleBonds : public Fix {
   void check_softening_kept();
   void refresh_local_indices();
   void update_bond_constants();
+  // the layout of the lengths and stiffnesses the settings ask for
+  PeriShale::EntryConstants::Layout wanted_layout() const;
   PeriShale::RowInputs row_inputs() const;
   void reallocate_partners(int newmax);
   void ensure_rows(int n);
@@ -320,7 +332,7 @@ class FixPeriShaleBonds : public Fix {
   // them, set again whenever the rows change shape (sync_views)
   PeriShale::BondStore store;
   struct {
-    int link, r0, kbond, npartner, vfamily, vprecut, xkeep, nbroken, kappa, wfac, sfac, wvol,
+    int link, r0, kbond, cidx, npartner, vfamily, vprecut, xkeep, nbroken, kappa, wfac, sfac, wvol,
         nintact, vintact;
   } field{};
   void sync_views();

@@ -238,15 +238,15 @@ void FixPeriShaleFluid::update_sums()
   const int nlocal = atom->nlocal;
   const int *npartner = bonds->npartner_of();
   int *const *link = bonds->partner_index();
-  double *const *r0 = bonds->reference_length();
+  const PeriShale::EntryConstants &cst = bonds->constants();
   const double *vfrac = atom->vfrac;
   for (int i = 0; i < nlocal; i++) {
     double s = 0.0;
     for (int k = 0; k < npartner[i]; k++) {
       const int j = (link[i][k] >= 0) ? link[i][k] : broken_partner(i, k);
       if (j < 0) continue;    // (out of reach: a fragment far away)
-      const double xi = (link[i][k] >= 0 || !std::isnan(r0[i][k])) ? r0[i][k]
-                                                                   : reference_distance(i, j);
+      const double xk = cst.xi(i, k);
+      const double xi = (link[i][k] >= 0 || !std::isnan(xk)) ? xk : reference_distance(i, j);
       s += vfrac[j] * inv_h * xi;
     }
     ssum[i] = s;
@@ -336,7 +336,7 @@ void FixPeriShaleFluid::apply(bool dynamics, bool at_setup)
   const double area_factor = PeriShale::fluid_area_factor(dim, horizon);
 
   // (per wet particle: its index and the force density per unit pressure)
-  double *const *r0 = bonds->reference_length();
+  const PeriShale::EntryConstants &cst = bonds->constants();
   std::vector<int> rows;
   std::vector<double> g;
   std::vector<Terms> terms;
@@ -355,7 +355,8 @@ void FixPeriShaleFluid::apply(bool dynamics, bool at_setup)
       if (!(r > 0.0)) continue;
       // (a broken entry keeps its reference length unless its row was
       // received or read since: then NaN, and the same bits from x0)
-      const double xi = std::isnan(r0[i][k]) ? reference_distance(i, j) : r0[i][k];
+      const double xk = cst.xi(i, k);
+      const double xi = std::isnan(xk) ? reference_distance(i, j) : xk;
       const double aj = vfrac[j] * inv_h;
       const double beta = PeriShale::fluid_bond_weight(dim, ssum[i], ssum[j]);
       // (each bond from both of its ends: half from each)

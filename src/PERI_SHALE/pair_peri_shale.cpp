@@ -737,6 +737,7 @@ void PairPeriShale::push_bond_settings()
   s.thickness = thick;
   s.runaway = cfg.runaway;
   s.contact = cfg.contact != 0;
+  s.shared_constants = cfg.shared_constants != 0;
   s.model = bmodel;
   s.surface = cfg.surface != 0;
   s.lattice = PeriShale::LatticeSpec{cfg.lattice_dx, cfg.lattice_cell};

@@ -165,8 +165,7 @@ PeriShale::LatticeRowsView PairPeriShaleBlocks::rows_view(FixPeriShaleBonds *bon
   v.x0 = nall ? atom->x0[0] : nullptr;
   v.npartner = bonds->npartner_of();
   v.link = bonds->partner_index();
-  v.r0 = bonds->reference_length();
-  v.kbond = bonds->bond_stiffness();
+  v.constants = &bonds->constants();
   v.nbroken = bonds->nbroken_of();
   v.smin = smin_row.data();
   v.x = nall ? atom->x[0] : nullptr;

@@ -114,7 +114,7 @@ struct PairPeriShaleLoops {
   void contact_loop(int iifrom, int iito, double **f, Tally &tally) const;
   // one row through the exact loop: bonds break and are lost here, the one
   // place they do; its force from the row force of the entries left
-  // (scratch: the row force's scratch and the row's lengths)
+  // (scratch: the row force's scratch, then 3 x stride: the row's lengths and its shared constants)
   template <int EVFLAG, int TWOD, class Tally>
   void exact_row(int i, double **f, Tally &tally, double &dissipated, bigint &lost,
                  double *scratch) const;
@@ -151,10 +151,14 @@ void PairPeriShaleLoops::exact_row(int i, double **f, Tally &tally, double &diss
   const int stride = bonds->max_partner();
   double *const rlen = scratch + PeriShale::bond_rows_scratch(stride);
   int *ij = bonds->partner_index()[i];
-  const double *ir0 = bonds->reference_length()[i];
-  double *ik = bonds->bond_stiffness()[i];
   double *const *kap = bonds->peak_stretch();
   const int jnum = bonds->npartner_of()[i];
+  // the row's lengths and stiffnesses (shared pairs: copied after rlen; the
+  // softening law, which changes them, has them per entry)
+  const PeriShale::EntryConstants &cst = bonds->constants();
+  const double *ir0 = nullptr, *irk = nullptr;
+  cst.row(i, jnum, rlen + stride, rlen + 2 * stride, &ir0, &irk);
+  double *ik = const_cast<double *>(irk);
   const int it = type[i];
   const double *sb = sbreak ? sbreak[i] : nullptr;
   const double *sc_i = bmodel.breaking_stretches(it);
@@ -269,15 +273,16 @@ void PairPeriShaleLoops::bond_loop(int ifrom, int ito, double **f, Tally &tally,
   const double *const xx = x;
   const PeriShale::BondModel &bmodel = *model;
   const int *npartner = bonds->npartner_of();
-  double *const *r0 = bonds->reference_length();
-  double *const *kbond = bonds->bond_stiffness();
+  const PeriShale::EntryConstants &cst = bonds->constants();
   int *const *jlocal = bonds->partner_index();
   // (bonds do not break while minimize searches for an equilibrium: its
   // trial configurations are not a history)
   // anisotropic plies: per-row smallest breaking stretch
   const double *srow = bonds->row_min_stretch();
   const int stride = bonds->max_partner();
-  std::vector<double> scratch(PeriShale::bond_rows_scratch(stride) + stride);
+  // (the exact row's lengths, and its row's lengths and stiffnesses where
+  // they are shared pairs)
+  std::vector<double> scratch(PeriShale::bond_rows_scratch(stride) + 3 * stride);
 
   // rows where no bond can break or be lost go through the vectorised row
   // force, a few rows per call; the others, and energy and virial steps,
@@ -319,6 +324,10 @@ void PairPeriShaleLoops::bond_loop(int ifrom, int ito, double **f, Tally &tally,
   const int *in_block = blocks->on() ? blocks->nbroken_at_build() : nullptr;
   const int *nbroken = bonds->nbroken_of();
   constexpr int W = PeriShale::BOND_ROWS_PER_CALL;
+  // (shared pairs: the rows read them through their indices)
+  const double *pairs = cst.pairs();
+  double *const *xfull = cst.full_xi();
+  double *const *kfull = cst.full_k();
   PeriShale::RowTallyInputs tin;
   tin.vfrac = vfrac;
   tin.inv_h = inv_h;
@@ -345,12 +354,14 @@ void PairPeriShaleLoops::bond_loop(int ifrom, int ito, double **f, Tally &tally,
       rows[nb] = i;
       batch[nb++] = {npartner[i],
                      jlocal[i],
-                     r0[i],
-                     kbond[i],
+                     pairs ? nullptr : xfull[i],
+                     pairs ? nullptr : kfull[i],
                      xx,
                      i,
                      srow ? srow[i] : bmodel.min_breaking_stretch(type[i]),
-                     reach};
+                     reach,
+                     cst.index_row(i),
+                     pairs};
     }
     if (!nb) continue;
     int nexact;

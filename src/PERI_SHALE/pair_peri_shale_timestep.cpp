@@ -86,7 +86,7 @@ double PairPeriShaleTimestep::family_timestep(const Context &c, bool directional
   double *const *gfac = bonds->bond_factor();    // anisotropic plies (else nullptr)
   const int *npartner = bonds->npartner_of();
   int *const *jlocal = bonds->partner_index();
-  double *const *r0 = bonds->reference_length();
+  const PeriShale::EntryConstants &cst = bonds->constants();
   const int nlocal = atom->nlocal;
   const int *type = atom->type;
   const double *vfrac = atom->vfrac;
@@ -106,7 +106,7 @@ double PairPeriShaleTimestep::family_timestep(const Context &c, bool directional
     for (int k = 0; k < npartner[i]; k++) {
       const int j = jlocal[i][k];
       if (j < 0) continue;
-      const double xi = r0[i][k];
+      const double xi = cst.xi(i, k);
       // (a partner at the horizon's rounding counts zero)
       const double cxi = mscale *
           std::max(0.0, bmodel.micro_modulus(type[i], type[j], xi, gfac ? gfac[i][k] : 1.0));
@@ -187,8 +187,7 @@ double PairPeriShaleTimestep::network_timestep(const Context &c, int *iterations
   const PeriShale::BondModel &bmodel = *c.model;
   const int *npartner = bonds->npartner_of();
   int *const *jlocal = bonds->partner_index();
-  double *const *kbond = bonds->bond_stiffness();
-  double *const *r0 = bonds->reference_length();
+  const PeriShale::EntryConstants &cst = bonds->constants();
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
   const int *type = atom->type;
@@ -270,7 +269,7 @@ double PairPeriShaleTimestep::network_timestep(const Context &c, int *iterations
           if (j < 0) continue;
           const double e[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
           const double r = sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
-          if (r > 0.0) t += kbond[i][k] * r0[i][k] * extension(i, j, e, r);
+          if (r > 0.0) t += cst.k(i, k) * cst.xi(i, k) * extension(i, j, e, r);
         }
         const PeriShale::LpsModuli &km = bmodel.lps_moduli_of(type[i]);
         const double m = wvol[i];
@@ -291,15 +290,16 @@ double PairPeriShaleTimestep::network_timestep(const Context &c, int *iterations
         if (!(rsq > 0.0)) continue;
         const double *qj = &lanczos[3 * j];
         // (the state-based bond part's stiffness, (b_i + b_j) w A_j)
-        double kb = wvol ? (coef[3 * i + 1] + coef[3 * j + 1]) * kbond[i][k] : kbond[i][k];
-        if (r0[i][k] <= contact_xi)
+        const double xi = cst.xi(i, k), kik = cst.k(i, k);
+        double kb = wvol ? (coef[3 * i + 1] + coef[3 * j + 1]) * kik : kik;
+        if (xi <= contact_xi)
           kb = MAX(kb,
                    c.contact_scale * bmodel.peak_modulus(type[i], type[j]) / delta * vfrac[j] *
                        inv_h);
         double s =
             kb * ((qi[0] - qj[0]) * e[0] + (qi[1] - qj[1]) * e[1] + (qi[2] - qj[2]) * e[2]) / rsq;
         // (and its dilatation part along the bond)
-        if (wvol) s -= (coef[3 * i] + coef[3 * j]) * r0[i][k] * kbond[i][k] / sqrt(rsq);
+        if (wvol) s -= (coef[3 * i] + coef[3 * j]) * xi * kik / sqrt(rsq);
         acc[0] += s * e[0];
         acc[1] += s * e[1];
         acc[2] += s * e[2];

@@ -6,6 +6,8 @@
 
 #include "peri_shale_bond_checks.h"
 
+#include "peri_shale_entry_constants.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "domain.h"
@@ -53,11 +55,12 @@ void PeriShaleBondChecks::consistency(const PeriShaleRowsView &v) const
       double d[3] = {x0[j][0] - x0[i][0], x0[j][1] - x0[i][1], x0[j][2] - x0[i][2]};
       PeriShale::periodic_minimum_image(d, v.ref_prd, domain->periodicity);
       const double r = PeriShale::bond_vector_length(d);
-      if (fabs(r - v.r0[i][k]) > 1.0e-9 * v.r0[i][k]) {
+      const double xi = v.constants->xi(i, k);
+      if (fabs(r - xi) > 1.0e-9 * xi) {
         if (!bad) {
           example[0] = static_cast<double>(tag[i]);
           example[1] = static_cast<double>(v.tag0[j]);
-          example[2] = v.r0[i][k];
+          example[2] = xi;
           example[3] = r;
         }
         bad++;

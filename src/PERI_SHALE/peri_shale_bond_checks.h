@@ -15,8 +15,9 @@
 #include "pointers.h"
 
 namespace PeriShale {
+class EntryConstants;
 class BondModel;
-}
+}    // namespace PeriShale
 
 namespace LAMMPS_NS {
 
@@ -24,7 +25,7 @@ namespace LAMMPS_NS {
 struct PeriShaleRowsView {
   const int *npartner = nullptr;
   int *const *link = nullptr;
-  double *const *r0 = nullptr;
+  const PeriShale::EntryConstants *constants = nullptr;    // lengths and stiffnesses
   const double *vfamily = nullptr, *vprecut = nullptr;
   const int *nbroken = nullptr;
   const tagint *tag0 = nullptr;

@@ -46,14 +46,17 @@ namespace {
   // micro-potential c s^2 xi / 2 times a_i + a_j, with c = K xi / a_j) and
   // v_ab = -a_i q d_a d_b / 2, into t[3 .. 9] (energy, xx, yy, zz, xy, xz,
   // yz; the z ones 0 in 2d).
-  template <int DIM, int TALLY, bool UNI = false>
+  // (SHARED: the lengths and stiffnesses from the pairs of the index ci,
+  // gathered as the positions are; else from xi and kb)
+  template <int DIM, int TALLY, bool UNI = false, bool SHARED = false>
   PERI_SHALE_INLINE int
   row_terms(int n, int self, const int *__restrict jl, const double *__restrict xi,
-            const double *__restrict kb, const double *__restrict x, double smin, double reach,
-            double *__restrict t0, double *__restrict t1, double *__restrict t2,
-            const double *__restrict vfrac, double inv_h, double ai, double *__restrict te,
-            double *__restrict txx, double *__restrict tyy, double *__restrict tzz,
-            double *__restrict txy, double *__restrict txz, double *__restrict tyz)
+            const double *__restrict kb, const int *__restrict ci, const double *__restrict pairs,
+            const double *__restrict x, double smin, double reach, double *__restrict t0,
+            double *__restrict t1, double *__restrict t2, const double *__restrict vfrac,
+            double inv_h, double ai, double *__restrict te, double *__restrict txx,
+            double *__restrict tyy, double *__restrict tzz, double *__restrict txy,
+            double *__restrict txz, double *__restrict tyz)
   {
     const double x0 = x[3 * self], x1 = x[3 * self + 1], x2 = x[3 * self + 2];
     int suspect = 0;
@@ -72,12 +75,13 @@ namespace {
         r2 = r2 + dz * dz;
       }
       const double r = std::sqrt(r2);
-      const double len = xi[k];
+      const double len = SHARED ? pairs[2 * ci[k]] : xi[k];
+      const double kk = SHARED ? pairs[2 * ci[k] + 1] : kb[k];
       suspect |= live & ((r > len + smin * len) | (r > reach));
       // (computed for every entry, so that the loop has no branch: a broken
       // entry, or one of zero length, divides by 1 and is dropped)
       const int use = live & (r > 0.0);
-      const double q = kb[k] * (r - len) / (use ? r : 1.0);
+      const double q = kk * (r - len) / (use ? r : 1.0);
       const double fk = use ? q : 0.0;
       t0[k] = fk * dx;
       t1[k] = fk * dy;
@@ -92,8 +96,8 @@ namespace {
         // select, not a factor 0)
         // (UNI: every particle has one area, 1 + a_i / a_j is 2: the same
         // bits without the division)
-        const double eterm = UNI ? 0.125 * kb[k] * ext * ext * 2.0
-                                 : 0.125 * kb[k] * ext * ext * (1.0 + ai / aj);
+        const double eterm = UNI ? 0.125 * kk * ext * ext * 2.0
+                                 : 0.125 * kk * ext * ext * (1.0 + ai / aj);
         te[k] = use ? eterm : 0.0;
         const double vq = -0.5 * ai * fk;
         txx[k] = vq * dx * dx;
@@ -143,11 +147,18 @@ namespace {
       const BondRow &row = rows[r];
       double *s = scratch + r * block;
       const int np = padded(row.n);
-      exact[r] = row_terms<DIM, TALLY, UNI>(
-          row.n, row.i, row.j, row.xi, row.k, row.x, row.stretch_min, row.reach, s, s + np,
-          s + 2 * np, TALLY ? tin->vfrac : nullptr, TALLY ? tin->inv_h : 0.0,
-          TALLY ? tin->vfrac[row.i] * tin->inv_h : 0.0, s + 3 * np, s + 4 * np, s + 5 * np,
-          s + 6 * np, s + 7 * np, s + 8 * np, s + 9 * np);
+      const double *vf = TALLY ? tin->vfrac : nullptr;
+      const double ih = TALLY ? tin->inv_h : 0.0;
+      const double ai = TALLY ? tin->vfrac[row.i] * tin->inv_h : 0.0;
+      exact[r] = row.c
+          ? row_terms<DIM, TALLY, UNI, true>(
+                row.n, row.i, row.j, nullptr, nullptr, row.c, row.pairs, row.x, row.stretch_min,
+                row.reach, s, s + np, s + 2 * np, vf, ih, ai, s + 3 * np, s + 4 * np, s + 5 * np,
+                s + 6 * np, s + 7 * np, s + 8 * np, s + 9 * np)
+          : row_terms<DIM, TALLY, UNI, false>(
+                row.n, row.i, row.j, row.xi, row.k, nullptr, nullptr, row.x, row.stretch_min,
+                row.reach, s, s + np, s + 2 * np, vf, ih, ai, s + 3 * np, s + 4 * np, s + 5 * np,
+                s + 6 * np, s + 7 * np, s + 8 * np, s + 9 * np);
       if (exact[r]) {
         nexact++;
         continue;

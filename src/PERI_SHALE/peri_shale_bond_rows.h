@@ -36,6 +36,11 @@ struct BondRow {
   int i;                 // the particle itself
   double stretch_min;    // smallest breaking stretch of the row's entries
   double reach;          // longest length any entry may reach
+  // (the lengths and stiffnesses as shared pairs, peri_shale_entry_constants.h:
+  // where c is not null, entry k's are pairs[2 c[k]] and pairs[2 c[k] + 1],
+  // and xi and k are not read; the batch functions only)
+  const int *c = nullptr;
+  const double *pairs = nullptr;
 };
 
 // lanes of a row's sum (fixed: part of the arithmetic, not of the CPU)

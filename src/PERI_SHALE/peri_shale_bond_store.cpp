@@ -65,9 +65,8 @@ int BondStore::add_entry(std::vector<Table<T>> &tables, const std::string &name,
   return static_cast<int>(tables.size()) - 1;
 }
 
-void BondStore::enable(int h)
+template <class T> void BondStore::enable_table(Table<T> &t)
 {
-  Table<double> &t = doubles[h];
   if (t.on) return;
   t.on = true;
   if (t.entry) {
@@ -80,6 +79,37 @@ void BondStore::enable(int h)
   t.resize(nrows, nc, 0, 0);
   for (int i = 0; i < nrows; i++)
     for (int c = 0; c < nc; c++) t.rowp[i][c] = t.clear;
+}
+
+template <class T> void BondStore::disable_table(Table<T> &t)
+{
+  if (!t.on) return;
+  t.on = false;
+  t.data.reset();
+  t.capacity = 0;
+  std::vector<T *>().swap(t.rowp);
+  // (an entry field's columns are the rows' width again when enabled)
+  if (t.entry) t.ncomp = 0;
+}
+
+void BondStore::enable(int h)
+{
+  enable_table(doubles[h]);
+}
+
+void BondStore::enable_int(int h)
+{
+  enable_table(ints[h]);
+}
+
+void BondStore::disable(int h)
+{
+  disable_table(doubles[h]);
+}
+
+void BondStore::disable_int(int h)
+{
+  disable_table(ints[h]);
 }
 
 int BondStore::add_entry_int(const std::string &name, int flags)
@@ -165,6 +195,7 @@ void BondStore::rewidth(int w, int n, int nkeep)
 void BondStore::copy_row(int from, int to, int nentries)
 {
   for (auto &t : ints) {
+    if (!t.on) continue;
     const int nc = t.entry ? nentries : t.ncomp;
     for (int c = 0; c < nc; c++) t.rowp[to][c] = t.rowp[from][c];
   }
@@ -178,7 +209,7 @@ void BondStore::copy_row(int from, int to, int nentries)
 void BondStore::clear_row(int i)
 {
   for (auto &t : ints)
-    if (!t.entry) t.rowp[i][0] = t.clear;
+    if (!t.entry && t.on) t.rowp[i][0] = t.clear;
   for (auto &t : doubles)
     if (!t.entry && t.on)
       for (int c = 0; c < t.ncomp; c++) t.rowp[i][c] = t.clear;

@@ -30,8 +30,8 @@ class BondStore {
     TRAVELS = 1,    // packed with its particle when it moves to another rank
     RESTART = 2,    // written to restart files with its particle
     WIDENS = 4,     // (entry fields) kept when the rows grow wider (else undefined)
-    OPTIONAL = 8    // (double fields) no storage until enable(): a body without
-                    // the physics that needs it pays nothing
+    OPTIONAL = 8    // no storage until enable(): a body without the physics
+                    // (or the layout) that needs it pays nothing
   };
   // declarations (before the first rows): each returns the field's handle.
   // Entry fields have one value per entry of a row; row fields ncomp values
@@ -46,6 +46,13 @@ class BondStore {
   // enabled() says whether it has it
   void enable(int h);
   bool enabled(int h) const { return doubles[h].on; }
+  // the same for an OPTIONAL int field
+  void enable_int(int h);
+  bool enabled_int(int h) const { return ints[h].on; }
+  // an OPTIONAL field's storage given back (its values are lost; enabled()
+  // is false until enable() again)
+  void disable(int h);
+  void disable_int(int h);
 
   int rows() const { return nrows; }
   int width() const { return nwidth; }
@@ -64,7 +71,7 @@ class BondStore {
 
   // (valid until the rows change shape; nullptr for an OPTIONAL field not
   // enabled)
-  int **entry_int(int h) { return ints[h].rowp.data(); }
+  int **entry_int(int h) { return ints[h].on ? ints[h].rowp.data() : nullptr; }
   double **entry_double(int h) { return doubles[h].on ? doubles[h].rowp.data() : nullptr; }
   int *row_int(int h) { return ints[h].data.get(); }
   // (ncomp > 1: the row pointers, as entry_double; nullptr for an OPTIONAL
@@ -110,6 +117,8 @@ class BondStore {
   std::vector<Table<double>> doubles;
   int nrows = 0, nwidth = 1;
   template <class T> void resize_table(Table<T> &t, int n, int w, int nkeep, bool widen);
+  template <class T> void enable_table(Table<T> &t);
+  template <class T> void disable_table(Table<T> &t);
   template <class T>
   int add_entry(std::vector<Table<T>> &tables, const std::string &name, int flags);
   struct Field {

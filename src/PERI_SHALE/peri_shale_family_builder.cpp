@@ -16,6 +16,7 @@
 #include "neighbor.h"
 #include "peri_shale_bond_model.h"
 #include "peri_shale_bond_rows.h"
+#include "peri_shale_entry_constants.h"
 #include "peri_shale_family_shaper.h"
 #include "peri_shale_geometry.h"
 #include "peri_shale_lps.h"
@@ -24,6 +25,7 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <string>
 
 using namespace LAMMPS_NS;
 
@@ -240,8 +242,7 @@ double PeriShaleFamilyBuilder::reference_extent() const
 
 /* ---------------------------------------------------------------------- */
 
-void PeriShaleFamilyBuilder::report(const Totals &local, int maxpartner,
-                                    std::size_t slot_bytes) const
+void PeriShaleFamilyBuilder::report(const Totals &local, int maxpartner, bool shared) const
 {
   bigint nbonds = 0, nmat = 0, ncut = 0;
   MPI_Allreduce(&local.cut, &ncut, 1, MPI_LMP_BIGINT, MPI_SUM, world);
@@ -263,6 +264,9 @@ void PeriShaleFamilyBuilder::report(const Totals &local, int maxpartner,
   MPI_Allreduce(&local.bytes, &bytes, 1, MPI_DOUBLE, MPI_SUM, world);
   bigint nkept = 0;
   MPI_Allreduce(&local.kept, &nkept, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  int nshared = 0;
+  const int me_shared = shared ? 1 : 0;
+  MPI_Allreduce(&me_shared, &nshared, 1, MPI_INT, MPI_SUM, world);
   if (comm->me == 0) {
     const double mean = nmat ? static_cast<double>(nbonds) / nmat : 0.0;
     utils::logmesg(lmp,
@@ -272,8 +276,12 @@ void PeriShaleFamilyBuilder::report(const Totals &local, int maxpartner,
     if (nbonds > 0)
       utils::logmesg(lmp,
                      "PERI_SHALE bond lists: {:.3g} MB on all ranks, {:.1f} bytes per entry "
-                     "({} per slot; each row holds the longest family)\n",
-                     bytes / 1048576.0, bytes / static_cast<double>(nbonds), slot_bytes);
+                     "(lengths and stiffnesses {}; each row holds the longest family)\n",
+                     bytes / 1048576.0, bytes / static_cast<double>(nbonds),
+                     nshared == comm->nprocs ? std::string("shared")
+                         : nshared == 0
+                         ? std::string("per entry")
+                         : fmt::format("shared on {} of {} ranks", nshared, comm->nprocs));
     if (!cracks.empty() && nkept == 0)
       utils::logmesg(lmp, "PERI_SHALE pre-cracks: {} bonds not created ({} fixes)\n", ncut / 2,
                      cracks.size());
@@ -365,7 +373,7 @@ PeriShaleFamilyBuilder::Totals PeriShaleFamilyBuilder::fill(const Rows &rows)
       if (state == BOND || state == CUT_BROKEN) {
         // (a pre-crack that keeps its bonds: an entry broken from the start)
         rows.link[i][n] = static_cast<int>(state == BOND ? tag[cd.j] : -tag[cd.j]);
-        rows.r0[i][n] = cd.r;
+        rows.constants->set_xi(i, n, cd.r);
         n++;
         vf += v;
         if (state == CUT_BROKEN) totals.kept++;

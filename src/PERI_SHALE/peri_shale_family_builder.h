@@ -22,8 +22,9 @@
 #include <vector>
 
 namespace PeriShale {
+class EntryConstants;
 class BondModel;
-}
+}    // namespace PeriShale
 
 namespace LAMMPS_NS {
 
@@ -61,7 +62,9 @@ class PeriShaleFamilyBuilder : protected Pointers {
     int min_entries = 0;
     double bytes = 0.0;
   };
-  void report(const Totals &local, int maxpartner, std::size_t slot_bytes) const;
+  // (shared: this rank's lengths and stiffnesses are shared pairs,
+  // peri_shale_entry_constants.h)
+  void report(const Totals &local, int maxpartner, bool shared) const;
   // the bond fix's rows of the local particles, filled from the list's
   // candidates in canonical order with the pre-cracks' verdicts: per entry
   // the partner's atom ID and the reference length, per particle the entry
@@ -73,7 +76,7 @@ class PeriShaleFamilyBuilder : protected Pointers {
   struct Rows {
     int *npartner;
     int **link;
-    double **r0;
+    PeriShale::EntryConstants *constants;    // the reference lengths
     double *vfamily, *vprecut;
     tagint *tag0;
     double *surface = nullptr;

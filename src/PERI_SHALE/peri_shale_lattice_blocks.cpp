@@ -4,6 +4,8 @@
 
 #include "peri_shale_lattice_blocks.h"
 
+#include "peri_shale_entry_constants.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -192,7 +194,7 @@ namespace {
         vec(i, partner(i, k), d);
         for (int c = 0; c < 3; c++) {
           const double ad = std::fabs(d[c]);
-          if (ad > ON_LATTICE * v.r0[i][k] && (m[c] == 0.0 || ad < m[c])) m[c] = ad;
+          if (ad > ON_LATTICE * v.constants->xi(i, k) && (m[c] == 0.0 || ad < m[c])) m[c] = ad;
         }
       }
       for (int c = 0; c < 3; c++)
@@ -504,8 +506,8 @@ namespace {
         for (int l = 0; l < BLOCK_CELLS; l++) {
           const int i = pb.atoms[l];
           const bool on = i >= 0 && k < v.npartner[i] && v.link[i][k] >= 0;
-          column[l] = on ? v.r0[i][k] : 0.0;
-          column[BLOCK_CELLS + l] = on ? v.kbond[i][k] : 0.0;
+          column[l] = on ? v.constants->xi(i, k) : 0.0;
+          column[BLOCK_CELLS + l] = on ? v.constants->k(i, k) : 0.0;
         }
         out.col[at + k] = column_index(column, slots);
       }
@@ -617,8 +619,8 @@ bool lattice_blocks_still_valid(const LatticeRowsView &v, const LatticeBlocks &l
         const double *col = blk.cols + static_cast<std::size_t>(BLOCK_COLUMN) * blk.col[k];
         const int j = k < n ? v.link[i][k] : -1;
         const bool on = j >= 0;
-        if (!same(col[l], on ? v.r0[i][k] : 0.0) ||
-            !same(col[BLOCK_CELLS + l], on ? v.kbond[i][k] : 0.0))
+        if (!same(col[l], on ? v.constants->xi(i, k) : 0.0) ||
+            !same(col[BLOCK_CELLS + l], on ? v.constants->k(i, k) : 0.0))
           return false;
         if (blk.live && (((blk.live[k] >> l) & 1u) != 0) != on) return false;
         if (!blk.live && k < n && !on) return false;

@@ -29,20 +29,21 @@
 
 namespace PeriShale {
 
+class EntryConstants;
+
 // fewest used cells for a block (a block costs eight cells' work)
 constexpr int BLOCK_MIN_CELLS = 4;
 
 // What the build reads: the bond fix's arrays and the reference box.
 struct LatticeRowsView {
-  int nlocal = 0;                     // owned particles (rows)
-  int nall = 0;                       // owned + ghost
-  const double *x0 = nullptr;         // reference positions, 3 per atom (owned and ghost)
-  const int *npartner = nullptr;      // per row: entries
-  int *const *link = nullptr;         // per entry: partner's local index, < 0 broken
-  double *const *r0 = nullptr;        // per entry: reference length
-  double *const *kbond = nullptr;     // per entry: K
-  const int *nbroken = nullptr;       // per row: broken or lost entries
-  const double *smin = nullptr;       // per row: smallest breaking stretch
+  int nlocal = 0;                               // owned particles (rows)
+  int nall = 0;                                 // owned + ghost
+  const double *x0 = nullptr;                   // reference positions, 3 per atom (owned and ghost)
+  const int *npartner = nullptr;                // per row: entries
+  int *const *link = nullptr;                   // per entry: partner's local index, < 0 broken
+  const EntryConstants *constants = nullptr;    // per entry: reference length and K
+  const int *nbroken = nullptr;                 // per row: broken or lost entries
+  const double *smin = nullptr;                 // per row: smallest breaking stretch
   double prd[3] = {0.0, 0.0, 0.0};    // reference box lengths (minimum image where periodic)
   int periodic[3] = {0, 0, 0};
   // current positions (3 per atom) and box lengths: which periodic image a

@@ -52,6 +52,11 @@ static void parse_pair_style_keyword(const std::string &key, const std::string &
     s.check_units = read.logical(val);
   } else if (key == "blocks") {
     s.blocks = read.logical(val);
+  } else if (key == "constants") {
+    if (val != "shared" && val != "full")
+      throw std::invalid_argument("Pair style peri/shale constants must be shared or full, got " +
+                                  val);
+    s.shared_constants = (val == "shared") ? 1 : 0;
   } else if (key == "tally") {
     if (val != "rows" && val != "exact")
       throw std::invalid_argument("Pair style peri/shale tally must be rows or exact, got " + val);
@@ -82,8 +87,8 @@ static void parse_pair_style_keyword(const std::string &key, const std::string &
     throw std::invalid_argument(
         "Unknown pair style peri/shale keyword " + key +
         " (expected model, interlayer, thickness, timestep_check, timestep_safety, "
-        "timestep_estimate, contact, contact_scale, runaway, check_units, blocks, seed, tally, "
-        "calibrate, surface)");
+        "timestep_estimate, contact, contact_scale, runaway, check_units, blocks, constants, seed, "
+        "tally, calibrate, surface)");
   }
 }
 

@@ -50,11 +50,12 @@ struct PairSettings {
   double thickness = 0.0;    // keyword thickness (m), with thickness_box 0
   int contact = 0;           // short-range contact force
   double contact_scale = 15.0;
-  double runaway = 10.0;    // in body sizes (0: no check)
-  int check_units = 1;      // plausibility of the materials in si
-  int blocks = 1;           // bond blocks
-  long seed = 0;            // of the Weibull heterogeneity (0: none given)
-  int tally_rows = 1;       // global energy/virial steps on the vectorised rows (0: exact loop)
+  double runaway = 10.0;       // in body sizes (0: no check)
+  int check_units = 1;         // plausibility of the materials in si
+  int blocks = 1;              // bond blocks
+  int shared_constants = 1;    // constants shared (else full: two doubles per entry)
+  long seed = 0;               // of the Weibull heterogeneity (0: none given)
+  int tally_rows = 1;          // global energy/virial steps on the vectorised rows (0: exact loop)
   // the particle spacing of the contact distances: fixed at the first
   // run with contact (0 until then), kept by later pair_style commands
   double contact_dx = 0.0;

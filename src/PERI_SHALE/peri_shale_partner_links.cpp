@@ -5,6 +5,8 @@
 
 #include "peri_shale_partner_links.h"
 
+#include "peri_shale_entry_constants.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "domain.h"
@@ -269,7 +271,7 @@ int PeriShalePartnerLinks::unpack_ids(const PeriShaleLinkRows &r, int i, int n, 
   } else {
     for (int k = 0; k < n; k++) t[k] = static_cast<int>(ubuf(buf[m++]).i);
   }
-  for (int k = 0; k < n; k++) r.r0[i][k] = std::numeric_limits<double>::quiet_NaN();
+  for (int k = 0; k < n; k++) r.constants->set_xi(i, k, std::numeric_limits<double>::quiet_NaN());
   if (n > 0) lengths_pending = 1;
   return m;
 }

@@ -19,13 +19,17 @@
 
 #include <functional>
 
+namespace PeriShale {
+class EntryConstants;
+}
+
 namespace LAMMPS_NS {
 
 // the bond fix's rows as the links see them (valid until they change shape)
 struct PeriShaleLinkRows {
   int *npartner = nullptr;
   int **link = nullptr;
-  double **r0 = nullptr;
+  PeriShale::EntryConstants *constants = nullptr;    // the lengths
   tagint *tag0 = nullptr;    // per local and ghost atom: its ID as the lists know it
   int nrows = 0;
 };

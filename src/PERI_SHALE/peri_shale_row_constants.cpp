@@ -8,12 +8,14 @@
 
 #include "peri_shale_bond_model.h"
 #include "peri_shale_bond_rows.h"
+#include "peri_shale_entry_constants.h"
 #include "peri_shale_geometry.h"
 #include "peri_shale_surface.h"
 #include "peri_shale_weibull.h"
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace PeriShale {
 
@@ -32,20 +34,26 @@ double softened_stiffness(const BondModel &model, int it, int jt, double xi, dou
   return model.entry_stiffness(it, jt, xi, aj, g) * softening_factor(s0, s1, kappa);
 }
 
-void row_constants(const BondModel &model, const RowInputs &in, double *const *r0,
-                   double *const *kbond, double *const *gbond, double *const *sbond,
-                   double *smin_row, const double *const *kappa, const double *wfac,
-                   const double *sfac)
+void row_constants(const BondModel &model, const RowInputs &in, EntryConstants &c,
+                   double *const *gbond, double *const *sbond, double *smin_row,
+                   const double *const *kappa, const double *wfac, const double *sfac)
 {
   const int dim = model_dimension(model.model());
   const bool entries = gbond != nullptr;
+  // (each row's lengths as c holds them, its new stiffnesses into kbond)
+  int width = 0;
+  for (int i = 0; i < in.nrows; i++) width = std::max(width, in.npartner[i]);
+  std::vector<double> knew(width);
+  double *kbond = knew.data();
+  c.begin_refresh();
   for (int i = 0; i < in.nrows; i++) {
+    const double *xi = c.refresh_lengths(i, in.npartner[i]);
     const int itype = in.type[i];
     double smin = HUGE_VAL;
     for (int k = 0; k < in.npartner[i]; k++) {
       const int j = in.link[i][k];
       if (j < 0) {
-        kbond[i][k] = 0.0;
+        kbond[k] = 0.0;
         if (entries) {
           gbond[i][k] = 0.0;
           sbond[i][k] = HUGE_VAL;
@@ -57,11 +65,11 @@ void row_constants(const BondModel &model, const RowInputs &in, double *const *r
       const bool damaged = kappa && kappa[i][k] > 0.0;
       if (!entries) {
         if (damaged)
-          kbond[i][k] = softened_stiffness(model, itype, jtype, r0[i][k], aj, 1.0,
-                                           model.softening_onset(itype, jtype),
-                                           model.softening_end(itype, jtype), kappa[i][k]);
+          kbond[k] = softened_stiffness(model, itype, jtype, xi[k], aj, 1.0,
+                                        model.softening_onset(itype, jtype),
+                                        model.softening_end(itype, jtype), kappa[i][k]);
         else
-          kbond[i][k] = model.entry_stiffness(itype, jtype, r0[i][k], aj);
+          kbond[k] = model.entry_stiffness(itype, jtype, xi[k], aj);
         continue;
       }
       double d[3];
@@ -78,31 +86,33 @@ void row_constants(const BondModel &model, const RowInputs &in, double *const *r
         // (softening pairs are isotropic: fac.q is 1)
         const double s0 = model.softening_onset(itype, jtype) * ws;
         sbond[i][k] = s0;
-        kbond[i][k] = damaged
-            ? softened_stiffness(model, itype, jtype, r0[i][k], aj, g, s0,
+        kbond[k] = damaged
+            ? softened_stiffness(model, itype, jtype, xi[k], aj, g, s0,
                                  model.entry_softening_end(itype, jtype, s0), kappa[i][k])
-            : model.entry_stiffness(itype, jtype, r0[i][k], aj, g);
+            : model.entry_stiffness(itype, jtype, xi[k], aj, g);
       } else {
         sbond[i][k] = model.entry_breaking_stretch(itype, jtype, fac.q) * ws;
-        kbond[i][k] = model.entry_stiffness(itype, jtype, r0[i][k], aj, g);
+        kbond[k] = model.entry_stiffness(itype, jtype, xi[k], aj, g);
       }
       smin = std::min(smin, sbond[i][k]);
     }
+    c.refresh_row(i, in.npartner[i], kbond);
     if (entries) smin_row[i] = smin;
   }
+  c.end_refresh();
 }
 
-void restore_reference_lengths(const RowInputs &in, double *const *r0)
+void restore_reference_lengths(const RowInputs &in, EntryConstants &c)
 {
   for (int i = 0; i < in.nrows; i++) {
-    if (in.npartner[i] == 0 || !std::isnan(r0[i][0])) continue;
+    if (in.npartner[i] == 0 || !std::isnan(c.xi(i, 0))) continue;
     for (int k = 0; k < in.npartner[i]; k++) {
-      if (!std::isnan(r0[i][k])) continue;
+      if (!std::isnan(c.xi(i, k))) continue;
       const int j = in.link[i][k];
       if (j < 0) continue;
       double d[3];
       reference_vector(in, i, j, d);
-      r0[i][k] = bond_vector_length(d);
+      c.set_xi(i, k, bond_vector_length(d));
     }
   }
 }

@@ -15,6 +15,7 @@
 
 namespace PeriShale {
 
+class EntryConstants;
 class BondModel;
 
 // the rows and the particles they name (links as local indices)
@@ -30,7 +31,7 @@ struct RowInputs {
   const int *periodicity = nullptr;    // per axis: periodic
 };
 
-// kbond[i][k] = c(xi) A_j / xi of every entry (0 when broken), times its
+// K = c(xi) A_j / xi of every entry (into c, which holds the lengths xi) (0 when broken), times its
 // softening factor where the entry's damage kappa (not null: the softening
 // law) is above 0. With per-entry factors (gbond not null: anisotropic
 // plies, or Weibull heterogeneity with wfac, 3 per local and ghost atom:
@@ -42,10 +43,10 @@ struct RowInputs {
 // smallest in smin_row. With sfac (3 per local and ghost atom: the surface
 // correction's factors along the axes, peri_shale_surface.h) g also takes
 // the bond's surface factor.
-void row_constants(const BondModel &model, const RowInputs &in, double *const *r0,
-                   double *const *kbond, double *const *gbond, double *const *sbond,
-                   double *smin_row, const double *const *kappa = nullptr,
-                   const double *wfac = nullptr, const double *sfac = nullptr);
+void row_constants(const BondModel &model, const RowInputs &in, EntryConstants &c,
+                   double *const *gbond, double *const *sbond, double *smin_row,
+                   const double *const *kappa = nullptr, const double *wfac = nullptr,
+                   const double *sfac = nullptr);
 
 // the stiffness of an entry between types it and jt of reference length xi
 // to a partner of area (volume) aj, with factor g, softening from s0 to s1
@@ -57,7 +58,7 @@ double softened_stiffness(const BondModel &model, int it, int jt, double xi, dou
 // the reference lengths of every row whose lengths are NaN (a row read or
 // received has all of them NaN), from the two reference positions; broken
 // entries keep theirs
-void restore_reference_lengths(const RowInputs &in, double *const *r0);
+void restore_reference_lengths(const RowInputs &in, EntryConstants &c);
 
 }    // namespace PeriShale
 

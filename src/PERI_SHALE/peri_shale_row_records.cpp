@@ -4,6 +4,8 @@
 
 #include "peri_shale_row_records.h"
 
+#include "peri_shale_entry_constants.h"
+
 using namespace LAMMPS_NS;
 
 int PeriShaleRowRecords::size(int flag, int n) const
@@ -38,7 +40,7 @@ int PeriShaleRowRecords::unpack(const PeriShaleLinkRows &rows, int i, int flag, 
   }
   for (int k = 0; k < n; k++) {
     rows.link[i][k] = static_cast<int>(ubuf(buf[m++]).i);
-    rows.r0[i][k] = buf[m++];
+    rows.constants->set_xi(i, k, buf[m++]);
   }
   return m;
 }

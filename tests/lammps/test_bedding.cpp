@@ -51,7 +51,7 @@ double uniaxial_energy(Lammps &l, double alpha, double eps)
     const double de = d[0] * e[0] + d[1] * e[1];
     const double fd[2] = {d[0] + eps * de * e[0], d[1] + eps * de * e[1]};
     const double r = std::hypot(fd[0], fd[1]);
-    const double xi = fix->reference_length()[i][k];
+    const double xi = fix->constants().xi(i, k);
     const double g = fix->bond_factor() ? fix->bond_factor()[i][k] : 1.0;
     w += 0.5 * pair->bond_energy(1, 1, r, xi, g) * atom->vfrac[j] / pair->thickness();
   }
@@ -76,7 +76,7 @@ double cut_energy(Lammps &l)
       double d[3] = {atom->x0[j][0] - atom->x0[i][0], atom->x0[j][1] - atom->x0[i][1], 0.0};
       pair->minimum_image(d);
       if (atom->x0[i][1] + d[1] <= ycut || d[1] <= 0.0) continue;
-      const double xi = fix->reference_length()[i][k];
+      const double xi = fix->constants().xi(i, k);
       const double sc = fix->bond_breaking_stretch() ? fix->bond_breaking_stretch()[i][k]
                                                      : pair->critical_stretch(1, 1);
       const double g = fix->bond_factor() ? fix->bond_factor()[i][k] : 1.0;
@@ -311,7 +311,7 @@ double uniaxial_energy_3d(Lammps &l, const double *e, double eps)
     for (int c = 0; c < 3; c++) fd[c] = d[c] + eps * de * e[c];
     const double r = std::sqrt(fd[0] * fd[0] + fd[1] * fd[1] + fd[2] * fd[2]);
     const double g = fix->bond_factor() ? fix->bond_factor()[0][k] : 1.0;
-    w += 0.5 * pair->bond_energy(1, 1, r, fix->reference_length()[0][k], g) * atom->vfrac[j];
+    w += 0.5 * pair->bond_energy(1, 1, r, fix->constants().xi(0, k), g) * atom->vfrac[j];
   }
   return w;
 }
@@ -333,7 +333,7 @@ double cut_energy_3d(Lammps &l)
       for (int c = 0; c < 3; c++) d[c] = atom->x0[j][c] - atom->x0[i][c];
       pair->minimum_image(d);
       if (atom->x0[i][2] + d[2] <= zcut || d[2] <= 0.0) continue;
-      const double xi = fix->reference_length()[i][k];
+      const double xi = fix->constants().xi(i, k);
       const double sc = fix->bond_breaking_stretch() ? fix->bond_breaking_stretch()[i][k]
                                                      : pair->critical_stretch(1, 1);
       const double g = fix->bond_factor() ? fix->bond_factor()[i][k] : 1.0;

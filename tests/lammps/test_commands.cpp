@@ -140,12 +140,12 @@ TEST(Commands, PairCoeffBetweenRunsReachesTheBondFix)
   const int nlocal = l.lmp->atom->nlocal;
   std::vector<double> k1;
   for (int i = 0; i < nlocal; i++)
-    for (int k = 0; k < fix->npartner_of()[i]; k++) k1.push_back(fix->bond_stiffness()[i][k]);
+    for (int k = 0; k < fix->npartner_of()[i]; k++) k1.push_back(fix->constants().k(i, k));
   l.cmds({"pair_coeff * * " + potential_file() + " shale_ply1", "run 0"});
   std::size_t m = 0, nonzero = 0;
   for (int i = 0; i < nlocal; i++)
     for (int k = 0; k < fix->npartner_of()[i]; k++, m++) {
-      const double k2 = fix->bond_stiffness()[i][k];
+      const double k2 = fix->constants().k(i, k);
       if (k1[m] == 0.0) {
         EXPECT_EQ(k2, 0.0);
         continue;

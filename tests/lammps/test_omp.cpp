@@ -93,7 +93,7 @@ void check_against_straightforward_loop(Lammps &l)
       double d[3] = {atom->x[j][0] - atom->x[i][0], atom->x[j][1] - atom->x[i][1],
                      atom->x[j][2] - atom->x[i][2]};
       const double r = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-      const double xi = fix->reference_length()[i][k];
+      const double xi = fix->constants().xi(i, k);
       const double cb = pair->peak_modulus(atom->type[i], atom->type[j]) * (1.0 - xi / (4 * DX));
       const double s = (r - xi) / xi;
       const double aj = atom->vfrac[j] / pair->thickness();

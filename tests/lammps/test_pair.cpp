@@ -286,7 +286,7 @@ TEST(PairPeriShale, FractureEnergyOfACut)
       pair->minimum_image(d);
       // crosses the cut (and not its periodic image at y = 0)
       if (atom->x0[i][1] + d[1] <= ycut || d[1] <= 0.0) continue;
-      const double xi = fix->reference_length()[i][k];
+      const double xi = fix->constants().xi(i, k);
       const double a = atom->vfrac[i] / pair->thickness();
       energy += pair->bond_energy(1, 1, xi * (1 + s0), xi) * a * a;
     }
@@ -346,7 +346,7 @@ TEST(PairPeriShale, InterfaceFractureEnergyOfACut)
         pair->minimum_image(d);
         if (atom->x0[i][1] + d[1] <= ycut || d[1] <= 0.0) continue;
         ASSERT_EQ(atom->type[j], 2);
-        const double xi = fix->reference_length()[i][k];
+        const double xi = fix->constants().xi(i, k);
         const double a = atom->vfrac[i] / pair->thickness();
         energy += pair->bond_energy(1, 2, xi * (1 + sc), xi) * a * a;
       }
@@ -432,7 +432,7 @@ TEST(PairPeriShale, EnergiesUseTheForcesMicroModulusBitForBit)
       auto *fix = bonds_of(l);
       auto *pair = pair_of(l);
       if (fix->npartner_of()[0] != 1) continue;    // beyond the horizon
-      const double xi = fix->reference_length()[0][0];
+      const double xi = fix->constants().xi(0, 0);
       l.cmd("group right id 2");
       snprintf(buf, sizeof(buf), "displace_atoms right move %.17g 0 0 units box",
                xi * factor * pair->critical_stretch(1, 1));

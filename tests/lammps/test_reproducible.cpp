@@ -167,6 +167,8 @@ State variant(int n, const std::string &name)
     const bool surface = (name == "surface" || name == "surface_restart");
     std::string pair_options;
     if (no_blocks) pair_options = " blocks no";
+    const bool full = (name == "full_constants");
+    if (full) pair_options = " constants full";
     if (weibull) pair_options = " seed 7";
     if (lattice) pair_options = " calibrate lattice";
     if (surface) pair_options = " surface energy";
@@ -191,7 +193,7 @@ State variant(int n, const std::string &name)
     if (name == "straight" || name == "sort" || name == "newton_off" || name == "skin" ||
         name == "frequent_reneighbor" || name == "thermo" || name == "bedding" || no_blocks ||
         name == "softening" || name == "weibull" || name == "adr" || name == "lattice" ||
-        name == "surface" || name == "state") {
+        name == "surface" || name == "state" || full) {
       l.cmd("run " + std::to_string(NSTEPS));
     } else if (name == "two_runs") {
       l.cmds({"run " + half, "run " + half});
@@ -788,6 +790,28 @@ TEST(Reproducible, BondBlocksChangeNoBit)
       EXPECT_GT(on.dissipated, 0.0);
       EXPECT_EQ(on.dissipated, off.dissipated);
     }
+  }
+}
+
+// the lengths and stiffnesses as shared pairs (the default: 8 bytes per
+// entry with the partner) or two doubles per entry (constants full): the
+// same numbers, so the same trajectory, broken bonds and dissipated energy
+// to the last bit, on 1 and 2 ranks (atoms migrate: their rows arrive with
+// the partners only and get their lengths again)
+TEST(Reproducible, EntryConstantsSharedOrFull)
+{
+  ASSERT_GE(nprocs, 2) << "run this test under mpirun -np 2 or more";
+  for (int n = 1; n <= 2; n++) {
+    const State shared = variant(n, "straight");
+    const State full = variant(n, "full_constants");
+    if (me != 0) continue;
+    SCOPED_TRACE(std::to_string(n) + " ranks");
+    expect_cracked(shared);
+    const Diff d = compare(shared, full);
+    EXPECT_EQ(d.atoms, 0) << "largest position difference " << d.dx;
+    EXPECT_EQ(shared.broken, full.broken);
+    EXPECT_GT(shared.dissipated, 0.0);
+    EXPECT_EQ(shared.dissipated, full.dissipated);
   }
 }
 

@@ -204,7 +204,7 @@ TEST(Restart, FileHoldsTheTagsAndTheLengthsComeBackBitwise)
       for (int k = 0; k < n; k++) {
         const auto t = fix->partner_tag(i, k);
         if (t < 0) nbroken++;
-        entries[{atom->tag[i], k}] = {t, fix->reference_length()[i][k]};
+        entries[{atom->tag[i], k}] = {t, fix->constants().xi(i, k)};
       }
     }
   }
@@ -224,7 +224,7 @@ TEST(Restart, FileHoldsTheTagsAndTheLengthsComeBackBitwise)
       const auto &e = entries.at({atom->tag[i], k});
       if (fix->partner_tag(i, k) != e.first) tags_differ++;
       // (broken entries need no length: nothing reads it)
-      if (e.first > 0 && fix->reference_length()[i][k] != e.second) lengths_differ++;
+      if (e.first > 0 && fix->constants().xi(i, k) != e.second) lengths_differ++;
       compared++;
     }
   EXPECT_EQ(compared, entries.size());

@@ -6,12 +6,16 @@
 
 #include "peri_shale_bond_blocks.h"
 #include "peri_shale_bond_rows.h"
+#include "peri_shale_bond_store.h"
+#include "peri_shale_entry_constants.h"
 #include "peri_shale_lattice_blocks.h"
 
 #include "gtest/gtest.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -129,6 +133,35 @@ struct Lattice {
       if (link[j][m] == i) break_entry(j, m);
     break_entry(i, k);
   }
+  // the lengths and stiffnesses as the bond fix holds them (shared pairs,
+  // or per entry with `full`), copied from r0 and kb at each view()
+  struct Constants {
+    PeriShale::BondStore store;
+    int fxi =
+        store.add_entry_double("xi", PeriShale::BondStore::WIDENS | PeriShale::BondStore::OPTIONAL);
+    int fk = store.add_entry_double("k", PeriShale::BondStore::OPTIONAL);
+    int fc =
+        store.add_entry_int("c", PeriShale::BondStore::WIDENS | PeriShale::BondStore::OPTIONAL);
+    PeriShale::EntryConstants c{store, fxi, fk, fc};
+  };
+  mutable std::vector<std::shared_ptr<Constants>> constants;
+  bool full = false;
+  const PeriShale::EntryConstants *constants_now() const
+  {
+    constants.push_back(std::make_shared<Constants>());
+    Constants &cs = *constants.back();
+    int w = 1;
+    for (int i = 0; i < n; i++) w = std::max(w, npartner[i]);
+    cs.store.rewidth(w, n, 0);
+    cs.c.reset(PeriShale::EntryConstants::FULL);
+    for (int i = 0; i < n; i++)
+      for (int k = 0; k < npartner[i]; k++) {
+        cs.c.full_xi()[i][k] = r0[i][k];
+        cs.c.full_k()[i][k] = kb[i][k];
+      }
+    if (!full) cs.c.arrange(PeriShale::EntryConstants::SHARED, n, npartner.data());
+    return &cs.c;
+  }
   LatticeRowsView view() const
   {
     LatticeRowsView v;
@@ -136,8 +169,7 @@ struct Lattice {
     v.x0 = x0.data();
     v.npartner = npartner.data();
     v.link = plink.data();
-    v.r0 = pr0.data();
-    v.kbond = pkb.data();
+    v.constants = constants_now();
     v.nbroken = nbroken.data();
     v.smin = smin.data();
     v.prd[0] = nx * dx;

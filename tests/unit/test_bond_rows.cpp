@@ -207,3 +207,54 @@ TEST(BondRows, TallyIsTheExactLoopsSumsAndTheSameForces)
             << "dim " << dim << " n " << n << " " << m;
     }
 }
+
+// The lengths and stiffnesses read through an index into shared pairs (the
+// bond fix's default layout, peri_shale_entry_constants.h) give the bits of
+// the same numbers read from per-entry rows: forces, tally and verdicts, on
+// rows of every length, in 2d and 3d, broken entries with NaN lengths
+TEST(BondRows, SharedPairsGiveTheBitsOfTheRows)
+{
+  for (int dim : {2, 3})
+    for (int n = 0; n <= 40; n++) {
+      Body b = make_row(n, dim, n % 9 == 4 ? 2.0e-2 : 1.0e-3, 31u * n + dim);
+      for (int k = 0; k < n; k++)
+        if (b.j[k] < 0) b.xi[k] = std::nan("");
+      // the pairs in reverse order of the entries, and an unused pair first
+      std::vector<double> pairs = {0.0, 0.0};
+      std::vector<int> c(n);
+      for (int k = n - 1; k >= 0; k--) {
+        c[k] = static_cast<int>(pairs.size() / 2);
+        pairs.push_back(b.xi[k]);
+        pairs.push_back(b.k[k]);
+      }
+      BondRow rows[2] = {row_of(b, 5.0e-3), row_of(b, 5.0e-3)};
+      rows[1].xi = nullptr;
+      rows[1].k = nullptr;
+      rows[1].c = c.data();
+      rows[1].pairs = pairs.data();
+      std::vector<double> vfrac(n + 1, 1.0e-10);
+      for (int a = 0; a <= n; a++) vfrac[a] *= 1.0 + 0.1 * (a % 3);
+      PeriShale::RowTallyInputs in;
+      in.vfrac = vfrac.data();
+      std::vector<double> scratch(PeriShale::bond_rows_scratch(n));
+      double f[6], ft[6], t[2 * PeriShale::TALLY_TERMS];
+      int ex[2], ext[2];
+      if (dim == 2) {
+        PeriShale::bond_rows_force_2d(rows, 2, n, f, scratch.data(), ex);
+        PeriShale::bond_rows_tally_2d(rows, 2, n, ft, scratch.data(), ext, in, t);
+      } else {
+        PeriShale::bond_rows_force_3d(rows, 2, n, f, scratch.data(), ex);
+        PeriShale::bond_rows_tally_3d(rows, 2, n, ft, scratch.data(), ext, in, t);
+      }
+      SCOPED_TRACE("dim " + std::to_string(dim) + " n " + std::to_string(n));
+      EXPECT_EQ(ex[0], ex[1]);
+      EXPECT_EQ(ext[0], ext[1]);
+      if (ex[0]) continue;
+      for (int q = 0; q < 3; q++) {
+        EXPECT_EQ(f[q], f[3 + q]);
+        EXPECT_EQ(ft[q], ft[3 + q]);
+      }
+      for (int q = 0; q < PeriShale::TALLY_TERMS; q++)
+        EXPECT_EQ(t[q], t[PeriShale::TALLY_TERMS + q]);
+    }
+}
