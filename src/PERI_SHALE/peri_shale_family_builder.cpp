@@ -24,6 +24,9 @@
 
 #include <algorithm>
 #include <climits>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 #include <cmath>
 #include <string>
 
@@ -401,5 +404,11 @@ PeriShaleFamilyBuilder::Totals PeriShaleFamilyBuilder::fill(const Rows &rows)
   if (nlist->ipage && !nlist->copy)
     for (int t = 0; t < comm->nthreads; t++)
       nlist->ipage[t].init(neighbor->oneatom, neighbor->pgsize);
+      // (and back to the system: glibc keeps freed pages of this size in its
+      // heap, where nothing of the run reuses them - 0.38 GB of 1.03 per rank
+      // at a million particles on 2 ranks, resident until the end)
+#if defined(__GLIBC__)
+  malloc_trim(0);
+#endif
   return totals;
 }
