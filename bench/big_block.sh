@@ -7,7 +7,13 @@
 # times, the peak memory of each rank (maximum resident set, /usr/bin/time)
 # and of the whole machine (MemTotal - MemAvailable sampled every 0.5 s,
 # less its value before the run), the bond lists' bytes per entry, and
-# whether the continued run's first thermo row is the straight run's last.
+# whether the state the continued run read is the straight run's last,
+# every particle's position and velocity in all 17 digits (DUMP=yes, the
+# default: two dumps sorted by ID, compared with cmp; their memory and
+# time are in the runs' figures, DUMP=no leaves them out). Its thermo rows
+# may differ in the last digits: the energy is summed over the particles in
+# their order on each rank, which the restart changes (LAMMPS sorts them at
+# the set-up), not the bond forces, which are per particle in a fixed order.
 # usage: big_block.sh [N=216] [STEPS=100] [RANKS=2] [EXTRA lmp -var args ...]
 #   (e.g. big_block.sh 100 20 2 -var constants full: the per-entry layout)
 set -euo pipefail
@@ -57,23 +63,31 @@ idle=$(used_kb)
 echo "block3d: N = $N ($((N * N * N)) particles), $STEPS steps, $RANKS ranks, $(grep -c ^processor /proc/cpuinfo) cores," \
      "$(awk '/MemTotal/ {printf "%.1f", $2 / 1048576}' /proc/meminfo) GiB;" \
      "$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
+DUMP=${DUMP:-yes}
 measure straight -in in.block3d -var n "$N" -var steps "$STEPS" \
-  -var restart yes -var file "$out/block3d.restart" "$@"
+  -var restart yes -var file "$out/block3d.restart" -var dump "$DUMP" \
+  -var dumpfile "$out/straight.dump" "$@"
 grep -h "PERI_SHALE bond families\|PERI_SHALE bond lists\|stand aside\|bond blocks (" \
   "$out/log.straight" | sed 's/^/  /'
 grep -h "Loop time" "$out/log.straight" | sed 's/^/  /'
 grep -h "Total wall time" "$out/log.straight" | sed 's/^/  straight /'
 echo "  restart file: $(du -h "$out/block3d.restart" | cut -f1)"
-measure continued -in in.block3d_continue -var file "$out/block3d.restart" -var steps "$STEPS"
+measure continued -in in.block3d_continue -var file "$out/block3d.restart" -var steps "$STEPS" \
+  -var dump "$DUMP" -var dumpfile "$out/continued.dump"
 grep -h "Loop time" "$out/log.continued" | sed 's/^/  /'
 grep -h "Total wall time" "$out/log.continued" | sed 's/^/  continued /'
-# (the straight run's last thermo row and the continued run's first: the
-# same state, printed again after the file was read)
+# (the straight run's last thermo row and the continued run's first)
 last=$(awk '/^ +Step/ {on = 1; next} /^Loop time/ {on = 0} on && NF > 3 {row = $0} END {print row}' \
   "$out/log.straight")
-first=$(awk '/^ +Step/ {getline; print; exit}' "$out/log.continued")
-echo "  straight, last row:  $last"
+first=$(awk '/^ +Step +Time/ {getline; print; exit}' "$out/log.continued")
+echo "  straight, last row:   $last"
 echo "  continued, first row: $first"
-[ -n "$last" ] && [ "$(echo "$last" | xargs)" = "$(echo "$first" | xargs)" ] \
-  && echo "  CHECK the restart file continues the state: the rows agree" \
-  || echo "  CHECK the rows differ"
+if [ "$DUMP" = yes ]; then
+  # (the dumps' headers name the time step: the same; their rows compared)
+  if cmp -s <(tail -n +10 "$out/straight.dump") <(tail -n +10 "$out/continued.dump"); then
+    echo "  CHECK the restart file continues the state: $(($(wc -l < "$out/straight.dump") - 9))" \
+         "particles' positions and velocities the same in all 17 digits"
+  else
+    echo "  CHECK the states differ: $(cmp <(tail -n +10 "$out/straight.dump") <(tail -n +10 "$out/continued.dump") | head -1)"
+  fi
+fi

@@ -106,6 +106,8 @@ void put_settings(Record &r, const PairSettings &s)
   r.put("blocks", s.blocks);
   if (s.seed > 0) r.put("seed", static_cast<double>(s.seed));
   if (!s.tally_rows) r.put("tally_rows", 0.0);
+  // (only when not the default: older versions read such files too)
+  if (!s.shared_constants) r.put("shared_constants", 0.0);
   // (only with calibrate lattice: a continuum record is the one it always was)
   if (s.calibrate_lattice) r.put("calibrate_lattice", 1.0);
   if (s.surface) r.put("surface", 1.0);
@@ -135,6 +137,7 @@ void take_settings(const Record &r, PairSettings &s)
   s.blocks = static_cast<int>(r.value("blocks", 1.0));
   s.seed = static_cast<long>(r.value("seed", 0.0));
   s.tally_rows = static_cast<int>(r.value("tally_rows", 1.0));
+  s.shared_constants = static_cast<int>(r.value("shared_constants", 1.0));
   s.calibrate_lattice = static_cast<int>(r.value("calibrate_lattice", 0.0));
   s.surface = static_cast<int>(r.value("surface", 0.0));
   s.lattice_dx = r.value("lattice_dx", 0.0);

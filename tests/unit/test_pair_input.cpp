@@ -93,6 +93,7 @@ TEST(PairInput, StyleDefaultsAndTheModelFromTheBox)
   EXPECT_EQ(s.runaway, 10.0);
   EXPECT_EQ(s.check_units, 1);
   EXPECT_EQ(s.blocks, 1);
+  EXPECT_EQ(s.shared_constants, 1);
   EXPECT_EQ(style({"0.002"}, 3).model, Model::THREE_D);
 }
 
@@ -118,6 +119,8 @@ TEST(PairInput, StyleKeywordsAndTheHook)
                                 "no",
                                 "blocks",
                                 "off",
+                                "constants",
+                                "full",
                                 "timestep_safety",
                                 "0.5"});
   EXPECT_EQ(s.model, Model::PLANE_STRAIN);
@@ -130,6 +133,7 @@ TEST(PairInput, StyleKeywordsAndTheHook)
   EXPECT_EQ(s.runaway, 0.0);
   EXPECT_EQ(s.check_units, 0);
   EXPECT_EQ(s.blocks, 0);
+  EXPECT_EQ(s.shared_constants, 0);
   EXPECT_EQ(hooked, (std::vector<std::string>{"timestep_check=error", "timestep_safety=0.5"}));
 }
 
@@ -155,6 +159,8 @@ TEST(PairInput, StyleErrorsNameTheWord)
             "Pair style peri/shale interlayer must be min, energy or max, got avg");
   EXPECT_EQ(style_error({"0.002", "thickness", "0"}),
             "Pair style peri/shale thickness must be > 0 or 'box', got 0");
+  EXPECT_EQ(style_error({"0.002", "constants", "half"}),
+            "Pair style peri/shale constants must be shared or full, got half");
   EXPECT_EQ(style_error({"0.002", "contact_scale", "0"}),
             "Pair style peri/shale contact_scale must be > 0, got 0");
   EXPECT_EQ(style_error({"0.002", "runaway", "-1"}),

@@ -52,6 +52,7 @@ TEST(PairRecord, SettingsRoundTrip)
   s.runaway = 0.0;
   s.check_units = 0;
   s.blocks = 0;
+  s.shared_constants = 0;
   s.contact_dx = 0.1 / 3.0;
   Record r;
   PeriShale::put_settings(r, s);
@@ -70,6 +71,7 @@ TEST(PairRecord, SettingsRoundTrip)
   EXPECT_EQ(t.runaway, 0.0);
   EXPECT_EQ(t.check_units, 0);
   EXPECT_EQ(t.blocks, 0);
+  EXPECT_EQ(t.shared_constants, 0);
   EXPECT_EQ(t.contact_dx, s.contact_dx);
 }
 
@@ -85,6 +87,7 @@ TEST(PairRecord, MissingSettingsTakeTheirDefaultsAndBadOnesAreErrors)
   EXPECT_EQ(t.model, PeriShale::Model::THREE_D);
   EXPECT_EQ(t.contact_scale, 15.0);
   EXPECT_EQ(t.blocks, 1);
+  EXPECT_EQ(t.shared_constants, 1);
   r.put("model", 3);
   EXPECT_THROW(PeriShale::take_settings(r, t), std::invalid_argument);
   r.put("model", 0);
