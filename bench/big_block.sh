@@ -69,12 +69,14 @@ measure straight -in in.block3d -var n "$N" -var steps "$STEPS" \
   -var dumpfile "$out/straight.dump" "$@"
 grep -h "PERI_SHALE bond families\|PERI_SHALE bond lists\|stand aside\|bond blocks (" \
   "$out/log.straight" | sed 's/^/  /'
-grep -h "Loop time" "$out/log.straight" | sed 's/^/  /'
+grep -h "Loop time\|^TIMER" "$out/log.straight" | sed 's/^/  /'
 grep -h "Total wall time" "$out/log.straight" | sed 's/^/  straight /'
+# (the set-up: the deck's start to the run's end, less the steps)
+echo "  set-up (atoms, families, first forces): $(awk '/^TIMER deck start/ {t = $(NF - 1)} /^Loop time/ {l = $4} END {printf "%.1f", t - l}' "$out/log.straight") s"
 echo "  restart file: $(du -h "$out/block3d.restart" | cut -f1)"
 measure continued -in in.block3d_continue -var file "$out/block3d.restart" -var steps "$STEPS" \
   -var dump "$DUMP" -var dumpfile "$out/continued.dump"
-grep -h "Loop time" "$out/log.continued" | sed 's/^/  /'
+grep -h "Loop time\|^TIMER" "$out/log.continued" | sed 's/^/  /'
 grep -h "Total wall time" "$out/log.continued" | sed 's/^/  continued /'
 # (the straight run's last thermo row and the continued run's first)
 last=$(awk '/^ +Step/ {on = 1; next} /^Loop time/ {on = 0} on && NF > 3 {row = $0} END {print row}' \
