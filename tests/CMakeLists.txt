@@ -120,11 +120,14 @@ set_tests_properties(mpi.blocks_memory_rule PROPERTIES
 # distinct columns) keeps its blocks, where the estimate of 20 bytes per
 # entry before the shared columns refused them; a Weibull modulus (every
 # bond its own stiffness) would need a column per entry: the blocks stand
-# aside for memory, the trajectory the same bits as with the blocks
+# aside for memory, the trajectory the same bits as with the blocks. The
+# bond lists' line: shared pairs for the plate, per entry for the Weibull
+# body (its pairs pass an eighth of the entries; a version that printed the
+# line at the build, before the stiffnesses, said shared for both)
 add_test(NAME deck.blocks_memory_columns
-  COMMAND sh -c "B='${CMAKE_CURRENT_BINARY_DIR}/blocks_columns'; for c in '0 0.0007' '6 0.0007' '6 100'; do set -- $c; PERI_SHALE_BLOCKS_MEMORY=$2 '$<TARGET_FILE:lmp>' -in '${DECKS}/in.blocks_tally' -log none -var thermo 1000 -var weibull $1 -var pot '${PERI_SHALE_POTENTIALS}/shale.peri_shale' > \"$B\"_$1_$2.screen || exit 1; done; grep -h 'for memory\\|bond blocks (' \"$B\"_0_0.0007.screen \"$B\"_6_0.0007.screen \"$B\"_6_100.screen; a=$(grep 'CHECK blocks' \"$B\"_6_0.0007.screen); b=$(grep 'CHECK blocks' \"$B\"_6_100.screen); [ -n \"$a\" ] && [ \"$a\" = \"$b\" ] && echo \"CHECK same trajectory: $a\"")
+  COMMAND sh -c "B='${CMAKE_CURRENT_BINARY_DIR}/blocks_columns'; for c in '0 0.0007' '6 0.0007' '6 100'; do set -- $c; PERI_SHALE_BLOCKS_MEMORY=$2 '$<TARGET_FILE:lmp>' -in '${DECKS}/in.blocks_tally' -log none -var thermo 1000 -var weibull $1 -var pot '${PERI_SHALE_POTENTIALS}/shale.peri_shale' > \"$B\"_$1_$2.screen || exit 1; done; grep -h 'for memory\\|bond blocks (\\|bond lists' \"$B\"_0_0.0007.screen \"$B\"_6_0.0007.screen \"$B\"_6_100.screen; a=$(grep 'CHECK blocks' \"$B\"_6_0.0007.screen); b=$(grep 'CHECK blocks' \"$B\"_6_100.screen); [ -n \"$a\" ] && [ \"$a\" = \"$b\" ] && echo \"CHECK same trajectory: $a\"")
 set_tests_properties(deck.blocks_memory_columns PROPERTIES
-  PASS_REGULAR_EXPRESSION "compute 800 of 800 particles.*stand aside on 1 of 1 ranks for memory.*compute 0 of 800 particles.*compute 800 of 800 particles.*CHECK same trajectory: CHECK blocks tally: 19200 bonds, vx -0.0273763"
+  PASS_REGULAR_EXPRESSION "stiffnesses shared;.*compute 800 of 800 particles.*stiffnesses per entry;.*stand aside on 1 of 1 ranks for memory.*compute 0 of 800 particles.*stiffnesses per entry;.*compute 800 of 800 particles.*CHECK same trajectory: CHECK blocks tally: 19200 bonds, vx -0.0273763"
   FAIL_REGULAR_EXPRESSION "ERROR")
 
 # the blocks kept across set-ups that change nothing they read (run 0, then

@@ -370,6 +370,31 @@ void FixPeriShaleBonds::setup_post_neighbor()
     if (auto *shaper = dynamic_cast<PeriShaleFamilyShaper *>(f)) shaper->mark_zone(this);
   update_nofail();
   update_bond_constants();
+  if (fresh) report_bond_lists();
+}
+
+/* ----------------------------------------------------------------------
+   the bond lists' memory, after the first stiffnesses (a rank whose pairs
+   are too many to share turns per entry there: Weibull heterogeneity)
+------------------------------------------------------------------------- */
+
+void FixPeriShaleBonds::report_bond_lists()
+{
+  double mine[3] = {memory_usage(), 0.0,
+                    consts->layout() == PeriShale::EntryConstants::SHARED ? 1.0 : 0.0};
+  for (int i = 0; i < atom->nlocal; i++) mine[1] += npartner[i];
+  double all[3];
+  MPI_Allreduce(mine, all, 3, MPI_DOUBLE, MPI_SUM, world);
+  if (comm->me != 0 || !(all[1] > 0.0)) return;
+  const int nshared = static_cast<int>(all[2]);
+  utils::logmesg(lmp,
+                 "PERI_SHALE bond lists: {:.3g} MB on all ranks, {:.1f} bytes per entry (lengths "
+                 "and stiffnesses {}; each row holds the longest family)\n",
+                 all[0] / 1048576.0, all[0] / all[1],
+                 nshared == comm->nprocs ? std::string("shared")
+                     : nshared == 0
+                     ? std::string("per entry")
+                     : fmt::format("shared on {} of {} ranks", nshared, comm->nprocs));
 }
 
 /* ---------------------------------------------------------------------- */
@@ -671,8 +696,7 @@ void FixPeriShaleBonds::build_families()
   maxexchange = records.size(PeriShale::BondStore::TRAVELS, maxpartner);
   // the size of the reference body, for the blow-up check
   ref.body_size = builder.reference_extent();
-  totals.bytes = memory_usage();
-  builder.report(totals, maxpartner, consts->layout() == PeriShale::EntryConstants::SHARED);
+  builder.report(totals, maxpartner);
 }
 
 /* ---------------------------------------------------------------------- */

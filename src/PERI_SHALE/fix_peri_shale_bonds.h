@@ -322,6 +322,7 @@ class FixPeriShaleBonds : public Fix {
   void check_softening_kept();
   void refresh_local_indices();
   void update_bond_constants();
+  void report_bond_lists();
   // the layout of the lengths and stiffnesses the settings ask for
   PeriShale::EntryConstants::Layout wanted_layout() const;
   PeriShale::RowInputs row_inputs() const;

@@ -24,11 +24,11 @@
 
 #include <algorithm>
 #include <climits>
+#include <cmath>
+// (malloc_trim: the neighbor list's pages back to the system)
 #if defined(__GLIBC__)
 #include <malloc.h>
 #endif
-#include <cmath>
-#include <string>
 
 using namespace LAMMPS_NS;
 
@@ -245,7 +245,7 @@ double PeriShaleFamilyBuilder::reference_extent() const
 
 /* ---------------------------------------------------------------------- */
 
-void PeriShaleFamilyBuilder::report(const Totals &local, int maxpartner, bool shared) const
+void PeriShaleFamilyBuilder::report(const Totals &local, int maxpartner) const
 {
   bigint nbonds = 0, nmat = 0, ncut = 0;
   MPI_Allreduce(&local.cut, &ncut, 1, MPI_LMP_BIGINT, MPI_SUM, world);
@@ -263,28 +263,14 @@ void PeriShaleFamilyBuilder::report(const Totals &local, int maxpartner, bool sh
   MPI_Allreduce(&local.entries, &nbonds, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   MPI_Allreduce(&local.particles, &nmat, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   MPI_Allreduce(&local.min_entries, &nmin, 1, MPI_INT, MPI_MIN, world);
-  double bytes = 0.0;
-  MPI_Allreduce(&local.bytes, &bytes, 1, MPI_DOUBLE, MPI_SUM, world);
   bigint nkept = 0;
   MPI_Allreduce(&local.kept, &nkept, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  int nshared = 0;
-  const int me_shared = shared ? 1 : 0;
-  MPI_Allreduce(&me_shared, &nshared, 1, MPI_INT, MPI_SUM, world);
   if (comm->me == 0) {
     const double mean = nmat ? static_cast<double>(nbonds) / nmat : 0.0;
     utils::logmesg(lmp,
                    "PERI_SHALE bond families: {} particles, {} bonds ({} entries, per particle: "
                    "mean {:.2f}, min {}, max {})\n",
                    nmat, nbonds / 2, nbonds, mean, nmat ? nmin : 0, maxpartner);
-    if (nbonds > 0)
-      utils::logmesg(lmp,
-                     "PERI_SHALE bond lists: {:.3g} MB on all ranks, {:.1f} bytes per entry "
-                     "(lengths and stiffnesses {}; each row holds the longest family)\n",
-                     bytes / 1048576.0, bytes / static_cast<double>(nbonds),
-                     nshared == comm->nprocs ? std::string("shared")
-                         : nshared == 0
-                         ? std::string("per entry")
-                         : fmt::format("shared on {} of {} ranks", nshared, comm->nprocs));
     if (!cracks.empty() && nkept == 0)
       utils::logmesg(lmp, "PERI_SHALE pre-cracks: {} bonds not created ({} fixes)\n", ncut / 2,
                      cracks.size());

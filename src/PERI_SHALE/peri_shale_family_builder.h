@@ -56,15 +56,14 @@ class PeriShaleFamilyBuilder : protected Pointers {
   // after the rows are filled: the log of the families and pre-cracks, the
   // warnings of the crack fixes, an error when no bond exists (collective;
   // per rank: bond entries, their smallest count per particle, the
-  // particles with bonds, the candidates cut, the bytes of the rows)
+  // particles with bonds, the candidates cut)
   struct Totals {
     bigint entries = 0, particles = 0, cut = 0, kept = 0;    // kept: entries broken at the build
     int min_entries = 0;
-    double bytes = 0.0;
   };
-  // (shared: this rank's lengths and stiffnesses are shared pairs,
-  // peri_shale_entry_constants.h)
-  void report(const Totals &local, int maxpartner, bool shared) const;
+  // (the bond lists' memory is the bond fix's line, once their stiffnesses
+  // are known)
+  void report(const Totals &local, int maxpartner) const;
   // the bond fix's rows of the local particles, filled from the list's
   // candidates in canonical order with the pre-cracks' verdicts: per entry
   // the partner's atom ID and the reference length, per particle the entry
@@ -72,7 +71,7 @@ class PeriShaleFamilyBuilder : protected Pointers {
   // own ID; with `surface` (3 per particle) also the surface correction's
   // geometric moments over all the candidates (peri_shale_surface.h) and in
   // `full` whether a particle's candidates number `nfull`. Releases the
-  // list's pages; returns this rank's totals (bytes not set)
+  // list's pages; returns this rank's totals
   struct Rows {
     int *npartner;
     int **link;
