@@ -53,7 +53,7 @@ void EntryConstants::clear_table()
 {
   tab.clear();
   slots.assign(64, 0);
-  last_at = -1;
+  last.assign(last.size(), Last());
   // (pair 0 is (0, 0): a row that never held numbers indexes a valid pair)
   find_or_insert(0.0, 0.0);
 }
@@ -174,8 +174,11 @@ void EntryConstants::set_xi(int i, int k, double xi)
   const std::size_t n = tab.size() / 2;
   const std::size_t c = static_cast<std::size_t>(idx[i][k]);
   const double kk = c < n ? tab[2 * c + 1] : 0.0;
-  if (last_at >= 0 && bits(xi) == last_x && bits(kk) == last_k) {
-    idx[i][k] = last_at;
+  const std::uint64_t bx = bits(xi), bk = bits(kk);
+  if (static_cast<std::size_t>(k) >= last.size()) last.resize(k + 1);
+  Last &seen = last[k];
+  if (seen.at >= 0 && bx == seen.x && bk == seen.k) {
+    idx[i][k] = seen.at;
     return;
   }
   const int at = find_or_insert(xi, kk);
@@ -186,9 +189,7 @@ void EntryConstants::set_xi(int i, int k, double xi)
     return;
   }
   idx[i][k] = at;
-  last_x = bits(xi);
-  last_k = bits(kk);
-  last_at = at;
+  seen = {bx, bk, at};
 }
 
 void EntryConstants::begin_refresh()

@@ -119,9 +119,13 @@ class EntryConstants {
   std::vector<double> old;
   std::vector<int> memo;
   std::vector<double> xrow;    // a row's lengths during its refresh
-  // the last pair set_xi found
-  std::uint64_t last_x = 0, last_k = 0;
-  int last_at = -1;
+  // the last pair set_xi found for each entry number (on a lattice entry
+  // k of most rows has the same length: the family's shape)
+  struct Last {
+    std::uint64_t x = 0, k = 0;
+    int at = -1;
+  };
+  std::vector<Last> last;
 
   void clear_table();
   // index of the pair (xi, k) in tab, inserted if new; -1 when the table
