@@ -140,6 +140,15 @@ set_tests_properties(deck.blocks_kept PROPERTIES
   PASS_REGULAR_EXPRESSION "CHECK same trajectory: CHECK blocks kept: vx -0.07997893"
   FAIL_REGULAR_EXPRESSION "ERROR")
 
+# the lengths' and stiffnesses' layout changed between two runs (shared,
+# full, either way): the same trajectory to the last bit, and the second
+# run's memory says the layout did change (more with full)
+add_test(NAME deck.constants_switch
+  COMMAND sh -c "B='${CMAKE_CURRENT_BINARY_DIR}/constants_switch'; for p in 'shared shared' 'shared full' 'full shared' 'full full'; do set -- $p; '$<TARGET_FILE:lmp>' -in '${DECKS}/in.constants_switch' -log none -var c1 $1 -var c2 $2 > \"$B\"_$1_$2.screen || exit 1; done; n=$(grep -h '^CHECK constants' \"$B\"_*.screen | sed 's/.*: vx/vx/' | sort -u | wc -l); m1=$(grep 'Per MPI' \"$B\"_shared_shared.screen | tail -1 | awk '{print $(NF-1)}'); m2=$(grep 'Per MPI' \"$B\"_shared_full.screen | tail -1 | awk '{print $(NF-1)}'); awk -v a=$m1 -v b=$m2 'BEGIN {exit !(b > a)}' && echo \"CHECK second run: $m1 MB shared, $m2 MB full\"; [ \"$n\" = 1 ] && echo \"CHECK same trajectory in the 4 layouts: $(grep -h '^CHECK constants' \"$B\"_shared_full.screen | sed 's/.*: vx/vx/')\"")
+set_tests_properties(deck.constants_switch PROPERTIES
+  PASS_REGULAR_EXPRESSION "CHECK second run: [0-9.]+ MB shared, [0-9.]+ MB full.*CHECK same trajectory in the 4 layouts: vx -0.04265501057"
+  FAIL_REGULAR_EXPRESSION "ERROR")
+
 # a restart file of a body with a NULL type runs on, with the same bonds
 add_test(NAME deck.restart_null_type
   COMMAND $<TARGET_FILE:lmp> -in ${DECKS}/in.restart_null_type -log none
