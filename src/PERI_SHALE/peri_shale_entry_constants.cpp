@@ -7,6 +7,7 @@
 #include "peri_shale_entry_constants.h"
 
 #include "peri_shale_bond_store.h"
+#include "peri_shale_numerics.h"
 
 #include <algorithm>
 #include <cstring>
@@ -20,13 +21,10 @@ namespace {
     std::memcpy(&b, &v, sizeof b);
     return b;
   }
+  // (a pair's slot: its two words mixed)
   std::uint64_t mix(std::uint64_t a, std::uint64_t b)
   {
-    std::uint64_t h =
-        a * 0x9e3779b97f4a7c15ULL ^ (b + 0x632be59bd9b4e019ULL) * 0xc2b2ae3d27d4eb4fULL;
-    h ^= h >> 29;
-    h *= 0xbf58476d1ce4e5b9ULL;
-    return h ^ (h >> 32);
+    return splitmix64(a ^ splitmix64(b));
   }
 }    // namespace
 

@@ -43,12 +43,17 @@ double from_fixed_point(long long sum, int shift)
   return std::ldexp(static_cast<double>(sum), -shift);
 }
 
+std::uint64_t splitmix64(std::uint64_t x)
+{
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+
 double hash_uniform(unsigned long long key)
 {
-  unsigned long long z = key + 0x9e3779b97f4a7c15ULL;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  z ^= z >> 31;
+  const std::uint64_t z = splitmix64(key);
   // 53 random bits -> [0, 1) -> [-1, 1)
   return 2.0 * std::ldexp(static_cast<double>(z >> 11), -53) - 1.0;
 }

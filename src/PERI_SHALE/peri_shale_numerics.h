@@ -12,6 +12,7 @@
 #ifndef LMP_PERI_SHALE_NUMERICS_H
 #define LMP_PERI_SHALE_NUMERICS_H
 
+#include <cstdint>
 #include <vector>
 
 namespace PeriShale {
@@ -31,6 +32,10 @@ double tridiagonal_max_eigenvalue(const std::vector<double> &alpha,
 int fixed_point_shift(double max_abs_term, double nterms);
 long long to_fixed_point(double term, int shift);
 double from_fixed_point(long long sum, int shift);
+
+// The splitmix64 mix of 64 bits (Steele, Lea and Flood's finalizer): the
+// package's one hash of keys (random numbers, hash tables)
+std::uint64_t splitmix64(std::uint64_t x);
 
 // A reproducible pseudo-random number in [-1, 1) from 64 bits of input
 // (splitmix64): the same on every rank and every machine.

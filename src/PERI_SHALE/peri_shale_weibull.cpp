@@ -5,20 +5,12 @@
 
 #include "peri_shale_weibull.h"
 
+#include "peri_shale_numerics.h"
+
 #include <cmath>
 #include <cstring>
 
 namespace PeriShale {
-
-namespace {
-  std::uint64_t splitmix64(std::uint64_t x)
-  {
-    x += 0x9e3779b97f4a7c15ULL;
-    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-    return x ^ (x >> 31);
-  }
-}    // namespace
 
 double hashed_uniform(std::int64_t seed, std::int64_t id, int stream)
 {
