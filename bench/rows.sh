@@ -25,6 +25,15 @@ if [ -f "$SRC/peri_shale_lattice_blocks.cpp" ]; then
   $CXX -O3 -std=c++17 -I"$SRC" -c "$SRC/peri_shale_lattice_blocks.cpp" -o "$out/lb.o"
   objs+=("$out/b0.o" "$out/b1.o" "$out/b2.o" "$out/lb.o")
 fi
+EIGEN=$(pkg-config --cflags eigen3 2>/dev/null || echo -I/usr/include/eigen3)
+# (the bond store and its shared pairs of lengths and stiffnesses, where
+# this version has them)
+for f in peri_shale_bond_store peri_shale_entry_constants peri_shale_numerics; do
+  if [ -f "$SRC/$f.cpp" ]; then
+    $CXX -O3 -std=c++17 -I"$SRC" $EIGEN -c "$SRC/$f.cpp" -o "$out/$f.o"
+    objs+=("$out/$f.o")
+  fi
+done
 $CXX -O3 -std=c++17 -I"$SRC" rows_micro.cpp "${objs[@]}" -o "$out/rows_micro"
 "$out/rows_micro" 2 150 300 1 "$REPS"
 "$out/rows_micro" 2 20 30 1 "$((REPS * 50))"

@@ -236,6 +236,14 @@ add_test(NAME deck.s1_blocks_same
 set_tests_properties(deck.s1_blocks_same PROPERTIES
   PASS_REGULAR_EXPRESSION "bond blocks \\([a-z0-9]+\\) compute [1-9][0-9]* of 4000 particles.*CHECK identical rows: [1-9][0-9]"
   FAIL_REGULAR_EXPRESSION "differ;ERROR")
+# bench/rows.sh compiles the rows and the blocks without LAMMPS (with the
+# bond store and its shared pairs) and checks every force component of the
+# blocks against the rows' bits: S3's 2d rows, the slab's 3d rows, each also
+# small; the four checks in order, none differing
+add_test(NAME bench.rows_micro COMMAND bash ${PROJECT_SOURCE_DIR}/bench/rows.sh 1)
+set_tests_properties(bench.rows_micro PROPERTIES
+  PASS_REGULAR_EXPRESSION "2d: [0-9]+ of 45000 particles[^\n]*differing from the rows': 0\\).*2d: [0-9]+ of 600 particles[^\n]*differing from the rows': 0\\).*3d: [0-9]+ of 17600 particles[^\n]*differing from the rows': 0\\).*3d: [0-9]+ of 600 particles[^\n]*differing from the rows': 0\\)"
+  FAIL_REGULAR_EXPRESSION "differing from the rows': [1-9];error")
 # the 3d slab of S1 (9 layers, periodic in z): load 8.5 MPa x 100 mm x 18 mm
 add_test(NAME deck.s1_slab_short
   COMMAND $<TARGET_FILE:lmp> -in in.s1_slab -log none -var dx 2e-3 -var tend 20e-6 -var images 0

@@ -109,6 +109,7 @@ class PairPeriShale : public Pair {
   // owned particles times steps the blocks computed since the pair style
   // was defined (this rank)
   bigint particle_steps_in_blocks() const { return blocks.particle_steps(); }
+  bigint blocks_kept() const { return blocks.kept(); }
   // Young's modulus of the material of a type (0 for NULL types)
   double youngs_modulus_of(int itype) const
   {

@@ -94,6 +94,9 @@ void PairPeriShaleBlocks::rebuild_if_needed(FixPeriShaleBonds *bonds, const doub
   // re-neighboring: the blocks, which now compute the set-up's tally step,
   // would otherwise stand aside until the next one)
   const bool frequent = seen_step >= 0 && now - seen_step < often && now != seen_step;
+  // (the steps since the lists changed before: how long the blocks built or
+  // kept now may last)
+  const bigint interval = seen_step >= 0 ? now - seen_step : 0;
   seen_step = now;
   if (frequent) {
     memory_refused = 0;
@@ -105,12 +108,31 @@ void PairPeriShaleBlocks::rebuild_if_needed(FixPeriShaleBonds *bonds, const doub
   // the lists were refreshed with the same atom counts: when every block
   // cell still reads what a build would give it (the second set-up of `run
   // 0` then a run, a re-neighboring where no atom moved), the blocks stay
-  // (checked entry by entry, about a third of a build: S3's rows 11 against
-  // 35 ms in bench/rows.sh; the same bits either way)
+  // (checked entry by entry, about a third of a build: S3's rows 8.6
+  // against 29.5 ms in bench/rows.sh, on the OpenMP style's threads; the
+  // same bits either way). Cells whose particle broke a bond since the
+  // build are the rows' until the next build: kept while the rows' extra
+  // cost for them over the interval the lists last changed in stays below
+  // what a build costs (about `often` steps of what the blocks save on all
+  // their entries)
   PeriShale::LatticeRowsView v = rows_view(bonds, smin);
-  if (any && same_counts && PeriShale::lattice_blocks_still_valid(v, lattice[0]) &&
-      PeriShale::lattice_blocks_still_valid(v, lattice[1]))
-    return;
+  if (any && same_counts) {
+    const int nthreads = comm->nthreads;
+    const PeriShale::LatticeBlocksCheck c0 =
+        PeriShale::check_lattice_blocks(v, lattice[0], nthreads);
+    const PeriShale::LatticeBlocksCheck c1 =
+        c0.valid ? PeriShale::check_lattice_blocks(v, lattice[1], nthreads) : c0;
+    if (c0.valid && c1.valid) {
+      const double changed = static_cast<double>(c0.entries_changed + c1.entries_changed);
+      const double held =
+          static_cast<double>(lattice[0].entries_in_blocks + lattice[1].entries_in_blocks);
+      if (changed == 0.0 ||
+          changed * static_cast<double>(MAX(interval, 1)) < static_cast<double>(often) * held) {
+        nkept++;
+        return;
+      }
+    }
+  }
   double column_budget = -1.0;
   if (!memory_allows(bonds, column_budget)) {
     for (auto &lb : lattice) lb.clear();

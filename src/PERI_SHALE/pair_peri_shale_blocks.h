@@ -61,6 +61,8 @@ class PairPeriShaleBlocks : protected Pointers {
   long particles_in_blocks() const { return lattice[0].rows_in_blocks + lattice[1].rows_in_blocks; }
   // owned particles times steps the blocks computed (this rank)
   bigint particle_steps() const { return steps_in_blocks; }
+  // re-neighborings at which the blocks were kept, not built again
+  bigint kept() const { return nkept; }
   double memory_usage() const;
 
   // (a build's cost in steps of the blocks' saving, measured on S3 and
@@ -90,6 +92,7 @@ class PairPeriShaleBlocks : protected Pointers {
   bool uniform_area = false;      // ... all one value
   bigint area_stamp = -1;         // the build they are of (nbuilds)
   bigint nbuilds = 0;             // builds (or clearings, or checks) of the blocks so far
+  bigint nkept = 0;               // ... of which checks that kept them
   bool any = false;
   PeriShale::BondBlockKernel kernel = nullptr;    // (chosen at each build)
   bigint refresh = -1;

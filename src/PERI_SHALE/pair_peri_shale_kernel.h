@@ -99,6 +99,10 @@ struct PairPeriShaleLoops {
   bool log_breaks = false;
   double time = 0.0;
   const int *mask = nullptr;
+  // per owned particle, set to 1 when its row took the exact loop on a
+  // step without tally (nullptr: not recorded; the OpenMP style weighs
+  // such rows in its split of the particles among its threads)
+  char *exact_seen = nullptr;
 
   // the bond loop over particles [ifrom, ito) (its 2d or 3d variant),
   // then contact over list entries [cfrom, cto), after a barrier when
@@ -348,6 +352,7 @@ void PairPeriShaleLoops::bond_loop(int ifrom, int ito, double **f, Tally &tally,
         if (!flagged[i]) continue;
         if (nb) break;    // the rows before it first
         flagged[i] = 0;
+        if (exact_seen) exact_seen[i] = 1;
         exact_row<EVFLAG, TWOD>(i, f, tally, dissipated, lost, scratch.data());
         continue;
       }
@@ -384,7 +389,10 @@ void PairPeriShaleLoops::bond_loop(int ifrom, int ito, double **f, Tally &tally,
       }
     if (nexact)
       for (int b = 0; b < nb; b++)
-        if (exact[b]) exact_row<EVFLAG, TWOD>(rows[b], f, tally, dissipated, lost, scratch.data());
+        if (exact[b]) {
+          if (exact_seen) exact_seen[rows[b]] = 1;
+          exact_row<EVFLAG, TWOD>(rows[b], f, tally, dissipated, lost, scratch.data());
+        }
   }
 }
 

@@ -23,6 +23,7 @@
 
 #include "omp_compat.h"
 
+#include <algorithm>
 #include <type_traits>
 #if defined(_OPENMP)
 #include <omp.h>
@@ -53,12 +54,15 @@ void PairPeriShaleOMP::compute(int eflag, int vflag)
   if (cfg.contact) contact.update(list, bonds, bmodel, cfg.contact_dx);
   blocks_step(evflag);
   split_bonds(comm->nthreads);
-  const PairPeriShaleLoops run = loops();
+  PairPeriShaleLoops run = loops();
+  if (blocks.on()) run.exact_seen = thr_exact.data();
   thread_region(eflag, vflag, dissipated, lost,
                 [&run](auto ev, int ifrom, int ito, int cfrom, int cto, double **f, auto &tally,
                        double &d, bigint &l) {
                   run.run<decltype(ev)::value>(ifrom, ito, cfrom, cto, f, tally, d, l);
                 });
+  // (only the bond loop breaks bonds: then the rows' split may be stale)
+  if (dissipated != 0.0 || lost) thr_rows_changed = true;
   bonds->add_dissipated(dissipated);
   if (lost) bonds->add_lost(lost);
   if (update->whichflag == 2) check_minimize_losses(lost);
@@ -166,6 +170,7 @@ void PairPeriShaleOMP::thread_region(int eflag, int vflag, double &dissipated, b
 /* ----------------------------------------------------------------------
    thread t computes the bonds of particles [thr_first[t], thr_first[t+1]):
    equal shares of sum_i (npartner[i] + 1), the +1 for the per-particle work
+   (any split gives the same bits: each particle sums its own bonds)
 ------------------------------------------------------------------------- */
 
 void PairPeriShaleOMP::split_bonds(int nthreads)
@@ -175,20 +180,42 @@ void PairPeriShaleOMP::split_bonds(int nthreads)
   // others: a block particle weighs 1, its share of the blocks is split
   // apart; the split is redone when the blocks were rebuilt)
   const bigint stamp = blocks.on() ? blocks.build_stamp() : -2 - bonds->refresh_count();
-  if (thr_refresh == stamp && static_cast<int>(thr_first.size()) == nthreads + 1 &&
-      thr_first[nthreads] == nlocal)
+  const bigint now = update->ntimestep;
+  const bool same = thr_refresh == stamp && static_cast<int>(thr_first.size()) == nthreads + 1 &&
+      thr_first[nthreads] == nlocal && static_cast<int>(thr_exact.size()) == nlocal;
+  if (same &&
+      !(blocks.on() && now - thr_split_step >= RESPLIT_STEPS &&
+        (thr_rows_changed || thr_exact_any())))
     return;
   thr_refresh = stamp;
+  thr_split_step = now;
+  thr_rows_changed = false;
   const int *npartner = bonds->npartner_of();
   if (!blocks.on()) {
+    thr_exact.assign(nlocal, 0);
     thr_first = PeriShale::balanced_ranges(npartner, nlocal, nthreads);
     return;
   }
+  // (a new build or list: no row has been seen yet)
+  if (!same) thr_exact.assign(nlocal, 0);
   const int *nbroken = bonds->nbroken_of();
   const int *in_block = blocks.nbroken_at_build();
   thr_weight.resize(nlocal);
-  for (int i = 0; i < nlocal; i++) thr_weight[i] = (in_block[i] == nbroken[i]) ? 0 : npartner[i];
+  for (int i = 0; i < nlocal; i++) {
+    const int rows = (in_block[i] == nbroken[i]) ? 0 : npartner[i];
+    thr_weight[i] = thr_exact[i] ? EXACT_WEIGHT * npartner[i] : rows;
+  }
+  std::fill(thr_exact.begin(), thr_exact.end(), 0);
   thr_first = PeriShale::balanced_ranges(thr_weight.data(), nlocal, nthreads);
+}
+
+/* ---------------------------------------------------------------------- */
+
+bool PairPeriShaleOMP::thr_exact_any() const
+{
+  for (char c : thr_exact)
+    if (c) return true;
+  return false;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -30,11 +30,24 @@ class PairPeriShaleOMP : public PairPeriShale, public ThrOMP {
   // first particle of each thread's share of the bond loop, chosen so that
   // the threads compute about the same number of bonds (a particle computes
   // only some of its bonds, and how many depends on where it sits);
-  // recomputed whenever the bond fix refreshes its lists
+  // recomputed whenever the bond fix refreshes its lists, and with bond
+  // blocks on also every RESPLIT_STEPS steps while bonds break or rows take
+  // the exact loop (a particle whose bond broke leaves its block for the
+  // rows, a block particle with a bond past its breaking stretch takes the
+  // exact loop: near a crack tip, in one thread's share unless weighed)
   std::vector<int> thr_first;
   std::vector<int> thr_weight;    // per particle: its weight in the split
+  std::vector<char> thr_exact;    // per particle: its row took the exact loop
   bigint thr_refresh = -1;
+  bigint thr_split_step = -1;       // the step of the last split
+  bool thr_rows_changed = false;    // a bond broke since the last split
+  static constexpr int RESPLIT_STEPS = 16;
+  // an exact row's cost against a vectorised row's of as many entries
+  // (S3 on 2 threads: 0.30 against 0.13 us per row of 47 entries, the
+  // latter with the scan over the block particles)
+  static constexpr int EXACT_WEIGHT = 3;
   void split_bonds(int nthreads);
+  bool thr_exact_any() const;
   void compute_state_thr(int eflag, int vflag);
   template <class Body>
   void thread_region(int eflag, int vflag, double &dissipated, bigint &lost, const Body &body);

@@ -591,27 +591,53 @@ void build_lattice_blocks(const LatticeRowsView &v, LatticeBlocks &out)
 
 bool lattice_blocks_still_valid(const LatticeRowsView &v, const LatticeBlocks &lb)
 {
-  if (lb.blocks.empty()) return true;
-  if (static_cast<int>(lb.in_block.size()) != v.nlocal) return false;
+  const LatticeBlocksCheck c = check_lattice_blocks(v, lb);
+  return c.valid && c.cells_changed == 0;
+}
+
+LatticeBlocksCheck check_lattice_blocks(const LatticeRowsView &v, const LatticeBlocks &lb,
+                                        int nthreads)
+{
+  LatticeBlocksCheck out;
+  if (lb.blocks.empty()) return out;
+  if (static_cast<int>(lb.in_block.size()) != v.nlocal) {
+    out.valid = false;
+    return out;
+  }
   // the atom each grid cell is copied from
   long ngrid = 0;
   for (const auto &c : lb.copy) ngrid = std::max(ngrid, c.second + 1);
+  for (const auto &c : lb.copy)
+    if (c.first < 0 || c.first >= v.nall) {
+      out.valid = false;
+      return out;
+    }
   std::vector<int> at(ngrid, -1);
-  for (const auto &c : lb.copy) {
-    if (c.first < 0 || c.first >= v.nall) return false;
-    at[c.second] = c.first;
-  }
+  const long ncopy = static_cast<long>(lb.copy.size());
+  (void) nthreads;
+  // (each grid cell has one copy entry: any split writes the same array)
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthreads) if (nthreads > 1 && ncopy > 4096) schedule(static)
+#endif
+  for (long m = 0; m < ncopy; m++) at[lb.copy[m].second] = lb.copy[m].first;
   auto same = [](double a, double b) {
     return std::memcmp(&a, &b, sizeof(double)) == 0;
   };
-  for (std::size_t b = 0; b < lb.blocks.size(); b++) {
+  // one block's cells: false when a cell that is not set apart reads
+  // something a build would not give it
+  auto block_ok = [&](std::size_t b, long &cells, long &entries) {
     const BondBlock &blk = lb.blocks[b];
     for (int l = 0; l < BLOCK_CELLS; l++) {
       const int i = lb.cell_atom[b * BLOCK_CELLS + l];
       if (i < 0) continue;
       const long ci = blk.c0 + l;
       if (i >= v.nlocal || ci >= ngrid || at[ci] != i) return false;
-      if (v.nbroken[i] != lb.cell_nbroken[b * BLOCK_CELLS + l]) return false;
+      if (v.nbroken[i] != lb.cell_nbroken[b * BLOCK_CELLS + l]) {
+        // (a bond of it broke since the build: the rows compute it)
+        cells++;
+        entries += v.npartner[i];
+        continue;
+      }
       if (!same(v.smin[i], blk.smin[l])) return false;
       const int n = v.npartner[i];
       if (n > blk.npad) return false;
@@ -630,8 +656,21 @@ bool lattice_blocks_still_valid(const LatticeRowsView &v, const LatticeBlocks &l
         }
       }
     }
-  }
-  return true;
+    return true;
+  };
+  const long nb = static_cast<long>(lb.blocks.size());
+  int bad = 0;
+  long cells = 0, entries = 0;
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthreads) if (nthreads > 1 && nb > 256) schedule(static) \
+    reduction(| : bad) reduction(+ : cells, entries)
+#endif
+  for (long b = 0; b < nb; b++)
+    if (!bad && !block_ok(static_cast<std::size_t>(b), cells, entries)) bad = 1;
+  out.valid = !bad;
+  out.cells_changed = cells;
+  out.entries_changed = entries;
+  return out;
 }
 
 }    // namespace PeriShale

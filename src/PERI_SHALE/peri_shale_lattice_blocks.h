@@ -100,6 +100,22 @@ void build_lattice_blocks(const LatticeRowsView &v, LatticeBlocks &out);
 // `run 0`), at about a third of a build's cost. v.nlocal and v.nall must be
 // those of the build.
 bool lattice_blocks_still_valid(const LatticeRowsView &v, const LatticeBlocks &lb);
+
+// The same check, with the block cells whose particle has broken a bond
+// since the build set apart: those the rows compute anyway (the blocks'
+// users skip a cell whose broken count is not the build's), so the blocks
+// may also be kept while bonds break, the rows computing more particles
+// until the next build. valid: every other block cell reads what a build
+// would give it; cells_changed and entries_changed: the cells set apart
+// and their entries. nthreads > 1: on as many OpenMP threads (the same
+// answer). lattice_blocks_still_valid is valid with no cell set apart.
+struct LatticeBlocksCheck {
+  bool valid = true;
+  long cells_changed = 0;
+  long entries_changed = 0;
+};
+LatticeBlocksCheck check_lattice_blocks(const LatticeRowsView &v, const LatticeBlocks &lb,
+                                        int nthreads = 1);
 // (for bench/rows_micro.cpp, which also builds against older sources)
 #define PERI_SHALE_HAVE_BLOCKS_STILL_VALID 1
 

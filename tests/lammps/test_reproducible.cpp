@@ -45,6 +45,7 @@ struct State {
   long restored = 0;          // positions the bond fix put back after LAMMPS rounded them
   long in_blocks = 0;         // particles the bond blocks computed (all ranks, at the end)
   long block_steps = 0;       // particles x steps they computed (all ranks)
+  long kept = 0;              // lists refreshed with the blocks kept (all ranks)
   double dissipated = 0.0;    // energy dissipated by broken bonds (all ranks)
   bool valid = false;
 };
@@ -112,6 +113,8 @@ State gather(Lammps &l, MPI_Comm comm)
   MPI_Allreduce(&blocks, &blocks_all, 1, MPI_LONG, MPI_SUM, comm);
   long bsteps = LAMMPS_NS::PairPeriShale::lookup(l.lmp)->particle_steps_in_blocks(), bsteps_all = 0;
   MPI_Allreduce(&bsteps, &bsteps_all, 1, MPI_LONG, MPI_SUM, comm);
+  long kept = LAMMPS_NS::PairPeriShale::lookup(l.lmp)->blocks_kept(), kept_all = 0;
+  MPI_Allreduce(&kept, &kept_all, 1, MPI_LONG, MPI_SUM, comm);
   auto allx = gather_to_root(xs, MPI_DOUBLE, comm);
   auto allb = gather_to_root(bonds, MPI_LONG, comm);
   State s;
@@ -119,6 +122,7 @@ State gather(Lammps &l, MPI_Comm comm)
   s.restored = static_cast<long>(fix->restored_positions());
   s.in_blocks = blocks_all;
   s.block_steps = bsteps_all;
+  s.kept = kept_all;
   s.dissipated = dissipated;
   std::map<long, Site> site;
   constexpr int W = 10;
@@ -784,6 +788,9 @@ TEST(Reproducible, BondBlocksChangeNoBit)
       // and the rows take over)
       EXPECT_GT(on.block_steps, 2048L * NSTEPS / 10);
       EXPECT_EQ(off.block_steps, 0);
+      // (and while bonds broke, some re-neighborings kept the blocks, the
+      // rows computing the particles that broke one: 1 to 7 times here)
+      EXPECT_GT(on.kept, 0);
       const Diff d = compare(on, off);
       EXPECT_EQ(d.atoms, 0) << "largest position difference " << d.dx;
       EXPECT_EQ(on.broken, off.broken);

@@ -524,6 +524,55 @@ TEST(BondBlocks, StillValidUntilSomethingTheyReadChanges)
   }
 }
 
+// The check that keeps the blocks while bonds break: a block cell whose
+// particle broke a bond since the build is set apart (counted with its
+// entries, left to the rows), not a reason to build again; anything else a
+// kept cell reads that changed still is; on 2 threads the same answers
+TEST(BondBlocks, CheckSetsApartTheCellsThatBrokeABond)
+{
+  Lattice lat(2, 30, 20, 1, 3.015, 1.0e-3, false, 43);
+  lat.find_broken = true;
+  LatticeBlocks lb;
+  build_lattice_blocks(lat.view(), lb);
+  ASSERT_FALSE(lb.blocks.empty());
+  std::vector<int> in;
+  for (int i = 0; i < lat.n && in.size() < 2; i++)
+    if (lb.in_block[i] && i > lat.n / 3 && (in.empty() || i > in[0] + 40)) in.push_back(i);
+  ASSERT_EQ(in.size(), 2u);
+  for (int nthreads : {1, 2}) {
+    const LatticeBlocksCheck same = check_lattice_blocks(lat.view(), lb, nthreads);
+    EXPECT_TRUE(same.valid);
+    EXPECT_EQ(same.cells_changed, 0);
+    EXPECT_EQ(same.entries_changed, 0);
+    Lattice l2 = lat;
+    l2.break_bond(in[0], 3);
+    l2.break_bond(in[0], 5);
+    l2.break_bond(in[1], 2);
+    l2.refresh();
+    // (a bond has two ends: the partners' cells broke it too)
+    const LatticeBlocksCheck broke = check_lattice_blocks(l2.view(), lb, nthreads);
+    EXPECT_TRUE(broke.valid) << nthreads;
+    long cells = 0, entries = 0;
+    for (int i = 0; i < lat.n; i++)
+      if (lb.in_block[i] && l2.nbroken[i] != lat.nbroken[i]) {
+        cells++;
+        entries += lat.npartner[i];
+      }
+    EXPECT_GE(cells, 2);
+    EXPECT_EQ(broke.cells_changed, cells) << nthreads;
+    EXPECT_EQ(broke.entries_changed, entries) << nthreads;
+    EXPECT_FALSE(lattice_blocks_still_valid(l2.view(), lb));
+    // (and a stiffness of a cell that broke nothing: built again)
+    int other = -1;
+    for (int i = lat.n / 2; i < lat.n && other < 0; i++)
+      if (lb.in_block[i] && l2.nbroken[i] == lat.nbroken[i]) other = i;
+    ASSERT_GE(other, 0);
+    l2.kb[other][1] *= 1.0 + 1e-15;
+    l2.refresh();
+    EXPECT_FALSE(check_lattice_blocks(l2.view(), lb, nthreads).valid) << nthreads;
+  }
+}
+
 // The offsets come from the atoms' own cells (integers) where every
 // periodic reference box is a whole number of cells, z of a 2d body
 // included; otherwise from each entry's reference vector: the same blocks
