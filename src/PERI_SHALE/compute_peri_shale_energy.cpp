@@ -5,6 +5,7 @@
 #include "compute_peri_shale_energy.h"
 
 #include "atom.h"
+#include "comm.h"
 #include "error.h"
 #include "fix.h"
 #include "fix_peri_shale_bonds.h"
@@ -14,6 +15,7 @@
 #include "update.h"
 
 #include <cmath>
+#include <vector>
 
 using namespace LAMMPS_NS;
 
@@ -101,16 +103,17 @@ void ComputePeriShaleEnergy::compute_vector()
   const PeriShale::BondModel &model = pair->bond_model();
   const double inv_h = pair->inv_thickness();
 
-  double local[2] = {0.0, 0.0}, all[2] = {0.0, 0.0};
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
+  // particle i's kinetic energy, then its halves of its bonds' energies,
+  // added to ke and pe in that order
+  auto particle = [&](int i, double &ke, double &pe) {
+    if (!(mask[i] & groupbit)) return;
     const double ai = vfrac[i] * inv_h;
-    local[0] += 0.5 * rmass[i] * ai * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
-    if (!bonds->built()) continue;
+    ke += 0.5 * rmass[i] * ai * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+    if (!bonds->built()) return;
     if (model.state_based()) {
       // (the state-based model: the particle's energy density, whole)
-      local[1] += pair->state_energy_density(i, jlocal) * ai;
-      continue;
+      pe += pair->state_energy_density(i, jlocal) * ai;
+      return;
     }
     for (int k = 0; k < npartner[i]; k++) {
       const int j = jlocal[i][k];
@@ -127,8 +130,35 @@ void ComputePeriShaleEnergy::compute_vector()
                               : model.softening_end(type[i], type[j]);
         soft = PeriShale::softening_factor(s0, s1, kap[i][k]);
       }
-      local[1] += 0.5 * pair->bond_energy(type[i], type[j], r, cst.xi(i, k), g) * soft * ai *
-          vfrac[j] * inv_h;
+      pe += 0.5 * pair->bond_energy(type[i], type[j], r, cst.xi(i, k), g) * soft * ai * vfrac[j] *
+          inv_h;
+    }
+  };
+  double local[2] = {0.0, 0.0}, all[2] = {0.0, 0.0};
+  const int nthreads = comm->nthreads;
+  if (nthreads <= 1 || nlocal < 4096) {
+    // (one thread: the particles' terms in their order, one sum)
+    for (int i = 0; i < nlocal; i++) particle(i, local[0], local[1]);
+  } else {
+    // (the OpenMP style's threads: each sums a fixed range of particles, the
+    // ranges' sums are added in their order; the same bits for a given
+    // number of threads, within round-off of one thread's, as the sums of
+    // several MPI ranks are)
+    std::vector<double> part(2 * nthreads, 0.0);
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthreads) schedule(static, 1)
+#endif
+    for (int t = 0; t < nthreads; t++) {
+      const int from = static_cast<int>(static_cast<bigint>(nlocal) * t / nthreads);
+      const int to = static_cast<int>(static_cast<bigint>(nlocal) * (t + 1) / nthreads);
+      double ke = 0.0, pe = 0.0;
+      for (int i = from; i < to; i++) particle(i, ke, pe);
+      part[2 * t] = ke;
+      part[2 * t + 1] = pe;
+    }
+    for (int t = 0; t < nthreads; t++) {
+      local[0] += part[2 * t];
+      local[1] += part[2 * t + 1];
     }
   }
   (void) tag;

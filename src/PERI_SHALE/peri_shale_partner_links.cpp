@@ -39,6 +39,12 @@ void PeriShalePartnerLinks::to_tags(const PeriShaleLinkRows &r)
   if (!local) return;
   local = 0;
   const int n = MIN(r.nrows, atom->nlocal);
+  const int nthreads = comm->nthreads;
+  (void) nthreads;
+  // (each row its own: on the OpenMP style's threads too, the same rows)
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthreads) if (nthreads > 1 && n > 4096) schedule(static)
+#endif
   for (int i = 0; i < n; i++) {
     int *l = r.link[i];
     for (int k = 0; k < r.npartner[i]; k++)
@@ -54,6 +60,14 @@ bigint PeriShalePartnerLinks::refresh(const PeriShaleLinkRows &r)
   ghosts_rebuilt = 0;
   bigint lost = 0;
   const int nlocal = atom->nlocal;
+  const int nthreads = comm->nthreads;
+  (void) nthreads;
+  // (each row its own; map() and closest_image() only read: on the OpenMP
+  // style's threads too, the same rows and the same count)
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthreads) if (nthreads > 1 && nlocal > 4096) \
+    schedule(static) reduction(+ : lost)
+#endif
   for (int i = 0; i < nlocal; i++) {
     const int n = r.npartner[i];
     int *l = r.link[i];

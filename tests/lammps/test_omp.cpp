@@ -28,18 +28,22 @@ struct State {
   std::map<LAMMPS_NS::tagint, std::array<double, 3>> x;
   std::set<std::pair<LAMMPS_NS::tagint, LAMMPS_NS::tagint>> broken;
   double pe = 0.0;
+  double kinetic = 0.0, elastic = 0.0;    // compute peri/shale/energy
   std::string style;
 };
 
-State run(bool omp, const std::string &extra)
+State run(bool omp, const std::string &extra, int nx = 40, int ny = 16, int nsteps = 800)
 {
   Lammps l;
   if (omp) l.cmds({"package omp 2", "suffix omp"});
-  l.cmds(opening_plate(40, 16, 7.0, extra));
-  l.cmds({"thermo_style custom step pe", "thermo 100", "run 800"});
+  l.cmds(opening_plate(nx, ny, 7.0, extra));
+  l.cmds({"compute en all peri/shale/energy", "thermo_style custom step pe c_en[1] c_en[2]",
+          "thermo 100", "run " + std::to_string(nsteps)});
   State s;
   s.style = l.lmp->force->pair_style;
   s.pe = l.eval("pe");
+  s.kinetic = l.eval("c_en[1]");
+  s.elastic = l.eval("c_en[2]");
   auto *atom = l.lmp->atom;
   auto *fix = dynamic_cast<LAMMPS_NS::FixPeriShaleBonds *>(
       l.lmp->modify->get_fix_by_id(LAMMPS_NS::FixPeriShaleBonds::ID));
@@ -69,6 +73,35 @@ TEST(Omp, SameResultsAsTheSerialKernel)
     EXPECT_EQ(maxdiff, 0.0) << extra;
     EXPECT_NEAR(thr.pe / ser.pe, 1.0, 1e-12) << extra;
   }
+}
+
+// A plate of 5151 particles, more than the 4096 from which the set-up's
+// and re-neighboring's loops run on the threads too (the partner links'
+// refresh, the contact candidates, the energy compute): the same broken
+// bonds and positions to the last bit as the serial style (every such loop
+// writes each particle's own rows, the contact candidates joined in order),
+// and the energies within round-off (summed per thread, then in thread
+// order)
+TEST(Omp, LargePlateLoopsOnThreadsAsSerial)
+{
+  const State ser = run(false, "contact yes", 100, 50, 400);
+  const State thr = run(true, "contact yes", 100, 50, 400);
+  ASSERT_EQ(thr.style, "peri/shale/omp");
+  EXPECT_GT(ser.broken.size(), 100u);
+  EXPECT_EQ(ser.broken, thr.broken);
+  ASSERT_GT(ser.x.size(), 5000u);
+  double maxdiff = 0.0;
+  for (const auto &kv : ser.x)
+    for (int d = 0; d < 3; d++)
+      maxdiff = worst_of(maxdiff, std::fabs(kv.second[d] - thr.x.at(kv.first)[d]));
+  EXPECT_EQ(maxdiff, 0.0);
+  // (5151 particles' terms of one sign: a sum's relative round-off is below
+  // n eps = 1.1e-12)
+  EXPECT_GT(ser.kinetic, 0.0);
+  EXPECT_GT(ser.elastic, 0.0);
+  EXPECT_NEAR(thr.kinetic / ser.kinetic, 1.0, 1.2e-12);
+  EXPECT_NEAR(thr.elastic / ser.elastic, 1.0, 1.2e-12);
+  EXPECT_NEAR(thr.pe / ser.pe, 1.0, 1.2e-12);
 }
 
 namespace {
