@@ -99,6 +99,15 @@ double PairPeriShaleTimestep::family_timestep(const Context &c, bool directional
   const double m0 = PeriShale::lps_weighted_volume(domain->dimension, bmodel.horizon());
   const double dim = domain->dimension;
   double dtmin = HUGE_VAL;
+  const int nthreads = comm->nthreads;
+  (void) nthreads;
+  // (each particle's estimate on its own; their smallest is the same on any
+  // number of OpenMP threads)
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthreads) if (nthreads > 1 && nlocal > 4096) schedule(static) \
+    reduction(min                                                                                  \
+              : dtmin)
+#endif
   for (int i = 0; i < nlocal; i++) {
     double sum = 0.0, swx = 0.0, sbwx = 0.0;
     double t[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};

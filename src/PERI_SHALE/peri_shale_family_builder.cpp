@@ -29,6 +29,9 @@
 #if defined(__GLIBC__)
 #include <malloc.h>
 #endif
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
 
 using namespace LAMMPS_NS;
 
@@ -129,7 +132,7 @@ void PeriShaleFamilyBuilder::check_displacement_room() const
    images of one partner) dropped
 ------------------------------------------------------------------------- */
 
-void PeriShaleFamilyBuilder::gather(int i, bool canonical)
+void PeriShaleFamilyBuilder::gather(int i, std::vector<Candidate> &row, bool canonical) const
 {
   const tagint *tag = atom->tag;
   const int *type = atom->type;
@@ -187,11 +190,25 @@ int PeriShaleFamilyBuilder::collect(NeighList *list, const Inputs &inputs)
     if (domain->periodicity[c] && !(domain->prd[c] > 2.0 * in.list_cutoff * (1.0 + 1.0e-6)))
       images = true;
   int localmax = 0;
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    if (!in.model->forms_bonds(atom->type[i])) continue;
-    gather(i, images);
-    localmax = MAX(localmax, static_cast<int>(row.size()));
+  const int inum = list->inum;
+  const int nthreads = comm->nthreads;
+  (void) nthreads;
+  // (each particle's count on its own: on the OpenMP style's threads too)
+#if defined(_OPENMP)
+#pragma omp parallel num_threads(nthreads) if (nthreads > 1 && inum > 4096) reduction(max \
+                                                                                      : localmax)
+#endif
+  {
+    std::vector<Candidate> row;
+#if defined(_OPENMP)
+#pragma omp for schedule(static)
+#endif
+    for (int ii = 0; ii < inum; ii++) {
+      const int i = list->ilist[ii];
+      if (!in.model->forms_bonds(atom->type[i])) continue;
+      gather(i, row, images);
+      localmax = MAX(localmax, static_cast<int>(row.size()));
+    }
   }
   int globalmax = 0;
   MPI_Allreduce(&localmax, &globalmax, 1, MPI_INT, MPI_MAX, world);
@@ -203,15 +220,15 @@ int PeriShaleFamilyBuilder::collect(NeighList *list, const Inputs &inputs)
    (counts the bond against every crack fix that cuts it)
 ------------------------------------------------------------------------- */
 
-int PeriShaleFamilyBuilder::verdict(const double *xi, const double *d)
+int PeriShaleFamilyBuilder::verdict(const double *xi, const double *d, bigint *counts) const
 {
   if (cracks.empty()) return BOND;
   const double q[3] = {xi[0] + d[0], xi[1] + d[1], xi[2] + d[2]};
   int state = BOND;
   for (std::size_t c = 0; c < cracks.size(); c++) {
-    if (cracks[c]->end_on_bond(xi, q)) cut_by[3 * cracks.size() + c]++;
+    if (cracks[c]->end_on_bond(xi, q)) counts[3 * cracks.size() + c]++;
     if (cracks[c]->cuts(xi, q)) {
-      cut_by[c]++;
+      counts[c]++;
       if (cracks[c]->keeps_cut_bonds())
         state = CUT_BROKEN;
       else if (cracks[c]->counts_in_damage() && state != CUT_BROKEN)
@@ -320,12 +337,67 @@ void PeriShaleFamilyBuilder::report(const Totals &local, int maxpartner) const
 
 /* ---------------------------------------------------------------------- */
 
+/* ----------------------------------------------------------------------
+   list entry ii's row from its candidates and their verdicts
+------------------------------------------------------------------------- */
+
+void PeriShaleFamilyBuilder::fill_row(const Rows &rows, int ii, const std::vector<Candidate> &row,
+                                      const std::vector<int> &states, Totals &totals, int &nmin)
+{
+  const int i = nlist->ilist[ii];
+  const tagint *tag = atom->tag;
+  const double *vfrac = atom->vfrac;
+  double **x0 = atom->x0;
+  const std::size_t ncr = cracks.size();
+  if (!in.model->forms_bonds(atom->type[i])) return;
+  for (std::size_t c = 0; c < ncr; c++)
+    if (cracks[c]->touches(x0[i])) {
+      cut_by[ncr + c]++;
+      cut_by[2 * ncr + c] = MIN(cut_by[2 * ncr + c], static_cast<bigint>(tag[i]));
+    }
+  int n = 0;
+  double vf = 0.0, vp = 0.0, wv = 0.0;
+  for (std::size_t q = 0; q < row.size(); q++) {
+    const Candidate &cd = row[q];
+    const double v = vfrac[cd.j];
+    if (rows.weighted)
+      wv += PeriShale::lps_influence(cd.r, in.horizon) * cd.r * cd.r * v * rows.inv_thickness;
+    const int state = states[q];
+    if (rows.surface)
+      PeriShale::add_surface_moments(rows.dim, cd.d, v * rows.inv_thickness, in.horizon,
+                                     rows.surface + 3 * i);
+    if (state == BOND || state == CUT_BROKEN) {
+      // (a pre-crack that keeps its bonds: an entry broken from the start)
+      rows.link[i][n] = static_cast<int>(state == BOND ? tag[cd.j] : -tag[cd.j]);
+      rows.constants->set_xi(i, n, cd.r);
+      n++;
+      vf += v;
+      if (state == CUT_BROKEN) totals.kept++;
+    } else {
+      totals.cut++;
+      if (state == CUT_COUNTED) {
+        vf += v;
+        vp += v;
+      }
+    }
+  }
+  if (rows.surface) rows.full[i] = static_cast<int>(row.size()) == rows.nfull ? 1 : 0;
+  rows.npartner[i] = n;
+  rows.vfamily[i] = vf;
+  if (rows.weighted) rows.weighted[i] = wv;
+  rows.vprecut[i] = vp;
+  totals.entries += n;
+  totals.particles++;
+  nmin = std::min(nmin, n);
+}
+
+/* ---------------------------------------------------------------------- */
+
 PeriShaleFamilyBuilder::Totals PeriShaleFamilyBuilder::fill(const Rows &rows)
 {
   const int nlocal = atom->nlocal;
   const tagint *tag = atom->tag;
   const int *type = atom->type;
-  const double *vfrac = atom->vfrac;
   double **x0 = atom->x0;
   const std::size_t ncr = cracks.size();
   Totals totals;
@@ -340,51 +412,53 @@ PeriShaleFamilyBuilder::Totals PeriShaleFamilyBuilder::fill(const Rows &rows)
       rows.full[i] = 0;
     }
   }
-  for (int ii = 0; ii < nlist->inum; ii++) {
-    const int i = nlist->ilist[ii];
-    if (!in.model->forms_bonds(type[i])) continue;
-    for (std::size_t c = 0; c < ncr; c++)
-      if (cracks[c]->touches(x0[i])) {
-        cut_by[ncr + c]++;
-        cut_by[2 * ncr + c] = MIN(cut_by[2 * ncr + c], static_cast<bigint>(tag[i]));
-      }
-    gather(i);
-    int n = 0;
-    double vf = 0.0, vp = 0.0, wv = 0.0;
-    for (const Candidate &cd : row) {
-      const double v = vfrac[cd.j];
-      if (rows.weighted)
-        wv += PeriShale::lps_influence(cd.r, in.horizon) * cd.r * cd.r * v * rows.inv_thickness;
-      const int state = verdict(x0[i], cd.d);
-      if (rows.surface)
-        PeriShale::add_surface_moments(rows.dim, cd.d, v * rows.inv_thickness, in.horizon,
-                                       rows.surface + 3 * i);
-      if (state == BOND || state == CUT_BROKEN) {
-        // (a pre-crack that keeps its bonds: an entry broken from the start)
-        rows.link[i][n] = static_cast<int>(state == BOND ? tag[cd.j] : -tag[cd.j]);
-        rows.constants->set_xi(i, n, cd.r);
-        n++;
-        vf += v;
-        if (state == CUT_BROKEN) totals.kept++;
-      } else {
-        totals.cut++;
-        if (state == CUT_COUNTED) {
-          vf += v;
-          vp += v;
-        }
+  // in chunks of particles: their candidates and each candidate's verdict
+  // on the OpenMP style's threads (each particle's own; the counts per
+  // thread, added up), then the rows filled in order on one thread (the
+  // shared lengths' table numbers its pairs in that order)
+  const int inum = nlist->inum;
+  const int nthreads = comm->nthreads;
+  const int nparts = (nthreads > 1 && inum > 4096) ? nthreads : 1;
+  constexpr int CHUNK = 4096;
+  std::vector<std::vector<Candidate>> chunk_rows(std::min(CHUNK, std::max(inum, 1)));
+  std::vector<std::vector<int>> chunk_states(chunk_rows.size());
+  std::vector<bigint> counts(static_cast<std::size_t>(nparts) * 4 * ncr, 0);
+  for (int c0 = 0; c0 < inum; c0 += CHUNK) {
+    const int c1 = std::min(inum, c0 + CHUNK);
+#if defined(_OPENMP)
+#pragma omp parallel num_threads(nparts) if (nparts > 1)
+#endif
+    {
+      int tid = 0;
+#if defined(_OPENMP)
+      tid = omp_get_thread_num();
+#endif
+      bigint *mine = counts.data() + static_cast<std::size_t>(tid) * 4 * ncr;
+#if defined(_OPENMP)
+#pragma omp for schedule(static)
+#endif
+      for (int ii = c0; ii < c1; ii++) {
+        const int i = nlist->ilist[ii];
+        std::vector<Candidate> &row = chunk_rows[ii - c0];
+        std::vector<int> &states = chunk_states[ii - c0];
+        row.clear();
+        states.clear();
+        if (!in.model->forms_bonds(type[i])) continue;
+        gather(i, row);
+        for (const Candidate &cd : row) states.push_back(verdict(x0[i], cd.d, mine));
       }
     }
-    if (rows.surface) rows.full[i] = static_cast<int>(row.size()) == rows.nfull ? 1 : 0;
-    rows.npartner[i] = n;
-    rows.vfamily[i] = vf;
-    if (rows.weighted) rows.weighted[i] = wv;
-    rows.vprecut[i] = vp;
-    totals.entries += n;
-    totals.particles++;
-    nmin = std::min(nmin, n);
+    for (int ii = c0; ii < c1; ii++)
+      fill_row(rows, ii, chunk_rows[ii - c0], chunk_states[ii - c0], totals, nmin);
   }
+  for (int t = 0; t < nparts; t++)
+    for (std::size_t c = 0; c < ncr; c++) {
+      cut_by[c] += counts[static_cast<std::size_t>(t) * 4 * ncr + c];
+      cut_by[3 * ncr + c] += counts[static_cast<std::size_t>(t) * 4 * ncr + 3 * ncr + c];
+    }
   totals.min_entries = nmin;
-  std::vector<Candidate>().swap(row);
+  std::vector<std::vector<Candidate>>().swap(chunk_rows);
+  std::vector<std::vector<int>>().swap(chunk_states);
   // the list is done with: its pages go back (one page is kept; a list
   // copied from another has none of its own)
   if (nlist->ipage && !nlist->copy)

@@ -99,10 +99,9 @@ class PeriShaleFamilyBuilder : protected Pointers {
     tagint tag;
     int j;
   };
-  std::vector<Candidate> row;    // one particle's candidates, sorted
-  // (canonical false: unsorted, duplicates kept, for a count where no
-  // partner can appear twice)
-  void gather(int i, bool canonical = true);
+  // particle i's candidates into out, sorted (canonical false: unsorted,
+  // duplicates kept, for a count where no partner can appear twice)
+  void gather(int i, std::vector<Candidate> &out, bool canonical = true) const;
   // the fixes that cut bonds, in the order they were defined; per fix the
   // bonds it cut, the particles lying on its cracks and the smallest ID of
   // those (3 per fix)
@@ -110,7 +109,10 @@ class PeriShaleFamilyBuilder : protected Pointers {
   std::vector<bigint> cut_by;
   void check_list(class NeighList *list) const;
   void check_displacement_room() const;
-  int verdict(const double *xi, const double *d);
+  void fill_row(const Rows &rows, int ii, const std::vector<Candidate> &row,
+                const std::vector<int> &states, Totals &totals, int &nmin);
+  // (counts: as cut_by, where the bond's cuts are counted)
+  int verdict(const double *xi, const double *d, bigint *counts) const;
   void minimum_image(double *d) const;
 };
 

@@ -29,14 +29,18 @@ struct State {
   std::set<std::pair<LAMMPS_NS::tagint, LAMMPS_NS::tagint>> broken;
   double pe = 0.0;
   double kinetic = 0.0, elastic = 0.0;    // compute peri/shale/energy
+  long entries = 0;                       // bond entries (intact or broken) of all rows
+  double dt = 0.0;                        // the stable time step estimate
   std::string style;
 };
 
-State run(bool omp, const std::string &extra, int nx = 40, int ny = 16, int nsteps = 800)
+State run(bool omp, const std::string &extra, int nx = 40, int ny = 16, int nsteps = 800,
+          const std::string &before_run = "")
 {
   Lammps l;
   if (omp) l.cmds({"package omp 2", "suffix omp"});
   l.cmds(opening_plate(nx, ny, 7.0, extra));
+  if (!before_run.empty()) l.cmds({before_run});
   l.cmds({"compute en all peri/shale/energy", "thermo_style custom step pe c_en[1] c_en[2]",
           "thermo 100", "run " + std::to_string(nsteps)});
   State s;
@@ -44,10 +48,13 @@ State run(bool omp, const std::string &extra, int nx = 40, int ny = 16, int nste
   s.pe = l.eval("pe");
   s.kinetic = l.eval("c_en[1]");
   s.elastic = l.eval("c_en[2]");
+  int dim = 0;
+  s.dt = *static_cast<double *>(l.lmp->force->pair->extract("dt_crit", dim));
   auto *atom = l.lmp->atom;
   auto *fix = dynamic_cast<LAMMPS_NS::FixPeriShaleBonds *>(
       l.lmp->modify->get_fix_by_id(LAMMPS_NS::FixPeriShaleBonds::ID));
   for (int i = 0; i < atom->nlocal; i++) {
+    s.entries += fix->npartner_of()[i];
     s.x[atom->tag[i]] = {atom->x[i][0], atom->x[i][1], atom->x[i][2]};
     for (int k = 0; k < fix->npartner_of()[i]; k++)
       if (fix->partner_tag(i, k) < 0) s.broken.insert({atom->tag[i], -fix->partner_tag(i, k)});
@@ -76,16 +83,25 @@ TEST(Omp, SameResultsAsTheSerialKernel)
 }
 
 // A plate of 5151 particles, more than the 4096 from which the set-up's
-// and re-neighboring's loops run on the threads too (the partner links'
-// refresh, the contact candidates, the energy compute): the same broken
+// and re-neighboring's loops run on the threads too (the families'
+// candidates and their verdicts against a pre-crack, the stable time step,
+// the partner links' refresh, the contact candidates, the energy compute,
+// the blocks' check): the same broken
 // bonds and positions to the last bit as the serial style (every such loop
 // writes each particle's own rows, the contact candidates joined in order),
 // and the energies within round-off (summed per thread, then in thread
 // order)
 TEST(Omp, LargePlateLoopsOnThreadsAsSerial)
 {
-  const State ser = run(false, "contact yes", 100, 50, 400);
-  const State thr = run(true, "contact yes", 100, 50, 400);
+  const std::string crack = "fix c all peri/shale/crack segment 0.02 0.005 0.03 0.012";
+  const State ser = run(false, "contact yes", 100, 50, 400, crack);
+  const State thr = run(true, "contact yes", 100, 50, 400, crack);
+  const State uncut = run(false, "contact yes", 100, 50, 0);
+  // (a cut bond is two entries fewer)
+  EXPECT_GT(uncut.entries - ser.entries, 2 * 50);
+  EXPECT_EQ(ser.entries, thr.entries);
+  EXPECT_GT(ser.dt, 0.0);
+  EXPECT_EQ(ser.dt, thr.dt);
   ASSERT_EQ(thr.style, "peri/shale/omp");
   EXPECT_GT(ser.broken.size(), 100u);
   EXPECT_EQ(ser.broken, thr.broken);
