@@ -14,6 +14,7 @@
 #include "peri_shale_bond_rows.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -299,6 +300,7 @@ bool PairPeriShaleBlocks::step(bool enabled, FixPeriShaleBonds *bonds, const dou
       }
     }
   }
+  next_chunk.store(0, std::memory_order_relaxed);
   computing = true;
   return true;
 }
@@ -341,13 +343,13 @@ void PairPeriShaleBlocks::force(const FixPeriShaleBonds *bonds, double reach, do
   constexpr int NT = PeriShale::TALLY_TERMS;
   double out[3 * W], tl[NT * W];
   double *const tally = (tallying && tsum) ? tl : nullptr;
-  for (int q = 0; q < 2; q++) {
+  // blocks [from, to) of grid q
+  auto blocks_of = [&](int q, std::size_t from, std::size_t to) {
     auto &lb = lattice[q];
-    const std::size_t nb = lb.blocks.size();
     const double *g[5] = {lb.grid[0].data(), lb.grid[1].data(), lb.grid[2].data(),
                           tally ? area[q].data() : nullptr,
                           (tally && uniform_area) ? area[q].data() : nullptr};
-    for (std::size_t b = nb * part / nparts; b < nb * (part + 1) / nparts; b++) {
+    for (std::size_t b = from; b < to; b++) {
       const unsigned suspect = kern(lb.blocks[b], g, reach, out, tally);
       const int *atoms = lb.cell_atom.data() + b * W;
       const int *nb0 = lb.cell_nbroken.data() + b * W;
@@ -366,6 +368,28 @@ void PairPeriShaleBlocks::force(const FixPeriShaleBonds *bonds, double reach, do
           for (int c = 0; c < NT; c++) tsum[c] += tl[c * W + l];
       }
     }
+  };
+  if (nparts > 1 && !tally) {
+    // (threads, no tally: chunks of blocks to whichever thread is free, so
+    // a thread slowed by the machine's load holds no other up; each block
+    // particle's force is written once, so any thread gives the same bits)
+    const std::size_t nb0 = lattice[0].blocks.size(), nball = nb0 + lattice[1].blocks.size();
+    for (;;) {
+      const std::size_t c =
+          static_cast<std::size_t>(next_chunk.fetch_add(1, std::memory_order_relaxed));
+      const std::size_t from = c * CHUNK_BLOCKS;
+      if (from >= nball) break;
+      const std::size_t to = std::min(nball, from + CHUNK_BLOCKS);
+      if (from < nb0) blocks_of(0, from, std::min(to, nb0));
+      if (to > nb0) blocks_of(1, std::max(from, nb0) - nb0, to - nb0);
+    }
+    return;
+  }
+  // (one thread, or a step that tallies: a fixed share per thread, so the
+  // threads' sums of the energy and virial are the same at every run)
+  for (int q = 0; q < 2; q++) {
+    const std::size_t nb = lattice[q].blocks.size();
+    blocks_of(q, nb * part / nparts, nb * (part + 1) / nparts);
   }
 }
 

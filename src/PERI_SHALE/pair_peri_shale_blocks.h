@@ -18,6 +18,7 @@
 #include "peri_shale_lattice_blocks.h"
 #include "pointers.h"
 
+#include <atomic>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -44,7 +45,9 @@ class PairPeriShaleBlocks : protected Pointers {
   bool on() const { return computing; }
   // the blocks' forces of this step, part `part` of `nparts` of the blocks
   // (f of block particles; the others and those that may break are left
-  // to the rows: exact_flags())
+  // to the rows: exact_flags()); called by each of nparts > 1 threads on a
+  // step without tally, the threads take chunks of blocks as they finish
+  // the last (the same forces)
   // (tsum, on a step that tallies: the accepted cells' energy and virial
   // are added to its PeriShale::TALLY_TERMS numbers)
   void force(const FixPeriShaleBonds *bonds, double reach, double **f, int part, int nparts,
@@ -101,6 +104,10 @@ class PairPeriShaleBlocks : protected Pointers {
   int built_nlocal = -1, built_nall = -1;
   std::vector<double> smin_row;
   std::vector<char> exact;
+  // the next chunk of blocks a thread takes (steps without tally on
+  // threads: each thread takes chunks until none is left)
+  std::atomic<long> next_chunk{0};
+  static constexpr long CHUNK_BLOCKS = 32;
   int report_pending = 0;
   double reported = -1.0;
   // steps of this run that tallied energy or virial (the exact rows compute
