@@ -10,11 +10,12 @@ start=$(date +%s)
 # the plugin test are built by tools/test.sh)
 PERI_SHALE_TARGETS=lmp bash "$ROOT/tools/build.sh"
 cd "$DEMO_DIR"
-# (serial: no Open MPI helper daemon, see examples/launcher.sh)
+# (serial: no Open MPI helper daemon and no probing for UCX, see
+# examples/launcher.sh)
 # (-var movie 2: the deck also dumps the damage every 2 us for the movie;
 # the dump does not change the run)
 OMPI_MCA_ess_singleton_isolated=${OMPI_MCA_ess_singleton_isolated:-1} \
-  OMP_NUM_THREADS=1 "$BUILD/lmp" -in "$DEMO_DECK" -log log.demo -var beta 30 -var out demo_beta30 \
+  OMPI_MCA_pml=${OMPI_MCA_pml:-ob1} OMP_NUM_THREADS=1 "$BUILD/lmp" -in "$DEMO_DECK" -log log.demo -var beta 30 -var out demo_beta30 \
   -var movie 2 "$@"
 
 # a movie of the crack growing, drawn from that dump by the package's plotting

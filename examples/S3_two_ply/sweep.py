@@ -28,6 +28,9 @@ import tempfile
 # (this process is an Open MPI singleton: without the helper daemon that
 # Open MPI 4 would start for it, see ../launcher.sh)
 os.environ.setdefault('OMPI_MCA_ess_singleton_isolated', '1')
+# (and, one process on one machine, Open MPI's ob1 layer without probing
+# for UCX first: 0.2 s less per start)
+os.environ.setdefault('OMPI_MCA_pml', 'ob1')
 HERE = os.path.dirname(os.path.abspath(__file__))
 BUILD = os.environ.get('PERI_SHALE_BUILD', os.path.join(HERE, '..', '..', 'build'))
 sys.path.insert(0, os.path.join(BUILD, 'python'))

@@ -12,6 +12,7 @@ PYTHON=${PYTHON:-/usr/bin/python3}
 [ -x "$PYTHON" ] || PYTHON=python3
 LMP=${LMP:-../../build/lmp}
 export OMPI_MCA_ess_singleton_isolated=${OMPI_MCA_ess_singleton_isolated:-1} OMP_NUM_THREADS=1
+export OMPI_MCA_pml=${OMPI_MCA_pml:-ob1}    # (serial runs: see ../launcher.sh)
 run() {    # out-prefix, then -var pairs
   local out=$1
   shift

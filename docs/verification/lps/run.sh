@@ -27,6 +27,7 @@ LMP=$(cd "$(dirname "$LMP")" && pwd)/$(basename "$LMP")
 export OMP_NUM_THREADS=1
 # a serial run of an MPI build without mpirun: no attempt to reach a daemon
 export OMPI_MCA_ess_singleton_isolated=${OMPI_MCA_ess_singleton_isolated:-1}
+export OMPI_MCA_pml=${OMPI_MCA_pml:-ob1}    # (and no probing for UCX first)
 export LAMMPS_POTENTIALS="$(cd ../../../potentials && pwd)"
 WORK=${WORK:-/tmp/peri_shale_lps}
 mkdir -p "$WORK"
