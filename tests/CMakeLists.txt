@@ -244,6 +244,16 @@ add_test(NAME bench.rows_micro COMMAND bash ${PROJECT_SOURCE_DIR}/bench/rows.sh 
 set_tests_properties(bench.rows_micro PROPERTIES
   PASS_REGULAR_EXPRESSION "2d: [0-9]+ of 45000 particles[^\n]*differing from the rows': 0\\).*2d: [0-9]+ of 600 particles[^\n]*differing from the rows': 0\\).*3d: [0-9]+ of 17600 particles[^\n]*differing from the rows': 0\\).*3d: [0-9]+ of 600 particles[^\n]*differing from the rows': 0\\)"
   FAIL_REGULAR_EXPRESSION "differing from the rows': [1-9];error")
+# S7's Weibull disc (7845 particles: the set-up's and re-neighboring's loops
+# on the threads too, the per-entry factors among them; 8000 bonds broken by
+# 150 us) on 2 OpenMP threads and serially: every position and velocity the
+# same bits
+add_test(NAME deck.s7_omp_same
+  COMMAND sh -c "B='${CMAKE_CURRENT_BINARY_DIR}/s7_omp'; OMP_NUM_THREADS=1 '$<TARGET_FILE:lmp>' -in '${DECKS}/in.final_state' -var deck in.s7 -log none -screen none -var tend 150e-6 -var maps 0 -var out \"$B\"_serial || exit 1; OMP_NUM_THREADS=2 '$<TARGET_FILE:lmp>' -sf omp -pk omp 2 -in '${DECKS}/in.final_state' -var deck in.s7 -log none -screen none -var tend 150e-6 -var maps 0 -var out \"$B\"_omp || exit 1; grep -c . \"$B\"_serial.state; tail -1 \"$B\"_serial_load.dat | awk '{print \"CHECK broken bonds: \" $4}'; cmp \"$B\"_serial.state \"$B\"_omp.state && echo 'CHECK serial and threads: the same bits'"
+  WORKING_DIRECTORY ${EXAMPLES}/S7_heterogeneous_disc)
+set_tests_properties(deck.s7_omp_same PROPERTIES
+  PASS_REGULAR_EXPRESSION "CHECK broken bonds: [1-9][0-9][0-9][0-9]+.*CHECK serial and threads: the same bits"
+  FAIL_REGULAR_EXPRESSION "differ;ERROR")
 # the 3d slab of S1 (9 layers, periodic in z): load 8.5 MPa x 100 mm x 18 mm
 add_test(NAME deck.s1_slab_short
   COMMAND $<TARGET_FILE:lmp> -in in.s1_slab -log none -var dx 2e-3 -var tend 20e-6 -var images 0

@@ -424,6 +424,7 @@ PeriShale::RowInputs FixPeriShaleBonds::row_inputs() const
   in.inv_thickness = 1.0 / cfg.thickness;
   in.ref_prd = ref.ref_prd;
   in.periodicity = domain->periodicity;
+  in.nthreads = comm->nthreads;
   return in;
 }
 

@@ -17,6 +17,7 @@
 #include "peri_shale_geometry.h"
 
 #include <cmath>
+#include <vector>
 
 using namespace LAMMPS_NS;
 
@@ -48,24 +49,44 @@ void PeriShaleBondChecks::consistency(const PeriShaleRowsView &v) const
   const tagint *tag = atom->tag;
   bigint bad = 0, allbad = 0;
   double example[4] = {0.0, 0.0, 0.0, 0.0};
-  for (int i = 0; i < nlocal; i++)
-    for (int k = 0; k < v.npartner[i]; k++) {
-      const int j = v.link[i][k];
-      if (j < 0) continue;
-      double d[3] = {x0[j][0] - x0[i][0], x0[j][1] - x0[i][1], x0[j][2] - x0[i][2]};
-      PeriShale::periodic_minimum_image(d, v.ref_prd, domain->periodicity);
-      const double r = PeriShale::bond_vector_length(d);
-      const double xi = v.constants->xi(i, k);
-      if (fabs(r - xi) > 1.0e-9 * xi) {
-        if (!bad) {
-          example[0] = static_cast<double>(tag[i]);
-          example[1] = static_cast<double>(v.tag0[j]);
-          example[2] = xi;
-          example[3] = r;
+  // (on the OpenMP style's threads: each a range of particles in order, its
+  // count and its first mismatch; the first of the first thread that has
+  // one is the one-thread loop's first)
+  const int nthreads = comm->nthreads;
+  const int nparts = (nthreads > 1 && nlocal > 4096) ? nthreads : 1;
+  std::vector<bigint> nbad(nparts, 0);
+  std::vector<double> first(4 * nparts, 0.0);
+  const int *periodicity = domain->periodicity;
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nparts) if (nparts > 1) schedule(static, 1)
+#endif
+  for (int t = 0; t < nparts; t++) {
+    const int from = static_cast<int>(static_cast<bigint>(nlocal) * t / nparts);
+    const int to = static_cast<int>(static_cast<bigint>(nlocal) * (t + 1) / nparts);
+    for (int i = from; i < to; i++)
+      for (int k = 0; k < v.npartner[i]; k++) {
+        const int j = v.link[i][k];
+        if (j < 0) continue;
+        double d[3] = {x0[j][0] - x0[i][0], x0[j][1] - x0[i][1], x0[j][2] - x0[i][2]};
+        PeriShale::periodic_minimum_image(d, v.ref_prd, periodicity);
+        const double r = PeriShale::bond_vector_length(d);
+        const double xi = v.constants->xi(i, k);
+        if (fabs(r - xi) > 1.0e-9 * xi) {
+          if (!nbad[t]) {
+            first[4 * t] = static_cast<double>(tag[i]);
+            first[4 * t + 1] = static_cast<double>(v.tag0[j]);
+            first[4 * t + 2] = xi;
+            first[4 * t + 3] = r;
+          }
+          nbad[t]++;
         }
-        bad++;
       }
-    }
+  }
+  for (int t = 0; t < nparts; t++) {
+    if (nbad[t] && !bad)
+      for (int c = 0; c < 4; c++) example[c] = first[4 * t + c];
+    bad += nbad[t];
+  }
   allbad = count_with_example(bad, example, 4);
   if (!allbad) return;
   error->all(FLERR,

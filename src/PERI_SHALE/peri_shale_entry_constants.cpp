@@ -213,6 +213,20 @@ const double *EntryConstants::refresh_lengths(int i, int n)
   return xrow.data();
 }
 
+void EntryConstants::refresh_lengths_into(int i, int n, double *out) const
+{
+  if (!idx) {
+    for (int m = 0; m < n; m++) out[m] = r0[i][m];
+    return;
+  }
+  const std::size_t nold = old.size() / 2;
+  const int *c = idx[i];
+  for (int m = 0; m < n; m++) {
+    const std::size_t o = static_cast<std::size_t>(c[m]);
+    out[m] = o < nold ? old[2 * o] : 0.0;
+  }
+}
+
 void EntryConstants::refresh_row(int i, int n, const double *k)
 {
   if (idx) {

@@ -90,6 +90,9 @@ class EntryConstants {
   // built anew (xi(), k() and row() are not for rows during a refresh)
   void begin_refresh();
   const double *refresh_lengths(int i, int n);
+  // (the same lengths into out, for any row not refreshed yet: reads only,
+  // so several threads may call it at once)
+  void refresh_lengths_into(int i, int n, double *out) const;
   void refresh_row(int i, int n, const double *k);
   void end_refresh();
 

@@ -40,14 +40,9 @@ void row_constants(const BondModel &model, const RowInputs &in, EntryConstants &
 {
   const int dim = model_dimension(model.model());
   const bool entries = gbond != nullptr;
-  // (each row's lengths as c holds them, its new stiffnesses into kbond)
-  int width = 0;
-  for (int i = 0; i < in.nrows; i++) width = std::max(width, in.npartner[i]);
-  std::vector<double> knew(width);
-  double *kbond = knew.data();
-  c.begin_refresh();
-  for (int i = 0; i < in.nrows; i++) {
-    const double *xi = c.refresh_lengths(i, in.npartner[i]);
+  // row i's stiffnesses into kbond from its lengths xi (and its per-entry
+  // factors, stretches and smallest stretch); writes row i's only
+  auto row_k = [&](int i, const double *xi, double *kbond) {
     const int itype = in.type[i];
     double smin = HUGE_VAL;
     for (int k = 0; k < in.npartner[i]; k++) {
@@ -96,8 +91,42 @@ void row_constants(const BondModel &model, const RowInputs &in, EntryConstants &
       }
       smin = std::min(smin, sbond[i][k]);
     }
-    c.refresh_row(i, in.npartner[i], kbond);
     if (entries) smin_row[i] = smin;
+  };
+  // (each row's lengths as c holds them, its new stiffnesses into kbond)
+  int width = 0;
+  for (int i = 0; i < in.nrows; i++) width = std::max(width, in.npartner[i]);
+  c.begin_refresh();
+  const int nparts = (in.nthreads > 1 && in.nrows > 4096) ? in.nthreads : 1;
+  if (nparts == 1) {
+    std::vector<double> knew(width);
+    for (int i = 0; i < in.nrows; i++) {
+      const double *xi = c.refresh_lengths(i, in.npartner[i]);
+      row_k(i, xi, knew.data());
+      c.refresh_row(i, in.npartner[i], knew.data());
+    }
+  } else {
+    // (OpenMP threads: the stiffnesses of a chunk of rows on the threads,
+    // then the chunk's rows into c in order on one thread, so c's table
+    // numbers its pairs as with one thread)
+    constexpr int CHUNK = 2048;
+    std::vector<double> xbuf(static_cast<std::size_t>(CHUNK) * width),
+        kbuf(static_cast<std::size_t>(CHUNK) * width);
+    for (int r0 = 0; r0 < in.nrows; r0 += CHUNK) {
+      const int r1 = std::min(in.nrows, r0 + CHUNK);
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nparts) schedule(static)
+#endif
+      for (int i = r0; i < r1; i++) {
+        double *xi = xbuf.data() + static_cast<std::size_t>(i - r0) * width;
+        c.refresh_lengths_into(i, in.npartner[i], xi);
+        row_k(i, xi, kbuf.data() + static_cast<std::size_t>(i - r0) * width);
+      }
+      for (int i = r0; i < r1; i++) {
+        c.refresh_lengths(i, in.npartner[i]);
+        c.refresh_row(i, in.npartner[i], kbuf.data() + static_cast<std::size_t>(i - r0) * width);
+      }
+    }
   }
   c.end_refresh();
 }

@@ -29,6 +29,7 @@ struct RowInputs {
   double inv_thickness = 1.0;          // 1 / the 2d thickness (1 in 3d)
   const double *ref_prd = nullptr;     // the reference box's lengths
   const int *periodicity = nullptr;    // per axis: periodic
+  int nthreads = 1;                    // OpenMP threads for the stiffnesses (the same bits)
 };
 
 // K = c(xi) A_j / xi of every entry (into c, which holds the lengths xi) (0 when broken), times its

@@ -7,6 +7,7 @@
 
 #include "atom.h"
 #include "compute.h"
+#include "exceptions.h"
 #include "fix_peri_shale_bonds.h"
 #include "force.h"
 #include "modify.h"
@@ -118,6 +119,30 @@ TEST(Omp, LargePlateLoopsOnThreadsAsSerial)
   EXPECT_NEAR(thr.kinetic / ser.kinetic, 1.0, 1.2e-12);
   EXPECT_NEAR(thr.elastic / ser.elastic, 1.0, 1.2e-12);
   EXPECT_NEAR(thr.pe / ser.pe, 1.0, 1.2e-12);
+}
+
+// The check that bonds and reference positions belong together, on the
+// threads for a plate of 5151 particles: two particles moved behind the
+// package's back, the same error as the serial style's, naming the same
+// particles (the first mismatch in the particles' order) and the count
+TEST(Omp, InconsistentBondsNameTheSerialStylesParticles)
+{
+  std::string msg[2];
+  for (int omp = 0; omp < 2; omp++) {
+    Lammps l;
+    if (omp) l.cmds({"package omp 2", "suffix omp"});
+    l.cmds(opening_plate(100, 50, 7.0, ""));
+    l.cmd("run 10");
+    auto *atom = l.lmp->atom;
+    for (LAMMPS_NS::tagint t : {4000, 300}) atom->x0[atom->map(t)][0] += 1.0e-4;
+    try {
+      l.cmd("run 10");
+    } catch (LAMMPS_NS::LAMMPSException &e) {
+      msg[omp] = e.what();
+    }
+  }
+  EXPECT_NE(msg[0].find("no longer match"), std::string::npos) << msg[0];
+  EXPECT_EQ(msg[0], msg[1]);
 }
 
 namespace {
