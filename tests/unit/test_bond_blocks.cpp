@@ -469,13 +469,22 @@ TEST(BondBlocks, ColumnBudgetLeavesNoBlock)
 // reads what a build would give it: the unchanged rows pass; a stiffness,
 // a length, a breaking stretch, a broken bond or a partner of a block cell
 // changed each fail; a row left to the rows may change freely
+namespace {
+// (the plate of the keep checks: its broken entries' partners found, its
+// blocks built)
+void build_for_keep_checks(Lattice &lat, LatticeBlocks &lb)
+{
+  lat.find_broken = true;
+  build_lattice_blocks(lat.view(), lb);
+  ASSERT_FALSE(lb.blocks.empty());
+}
+}    // namespace
+
 TEST(BondBlocks, StillValidUntilSomethingTheyReadChanges)
 {
   Lattice lat(2, 30, 20, 1, 3.015, 1.0e-3, false, 43);
-  lat.find_broken = true;
   LatticeBlocks lb;
-  build_lattice_blocks(lat.view(), lb);
-  ASSERT_FALSE(lb.blocks.empty());
+  build_for_keep_checks(lat, lb);
   EXPECT_TRUE(lattice_blocks_still_valid(lat.view(), lb));
   int in = -1, out = -1;
   for (int i = 0; i < lat.n; i++) {
@@ -531,10 +540,8 @@ TEST(BondBlocks, StillValidUntilSomethingTheyReadChanges)
 TEST(BondBlocks, CheckSetsApartTheCellsThatBrokeABond)
 {
   Lattice lat(2, 30, 20, 1, 3.015, 1.0e-3, false, 43);
-  lat.find_broken = true;
   LatticeBlocks lb;
-  build_lattice_blocks(lat.view(), lb);
-  ASSERT_FALSE(lb.blocks.empty());
+  build_for_keep_checks(lat, lb);
   std::vector<int> in;
   for (int i = 0; i < lat.n && in.size() < 2; i++)
     if (lb.in_block[i] && i > lat.n / 3 && (in.empty() || i > in[0] + 40)) in.push_back(i);
