@@ -2,9 +2,11 @@
 # 2 OpenMP threads (peri/shale/omp) against 2 MPI ranks at equal core count,
 # interleaved pair by pair in one invocation: the paper's scene S3 (120 us,
 # the directional time step, no pictures) and the 3d slab (in.slab, 300
-# steps). Prints, per scene, each pair's loop times and wall times (the
-# process from start to end: start-up and set-up included) and the medians
-# of the paired ratios threads / ranks with their min and max.
+# steps). Prints, per scene, the median loop times, the medians of the
+# paired ratios threads / ranks with their min and max, for the loop time
+# and the wall time (the process from start to end: start-up and set-up
+# included), and the ratio of the fastest loop times of each (on a machine
+# whose load slows some runs, the least disturbed ones).
 # usage: threads.sh [LMP=build/lmp] [REPS=8]
 #   SCENES="s3 slab" (the default) to choose
 set -euo pipefail
@@ -64,8 +66,8 @@ for line in open('/proc/cpuinfo'):
         cpu = line.split(':', 1)[1].strip()
         break
 print(f'2 OpenMP threads against 2 MPI ranks ({cpu}), {reps} interleaved pairs')
-print('| scene | ranks loop (s) | threads loop (s) | loop threads / ranks: median [min, max] | wall threads / ranks: median [min, max] |')
-print('|---|---|---|---|---|')
+print('| scene | ranks loop (s) | threads loop (s) | loop threads / ranks: median [min, max] | wall threads / ranks: median [min, max] | fastest loops: threads / ranks |')
+print('|---|---|---|---|---|---|')
 for s in scenes:
     rl = [loop(f'{out}/{s}.ranks.{r}') for r in range(1, reps + 1)]
     tl = [loop(f'{out}/{s}.threads.{r}') for r in range(1, reps + 1)]
@@ -75,5 +77,6 @@ for s in scenes:
     wr = [t / r for t, r in zip(tw, rw)]
     print(f'| {s} | {statistics.median(rl):.3f} | {statistics.median(tl):.3f} | '
           f'{statistics.median(lr):.3f} [{min(lr):.3f}, {max(lr):.3f}] | '
-          f'{statistics.median(wr):.3f} [{min(wr):.3f}, {max(wr):.3f}] |')
+          f'{statistics.median(wr):.3f} [{min(wr):.3f}, {max(wr):.3f}] | '
+          f'{min(tl):.3f} / {min(rl):.3f} = {min(tl) / min(rl):.3f} |')
 PY

@@ -300,7 +300,17 @@ bool PairPeriShaleBlocks::step(bool enabled, FixPeriShaleBonds *bonds, const dou
       }
     }
   }
-  next_chunk.store(0, std::memory_order_relaxed);
+  // (each thread's counter at its own first chunk)
+  if (nchunk_counters != nthreads) {
+    next_chunk.reset(new ChunkCounter[nthreads]);
+    nchunk_counters = nthreads;
+  }
+  {
+    const long nchunks = static_cast<long>(
+        (lattice[0].blocks.size() + lattice[1].blocks.size() + CHUNK_BLOCKS - 1) / CHUNK_BLOCKS);
+    for (int t = 0; t < nthreads; t++)
+      next_chunk[t].next.store(nchunks * t / nthreads, std::memory_order_relaxed);
+  }
   computing = true;
   return true;
 }
@@ -369,19 +379,25 @@ void PairPeriShaleBlocks::force(const FixPeriShaleBonds *bonds, double reach, do
       }
     }
   };
-  if (nparts > 1 && !tally) {
-    // (threads, no tally: chunks of blocks to whichever thread is free, so
-    // a thread slowed by the machine's load holds no other up; each block
-    // particle's force is written once, so any thread gives the same bits)
+  if (nparts > 1 && !tally && nparts == nchunk_counters) {
+    // (threads, no tally: each thread its own contiguous chunks first, in
+    // order, the grid cells its share of the copy wrote; then the chunks
+    // the others have not taken yet, so a thread slowed by the machine's
+    // load holds no other up. Each block particle's force is written once,
+    // so any thread gives the same bits.)
     const std::size_t nb0 = lattice[0].blocks.size(), nball = nb0 + lattice[1].blocks.size();
-    for (;;) {
-      const std::size_t c =
-          static_cast<std::size_t>(next_chunk.fetch_add(1, std::memory_order_relaxed));
-      const std::size_t from = c * CHUNK_BLOCKS;
-      if (from >= nball) break;
-      const std::size_t to = std::min(nball, from + CHUNK_BLOCKS);
-      if (from < nb0) blocks_of(0, from, std::min(to, nb0));
-      if (to > nb0) blocks_of(1, std::max(from, nb0) - nb0, to - nb0);
+    const long nchunks = static_cast<long>((nball + CHUNK_BLOCKS - 1) / CHUNK_BLOCKS);
+    for (int k = 0; k < nparts; k++) {
+      const int t = (part + k) % nparts;
+      const long last = nchunks * (t + 1) / nparts;
+      for (;;) {
+        const long c = next_chunk[t].next.fetch_add(1, std::memory_order_relaxed);
+        if (c >= last) break;
+        const std::size_t from = static_cast<std::size_t>(c) * CHUNK_BLOCKS;
+        const std::size_t to = std::min(nball, from + CHUNK_BLOCKS);
+        if (from < nb0) blocks_of(0, from, std::min(to, nb0));
+        if (to > nb0) blocks_of(1, std::max(from, nb0) - nb0, to - nb0);
+      }
     }
     return;
   }

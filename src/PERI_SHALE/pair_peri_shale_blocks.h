@@ -19,6 +19,7 @@
 #include "pointers.h"
 
 #include <atomic>
+#include <memory>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -104,9 +105,14 @@ class PairPeriShaleBlocks : protected Pointers {
   int built_nlocal = -1, built_nall = -1;
   std::vector<double> smin_row;
   std::vector<char> exact;
-  // the next chunk of blocks a thread takes (steps without tally on
-  // threads: each thread takes chunks until none is left)
-  std::atomic<long> next_chunk{0};
+  // steps without tally on threads: thread t's chunks of blocks are
+  // [first_chunk(t), first_chunk(t + 1)), the next one it takes at
+  // next_chunk[t]; a thread done with its own takes the others' next ones
+  struct alignas(64) ChunkCounter {
+    std::atomic<long> next{0};
+  };
+  std::unique_ptr<ChunkCounter[]> next_chunk;
+  int nchunk_counters = 0;
   static constexpr long CHUNK_BLOCKS = 32;
   int report_pending = 0;
   double reported = -1.0;
