@@ -24,6 +24,7 @@
 #include "omp_compat.h"
 
 #include <algorithm>
+#include <cstring>
 #include <type_traits>
 #if defined(_OPENMP)
 #include <omp.h>
@@ -213,9 +214,9 @@ void PairPeriShaleOMP::split_bonds(int nthreads)
 
 bool PairPeriShaleOMP::thr_exact_any() const
 {
-  for (char c : thr_exact)
-    if (c) return true;
-  return false;
+  // (asked at every step once a split is RESPLIT_STEPS old: memchr's
+  // vector scan, some microseconds for S3's 45 000 particles)
+  return !thr_exact.empty() && memchr(thr_exact.data(), 1, thr_exact.size()) != nullptr;
 }
 
 /* ---------------------------------------------------------------------- */
