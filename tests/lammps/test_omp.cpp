@@ -121,6 +121,51 @@ TEST(Omp, LargePlateLoopsOnThreadsAsSerial)
   EXPECT_NEAR(thr.pe / ser.pe, 1.0, 1.2e-12);
 }
 
+// Contact on the threads for a plate of 5151 particles: a pre-crack across
+// the plate, every particle then moved at random by 0.2 spacings, so that
+// dozens of particles across the cut touch. The forces of the set-up
+// (with contact against without: the contact forces) and the positions
+// after 20 steps the same bits as the serial style's (the threads' contact
+// candidates joined in order)
+TEST(Omp, ContactOnThreadsAsSerial)
+{
+  struct Run {
+    std::map<LAMMPS_NS::tagint, std::array<double, 3>> f, x;
+  };
+  auto run = [](bool omp, bool contact) {
+    Lammps l;
+    if (omp) l.cmds({"package omp 2", "suffix omp"});
+    l.cmds(opening_plate(100, 50, 0.0, contact ? "contact yes" : ""));
+    l.cmds({"fix cut all peri/shale/crack segment -1e-3 12.25e-3 51e-3 12.25e-3",
+            "displace_atoms all random 1.0e-4 1.0e-4 0 4711 units box", "run 0"});
+    Run r;
+    auto *atom = l.lmp->atom;
+    for (int i = 0; i < atom->nlocal; i++)
+      r.f[atom->tag[i]] = {atom->f[i][0], atom->f[i][1], atom->f[i][2]};
+    l.cmd("run 20");
+    for (int i = 0; i < atom->nlocal; i++)
+      r.x[atom->tag[i]] = {atom->x[i][0], atom->x[i][1], atom->x[i][2]};
+    return r;
+  };
+  const Run ser = run(false, true), thr = run(true, true), bare = run(false, false);
+  ASSERT_GT(ser.f.size(), 5000u);
+  long touched = 0;
+  double fdiff = 0.0, xdiff = 0.0;
+  for (const auto &kv : ser.f) {
+    bool pushed = false;
+    for (int d = 0; d < 3; d++) {
+      fdiff = worst_of(fdiff, std::fabs(kv.second[d] - thr.f.at(kv.first)[d]));
+      xdiff = worst_of(xdiff, std::fabs(ser.x.at(kv.first)[d] - thr.x.at(kv.first)[d]));
+      pushed = pushed || kv.second[d] != bare.f.at(kv.first)[d];
+    }
+    if (pushed) touched++;
+  }
+  // (78 of the 202 particles along the cut feel contact with this seed)
+  EXPECT_GT(touched, 50);
+  EXPECT_EQ(fdiff, 0.0);
+  EXPECT_EQ(xdiff, 0.0);
+}
+
 // The check that bonds and reference positions belong together, on the
 // threads for a plate of 5151 particles: two particles moved behind the
 // package's back, the same error as the serial style's, naming the same
