@@ -12,6 +12,7 @@
 #include "force.h"
 #include "modify.h"
 #include "pair_peri_shale.h"
+#include "peri_shale_numerics.h"
 #include "update.h"
 
 #include <cmath>
@@ -149,8 +150,8 @@ void ComputePeriShaleEnergy::compute_vector()
 #pragma omp parallel for num_threads(nthreads) schedule(static, 1)
 #endif
     for (int t = 0; t < nthreads; t++) {
-      const int from = static_cast<int>(static_cast<bigint>(nlocal) * t / nthreads);
-      const int to = static_cast<int>(static_cast<bigint>(nlocal) * (t + 1) / nthreads);
+      const int from = PeriShale::share_begin(nlocal, t, nthreads);
+      const int to = PeriShale::share_begin(nlocal, t + 1, nthreads);
       double ke = 0.0, pe = 0.0;
       for (int i = from; i < to; i++) particle(i, ke, pe);
       part[2 * t] = ke;

@@ -12,6 +12,7 @@
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "peri_shale_bond_model.h"
+#include "peri_shale_numerics.h"
 
 #include <algorithm>
 #include <cmath>
@@ -122,8 +123,8 @@ void PairPeriShaleContact::update(NeighList *list, const FixPeriShaleBonds *bond
 #pragma omp parallel for num_threads(nparts) if (nparts > 1) schedule(static, 1)
 #endif
   for (int t = 0; t < nparts; t++)
-    entries(static_cast<int>(static_cast<bigint>(inum) * t / nparts),
-            static_cast<int>(static_cast<bigint>(inum) * (t + 1) / nparts), parts[t]);
+    entries(PeriShale::share_begin(inum, t, nparts), PeriShale::share_begin(inum, t + 1, nparts),
+            parts[t]);
   if (nparts == 1) {
     j.swap(parts[0].j);
     d.swap(parts[0].d);
@@ -135,8 +136,8 @@ void PairPeriShaleContact::update(NeighList *list, const FixPeriShaleBonds *bond
     k.clear();
     free.clear();
     for (int t = 0; t < nparts; t++) {
-      const int from = static_cast<int>(static_cast<bigint>(inum) * t / nparts);
-      const int to = static_cast<int>(static_cast<bigint>(inum) * (t + 1) / nparts);
+      const int from = PeriShale::share_begin(inum, t, nparts);
+      const int to = PeriShale::share_begin(inum, t + 1, nparts);
       const int base = static_cast<int>(j.size()), fbase = static_cast<int>(free.size());
       for (int ii = from; ii < to; ii++) {
         first[ii] += base;

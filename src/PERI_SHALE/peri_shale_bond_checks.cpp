@@ -15,6 +15,7 @@
 #include "peri_shale_bond_model.h"
 #include "peri_shale_bond_rows.h"
 #include "peri_shale_geometry.h"
+#include "peri_shale_numerics.h"
 
 #include <cmath>
 #include <vector>
@@ -61,8 +62,8 @@ void PeriShaleBondChecks::consistency(const PeriShaleRowsView &v) const
 #pragma omp parallel for num_threads(nparts) if (nparts > 1) schedule(static, 1)
 #endif
   for (int t = 0; t < nparts; t++) {
-    const int from = static_cast<int>(static_cast<bigint>(nlocal) * t / nparts);
-    const int to = static_cast<int>(static_cast<bigint>(nlocal) * (t + 1) / nparts);
+    const int from = PeriShale::share_begin(nlocal, t, nparts);
+    const int to = PeriShale::share_begin(nlocal, t + 1, nparts);
     for (int i = from; i < to; i++)
       for (int k = 0; k < v.npartner[i]; k++) {
         const int j = v.link[i][k];

@@ -46,6 +46,13 @@ double hash_uniform(unsigned long long key);
 // range starts (first = 0, last = n). Every range's weight differs from the
 // mean by at most the largest item weight. Used to give threads equal bond work.
 std::vector<int> balanced_ranges(const int *w, int n, int nparts);
+// The first of part t's items when n items are cut into nparts contiguous
+// parts of as equal sizes as can be (part t: [share_begin(n, t, nparts),
+// share_begin(n, t + 1, nparts)); the OpenMP threads' fixed ranges)
+inline int share_begin(int n, int t, int nparts)
+{
+  return static_cast<int>(static_cast<long long>(n) * t / nparts);
+}
 
 // The largest change of a coordinate that LAMMPS's conversion of positions
 // to box fractions and back (balance and fix balance, shift style) can

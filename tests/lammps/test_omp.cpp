@@ -86,8 +86,9 @@ TEST(Omp, SameResultsAsTheSerialKernel)
 // A plate of 5151 particles, more than the 4096 from which the set-up's
 // and re-neighboring's loops run on the threads too (the families'
 // candidates and their verdicts against a pre-crack, the stable time step,
-// the partner links' refresh, the contact candidates, the energy compute,
-// the blocks' check): the same broken
+// the partner links' refresh, the contact candidates - few of which touch
+// here, Omp.ContactOnThreadsAsSerial presses them together -, the energy
+// compute, the blocks' check): the same broken
 // bonds and positions to the last bit as the serial style (every such loop
 // writes each particle's own rows, the contact candidates joined in order),
 // and the energies within round-off (summed per thread, then in thread

@@ -21,6 +21,23 @@ constexpr double PI = 3.14159265358979323846;
 
 // ---------------------------------------------------------------- threads
 
+// Fixed equal shares: the parts cover 0..n-1 in order, each of floor(n /
+// nparts) or one more items, also for counts near 2^31 (no int overflow)
+TEST(Numerics, ShareBeginCutsEqualParts)
+{
+  for (int n : {0, 1, 7, 5151, 45000, 2147483000})
+    for (int nparts : {1, 2, 3, 16}) {
+      EXPECT_EQ(PeriShale::share_begin(n, 0, nparts), 0);
+      EXPECT_EQ(PeriShale::share_begin(n, nparts, nparts), n);
+      for (int t = 0; t < nparts; t++) {
+        const int size =
+            PeriShale::share_begin(n, t + 1, nparts) - PeriShale::share_begin(n, t, nparts);
+        EXPECT_GE(size, n / nparts) << n << " " << t << "/" << nparts;
+        EXPECT_LE(size, n / nparts + 1) << n << " " << t << "/" << nparts;
+      }
+    }
+}
+
 // Ranges of equal weight (w + 1 per item): the starts, and each range's
 // weight within the largest item weight of the mean, on even, skewed (the
 // slab's: the lower-tag half computes more bonds), random and tiny inputs.
